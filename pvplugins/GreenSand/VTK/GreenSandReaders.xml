@@ -1,0 +1,70 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="sources">
+    <!-- ================================================================== -->
+    <SourceProxy name="GreenSandRunReader" class="vtkGreenSandRunReader" label="gsdem Run Reader">
+      <Documentation short_help="Reads a gsdem run directory (run.json)."
+                     long_help="Opens run.json and presents the run's particles and walls (multiblock, one per output time) and its history.csv (table).">
+        Output 0 is a multiblock with the blocks `particles` and `walls` at the requested
+        time; the particles carry field data flask_radius_m, flask_height_m and plate_z_m,
+        which the Void Fraction filter uses. Output 1 is the history table (time_s, phase,
+        plate_z_m, pressures, void_fraction, kinetic_energy_J, contacts, mean_coordination).
+        Time steps are the physical output times (s).
+      </Documentation>
+      <StringVectorProperty name="FileName" animateable="0" command="SetFileName"
+                            number_of_elements="1" panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The run's run.json.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper />
+        <Documentation>Output times of particles.pvd (s).</Documentation>
+      </DoubleVectorProperty>
+      <OutputPort name="Particles and Walls" index="0">
+        <Documentation>Multiblock: particles and walls.</Documentation>
+      </OutputPort>
+      <OutputPort name="History" index="1">
+        <Documentation>history.csv as a table.</Documentation>
+      </OutputPort>
+      <Hints>
+        <ReaderFactory extensions="json" filename_patterns="run.json"
+                       file_description="gsdem run" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================== -->
+    <SourceProxy name="LIGGGHTSDumpReader" class="vtkLIGGGHTSDumpReader"
+                 label="LIGGGHTS/LAMMPS Dump Reader">
+      <Documentation short_help="Reads LIGGGHTS / LAMMPS text dump custom files."
+                     long_help="Reads text `dump custom` files, one file with many snapshots or a numbered series, with columns by name and time steps.">
+        Columns are read by the names of the ITEM: ATOMS header: x y z (or xu/xs), vx vy vz
+        (velocity), fx fy fz (force), omegax omegay omegaz (angular_velocity), radius or
+        diameter, id (int64), type, and any other column as a point array of its name.
+        Time is ITEM: TIME when present, else TIMESTEP x Time Step Size, else the step number.
+      </Documentation>
+      <StringVectorProperty name="FileName" animateable="0" command="SetFileName"
+                            number_of_elements="1" panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>A dump file (any file of a numbered series).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ReadSeries" command="SetReadSeries" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Also read the files named like this one with another number
+          (dump.1000.liggghts, dump.2000.liggghts...) as one time series.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimeStepSize" command="SetTimeStepSize" number_of_elements="1"
+                            default_values="0">
+        <Documentation>Integration time step (s) to convert TIMESTEP numbers to time when the
+          dump has no ITEM: TIME; 0 keeps the step numbers as time.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper />
+        <Documentation>Times of the snapshots.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="dump lammpstrj liggghts" filename_patterns="dump.*"
+                       file_description="LIGGGHTS/LAMMPS dump" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

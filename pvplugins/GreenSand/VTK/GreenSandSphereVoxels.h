@@ -1,0 +1,42 @@
+// Sphere volume deposited on a voxel grid, and exact slab volumes of a sphere.
+//
+// Method ("converged column sampling"): a sphere's footprint in x-y is cut into an n x n grid
+// of columns of side 2R/n; each column's chord through the sphere is exact in z, so it is split
+// exactly between the voxel layers it crosses, and the column is given to the x-y voxel holding
+// its centre. The column weights are normalised once (per n) so that the columns of a sphere add
+// up to exactly 4/3 pi R^3: the grid total is exact (to round-off) for spheres inside the grid;
+// the only error is which x-y neighbour gets the volume in the columns cut by a voxel face, of
+// the order of the column width, and it converges as 1/n (see docs/plugin.md for the figures).
+#ifndef GreenSandSphereVoxels_h
+#define GreenSandSphereVoxels_h
+
+#include <vector>
+
+namespace greensand
+{
+struct VoxelGrid
+{
+  double Origin[3] = { 0, 0, 0 };
+  double Spacing[3] = { 1, 1, 1 };
+  int Dims[3] = { 1, 1, 1 }; // voxels (cells) along x, y, z
+  long long Size() const { return static_cast<long long>(Dims[0]) * Dims[1] * Dims[2]; }
+};
+
+class SphereColumns
+{
+public:
+  explicit SphereColumns(int samplesPerDiameter);
+  // Adds the volume (m^3) of the sphere (centre c, radius R) to vol[ix + nx (iy + ny iz)];
+  // parts outside the grid are dropped.
+  void Deposit(const VoxelGrid& g, const double c[3], double R, double* vol) const;
+
+private:
+  std::vector<double> U, V, H; // unit-sphere column centres and half chords
+  double Weight = 0;           // normalised column area on the unit sphere
+};
+
+// Exact volume (m^3) of the sphere (centre height zc, radius R) between heights a < b.
+double SlabVolume(double zc, double R, double a, double b);
+}
+
+#endif

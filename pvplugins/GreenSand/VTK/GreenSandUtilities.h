@@ -1,0 +1,34 @@
+// Small helpers shared by the GreenSand filters (not part of the public API).
+#ifndef GreenSandUtilities_h
+#define GreenSandUtilities_h
+
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkDataObject;
+class vtkFieldData;
+class vtkPolyData;
+
+namespace greensand
+{
+// The particle set inside a data object: the polydata itself, or the first leaf of a
+// composite data set (the run reader's multiblock) that carries the radius array.
+vtkPolyData* FindParticles(vtkDataObject* input, const char* radiusName);
+
+// The first leaf with field data `plate_z_m` (the walls block), or nullptr.
+vtkPolyData* FindWalls(vtkDataObject* input);
+
+// A scalar read from field data, or `fallback` if the array is absent or empty.
+double FieldValue(vtkFieldData* fd, const char* name, double fallback);
+
+// Points and radii copied to flat double arrays, so the hot loops never go through
+// vtkDataArray's virtual accessors (points may be float or double in the input files).
+void FlattenPoints(vtkPolyData* pd, std::vector<double>& xyz);
+bool FlattenRadius(vtkPolyData* pd, const char* radiusName, std::vector<double>& r);
+
+// The text without leading and trailing white space (CSV cells, dump lines).
+std::string Trim(const std::string& s);
+}
+
+#endif

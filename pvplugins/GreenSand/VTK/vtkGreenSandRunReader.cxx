@@ -1,0 +1,387 @@
+#include "vtkGreenSandRunReader.h"
+
+#include "GreenSandUtilities.h"
+
+#include "vtkCompositeDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkXMLDataElement.h"
+#include "vtkXMLDataParser.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtk_jsoncpp.h"
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkGreenSandRunReader);
+
+namespace
+{
+struct Series
+{
+  std::vector<double> Times;
+  std::vector<std::string> Files; // absolute paths
+
+  // The last entry at or before t (the first one if t precedes them all).
+  int Index(double t) const
+  {
+    if (this->Times.empty())
+    {
+      return -1;
+    }
+    const double eps = 1e-12 * std::max(1.0, std::fabs(t));
+    auto it = std::upper_bound(this->Times.begin(), this->Times.end(), t + eps);
+    return std::max(0, static_cast<int>(it - this->Times.begin()) - 1);
+  }
+};
+
+// A .pvd collection: <DataSet timestep="..." file="..."/> entries, sorted by time.
+bool ReadPVD(const std::string& path, Series& s)
+{
+  s = Series();
+  if (!vtksys::SystemTools::FileExists(path, true))
+  {
+    return false;
+  }
+  vtkNew<vtkXMLDataParser> parser;
+  parser->SetFileName(path.c_str());
+  if (!parser->Parse() || !parser->GetRootElement())
+  {
+    return false;
+  }
+  vtkXMLDataElement* coll = parser->GetRootElement()->FindNestedElementWithName("Collection");
+  if (!coll)
+  {
+    return false;
+  }
+  const std::string dir = vtksys::SystemTools::GetFilenamePath(path);
+  std::vector<std::pair<double, std::string>> entries;
+  for (int k = 0; k < coll->GetNumberOfNestedElements(); ++k)
+  {
+    vtkXMLDataElement* e = coll->GetNestedElement(k);
+    const char* file = e->GetAttribute("file");
+    if (!file || std::string(e->GetName()) != "DataSet")
+    {
+      continue;
+    }
+    const char* ts = e->GetAttribute("timestep");
+    const double t = ts ? std::atof(ts) : static_cast<double>(entries.size());
+    const std::string f = vtksys::SystemTools::FileIsFullPath(file) ? file : dir + "/" + file;
+    entries.emplace_back(t, f);
+  }
+  std::stable_sort(entries.begin(), entries.end(),
+    [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& e : entries)
+  {
+    s.Times.push_back(e.first);
+    s.Files.push_back(e.second);
+  }
+  return true;
+}
+
+// history.csv: a header of names, then rows; numeric columns as doubles, others as text.
+vtkSmartPointer<vtkTable> ReadCSV(const std::string& path)
+{
+  auto table = vtkSmartPointer<vtkTable>::New();
+  std::ifstream in(path);
+  std::string line;
+  if (!in || !std::getline(in, line))
+  {
+    return table;
+  }
+  auto split = [](const std::string& l) {
+    std::vector<std::string> f;
+    std::stringstream ss(l);
+    std::string item;
+    while (std::getline(ss, item, ','))
+    {
+      f.push_back(greensand::Trim(item));
+    }
+    return f;
+  };
+  const std::vector<std::string> names = split(line);
+  std::vector<std::vector<std::string>> cells(names.size());
+  while (std::getline(in, line))
+  {
+    if (greensand::Trim(line).empty())
+    {
+      continue;
+    }
+    std::vector<std::string> f = split(line);
+    f.resize(names.size());
+    for (size_t c = 0; c < names.size(); ++c)
+    {
+      cells[c].push_back(f[c]);
+    }
+  }
+  for (size_t c = 0; c < names.size(); ++c)
+  {
+    bool numeric = true;
+    std::vector<double> v(cells[c].size());
+    for (size_t k = 0; k < cells[c].size() && numeric; ++k)
+    {
+      char* end = nullptr;
+      v[k] = std::strtod(cells[c][k].c_str(), &end);
+      numeric = end && end != cells[c][k].c_str() && *end == '\0';
+    }
+    if (numeric)
+    {
+      vtkNew<vtkDoubleArray> a;
+      a->SetName(names[c].c_str());
+      a->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
+      for (size_t k = 0; k < v.size(); ++k)
+      {
+        a->SetValue(static_cast<vtkIdType>(k), v[k]);
+      }
+      table->AddColumn(a);
+    }
+    else
+    {
+      vtkNew<vtkStringArray> a;
+      a->SetName(names[c].c_str());
+      for (const auto& s : cells[c])
+      {
+        a->InsertNextValue(s);
+      }
+      table->AddColumn(a);
+    }
+  }
+  return table;
+}
+
+vtkSmartPointer<vtkPolyData> ReadVTP(const std::string& path)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->ShallowCopy(reader->GetOutput());
+  return pd;
+}
+
+void SetScalar(vtkFieldData* fd, const char* name, double v)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(v);
+  fd->AddArray(a);
+}
+}
+
+struct vtkGreenSandRunReader::Internals
+{
+  std::string Dir;
+  Series Particles, Walls;
+  vtkSmartPointer<vtkTable> History;
+  double FlaskRadius = std::numeric_limits<double>::quiet_NaN();
+  double FlaskHeight = std::numeric_limits<double>::quiet_NaN();
+
+  // plate_z_m at time t, linear in history.csv's time_s (NaN without a history).
+  double PlateZ(double t) const
+  {
+    auto* time = this->History ? vtkDoubleArray::SafeDownCast(this->History->GetColumnByName("time_s")) : nullptr;
+    auto* z = this->History ? vtkDoubleArray::SafeDownCast(this->History->GetColumnByName("plate_z_m")) : nullptr;
+    const vtkIdType n = time && z ? time->GetNumberOfTuples() : 0;
+    if (n == 0)
+    {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+    if (t <= time->GetValue(0))
+    {
+      return z->GetValue(0);
+    }
+    for (vtkIdType k = 1; k < n; ++k)
+    {
+      const double t0 = time->GetValue(k - 1), t1 = time->GetValue(k);
+      if (t <= t1)
+      {
+        const double w = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
+        return z->GetValue(k - 1) + w * (z->GetValue(k) - z->GetValue(k - 1));
+      }
+    }
+    return z->GetValue(n - 1);
+  }
+};
+
+vtkGreenSandRunReader::vtkGreenSandRunReader()
+  : Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(0);
+  this->SetNumberOfOutputPorts(2);
+}
+
+vtkGreenSandRunReader::~vtkGreenSandRunReader()
+{
+  this->SetFileName(nullptr);
+}
+
+int vtkGreenSandRunReader::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkMultiBlockDataSet" : "vtkTable");
+  return 1;
+}
+
+int vtkGreenSandRunReader::CanReadFile(const char* fname)
+{
+  if (!fname || !vtksys::SystemTools::FileExists(fname, true))
+  {
+    return 0;
+  }
+  const std::string dir = vtksys::SystemTools::GetFilenamePath(fname);
+  std::ifstream in(fname);
+  Json::Value root;
+  Json::CharReaderBuilder builder;
+  std::string errors;
+  if (!Json::parseFromStream(builder, in, &root, &errors) || !root.isObject())
+  {
+    return 0;
+  }
+  return (root.isMember("outputs") ||
+           vtksys::SystemTools::FileExists(dir + "/particles.pvd", true))
+    ? 1
+    : 0;
+}
+
+int vtkGreenSandRunReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  Internals& I = *this->Internal;
+  I = Internals();
+  if (!this->FileName || !vtksys::SystemTools::FileExists(this->FileName, true))
+  {
+    vtkErrorMacro("Cannot open run file '" << (this->FileName ? this->FileName : "") << "'.");
+    return 0;
+  }
+  I.Dir = vtksys::SystemTools::GetFilenamePath(vtksys::SystemTools::CollapseFullPath(this->FileName));
+  std::ifstream in(this->FileName);
+  Json::Value root;
+  Json::CharReaderBuilder builder;
+  std::string errors;
+  if (!Json::parseFromStream(builder, in, &root, &errors) || !root.isObject())
+  {
+    vtkErrorMacro("'" << this->FileName << "' is not a JSON object: " << errors);
+    return 0;
+  }
+  std::string particles = "particles.pvd", walls = "walls.pvd", history = "history.csv";
+  const Json::Value& outputs = root["outputs"];
+  if (outputs.isObject())
+  {
+    particles = outputs.get("particles", particles).asString();
+    walls = outputs.get("walls", walls).asString();
+    history = outputs.get("history", history).asString();
+  }
+  const Json::Value& flask = root["flask"];
+  if (flask.isObject())
+  {
+    if (flask["radius_m"].isNumeric())
+    {
+      I.FlaskRadius = flask["radius_m"].asDouble();
+    }
+    if (flask["height_m"].isNumeric())
+    {
+      I.FlaskHeight = flask["height_m"].asDouble();
+    }
+  }
+  if (!ReadPVD(I.Dir + "/" + particles, I.Particles))
+  {
+    vtkErrorMacro("Cannot read the particle series '" << I.Dir << "/" << particles << "'.");
+    return 0;
+  }
+  ReadPVD(I.Dir + "/" + walls, I.Walls); // optional: a run may write no walls
+  I.History = ReadCSV(I.Dir + "/" + history);
+
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const std::vector<double>& t = I.Particles.Times;
+  if (!t.empty())
+  {
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), t.data(), static_cast<int>(t.size()));
+    const double range[2] = { t.front(), t.back() };
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  }
+  return 1;
+}
+
+int vtkGreenSandRunReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  Internals& I = *this->Internal;
+  vtkMultiBlockDataSet* blocks = vtkMultiBlockDataSet::GetData(outputVector, 0);
+  vtkTable* table = vtkTable::GetData(outputVector, 1);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+
+  double t = I.Particles.Times.empty() ? 0.0 : I.Particles.Times.front();
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  const int ip = I.Particles.Index(t);
+  const int iw = I.Walls.Index(t);
+  const double actual = ip >= 0 ? I.Particles.Times[ip] : t;
+
+  auto particles = ip >= 0 ? ReadVTP(I.Particles.Files[ip]) : vtkSmartPointer<vtkPolyData>::New();
+  auto walls = iw >= 0 ? ReadVTP(I.Walls.Files[iw]) : vtkSmartPointer<vtkPolyData>::New();
+
+  vtkFieldData* fd = particles->GetFieldData();
+  SetScalar(fd, "time_s", actual);
+  if (!std::isnan(I.FlaskRadius))
+  {
+    SetScalar(fd, "flask_radius_m", I.FlaskRadius);
+    if (!walls->GetFieldData()->GetArray("flask_radius_m"))
+    {
+      SetScalar(walls->GetFieldData(), "flask_radius_m", I.FlaskRadius);
+    }
+  }
+  if (!std::isnan(I.FlaskHeight))
+  {
+    SetScalar(fd, "flask_height_m", I.FlaskHeight);
+  }
+  double plate = std::numeric_limits<double>::quiet_NaN();
+  if (vtkDataArray* wz = walls->GetFieldData()->GetArray("plate_z_m"))
+  {
+    plate = wz->GetNumberOfTuples() ? wz->GetComponent(0, 0) : plate;
+  }
+  if (std::isnan(plate))
+  {
+    plate = I.PlateZ(actual);
+  }
+  if (!std::isnan(plate))
+  {
+    SetScalar(fd, "plate_z_m", plate);
+  }
+
+  blocks->SetNumberOfBlocks(2);
+  blocks->SetBlock(0, particles);
+  blocks->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), "particles");
+  blocks->SetBlock(1, walls);
+  blocks->GetMetaData(1u)->Set(vtkCompositeDataSet::NAME(), "walls");
+  blocks->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), actual);
+
+  if (I.History)
+  {
+    table->ShallowCopy(I.History);
+  }
+  return 1;
+}
+
+void vtkGreenSandRunReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+}

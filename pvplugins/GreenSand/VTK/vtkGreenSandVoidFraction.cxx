@@ -1,0 +1,352 @@
+#include "vtkGreenSandVoidFraction.h"
+
+#include "GreenSandSphereVoxels.h"
+#include "GreenSandUtilities.h"
+
+#include "vtkCellData.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTable.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+vtkStandardNewMacro(vtkGreenSandVoidFraction);
+
+namespace
+{
+// The region the void fraction is measured in: a vertical cylinder around the z axis, or a box.
+struct Region
+{
+  bool Cylinder = false;
+  double R = 0;                          // cylinder radius (m)
+  double B[6] = { 0, -1, 0, -1, 0, -1 }; // bounding box (m)
+
+  bool ContainsXY(const double* p) const
+  {
+    if (this->Cylinder)
+    {
+      return p[0] * p[0] + p[1] * p[1] <= this->R * this->R;
+    }
+    return p[0] >= B[0] && p[0] <= B[1] && p[1] >= B[2] && p[1] <= B[3];
+  }
+  bool Contains(const double* p) const
+  {
+    return this->ContainsXY(p) && p[2] >= B[4] && p[2] <= B[5];
+  }
+  double Area() const
+  {
+    return this->Cylinder ? M_PI * R * R : (B[1] - B[0]) * (B[3] - B[2]);
+  }
+  double Volume() const { return this->Area() * (B[5] - B[4]); }
+};
+
+vtkSmartPointer<vtkDoubleArray> Scalar(const char* name, double v)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->InsertNextValue(v);
+  return a;
+}
+}
+
+vtkGreenSandVoidFraction::vtkGreenSandVoidFraction()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(3);
+  this->SetRadiusArrayName("radius");
+}
+
+vtkGreenSandVoidFraction::~vtkGreenSandVoidFraction()
+{
+  this->SetRadiusArrayName(nullptr);
+}
+
+int vtkGreenSandVoidFraction::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    // Any data object: a vtkPolyData or a composite (the run reader's multiblock); the
+    // particles are found inside it by their radius array.
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+  }
+  else
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkGreenSandVoidFraction::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 1 ? "vtkImageData" : "vtkTable");
+  return 1;
+}
+
+int vtkGreenSandVoidFraction::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // The voxel grid depends on the data (region, bounds), unknown before RequestData: leave
+  // the image's extent open so the pipeline does not crop what RequestData produces.
+  vtkInformation* imageInfo = outputVector->GetInformationObject(1);
+  imageInfo->Remove(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+  return 1;
+}
+
+int vtkGreenSandVoidFraction::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
+  vtkDataObject* wallsInput =
+    inputVector[1]->GetNumberOfInformationObjects() ? vtkDataObject::GetData(inputVector[1]) : nullptr;
+  vtkTable* global = vtkTable::GetData(outputVector, 0);
+  vtkImageData* voxels = vtkImageData::GetData(outputVector, 1);
+  vtkTable* profile = vtkTable::GetData(outputVector, 2);
+
+  vtkPolyData* particles = greensand::FindParticles(input, this->RadiusArrayName);
+  if (!particles)
+  {
+    vtkErrorMacro("No particles with a point-data array '"
+      << (this->RadiusArrayName ? this->RadiusArrayName : "") << "' in the input.");
+    return 0;
+  }
+  vtkPolyData* walls = wallsInput ? greensand::FindWalls(wallsInput) : greensand::FindWalls(input);
+
+  std::vector<double> x, r;
+  greensand::FlattenPoints(particles, x);
+  greensand::FlattenRadius(particles, this->RadiusArrayName, r);
+  const vtkIdType n = particles->GetNumberOfPoints();
+
+  // Extent of the spheres themselves (the default box) and the top of the bed.
+  double ext[6] = { 0, 0, 0, 0, 0, 0 };
+  if (n > 0)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      ext[2 * a] = std::numeric_limits<double>::max();
+      ext[2 * a + 1] = -std::numeric_limits<double>::max();
+    }
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        ext[2 * a] = std::min(ext[2 * a], x[3 * i + a] - r[i]);
+        ext[2 * a + 1] = std::max(ext[2 * a + 1], x[3 * i + a] + r[i]);
+      }
+    }
+  }
+  const double bedTop = ext[5];
+
+  // Plate height and flask radius from the data: particles' field data first (the run reader
+  // puts them there), then the walls.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  double plateZ = greensand::FieldValue(particles->GetFieldData(), "plate_z_m", nan);
+  double flaskR = greensand::FieldValue(particles->GetFieldData(), "flask_radius_m", nan);
+  if (walls)
+  {
+    if (std::isnan(plateZ))
+    {
+      plateZ = greensand::FieldValue(walls->GetFieldData(), "plate_z_m", nan);
+    }
+    if (std::isnan(flaskR))
+    {
+      flaskR = greensand::FieldValue(walls->GetFieldData(), "flask_radius_m", nan);
+    }
+    if (std::isnan(flaskR) && walls->GetNumberOfPoints() > 0)
+    {
+      double wb[6];
+      walls->GetBounds(wb);
+      flaskR = 0.5 * std::min(wb[1] - wb[0], wb[3] - wb[2]);
+    }
+  }
+  const double autoTop = std::isnan(plateZ) ? bedTop : std::min(plateZ, bedTop);
+
+  Region region;
+  if (this->RegionMode == CYLINDER || (this->RegionMode == AUTO && !std::isnan(flaskR)))
+  {
+    region.Cylinder = true;
+    region.R = this->RegionMode == CYLINDER ? this->CylinderRadius : flaskR;
+    const double bottom = this->RegionMode == CYLINDER ? this->CylinderBottom : 0.0;
+    const double top = (this->RegionMode == CYLINDER && this->CylinderHeight > 0)
+      ? bottom + this->CylinderHeight
+      : autoTop;
+    const double b[6] = { -region.R, region.R, -region.R, region.R, bottom, top };
+    std::copy(b, b + 6, region.B);
+  }
+  else
+  {
+    const bool userBox = this->RegionMode == BOX && this->Bounds[1] > this->Bounds[0] &&
+      this->Bounds[3] > this->Bounds[2] && this->Bounds[5] > this->Bounds[4];
+    std::copy(userBox ? this->Bounds : ext, (userBox ? this->Bounds : ext) + 6, region.B);
+  }
+  if (!(region.Volume() > 0))
+  {
+    vtkErrorMacro("The void-fraction region is empty (check the radius, height or bounds).");
+    return 0;
+  }
+
+  // (a) Global: spheres whose centre is inside the region, as the solver counts them.
+  double solid = 0;
+  vtkIdType inside = 0;
+#pragma omp parallel for reduction(+ : solid, inside)
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (region.Contains(&x[3 * i]))
+    {
+      solid += 4.0 / 3.0 * M_PI * r[i] * r[i] * r[i];
+      ++inside;
+    }
+  }
+  const double regionVolume = region.Volume();
+  const double voidFraction = 1.0 - solid / regionVolume;
+  double time = nan;
+  if (particles->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
+  {
+    time = particles->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP());
+  }
+  else if (input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
+  {
+    time = input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP());
+  }
+
+  vtkNew<vtkFieldData> fd;
+  fd->AddArray(Scalar("void_fraction", voidFraction));
+  fd->AddArray(Scalar("solid_volume_m3", solid));
+  fd->AddArray(Scalar("region_volume_m3", regionVolume));
+  fd->AddArray(Scalar("region_height_m", region.B[5] - region.B[4]));
+  const double values[] = { time, voidFraction, 1.0 - voidFraction, solid, regionVolume,
+    region.B[5] - region.B[4], region.Cylinder ? region.R : 0.0, static_cast<double>(inside) };
+  const char* names[] = { "time_s", "void_fraction", "solid_fraction", "solid_volume_m3",
+    "region_volume_m3", "region_height_m", "region_radius_m", "particles_in_region" };
+  for (int k = 0; k < 8; ++k)
+  {
+    global->AddColumn(Scalar(names[k], values[k]));
+  }
+  global->SetFieldData(fd);
+
+  // (b) Voxels over the region's bounding box.
+  if (this->ComputeVoxels)
+  {
+    greensand::VoxelGrid g;
+    double longest = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      longest = std::max(longest, region.B[2 * a + 1] - region.B[2 * a]);
+    }
+    const double h = this->VoxelSize > 0 ? this->VoxelSize : longest / this->Divisions;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double len = region.B[2 * a + 1] - region.B[2 * a];
+      g.Origin[a] = region.B[2 * a];
+      g.Spacing[a] = h;
+      // Enough voxels of the requested size to cover the region (round-off tolerant).
+      g.Dims[a] = std::max(1, static_cast<int>(std::ceil(len / h - 1e-9)));
+    }
+    const long long nv = g.Size();
+    std::vector<double> vol(static_cast<size_t>(nv), 0.0);
+    greensand::SphereColumns columns(this->SamplesPerDiameter);
+#pragma omp parallel
+    {
+      // One private grid per thread: spheres next to each other write the same voxels.
+      std::vector<double> mine(static_cast<size_t>(nv), 0.0);
+#pragma omp for schedule(static)
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        columns.Deposit(g, &x[3 * i], r[i], mine.data());
+      }
+#pragma omp critical
+      for (long long k = 0; k < nv; ++k)
+      {
+        vol[k] += mine[k];
+      }
+    }
+    voxels->SetOrigin(g.Origin);
+    voxels->SetSpacing(g.Spacing);
+    voxels->SetDimensions(g.Dims[0] + 1, g.Dims[1] + 1, g.Dims[2] + 1);
+    vtkNew<vtkDoubleArray> sf;
+    sf->SetName("solid_fraction");
+    sf->SetNumberOfTuples(nv);
+    vtkNew<vtkDoubleArray> vf;
+    vf->SetName("void_fraction");
+    vf->SetNumberOfTuples(nv);
+    const double cell = h * h * h;
+    for (long long k = 0; k < nv; ++k)
+    {
+      sf->SetValue(k, vol[k] / cell);
+      vf->SetValue(k, 1.0 - vol[k] / cell);
+    }
+    voxels->GetCellData()->AddArray(sf);
+    voxels->GetCellData()->AddArray(vf);
+    voxels->GetCellData()->SetActiveScalars("void_fraction");
+    voxels->SetFieldData(fd);
+  }
+
+  // (c) Height profile: exact slab volumes of the spheres centred in the cross-section.
+  if (this->ComputeProfile)
+  {
+    const int ns = this->NumberOfSlices;
+    const double z0 = region.B[4], dz = (region.B[5] - region.B[4]) / ns;
+    std::vector<double> slab(static_cast<size_t>(ns), 0.0);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const double* p = &x[3 * i];
+      if (!region.ContainsXY(p))
+      {
+        continue;
+      }
+      const int k0 = std::max(0, static_cast<int>(std::floor((p[2] - r[i] - z0) / dz)));
+      const int k1 = std::min(ns - 1, static_cast<int>(std::floor((p[2] + r[i] - z0) / dz)));
+      for (int k = k0; k <= k1; ++k)
+      {
+        slab[k] += greensand::SlabVolume(p[2], r[i], z0 + k * dz, z0 + (k + 1) * dz);
+      }
+    }
+    const char* cols[] = { "z_m", "z_bottom_m", "z_top_m", "solid_fraction", "void_fraction" };
+    std::vector<vtkSmartPointer<vtkDoubleArray>> arrays;
+    for (const char* c : cols)
+    {
+      auto a = vtkSmartPointer<vtkDoubleArray>::New();
+      a->SetName(c);
+      a->SetNumberOfTuples(ns);
+      arrays.push_back(a);
+      profile->AddColumn(a);
+    }
+    const double sliceVolume = region.Area() * dz;
+    for (int k = 0; k < ns; ++k)
+    {
+      arrays[0]->SetValue(k, z0 + (k + 0.5) * dz);
+      arrays[1]->SetValue(k, z0 + k * dz);
+      arrays[2]->SetValue(k, z0 + (k + 1) * dz);
+      arrays[3]->SetValue(k, slab[k] / sliceVolume);
+      arrays[4]->SetValue(k, 1.0 - slab[k] / sliceVolume);
+    }
+    profile->SetFieldData(fd);
+  }
+  return 1;
+}
+
+void vtkGreenSandVoidFraction::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RegionMode: " << this->RegionMode << "\n";
+  os << indent << "CylinderRadius: " << this->CylinderRadius << "\n";
+  os << indent << "CylinderBottom: " << this->CylinderBottom << "\n";
+  os << indent << "CylinderHeight: " << this->CylinderHeight << "\n";
+  os << indent << "VoxelSize: " << this->VoxelSize << "\n";
+  os << indent << "Divisions: " << this->Divisions << "\n";
+  os << indent << "SamplesPerDiameter: " << this->SamplesPerDiameter << "\n";
+  os << indent << "NumberOfSlices: " << this->NumberOfSlices << "\n";
+}

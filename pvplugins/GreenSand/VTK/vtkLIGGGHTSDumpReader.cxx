@@ -1,0 +1,508 @@
+#include "vtkLIGGGHTSDumpReader.h"
+
+#include "GreenSandUtilities.h"
+
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTypeInt64Array.h"
+#include <vtksys/Directory.hxx>
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkLIGGGHTSDumpReader);
+
+namespace
+{
+struct Snapshot
+{
+  std::string File;
+  std::streamoff Offset = 0; // of its "ITEM: TIMESTEP" line
+  long long Step = 0;
+  double Time = std::numeric_limits<double>::quiet_NaN(); // ITEM: TIME, when present
+};
+
+bool StartsWith(const std::string& s, const char* p)
+{
+  return s.compare(0, std::char_traits<char>::length(p), p) == 0;
+}
+
+// Index the snapshots of one file: seek positions, step numbers, times; atom lines skipped.
+void ScanFile(const std::string& path, std::vector<Snapshot>& out)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  Snapshot cur;
+  bool open = false;
+  while (true)
+  {
+    const std::streamoff pos = in.tellg();
+    if (!std::getline(in, line))
+    {
+      break;
+    }
+    if (StartsWith(line, "ITEM: TIMESTEP"))
+    {
+      if (open)
+      {
+        out.push_back(cur);
+      }
+      cur = Snapshot();
+      cur.File = path;
+      cur.Offset = pos;
+      open = true;
+      if (std::getline(in, line))
+      {
+        cur.Step = std::atoll(line.c_str());
+      }
+    }
+    else if (StartsWith(line, "ITEM: TIME"))
+    {
+      if (std::getline(in, line))
+      {
+        cur.Time = std::atof(line.c_str());
+      }
+    }
+    else if (StartsWith(line, "ITEM: NUMBER OF ATOMS"))
+    {
+      long long n = 0;
+      if (std::getline(in, line))
+      {
+        n = std::atoll(line.c_str());
+      }
+      // Skip the box (4 lines) to the ATOMS header, then the atom lines without parsing them.
+      for (int k = 0; k < 5 && std::getline(in, line); ++k)
+      {
+        if (StartsWith(line, "ITEM: ATOMS"))
+        {
+          break;
+        }
+      }
+      for (long long k = 0; k < n; ++k)
+      {
+        in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+      }
+    }
+  }
+  if (open)
+  {
+    out.push_back(cur);
+  }
+}
+
+// Files named like `path` with another number in place of its last run of digits, in
+// numerical order (dump.1000.liggghts -> dump.0.liggghts, dump.500.liggghts, ...).
+std::vector<std::string> SeriesOf(const std::string& path)
+{
+  const std::string dir = vtksys::SystemTools::GetFilenamePath(path);
+  const std::string name = vtksys::SystemTools::GetFilenameName(path);
+  const size_t end = name.find_last_of("0123456789");
+  if (end == std::string::npos)
+  {
+    return { path };
+  }
+  size_t begin = end;
+  while (begin > 0 && std::isdigit(static_cast<unsigned char>(name[begin - 1])))
+  {
+    --begin;
+  }
+  const std::string prefix = name.substr(0, begin), suffix = name.substr(end + 1);
+  vtksys::Directory d;
+  if (!d.Load(dir.empty() ? "." : dir))
+  {
+    return { path };
+  }
+  std::vector<std::pair<long long, std::string>> found;
+  for (unsigned long k = 0; k < d.GetNumberOfFiles(); ++k)
+  {
+    const std::string f = d.GetFile(k);
+    if (f.size() <= prefix.size() + suffix.size() || f.compare(0, prefix.size(), prefix) != 0 ||
+      f.compare(f.size() - suffix.size(), suffix.size(), suffix) != 0)
+    {
+      continue;
+    }
+    const std::string mid = f.substr(prefix.size(), f.size() - prefix.size() - suffix.size());
+    if (std::all_of(mid.begin(), mid.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+    {
+      found.emplace_back(std::atoll(mid.c_str()), (dir.empty() ? f : dir + "/" + f));
+    }
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<std::string> files;
+  for (const auto& e : found)
+  {
+    files.push_back(e.second);
+  }
+  return files.empty() ? std::vector<std::string>{ path } : files;
+}
+
+// Readable names for the usual x/y/z column triples of LIGGGHTS and LAMMPS.
+std::string VectorName(const std::string& prefix)
+{
+  static const std::map<std::string, std::string> names = { { "v", "velocity" },
+    { "f", "force" }, { "omega", "angular_velocity" }, { "tq", "torque" },
+    { "angmom", "angular_momentum" }, { "mu", "dipole" } };
+  auto it = names.find(prefix);
+  return it == names.end() ? prefix : it->second;
+}
+}
+
+struct vtkLIGGGHTSDumpReader::Internals
+{
+  std::vector<Snapshot> Snapshots;
+  std::vector<double> Times;
+};
+
+vtkLIGGGHTSDumpReader::vtkLIGGGHTSDumpReader()
+  : Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+vtkLIGGGHTSDumpReader::~vtkLIGGGHTSDumpReader()
+{
+  this->SetFileName(nullptr);
+}
+
+int vtkLIGGGHTSDumpReader::GetNumberOfSnapshots() const
+{
+  return static_cast<int>(this->Internal->Snapshots.size());
+}
+
+int vtkLIGGGHTSDumpReader::CanReadFile(const char* fname)
+{
+  std::ifstream in(fname ? fname : "");
+  std::string line;
+  while (in && std::getline(in, line))
+  {
+    if (!greensand::Trim(line).empty())
+    {
+      return StartsWith(line, "ITEM: TIMESTEP") ? 1 : 0;
+    }
+  }
+  return 0;
+}
+
+int vtkLIGGGHTSDumpReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  Internals& I = *this->Internal;
+  I.Snapshots.clear();
+  I.Times.clear();
+  if (!this->FileName || !vtksys::SystemTools::FileExists(this->FileName, true))
+  {
+    vtkErrorMacro("Cannot open dump file '" << (this->FileName ? this->FileName : "") << "'.");
+    return 0;
+  }
+  const std::vector<std::string> files =
+    this->ReadSeries ? SeriesOf(this->FileName) : std::vector<std::string>{ this->FileName };
+  for (const auto& f : files)
+  {
+    ScanFile(f, I.Snapshots);
+  }
+  if (I.Snapshots.empty())
+  {
+    vtkErrorMacro("No 'ITEM: TIMESTEP' snapshot in '" << this->FileName << "'.");
+    return 0;
+  }
+  // Order by time (files of a series may be listed in any order); the time of a snapshot
+  // is its TIME item, else step x dt, else the step number.
+  for (auto& s : I.Snapshots)
+  {
+    if (std::isnan(s.Time))
+    {
+      s.Time = this->TimeStepSize > 0 ? s.Step * this->TimeStepSize : static_cast<double>(s.Step);
+    }
+  }
+  std::stable_sort(I.Snapshots.begin(), I.Snapshots.end(),
+    [](const Snapshot& a, const Snapshot& b) { return a.Time < b.Time; });
+  for (const auto& s : I.Snapshots)
+  {
+    I.Times.push_back(s.Time);
+  }
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), I.Times.data(),
+    static_cast<int>(I.Times.size()));
+  const double range[2] = { I.Times.front(), I.Times.back() };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  return 1;
+}
+
+int vtkLIGGGHTSDumpReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  Internals& I = *this->Internal;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkPolyData* output = vtkPolyData::GetData(outInfo);
+  if (I.Snapshots.empty())
+  {
+    return 0;
+  }
+  size_t index = 0;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    const double t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    const double eps = 1e-12 * std::max(1.0, std::fabs(t));
+    auto it = std::upper_bound(I.Times.begin(), I.Times.end(), t + eps);
+    index = it == I.Times.begin() ? 0 : static_cast<size_t>(it - I.Times.begin()) - 1;
+  }
+  const Snapshot& snap = I.Snapshots[index];
+
+  std::ifstream in(snap.File, std::ios::binary);
+  in.seekg(snap.Offset);
+  std::string line;
+  long long n = 0;
+  double box[6] = { 0, 0, 0, 0, 0, 0 };
+  std::vector<std::string> columns;
+  while (std::getline(in, line))
+  {
+    if (StartsWith(line, "ITEM: NUMBER OF ATOMS"))
+    {
+      std::getline(in, line);
+      n = std::atoll(line.c_str());
+    }
+    else if (StartsWith(line, "ITEM: BOX BOUNDS"))
+    {
+      for (int a = 0; a < 3 && std::getline(in, line); ++a)
+      {
+        std::istringstream ss(line); // triclinic boxes carry a third (tilt) value: ignored
+        ss >> box[2 * a] >> box[2 * a + 1];
+      }
+    }
+    else if (StartsWith(line, "ITEM: ATOMS"))
+    {
+      std::istringstream ss(line.substr(11));
+      std::string c;
+      while (ss >> c)
+      {
+        columns.push_back(c);
+      }
+      break;
+    }
+  }
+  const int nc = static_cast<int>(columns.size());
+  if (nc == 0)
+  {
+    vtkErrorMacro("Snapshot at step " << snap.Step << " has no 'ITEM: ATOMS' header.");
+    return 0;
+  }
+
+  // Read the whole table as doubles first: every LIGGGHTS column is numeric.
+  std::vector<double> v(static_cast<size_t>(n) * nc);
+  long long rows = 0;
+  for (; rows < n && std::getline(in, line); ++rows)
+  {
+    const char* p = line.c_str();
+    for (int c = 0; c < nc; ++c)
+    {
+      char* end = nullptr;
+      v[rows * nc + c] = std::strtod(p, &end);
+      p = end;
+    }
+  }
+  if (rows < n)
+  {
+    vtkWarningMacro("Snapshot at step " << snap.Step << " ends after " << rows << " of " << n
+                                        << " atoms.");
+    n = rows;
+  }
+  std::map<std::string, int> col;
+  for (int c = 0; c < nc; ++c)
+  {
+    col[columns[c]] = c;
+  }
+  auto has = [&](const std::string& s) { return col.count(s) > 0; };
+  std::vector<bool> used(nc, false);
+
+  // Points: unwrapped, then wrapped, then scaled coordinates.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  const char* sets[][3] = { { "xu", "yu", "zu" }, { "x", "y", "z" }, { "xs", "ys", "zs" },
+    { "xsu", "ysu", "zsu" } };
+  int chosen = -1;
+  for (int s = 0; s < 4 && chosen < 0; ++s)
+  {
+    if (has(sets[s][0]) && has(sets[s][1]) && has(sets[s][2]))
+    {
+      chosen = s;
+    }
+  }
+  if (chosen < 0)
+  {
+    vtkErrorMacro("No x y z (or xu/xs) columns in the dump: " << line);
+    return 0;
+  }
+  const int cx[3] = { col[sets[chosen][0]], col[sets[chosen][1]], col[sets[chosen][2]] };
+  const bool scaled = chosen >= 2;
+  for (long long i = 0; i < n; ++i)
+  {
+    double p[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      p[a] = v[i * nc + cx[a]];
+      if (scaled)
+      {
+        p[a] = box[2 * a] + p[a] * (box[2 * a + 1] - box[2 * a]);
+      }
+    }
+    points->SetPoint(i, p);
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    used[cx[a]] = true;
+  }
+  output->SetPoints(points);
+  vtkNew<vtkCellArray> verts; // one vertex per particle so ParaView draws them
+  for (long long i = 0; i < n; ++i)
+  {
+    const vtkIdType id = i;
+    verts->InsertNextCell(1, &id);
+  }
+  output->SetVerts(verts);
+  vtkPointData* pd = output->GetPointData();
+
+  // Vectors: prefix + x/y/z and name[1..3].
+  for (int c = 0; c < nc; ++c)
+  {
+    if (used[c])
+    {
+      continue;
+    }
+    const std::string& name = columns[c];
+    std::string prefix, a, b;
+    if (name.size() > 1 && name.back() == 'x')
+    {
+      prefix = name.substr(0, name.size() - 1);
+      a = prefix + "y";
+      b = prefix + "z";
+    }
+    else if (name.size() > 3 && name.compare(name.size() - 3, 3, "[1]") == 0)
+    {
+      prefix = name.substr(0, name.size() - 3);
+      a = prefix + "[2]";
+      b = prefix + "[3]";
+    }
+    if (prefix.empty() || !has(a) || !has(b))
+    {
+      continue;
+    }
+    const int cc[3] = { c, col[a], col[b] };
+    vtkNew<vtkDoubleArray> arr;
+    arr->SetName(VectorName(prefix).c_str());
+    arr->SetNumberOfComponents(3);
+    arr->SetNumberOfTuples(n);
+    for (long long i = 0; i < n; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        arr->SetTypedComponent(i, k, v[i * nc + cc[k]]);
+      }
+    }
+    pd->AddArray(arr);
+    for (int k : cc)
+    {
+      used[k] = true;
+    }
+  }
+  // Scalars: ids as int64, integer types, the rest as doubles.
+  for (int c = 0; c < nc; ++c)
+  {
+    if (used[c])
+    {
+      continue;
+    }
+    const std::string& name = columns[c];
+    if (name == "id")
+    {
+      vtkNew<vtkTypeInt64Array> arr;
+      arr->SetName("id");
+      arr->SetNumberOfTuples(n);
+      for (long long i = 0; i < n; ++i)
+      {
+        arr->SetValue(i, static_cast<long long>(std::llround(v[i * nc + c])));
+      }
+      pd->AddArray(arr);
+    }
+    else if (name == "type" || name == "mol" || name == "proc")
+    {
+      vtkNew<vtkIntArray> arr;
+      arr->SetName(name.c_str());
+      arr->SetNumberOfTuples(n);
+      for (long long i = 0; i < n; ++i)
+      {
+        arr->SetValue(i, static_cast<int>(std::lround(v[i * nc + c])));
+      }
+      pd->AddArray(arr);
+    }
+    else
+    {
+      vtkNew<vtkDoubleArray> arr;
+      arr->SetName(name.c_str());
+      arr->SetNumberOfTuples(n);
+      for (long long i = 0; i < n; ++i)
+      {
+        arr->SetValue(i, v[i * nc + c]);
+      }
+      pd->AddArray(arr);
+    }
+  }
+  if (has("diameter") && !has("radius"))
+  {
+    const int c = col["diameter"];
+    vtkNew<vtkDoubleArray> arr;
+    arr->SetName("radius");
+    arr->SetNumberOfTuples(n);
+    for (long long i = 0; i < n; ++i)
+    {
+      arr->SetValue(i, 0.5 * v[i * nc + c]);
+    }
+    pd->AddArray(arr);
+  }
+  if (pd->GetArray("radius"))
+  {
+    pd->SetActiveScalars("radius");
+  }
+
+  vtkNew<vtkTypeInt64Array> step;
+  step->SetName("timestep");
+  step->InsertNextValue(snap.Step);
+  output->GetFieldData()->AddArray(step);
+  vtkNew<vtkDoubleArray> bounds;
+  bounds->SetName("box_bounds");
+  for (double b : box)
+  {
+    bounds->InsertNextValue(b);
+  }
+  output->GetFieldData()->AddArray(bounds);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), snap.Time);
+  return 1;
+}
+
+void vtkLIGGGHTSDumpReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "ReadSeries: " << this->ReadSeries << "\n";
+  os << indent << "TimeStepSize: " << this->TimeStepSize << "\n";
+}
