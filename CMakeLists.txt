@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.20)
+# C as well as CXX: ParaView's HDF5 lookup compiles C (DESIGN.md).
+project(gsdem VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Shared libraries, or paraview_add_plugin produces a static archive (DESIGN.md).
+set(BUILD_SHARED_LIBS ON)
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# ParaView brings its bundled VTK (VTK:: targets); do not mix with libvtk9-dev.
+find_package(ParaView QUIET)
+option(GSDEM_WITH_CATALYST "Build the ParaView Catalyst adaptor" ${ParaView_FOUND})
+option(GSDEM_WITH_PLUGIN "Build the GreenSand ParaView plugin" ${ParaView_FOUND})
+option(GSDEM_BUILD_TESTS "Build the test suite" ON)
+if(NOT ParaView_FOUND)
+  message(FATAL_ERROR "gsdem needs ParaView's VTK for its VTP output: run scripts/setup.sh")
+endif()
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_subdirectory(solver)
+if(GSDEM_WITH_PLUGIN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pvplugins/CMakeLists.txt)
+  add_subdirectory(pvplugins)
+endif()
+if(GSDEM_WITH_CATALYST AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/catalyst/CMakeLists.txt)
+  add_subdirectory(catalyst)
+endif()
+
+if(GSDEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

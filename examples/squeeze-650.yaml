@@ -1,0 +1,27 @@
+# The paper's main job: squeeze molding of ceramic sand #650 with 942 elements (Table 2) in a
+# phi 50 x 170 mm flask: free-fall fill, plate at 0.05 m/s down to 0.98 MPa, hold.
+name: squeeze-650
+seed: 1
+sand:
+  preset: "650"        # Table 1(b)
+  elements: 942        # Table 2
+material:
+  density_kg_per_m3: 2185
+  restitution: 0.5
+  friction: 0.5
+  cohesion_strength_N_per_m: 160.0  # calibrated to a void fraction of 0.60 after the fill: docs/calibration.md
+  cohesion_rupture_ratio: 0.5
+walls:
+  restitution: 0.5
+  friction: 0.3
+effects: [hcss, damping, friction, cohesion, gravity]
+flask: {radius_m: 0.025, height_m: 0.170}
+time_step: {integrator: symplectic_euler, fraction_of_contact_time: 0.05}
+phases:
+  - {type: fill, min_time_s: 0.25, max_time_s: 0.6, kinetic_energy_per_element_J: 1.0e-8}
+  - {type: squeeze, speed_m_per_s: 0.05, target_pressure_Pa: 0.98e6, max_time_s: 1.5}
+  - {type: hold, target_pressure_Pa: 0.98e6, max_time_s: 0.05}
+output:
+  directory: out/squeeze-650
+  every_s: 0.01
+  history_every_s: 0.001

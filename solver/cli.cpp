@@ -1,0 +1,189 @@
+// The gsdem program: `gsdem psd`, `gsdem check SCENE`, `gsdem run SCENE`.
+#include <omp.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "contact_table.hpp"
+#include "effects.hpp"
+#include "psd.hpp"
+#include "run_directory.hpp"
+#include "sand_presets.hpp"
+#include "scene.hpp"
+#include "simulation.hpp"
+
+using namespace gsdem;
+
+namespace {
+
+void print_classes(const std::vector<ElementClass>& classes, bool csv) {
+  if (csv) {
+    std::printf("class,count,diameter_m,core_diameter_m,shell_m,core_stiffness_N_per_m,shell_stiffness_N_per_m,sieve_mm\n");
+    for (size_t k = 0; k < classes.size(); ++k) {
+      const auto& c = classes[k];
+      std::printf("%zu,%d,%.6e,%.6e,%.6e,%.1f,%.1f,%.4g\n", k, c.count, c.diameter_m, c.core_diameter_m, c.shell_m,
+                  c.core_stiffness_N_per_m, c.shell_stiffness_N_per_m, c.sieve_mm);
+    }
+    return;
+  }
+  std::printf("%5s %7s %12s %12s %12s %14s %14s %9s\n", "class", "count", "d_e [m]", "d_c [m]", "shell [m]",
+              "k_core [N/m]", "k_shell [N/m]", "sieve[mm]");
+  for (size_t k = 0; k < classes.size(); ++k) {
+    const auto& c = classes[k];
+    std::printf("%5zu %7d %12.3e %12.3e %12.3e %14.0f %14.0f %9.3f\n", k, c.count, c.diameter_m, c.core_diameter_m,
+                c.shell_m, c.core_stiffness_N_per_m, c.shell_stiffness_N_per_m, c.sieve_mm);
+  }
+  std::printf("total %7d elements, solid volume %.4e m^3\n", total_count(classes), total_volume_m3(classes));
+}
+
+int cmd_psd(const std::string& sand, const std::string& sieve_file, int elements, double solid_volume,
+            double mass, double density, const std::string& table, bool csv) {
+  std::vector<ElementClass> classes;
+  if (!sieve_file.empty()) {
+    if (!sand.empty()) throw std::invalid_argument("psd: give either --sand or --sieve, not both");
+    double volume = solid_volume;
+    if (volume <= 0) {
+      if (mass <= 0 || density <= 0)
+        throw std::invalid_argument("psd --sieve: give --solid-volume M3, or --mass KG with --density KG_PER_M3");
+      volume = mass / density;
+    }
+    if (table == "paper") throw std::invalid_argument("psd --table paper: only for the paper's sands (--sand)");
+    classes = identify_elements(read_sieve_csv(sieve_file), elements, volume, ElementLaw{});
+  } else {
+    const SandPreset& p = sand_preset(sand.empty() ? "650" : sand);
+    const auto paper = paper_table(p.name, elements);
+    if (table == "paper") {
+      if (!paper) throw std::invalid_argument("psd --table paper: the paper prints no table for sand " + p.name +
+                                              " with " + std::to_string(elements) + " elements");
+      classes = *paper;
+    } else {
+      classes = identify_elements(p.sieve, elements, solid_volume > 0 ? solid_volume : p.solid_volume_m3, p.law);
+    }
+    if (!csv)
+      std::printf("sand %s, %d elements, %s%s\n", p.name.c_str(), elements,
+                  table == "paper" ? "the paper's table" : "identified from Table 1 (paper eq. 4-6)",
+                  paper && table != "paper" ? " (the paper prints this case: --table paper)" : "");
+  }
+  print_classes(classes, csv);
+  return 0;
+}
+
+void print_check(const Scene& s) {
+  const ContactTable t = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+  const TimeStepInfo dt = resolve_time_step(s, t);
+  std::printf("scene %s (%s)\n", s.name.c_str(), s.source.c_str());
+  std::printf("sand %s, %d elements, element table: %s\n", s.sand.c_str(), total_count(s.classes), s.table.c_str());
+  print_classes(s.classes, false);
+  std::string effects;
+  for (const auto& e : effect_names(s.effects)) effects += (effects.empty() ? "" : ", ") + e;
+  std::printf("effects: %s\n", effects.c_str());
+  std::printf("time step: %.4e s (%s) = contact time %.4e s x %.4g; stability limit %.4e s; integrator %s\n",
+              dt.dt_s, s.dt_s ? "given" : "fraction of the contact time", dt.contact_time_s,
+              dt.dt_s / dt.contact_time_s, dt.critical_s, scheme_name(s.scheme).c_str());
+  double max_time = 0;
+  std::printf("phases:");
+  for (const auto& p : s.phases) {
+    std::printf(" %s (<= %.3g s)", phase_name(p.type), p.max_time_s);
+    max_time += p.max_time_s;
+  }
+  const double steps = max_time / dt.dt_s;
+  const int n = total_count(s.classes);
+  // Per element: ~25 doubles of state, ~12 neighbour entries (index + 3 doubles of history with
+  // friction), force/torque buffers per thread.
+  const double bytes = n * (25.0 * 8 + 12 * (4 + ((s.effects & kFriction) ? 24 : 0)) + omp_get_max_threads() * 48.0);
+  std::printf("\nat most %.3g s simulated, %.3g steps, %.3g particle-steps; memory about %.1f MB\n", max_time, steps,
+              steps * n, bytes / 1e6);
+  std::printf("output: %s every %.3g s, history every %.3g s\n", s.output_dir.c_str(), s.output_every_s, s.history_every_s);
+}
+
+int cmd_run(const std::string& scene_path, const std::string& out_dir, int threads,
+            const std::vector<std::string>& overrides, bool quiet) {
+  if (threads > 0) omp_set_num_threads(threads);
+  Scene scene = load_scene(scene_path, overrides);
+  if (!out_dir.empty()) {
+    scene.output_dir = out_dir;
+    scene.resolved_yaml["output"]["directory"] = out_dir;
+  }
+  Simulation sim(scene);
+  RunDirectory out(scene.output_dir, sim, quiet);
+  if (!quiet)
+    std::fprintf(stderr, "gsdem: %zu elements, dt %.3e s, %d threads, writing %s\n", sim.particles().size(),
+                 sim.time_step().dt_s, omp_get_max_threads(), scene.output_dir.c_str());
+  try {
+    sim.run(out);
+  } catch (const std::exception& e) {
+    out.finish(sim, e.what());
+    throw;
+  }
+  out.finish(sim);
+  const auto& phases = sim.phases_done();
+  std::printf("gsdem: done, %ld steps, %.3f s simulated\n", sim.steps(), sim.time_s());
+  for (const auto& p : phases)
+    std::printf("  %-8s %.4f - %.4f s, ended by %s\n", phase_name(p.type), p.start_s, p.end_s, p.ended_by.c_str());
+  const Sample last = sim.sample(phases.empty() ? PhaseType::kFill : phases.back().type);
+  std::printf("  final: plate pressure %.4g Pa, void fraction %.4f, mean coordination %.2f\n", last.plate_pressure_Pa,
+              last.void_fraction, last.mean_coordination);
+  namespace fs = std::filesystem;
+  std::printf("outputs in %s: run.json, history.csv, particles.pvd, walls.pvd, scene.yaml\n",
+              fs::absolute(scene.output_dir).c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gsdem: DEM simulation of green-sand squeeze molding (Hard-Core/Soft-Shell elements)"};
+  app.require_subcommand(1);
+
+  auto* psd = app.add_subcommand("psd", "element classes from a sieve analysis (paper eq. 4-6, Tables 1-8)");
+  std::string sand, sieve, table = "identified";
+  int elements = 942;
+  double solid_volume = 0, mass = 0, density = 0;
+  bool csv = false;
+  psd->add_option("--sand", sand, "a sand of Table 1: silica, M650, M950, 650, 950 (default 650)");
+  psd->add_option("--sieve", sieve, "a sieve analysis CSV with columns sieve_mm, mass_percent")->check(CLI::ExistingFile);
+  psd->add_option("--elements", elements, "total number of elements")->check(CLI::PositiveNumber);
+  psd->add_option("--solid-volume", solid_volume, "solid volume of the sample to conserve (m^3)")->check(CLI::PositiveNumber);
+  psd->add_option("--mass", mass, "sample mass (kg), with --density")->check(CLI::PositiveNumber);
+  psd->add_option("--density", density, "particle density (kg/m^3), with --mass")->check(CLI::PositiveNumber);
+  psd->add_option("--table", table, "identified (by eq. 4-6) or paper (the paper's own table)")
+      ->check(CLI::IsMember({"identified", "paper"}));
+  psd->add_flag("--csv", csv, "CSV with a header row");
+
+  auto* check = app.add_subcommand("check", "validate a scene and print what the run will be");
+  std::string scene_path;
+  std::vector<std::string> overrides;
+  check->add_option("scene", scene_path, "scene file (YAML)")->required();
+  check->add_option("--set", overrides, "override a scene key: key=value (dotted keys, e.g. material.friction=0.3)");
+
+  auto* run = app.add_subcommand("run", "run a scene");
+  std::string out_dir;
+  int threads = 0;
+  bool quiet = false;
+  run->add_option("scene", scene_path, "scene file (YAML)")->required();
+  run->add_option("-o,--output", out_dir, "run directory (default: the scene's output.directory)");
+  run->add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")->check(CLI::PositiveNumber);
+  run->add_option("--set", overrides, "override a scene key: key=value (dotted keys, e.g. seed=3)");
+  run->add_flag("-q,--quiet", quiet, "no progress line");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (*psd) return cmd_psd(sand, sieve, elements, solid_volume, mass, density, table, csv);
+    if (*check) {
+      print_check(load_scene(scene_path, overrides));
+      return 0;
+    }
+    if (*run) return cmd_run(scene_path, out_dir, threads, overrides, quiet);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gsdem: error: %s\n", e.what());
+    return 2;
+  }
+  return 1;
+}

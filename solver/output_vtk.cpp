@@ -1,0 +1,181 @@
+#include "output_vtk.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "simulation.hpp"
+
+namespace gsdem {
+
+namespace fs = std::filesystem;
+
+namespace {
+// Wraps solver memory: VTK must not free it (save = 1).
+template <class Array, class T>
+vtkSmartPointer<Array> wrap(const char* name, const std::vector<T>& data, int components) {
+  auto a = vtkSmartPointer<Array>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  using V = typename Array::ValueType;
+  static_assert(sizeof(V) == sizeof(T), "VTK array type must match the solver's storage");
+  a->SetArray(reinterpret_cast<V*>(const_cast<T*>(data.data())), static_cast<vtkIdType>(data.size()), 1);
+  return a;
+}
+
+void add_field(vtkFieldData* fd, const char* name, double value) {
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+
+void add_sample_fields(vtkPolyData* pd, const Sample& s) {
+  vtkFieldData* fd = pd->GetFieldData();
+  add_field(fd, "TimeValue", s.time_s);
+  add_field(fd, "step", static_cast<double>(s.step));
+  add_field(fd, "plate_z_m", s.plate_z_m);
+  add_field(fd, "plate_pressure_Pa", s.plate_pressure_Pa);
+  add_field(fd, "void_fraction", s.void_fraction);
+  auto phase = vtkSmartPointer<vtkStringArray>::New();
+  phase->SetName("phase");
+  phase->InsertNextValue(phase_name(s.phase));
+  fd->AddArray(phase);
+}
+}  // namespace
+
+vtkSmartPointer<vtkPolyData> particles_polydata(const Simulation& sim, const Sample& s) {
+  const Particles& p = sim.particles();
+  const vtkIdType n = static_cast<vtkIdType>(p.size());
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(wrap<vtkDoubleArray>("position", p.pos, 3));
+  pd->SetPoints(points);
+  // One vertex cell per element: connectivity 0..n-1, offsets 0..n.
+  auto offsets = vtkSmartPointer<vtkTypeInt64Array>::New();
+  auto conn = vtkSmartPointer<vtkTypeInt64Array>::New();
+  offsets->SetNumberOfValues(n + 1);
+  conn->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i <= n; ++i) offsets->SetValue(i, i);
+  for (vtkIdType i = 0; i < n; ++i) conn->SetValue(i, i);
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  verts->SetData(offsets, conn);
+  pd->SetVerts(verts);
+
+  vtkPointData* d = pd->GetPointData();
+  d->AddArray(wrap<vtkTypeInt64Array>("id", p.id, 1));
+  d->AddArray(wrap<vtkIntArray>("class", p.cls, 1));
+  d->AddArray(wrap<vtkDoubleArray>("radius", p.radius, 1));
+  d->AddArray(wrap<vtkDoubleArray>("core_radius", p.core_radius, 1));
+  d->AddArray(wrap<vtkDoubleArray>("velocity", p.vel, 3));
+  d->AddArray(wrap<vtkDoubleArray>("angular_velocity", p.omega, 3));
+  d->AddArray(wrap<vtkDoubleArray>("force", p.force, 3));
+  // `coordination` is computed for the output (not stored by the solver): a copy.
+  auto coord = vtkSmartPointer<vtkIntArray>::New();
+  coord->SetName("coordination");
+  const std::vector<int>& c = sim.coordination();
+  coord->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i < n; ++i) coord->SetValue(i, c[i]);
+  d->AddArray(coord);
+  d->AddArray(wrap<vtkIntArray>("layer", p.layer, 1));
+  d->AddArray(wrap<vtkDoubleArray>("initial_position", p.initial_pos, 3));
+  d->SetActiveScalars("layer");
+  add_sample_fields(pd, s);
+  return pd;
+}
+
+vtkSmartPointer<vtkPolyData> walls_polydata(const Simulation& sim, const Sample& s) {
+  const Flask& f = sim.scene().flask;
+  const int segments = 72;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  auto wall = vtkSmartPointer<vtkIntArray>::New();
+  wall->SetName("wall");
+  auto ring = [&](double z) {
+    const vtkIdType first = points->GetNumberOfPoints();
+    for (int k = 0; k < segments; ++k) {
+      const double a = 2 * M_PI * k / segments;
+      points->InsertNextPoint(f.radius_m * std::cos(a), f.radius_m * std::sin(a), z);
+    }
+    return first;
+  };
+  auto disc = [&](vtkIdType first, int id) {
+    polys->InsertNextCell(segments);
+    for (int k = 0; k < segments; ++k) polys->InsertCellPoint(first + k);
+    wall->InsertNextValue(id);
+  };
+  const vtkIdType bottom = ring(0.0), top = ring(f.height_m);
+  disc(bottom, 0);
+  for (int k = 0; k < segments; ++k) {
+    const vtkIdType q[4] = {bottom + k, bottom + (k + 1) % segments, top + (k + 1) % segments, top + k};
+    polys->InsertNextCell(4, q);
+    wall->InsertNextValue(1);
+  }
+  if (sim.plate().present) disc(ring(sim.plate().z_m), 2);
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetPolys(polys);
+  pd->GetCellData()->AddArray(wall);
+  add_sample_fields(pd, s);
+  add_field(pd->GetFieldData(), "side_pressure_Pa", s.side_pressure_Pa);
+  add_field(pd->GetFieldData(), "bottom_pressure_Pa", s.bottom_pressure_Pa);
+  return pd;
+}
+
+void write_file_atomically(const std::string& path, const std::string& contents) {
+  const fs::path target(path);
+  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp");
+  {
+    std::ofstream out(tmp);
+    out << contents;
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, target);
+}
+
+PvdSeries::PvdSeries(std::string dir, std::string name) : dir_(std::move(dir)), name_(std::move(name)) {
+  fs::create_directories(fs::path(dir_) / name_);
+}
+
+void PvdSeries::write(vtkPolyData* data, double time_s) {
+  std::ostringstream file;
+  file << name_ << "/" << name_ << "_" << std::setw(6) << std::setfill('0') << entries_.size() << ".vtp";
+  auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  writer->SetFileName((fs::path(dir_) / file.str()).c_str());
+  writer->SetInputData(data);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1) throw std::runtime_error("cannot write " + (fs::path(dir_) / file.str()).string());
+  entries_.emplace_back(time_s, file.str());
+  write_collection();
+}
+
+void PvdSeries::write_collection() const {
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\"?>\n"
+    << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";
+  x << std::setprecision(12);
+  for (const auto& [t, file] : entries_)
+    x << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
+  x << "  </Collection>\n</VTKFile>\n";
+  write_file_atomically((fs::path(dir_) / (name_ + ".pvd")).string(), x.str());
+}
+
+}  // namespace gsdem

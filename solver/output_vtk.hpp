@@ -1,0 +1,40 @@
+// VTK output of the contract (DESIGN.md): particles.pvd + particles/particles_NNNNNN.vtp and
+// walls.pvd + walls/walls_NNNNNN.vtp, through VTK's XML writers (binary appended, zlib).
+// Each .pvd is rewritten through a temporary file and renamed after every snapshot, so an
+// interrupted run leaves a valid collection of the files written so far.
+#pragma once
+#include <string>
+#include <vector>
+
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+namespace gsdem {
+
+class Simulation;
+struct Sample;
+
+// The particles as vtkPolyData, one vertex per element, with the contract's point data. Arrays that
+// the solver stores in VTK's layout (positions, velocities, radii, ids...) are wrapped without a
+// copy, so the result is valid only while the simulation is unchanged (write or copy it at once).
+vtkSmartPointer<vtkPolyData> particles_polydata(const Simulation& sim, const Sample& s);
+// Flask cylinder, bottom and (when present) the plate as polygons; cell data `wall` (0 bottom,
+// 1 cylinder, 2 plate); field data plate_z_m and the pressures.
+vtkSmartPointer<vtkPolyData> walls_polydata(const Simulation& sim, const Sample& s);
+
+class PvdSeries {
+ public:
+  PvdSeries(std::string dir, std::string name);  // writes DIR/NAME.pvd and DIR/NAME/NAME_NNNNNN.vtp
+  void write(vtkPolyData* data, double time_s);
+  int count() const { return static_cast<int>(entries_.size()); }
+
+ private:
+  void write_collection() const;
+  std::string dir_, name_;
+  std::vector<std::pair<double, std::string>> entries_;
+};
+
+// Writes a whole file through DIR/.NAME.tmp and a rename, so readers never see half of it.
+void write_file_atomically(const std::string& path, const std::string& contents);
+
+}  // namespace gsdem

@@ -1,0 +1,52 @@
+// Particle state as a structure of arrays. Vector quantities are stored xyz-interleaved (3N doubles),
+// which is what VTK's 3-component arrays expect, so output and Catalyst can wrap them without copying.
+// `id` is the stable global id; the storage index may change (re-sorting), the id never does.
+#pragma once
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+namespace gsdem {
+
+struct Particles {
+  std::vector<std::int64_t> id;
+  std::vector<int> cls;              // element class (row of the element table)
+  std::vector<double> radius;        // m, R = d_e / 2
+  std::vector<double> core_radius;   // m, r = d_c / 2
+  std::vector<double> mass;          // kg
+  std::vector<double> inv_mass;      // 1/kg
+  std::vector<double> inv_inertia;   // 1/(kg m^2), solid sphere I = (2/5) m R^2
+  std::vector<double> pos, vel, omega, force, torque;  // 3N each: m, m/s, rad/s, N, N m
+  std::vector<double> initial_pos;   // 3N, m, where the element was inserted
+  std::vector<int> layer;            // 0..layers-1 from the height at the end of the fill; -1 before
+
+  std::size_t size() const { return id.size(); }
+
+  void add(std::int64_t gid, int klass, double r, double r_core, double m, const Eigen::Vector3d& x) {
+    id.push_back(gid);
+    cls.push_back(klass);
+    radius.push_back(r);
+    core_radius.push_back(r_core);
+    mass.push_back(m);
+    inv_mass.push_back(1 / m);
+    inv_inertia.push_back(1 / (0.4 * m * r * r));
+    for (int k = 0; k < 3; ++k) {
+      pos.push_back(x[k]);
+      initial_pos.push_back(x[k]);
+      vel.push_back(0);
+      omega.push_back(0);
+      force.push_back(0);
+      torque.push_back(0);
+    }
+    layer.push_back(-1);
+  }
+
+  Eigen::Map<Eigen::Vector3d> x(std::size_t i) { return Eigen::Map<Eigen::Vector3d>(&pos[3 * i]); }
+  Eigen::Map<const Eigen::Vector3d> x(std::size_t i) const { return Eigen::Map<const Eigen::Vector3d>(&pos[3 * i]); }
+  Eigen::Map<Eigen::Vector3d> v(std::size_t i) { return Eigen::Map<Eigen::Vector3d>(&vel[3 * i]); }
+  Eigen::Map<const Eigen::Vector3d> v(std::size_t i) const { return Eigen::Map<const Eigen::Vector3d>(&vel[3 * i]); }
+  Eigen::Map<Eigen::Vector3d> w(std::size_t i) { return Eigen::Map<Eigen::Vector3d>(&omega[3 * i]); }
+  Eigen::Map<const Eigen::Vector3d> w(std::size_t i) const { return Eigen::Map<const Eigen::Vector3d>(&omega[3 * i]); }
+};
+
+}  // namespace gsdem

@@ -1,0 +1,24 @@
+// The progress line on the terminal during a run: phase, simulated time, plate pressure, void
+// fraction, speed and an upper bound of the remaining wall time. At most once a second.
+#pragma once
+#include <chrono>
+
+namespace gsdem {
+
+class Simulation;
+struct Sample;
+
+class Progress {
+ public:
+  explicit Progress(bool quiet) : quiet_(quiet), start_(std::chrono::steady_clock::now()) {}
+  void update(const Simulation& sim, const Sample& s);
+  void finish(const Simulation& sim);
+  double elapsed_s() const;
+
+ private:
+  bool quiet_;
+  std::chrono::steady_clock::time_point start_, last_{};
+  bool printed_ = false;
+};
+
+}  // namespace gsdem

@@ -1,0 +1,153 @@
+#include "simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "diagnostics.hpp"
+#include "effects.hpp"
+#include "insertion.hpp"
+
+namespace gsdem {
+
+TimeStepInfo resolve_time_step(const Scene& s, const ContactTable& t) {
+  TimeStepInfo info{};
+  info.contact_time_s = min_contact_time_s(t);
+  info.critical_s = critical_time_step_s(t);
+  info.dt_s = s.dt_s ? *s.dt_s : s.dt_fraction * info.contact_time_s;
+  if (info.dt_s >= info.critical_s) {
+    std::ostringstream m;
+    m << "scene '" << s.source << "': time_step: dt = " << info.dt_s << " s is above the stability limit "
+      << info.critical_s << " s of the stiffest contact (contact time " << info.contact_time_s
+      << " s); use at most " << info.critical_s << " s, or fraction_of_contact_time below "
+      << info.critical_s / info.contact_time_s;
+    throw SceneError(m.str());
+  }
+  return info;
+}
+
+namespace {
+double pair_range(const ContactTable& t) {
+  double r = 0;
+  for (const auto& p : t.pair) r = std::max(r, p.range_m);
+  return r;
+}
+}  // namespace
+
+Simulation::Simulation(const Scene& scene)
+    : scene_(scene),
+      table_(build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects)),
+      dt_(resolve_time_step(scene, table_)),
+      neighbours_(scene.skin_m, pair_range(table_), (scene.effects & kFriction) ? 3 : 0),
+      kernel_(select_force_kernel(scene.effects)),
+      integrator_(scene.scheme, Eigen::Vector3d(0, 0, (scene.effects & kGravity) ? -scene.gravity_m_per_s2 : 0.0)) {
+  insert_random(particles_, scene.classes, scene.material.density_kg_per_m3, scene.flask,
+                scene.insertion_height_m, scene.seed);
+  if (scene.effects & kFriction) wall_history_.assign(9 * particles_.size(), 0.0);
+  neighbours_.build(particles_);
+  // Forces at t = 0, which velocity Verlet's first half kick uses.
+  ForceContext ctx{particles_, neighbours_, table_, scene_.flask, plate_, scene_.material, wall_history_, dt_.dt_s, {}};
+  kernel_(ctx);
+  loads_ = ctx.loads;
+}
+
+void Simulation::step() {
+  const double dt = dt_.dt_s;
+  integrator_.before_forces(particles_, dt);
+  if (plate_.present) plate_.z_m += plate_.vz_m_per_s * dt;
+  neighbours_.update(particles_);
+  ForceContext ctx{particles_, neighbours_, table_, scene_.flask, plate_, scene_.material, wall_history_, dt, {}};
+  kernel_(ctx);
+  loads_ = ctx.loads;
+  integrator_.after_forces(particles_, dt);
+  time_s_ += dt;
+  ++steps_;
+}
+
+const std::vector<int>& Simulation::coordination() const {
+  count_contacts(particles_, neighbours_, coordination_);
+  return coordination_;
+}
+
+Sample Simulation::sample(PhaseType phase) const {
+  Sample s;
+  s.time_s = time_s_;
+  s.step = steps_;
+  s.phase = phase;
+  const double area = disc_area_m2(scene_.flask);
+  const double height = plate_.present ? plate_.z_m : bed_top_m(particles_);
+  s.plate_z_m = height;
+  s.plate_pressure_Pa = plate_.present ? loads_.plate_N / area : 0.0;
+  s.side_pressure_Pa = loads_.side_N / (2 * M_PI * scene_.flask.radius_m * height);
+  s.bottom_pressure_Pa = loads_.bottom_N / area;
+  s.void_fraction = void_fraction(particles_, scene_.flask, height);
+  s.kinetic_energy_J = kinetic_energy_J(particles_);
+  s.contacts = count_contacts(particles_, neighbours_, coordination_);
+  s.mean_coordination = particles_.size() ? 2.0 * s.contacts / particles_.size() : 0.0;
+  return s;
+}
+
+void Simulation::run(RunObserver& obs) {
+  double next_sample = 0, next_snapshot = 0;
+  obs.on_sample(*this, sample(PhaseType::kFill));
+  obs.on_snapshot(*this, sample(PhaseType::kFill));
+  next_sample += scene_.history_every_s;
+  next_snapshot += scene_.output_every_s;
+  for (const Phase& ph : scene_.phases) run_phase(ph, obs, next_sample, next_snapshot);
+}
+
+void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sample, double& next_snapshot) {
+  const double t0 = time_s_;
+  const double area = disc_area_m2(scene_.flask);
+  const double n = static_cast<double>(std::max<std::size_t>(1, particles_.size()));
+  switch (ph.type) {
+    case PhaseType::kFill: plate_.present = false; break;
+    case PhaseType::kSqueeze:
+      if (!plate_.present) {
+        plate_.present = true;
+        plate_.z_m = std::min(bed_top_m(particles_) + ph.start_gap_m, scene_.flask.height_m);
+      }
+      plate_.vz_m_per_s = -ph.speed_m_per_s;
+      break;
+    case PhaseType::kHold: break;
+    case PhaseType::kRelease: plate_.vz_m_per_s = ph.speed_m_per_s; break;
+  }
+  std::string ended_by = "max_time_s";
+  // Sample times are absolute multiples of the cadence; a step lands within dt of them.
+  const double eps = 1e-3 * dt_.dt_s;
+  while (time_s_ - t0 < ph.max_time_s - eps) {
+    if (ph.type == PhaseType::kHold) {
+      // Servo: plate speed proportional to the relative pressure error, limited to the servo speed.
+      const double error = (ph.target_pressure_Pa - loads_.plate_N / area) / ph.target_pressure_Pa;
+      plate_.vz_m_per_s = -ph.servo_speed_m_per_s * std::clamp(4 * error, -1.0, 1.0);
+    }
+    step();
+    bool settled = false;
+    if (time_s_ >= next_sample - eps) {
+      const Sample s = sample(ph.type);
+      obs.on_sample(*this, s);
+      next_sample += scene_.history_every_s;
+      settled = ph.type == PhaseType::kFill && time_s_ - t0 >= ph.min_time_s &&
+                s.kinetic_energy_J / n < ph.kinetic_energy_per_element_J;
+    }
+    if (time_s_ >= next_snapshot - eps) {
+      obs.on_snapshot(*this, sample(ph.type));
+      next_snapshot += scene_.output_every_s;
+    }
+    if (settled) {
+      ended_by = "settled";
+      break;
+    }
+    if (ph.type == PhaseType::kSqueeze && loads_.plate_N / area >= ph.target_pressure_Pa) {
+      target_reached_ = true;
+      ended_by = "target pressure";
+      break;
+    }
+  }
+  if (ph.type == PhaseType::kFill) assign_layers(particles_, scene_.layers);
+  if (ph.type == PhaseType::kSqueeze || ph.type == PhaseType::kRelease) plate_.vz_m_per_s = 0;
+  phases_done_.push_back({ph.type, t0, time_s_, ended_by});
+  obs.on_phase_end(*this, sample(ph.type));
+}
+
+}  // namespace gsdem

@@ -1,0 +1,102 @@
+// A run: the resolved scene, the particle state, and the time loop through the scene's phases.
+// The loop knows the phases and the plate, not which physics exist: the force kernel was chosen
+// for the scene's effects when the run was set up. Output goes through an observer, outside the
+// hot loop, at the scene's cadences.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "contact_table.hpp"
+#include "forces.hpp"
+#include "integrator.hpp"
+#include "neighbours.hpp"
+#include "particles.hpp"
+#include "scene.hpp"
+#include "walls.hpp"
+
+namespace gsdem {
+
+struct Sample {
+  double time_s = 0;
+  long step = 0;
+  PhaseType phase = PhaseType::kFill;
+  double plate_z_m = 0;  // plate height, or the bed height before the squeeze
+  double plate_pressure_Pa = 0, side_pressure_Pa = 0, bottom_pressure_Pa = 0;
+  double void_fraction = 0;
+  double kinetic_energy_J = 0;
+  long contacts = 0;
+  double mean_coordination = 0;
+};
+
+class Simulation;
+
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void on_sample(const Simulation&, const Sample&) {}    // every history_every_s
+  virtual void on_snapshot(const Simulation&, const Sample&) {}  // every output every_s
+  virtual void on_phase_end(const Simulation&, const Sample&) {}
+};
+
+struct PhaseSummary {
+  PhaseType type;
+  double start_s, end_s;
+  std::string ended_by;  // e.g. "target pressure", "settled", "max_time_s"
+};
+
+struct TimeStepInfo {
+  double contact_time_s;     // shortest contact time, pi sqrt(m_eff / k_core)
+  double critical_s;         // stability limit
+  double dt_s;
+};
+
+// Derives the time step from the scene (absolute, or a fraction of the contact time) and refuses
+// one above the stability limit (SceneError naming time_step).
+TimeStepInfo resolve_time_step(const Scene& s, const ContactTable& t);
+
+class Simulation {
+ public:
+  explicit Simulation(const Scene& scene);
+
+  void run(RunObserver& observer);
+  void step();  // one time step at the current plate motion
+
+  const Scene& scene() const { return scene_; }
+  const Particles& particles() const { return particles_; }
+  Particles& particles() { return particles_; }
+  const NeighbourList& neighbours() const { return neighbours_; }
+  const ContactTable& contact_table() const { return table_; }
+  const Plate& plate() const { return plate_; }
+  Plate& plate() { return plate_; }
+  const WallLoads& loads() const { return loads_; }
+  const TimeStepInfo& time_step() const { return dt_; }
+  double time_s() const { return time_s_; }
+  long steps() const { return steps_; }
+  const std::vector<PhaseSummary>& phases_done() const { return phases_done_; }
+  bool target_reached() const { return target_reached_; }
+  // Particle-particle contacts with overlap > 0, per particle (for `coordination`).
+  const std::vector<int>& coordination() const;
+
+  Sample sample(PhaseType phase) const;
+
+ private:
+  void run_phase(const Phase& ph, RunObserver& obs, double& next_sample, double& next_snapshot);
+
+  Scene scene_;
+  Particles particles_;
+  ContactTable table_;
+  TimeStepInfo dt_;
+  NeighbourList neighbours_;
+  ForceKernel kernel_;
+  Integrator integrator_;
+  Plate plate_;
+  WallLoads loads_;
+  std::vector<double> wall_history_;
+  double time_s_ = 0;
+  long steps_ = 0;
+  bool target_reached_ = false;
+  std::vector<PhaseSummary> phases_done_;
+  mutable std::vector<int> coordination_;
+};
+
+}  // namespace gsdem
