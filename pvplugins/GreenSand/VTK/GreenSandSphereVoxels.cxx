@@ -27,49 +27,66 @@ SphereColumns::SphereColumns(int n)
   }
   // Midpoint sampling misses part of the rim; rescale so a whole sphere is exact.
   this->Weight = s * s * (4.0 * M_PI / 3.0) / sampled;
+  this->Half = 0.5 * s;
 }
 
 void SphereColumns::Deposit(const VoxelGrid& g, const double c[3], double R, double* vol) const
 {
   const int nx = g.Dims[0], ny = g.Dims[1], nz = g.Dims[2];
   const double zmin = g.Origin[2], zmax = g.Origin[2] + nz * g.Spacing[2];
-  const double lo = c[2] - R, hi = c[2] + R;
-  if (hi <= zmin || lo >= zmax)
+  if (c[2] + R <= zmin || c[2] - R >= zmax)
   {
     return;
   }
   const double w = this->Weight * R * R;
-  const double ix0 = (c[0] - g.Origin[0]) / g.Spacing[0], sx = R / g.Spacing[0];
-  const double iy0 = (c[1] - g.Origin[1]) / g.Spacing[1], sy = R / g.Spacing[1];
+  // Column centre and half width in voxel units.
+  const double fx0 = (c[0] - g.Origin[0]) / g.Spacing[0], sx = R / g.Spacing[0];
+  const double fy0 = (c[1] - g.Origin[1]) / g.Spacing[1], sy = R / g.Spacing[1];
+  const double ax = this->Half * sx, ay = this->Half * sy;
   const double dz = g.Spacing[2];
+  const long long layer = static_cast<long long>(nx) * ny;
   const size_t m = this->U.size();
   for (size_t k = 0; k < m; ++k)
   {
-    const int ix = static_cast<int>(std::floor(ix0 + sx * this->U[k]));
-    const int iy = static_cast<int>(std::floor(iy0 + sy * this->V[k]));
-    if (ix < 0 || ix >= nx || iy < 0 || iy >= ny)
-    {
-      continue;
-    }
     const double za = std::max(c[2] - R * this->H[k], zmin);
     const double zb = std::min(c[2] + R * this->H[k], zmax);
     if (zb <= za)
     {
       continue;
     }
-    double* column = vol + (static_cast<long long>(iy) * nx + ix);
-    const long long layer = static_cast<long long>(nx) * ny;
-    int iz = std::min(static_cast<int>((za - zmin) / dz), nz - 1);
-    double z = za;
-    while (z < zb && iz < nz)
+    // The column's square footprint is shared between the x-y voxels it overlaps in
+    // proportion to the overlapped area (the chord is taken constant across the column).
+    const double xl = fx0 + sx * this->U[k] - ax, xr = xl + 2 * ax;
+    const double yl = fy0 + sy * this->V[k] - ay, yr = yl + 2 * ay;
+    const int ix0 = std::max(0, static_cast<int>(std::floor(xl)));
+    const int ix1 = std::min(nx - 1, static_cast<int>(std::floor(xr)));
+    const int iy0 = std::max(0, static_cast<int>(std::floor(yl)));
+    const int iy1 = std::min(ny - 1, static_cast<int>(std::floor(yr)));
+    for (int iy = iy0; iy <= iy1; ++iy)
     {
-      const double top = std::min(zmin + (iz + 1) * dz, zb);
-      if (top > z) // guards the round-off of the first layer index
+      const double wy = (std::min(yr, iy + 1.0) - std::max(yl, static_cast<double>(iy))) / (yr - yl);
+      for (int ix = ix0; ix <= ix1; ++ix)
       {
-        column[iz * layer] += (top - z) * w;
-        z = top;
+        const double wx = (std::min(xr, ix + 1.0) - std::max(xl, static_cast<double>(ix))) / (xr - xl);
+        const double wk = w * wx * wy;
+        if (wk <= 0)
+        {
+          continue;
+        }
+        double* column = vol + (static_cast<long long>(iy) * nx + ix);
+        int iz = std::min(static_cast<int>((za - zmin) / dz), nz - 1);
+        double z = za;
+        while (z < zb && iz < nz)
+        {
+          const double top = std::min(zmin + (iz + 1) * dz, zb);
+          if (top > z) // guards the round-off of the first layer index
+          {
+            column[iz * layer] += (top - z) * wk;
+            z = top;
+          }
+          ++iz;
+        }
       }
-      ++iz;
     }
   }
 }

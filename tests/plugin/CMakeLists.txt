@@ -1,0 +1,43 @@
+# Tests of the GreenSand plugin: C++ tests of each VTK class (failures point at the filter,
+# not the proxy XML) and pvpython tests that load the built plugin (numbers first, images
+# second). Added by tests/CMakeLists.txt when GSDEM_WITH_PLUGIN is on.
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+set(work_dir "${CMAKE_CURRENT_BINARY_DIR}/work")
+file(MAKE_DIRECTORY "${work_dir}")
+
+add_executable(gsdem_plugin_tests
+  catch_main.cpp
+  test_coordination.cpp
+  test_void_fraction.cpp
+  test_layers.cpp
+  test_readers.cpp)
+target_link_libraries(gsdem_plugin_tests PRIVATE
+  GreenSandVTK Catch2::Catch2
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
+target_compile_definitions(gsdem_plugin_tests PRIVATE GSDEM_PLUGIN_TEST_DIR="${work_dir}")
+catch_discover_tests(gsdem_plugin_tests TEST_PREFIX "plugin.cxx.")
+
+# pvpython tests: the plugin's generated path is passed as the first argument.
+find_program(GSDEM_PVPYTHON pvpython)
+find_program(GSDEM_XVFB_RUN xvfb-run)
+if(GSDEM_PVPYTHON)
+  set(plugin "$<TARGET_FILE:GreenSand>")
+  add_test(NAME plugin.pv.filters
+    COMMAND ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pv_filters.py ${plugin} ${work_dir}/pv_filters)
+  add_test(NAME plugin.pv.readers
+    COMMAND ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pv_readers.py ${plugin} ${work_dir}/pv_readers)
+  # A real solver run: skipped (exit 77) until the solver and its tiny scene exist.
+  add_test(NAME plugin.pv.solver_run
+    COMMAND ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pv_solver_run.py ${plugin}
+            ${work_dir}/pv_solver_run "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/gsdem"
+            ${PROJECT_SOURCE_DIR}/examples/tiny-fill.yaml)
+  set_tests_properties(plugin.pv.solver_run PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  if(GSDEM_XVFB_RUN)
+    # Rendering needs an X server: xvfb-run -a provides one.
+    add_test(NAME plugin.pv.render_layers
+      COMMAND ${GSDEM_XVFB_RUN} -a ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pv_render.py
+              ${plugin} ${work_dir}/pv_render ${PROJECT_SOURCE_DIR}/pipelines/render_layers.py)
+  endif()
+endif()

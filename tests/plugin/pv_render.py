@@ -1,0 +1,46 @@
+"""pvpython rendering test (under xvfb-run -a): pipelines/render_layers.py on a synthetic
+run; the image must show the bed with the bottom layers blue and the top ones red.
+Usage: pvpython pv_render.py PLUGIN WORKDIR RENDER_SCRIPT"""
+import importlib.util
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import pv_common as pc
+from paraview.simple import LoadPlugin
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+plugin, work, script = sys.argv[1], sys.argv[2], sys.argv[3]
+os.makedirs(work, exist_ok=True)
+spec = importlib.util.spec_from_file_location("render_layers", script)
+rl = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(rl)
+LoadPlugin(plugin, ns=rl.__dict__)
+
+run = pc.fake_run(os.path.join(work, "run"))
+png = rl.render(run, os.path.join(work, "layers.png"), size=(800, 600))
+reader = vtkPNGReader()
+reader.SetFileName(png)
+reader.Update()
+img = reader.GetOutput()
+w, h, _ = img.GetDimensions()
+pc.check((w, h) == (800, 600), "800 x 600 image")
+px = img.GetPointData().GetScalars()
+painted, red_rows, blue_rows = 0, [], []
+for j in range(0, h, 2):
+    for i in range(0, int(0.75 * w), 2):  # left of the colour legend
+        r, g, b = (px.GetComponent(j * w + i, c) for c in range(3))
+        if r > 240 and g > 240 and b > 240:
+            continue
+        painted += 1
+        if r > 120 and g < 80 and b < 80:
+            red_rows.append(j)  # top layer (215, 25, 28), shaded
+        elif b > r + 80 and b > g + 20:
+            blue_rows.append(j)  # bottom layer (44, 123, 182), shaded
+pc.check(painted > 0.05 * (w // 2) * (h // 2), "the bed covers the image (%d samples)" % painted)
+pc.check(red_rows and blue_rows, "red and blue layers drawn")
+up_red = sum(red_rows) / len(red_rows)
+up_blue = sum(blue_rows) / len(blue_rows)
+pc.check(up_red > up_blue + 0.2 * h, "red on top (row %.0f), blue at the bottom (row %.0f)"
+         % (up_red, up_blue))
+print("render check passed")

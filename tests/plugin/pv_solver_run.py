@@ -1,0 +1,66 @@
+"""pvpython test of the run reader on a real solver run: `gsdem run SCENE -o DIR --quiet`, then
+the run opened through run.json, checked against run.json, particles.pvd and history.csv,
+and the plugin's coordination compared with the solver's own `coordination` array.
+Exits 77 (CTest SKIP_RETURN_CODE) while the solver or the scene does not exist yet.
+Usage: pvpython pv_solver_run.py PLUGIN WORKDIR GSDEM SCENE"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import pv_common as pc
+
+plugin, work, gsdem, scene = sys.argv[1:5]
+for path in (gsdem, scene):
+    if not os.path.exists(path):
+        print("SKIP: %s does not exist yet" % path)
+        sys.exit(77)
+
+from paraview.simple import *
+from paraview import servermanager as sm
+
+LoadPlugin(plugin, ns=globals())
+shutil.rmtree(work, ignore_errors=True)
+subprocess.run([gsdem, "run", scene, "-o", work, "--quiet"], check=True, timeout=500)
+with open(os.path.join(work, "run.json")) as f:
+    meta = json.load(f)
+
+run = OpenDataFile(os.path.join(work, "run.json"))
+pc.check(run.GetXMLName() == "GreenSandRunReader", "run.json opens with the gsdem run reader")
+run.UpdatePipelineInformation()
+times = list(run.TimestepValues)
+with open(os.path.join(work, "particles.pvd")) as f:
+    entries = f.read().count("<DataSet")
+pc.check(len(times) == entries and times == sorted(times), "%d time steps" % len(times))
+last = sm.Fetch(ForceTime(Input=run, ForcedTime=times[-1], IgnorePipelineTime=1))
+particles = last.GetBlock(0)
+pd = particles.GetPointData()
+for name in ("id", "class", "radius", "core_radius", "velocity", "force", "coordination",
+             "layer", "initial_position"):
+    pc.check(pd.GetArray(name) is not None, "contract array %s" % name)
+if isinstance(meta.get("elements"), int):
+    pc.check(particles.GetNumberOfPoints() == meta["elements"], "elements of run.json")
+pc.check(particles.GetFieldData().GetArray("flask_radius_m") is not None, "flask radius")
+hist = sm.Fetch(run, idx=1)
+pc.check(hist.GetNumberOfRows() > 0 and hist.GetColumnByName("plate_z_m") is not None,
+         "history.csv as a table (%d rows)" % hist.GetNumberOfRows())
+
+# Our coordination with tolerance 0 is the solver's definition (overlap > 0).
+cn = sm.Fetch(ForceTime(Input=CoordinationNumber(Input=run), ForcedTime=times[-1],
+                        IgnorePipelineTime=1)).GetBlock(0)
+mine = cn.GetPointData().GetArray("coordination")
+theirs = pd.GetArray("coordination")
+same = sum(mine.GetValue(i) == theirs.GetValue(i) for i in range(cn.GetNumberOfPoints()))
+pc.check(same >= 0.99 * cn.GetNumberOfPoints(),
+         "coordination equals the solver's for %d of %d" % (same, cn.GetNumberOfPoints()))
+
+vf = sm.Fetch(ForceTime(Input=VoidFraction(Input=run), ForcedTime=times[-1],
+                        IgnorePipelineTime=1), idx=0)
+phi = vf.GetColumnByName("void_fraction").GetValue(0)
+pc.check(0.0 < phi < 1.0, "void fraction of the last step %.4f" % phi)
+lay = sm.Fetch(ForceTime(Input=LayerColouring(Input=run), ForcedTime=times[-1],
+                         IgnorePipelineTime=1)).GetBlock(0)
+pc.check(lay.GetPointData().GetArray("layer").GetRange()[1] == 4, "five layers")
+print("solver run checks passed")

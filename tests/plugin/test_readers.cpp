@@ -1,0 +1,190 @@
+// The two readers through VTK alone, on files written here: a LIGGGHTS dump (one file with
+// three snapshots, and a numbered series) and a small gsdem run directory.
+#include "packings.h"
+
+#include <vtkGreenSandRunReader.h>
+#include <vtkLIGGGHTSDumpReader.h>
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <sys/stat.h>
+
+namespace
+{
+const std::string dir = GSDEM_PLUGIN_TEST_DIR;
+
+// One snapshot of a LIGGGHTS `dump custom` with its columns in a peer's order.
+void WriteSnapshot(std::ostream& o, long long step, int n, bool time)
+{
+  o << "ITEM: TIMESTEP\n" << step << "\n";
+  if (time)
+  {
+    o << "ITEM: TIME\n" << step * 1e-6 << "\n";
+  }
+  o << "ITEM: NUMBER OF ATOMS\n" << n << "\n";
+  o << "ITEM: BOX BOUNDS ff ff ff\n-0.025 0.025\n-0.025 0.025\n0 0.17\n";
+  o << "ITEM: ATOMS id type x y z ix vx vy vz fx fy fz omegax omegay omegaz radius c_p[1] c_p[2] c_p[3] mass\n";
+  for (int i = n; i >= 1; --i) // written in reverse id order
+  {
+    const double z = 0.001 * i + 1e-7 * step;
+    o << i << " " << 1 + i % 3 << " 0.001 -0.002 " << z << " 0 0.1 0.2 " << -0.3 * i << " 1 2 3 "
+      << "4 5 6 " << 0.0005 * (1 + i % 3) << " 7 8 9 " << 1e-6 * i << "\n";
+  }
+}
+
+vtkSmartPointer<vtkPolyData> ReadAt(vtkLIGGGHTSDumpReader* r, double t)
+{
+  r->UpdateTimeStep(t);
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->ShallowCopy(r->GetOutput());
+  return pd;
+}
+}
+
+TEST_CASE("dump reader: one file, three snapshots, columns by name", "[plugin][readers]")
+{
+  const std::string file = dir + "/sand.lammpstrj";
+  {
+    std::ofstream o(file);
+    WriteSnapshot(o, 0, 10, false);
+    WriteSnapshot(o, 1000, 10, false);
+    WriteSnapshot(o, 2000, 10, false);
+  }
+  vtkNew<vtkLIGGGHTSDumpReader> r;
+  REQUIRE(r->CanReadFile(file.c_str()) == 1);
+  r->SetFileName(file.c_str());
+  r->SetTimeStepSize(1e-6);
+  r->UpdateInformation();
+  REQUIRE(r->GetNumberOfSnapshots() == 3);
+  vtkInformation* info = r->GetOutputInformation(0);
+  REQUIRE(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) == 3);
+  CHECK(info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS())[2] == Approx(2000e-6));
+
+  auto pd = ReadAt(r, 1000e-6);
+  REQUIRE(pd->GetNumberOfPoints() == 10);
+  CHECK(pd->GetFieldData()->GetArray("timestep")->GetComponent(0, 0) == 1000);
+  auto* id = pd->GetPointData()->GetArray("id");
+  REQUIRE(id != nullptr);
+  CHECK(std::string(id->GetClassName()) == "vtkTypeInt64Array");
+  CHECK(id->GetComponent(0, 0) == 10); // file order kept
+  CHECK(pd->GetPoint(0)[2] == Approx(0.010 + 1e-4));
+  auto* v = pd->GetPointData()->GetArray("velocity");
+  REQUIRE(v != nullptr);
+  CHECK(v->GetComponent(0, 2) == Approx(-3.0));
+  CHECK(pd->GetPointData()->GetArray("force")->GetComponent(0, 1) == 2.0);
+  CHECK(pd->GetPointData()->GetArray("angular_velocity")->GetComponent(0, 0) == 4.0);
+  CHECK(pd->GetPointData()->GetArray("c_p")->GetComponent(0, 2) == 9.0);
+  CHECK(pd->GetPointData()->GetArray("radius")->GetComponent(0, 0) == Approx(0.0005 * 2));
+  CHECK(pd->GetPointData()->GetArray("type")->GetComponent(0, 0) == 2);
+  CHECK(pd->GetPointData()->GetArray("mass") != nullptr);
+  CHECK(pd->GetPointData()->GetArray("ix") != nullptr);
+  CHECK(pd->GetNumberOfVerts() == 10);
+}
+
+TEST_CASE("dump reader: numbered series with ITEM: TIME", "[plugin][readers]")
+{
+  mkdir((dir + "/series").c_str(), 0755);
+  for (long long step : { 2000LL, 0LL, 500LL })
+  {
+    std::ofstream o(dir + "/series/dump." + std::to_string(step) + ".liggghts");
+    WriteSnapshot(o, step, 4, true);
+  }
+  vtkNew<vtkLIGGGHTSDumpReader> r;
+  r->SetFileName((dir + "/series/dump.500.liggghts").c_str());
+  r->UpdateInformation();
+  REQUIRE(r->GetNumberOfSnapshots() == 3);
+  const double* t = r->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  CHECK(t[0] == 0.0);
+  CHECK(t[1] == Approx(500e-6));
+  CHECK(t[2] == Approx(2000e-6));
+  auto pd = ReadAt(r, 2000e-6);
+  CHECK(pd->GetFieldData()->GetArray("timestep")->GetComponent(0, 0) == 2000);
+  r->SetReadSeries(false);
+  r->UpdateInformation();
+  CHECK(r->GetNumberOfSnapshots() == 1);
+}
+
+TEST_CASE("run reader: particles, walls and history of a run directory", "[plugin][readers]")
+{
+  const std::string run = dir + "/run";
+  mkdir(run.c_str(), 0755);
+  mkdir((run + "/particles").c_str(), 0755);
+  mkdir((run + "/walls").c_str(), 0755);
+  const double times[3] = { 0.0, 0.01, 0.02 };
+  std::ofstream pvd(run + "/particles.pvd"), wpvd(run + "/walls.pvd");
+  pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+  wpvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+  for (int k = 0; k < 3; ++k)
+  {
+    char name[64];
+    std::snprintf(name, sizeof(name), "particles/particles_%06d.vtp", k);
+    auto pd = packings::SimpleCubic(2 + k, 1e-3); // 8, 27, 64 particles
+    vtkNew<vtkXMLPolyDataWriter> w;
+    w->SetInputData(pd);
+    w->SetFileName((run + "/" + name).c_str());
+    w->Write();
+    pvd << "<DataSet timestep=\"" << times[k] << "\" part=\"0\" file=\"" << name << "\"/>\n";
+    std::snprintf(name, sizeof(name), "walls/walls_%06d.vtp", k);
+    auto walls = packings::SimpleCubic(1, 0.025);
+    vtkNew<vtkDoubleArray> plate;
+    plate->SetName("plate_z_m");
+    plate->InsertNextValue(0.1 - k * 0.01);
+    walls->GetFieldData()->AddArray(plate);
+    w->SetInputData(walls);
+    w->SetFileName((run + "/" + name).c_str());
+    w->Write();
+    wpvd << "<DataSet timestep=\"" << times[k] << "\" part=\"0\" file=\"" << name << "\"/>\n";
+  }
+  pvd << "</Collection>\n</VTKFile>\n";
+  wpvd << "</Collection>\n</VTKFile>\n";
+  pvd.close();
+  wpvd.close();
+  {
+    std::ofstream h(run + "/history.csv");
+    h << "time_s,phase,plate_z_m,plate_pressure_Pa,side_pressure_Pa,bottom_pressure_Pa,"
+         "void_fraction,kinetic_energy_J,contacts,mean_coordination\n";
+    h << "0,fill,0.1,0,0,0,0.6,1e-3,10,2.5\n0.01,squeeze,0.09,1e5,5e4,8e4,0.55,1e-4,20,3.5\n"
+         "0.02,hold,0.08,9.8e5,4e5,7e5,0.5,1e-5,30,4.5\n";
+    std::ofstream j(run + "/run.json");
+    j << R"({"scene": {"name": "test"}, "flask": {"radius_m": 0.025, "height_m": 0.17},
+      "elements": 64, "dt_s": 1e-6, "steps": 20000, "version": "0.1.0",
+      "outputs": {"particles": "particles.pvd", "walls": "walls.pvd", "history": "history.csv"}})";
+  }
+  vtkNew<vtkGreenSandRunReader> r;
+  REQUIRE(r->CanReadFile((run + "/run.json").c_str()) == 1);
+  REQUIRE(r->CanReadFile((run + "/history.csv").c_str()) == 0);
+  r->SetFileName((run + "/run.json").c_str());
+  r->UpdateInformation();
+  vtkInformation* info = r->GetOutputInformation(0);
+  REQUIRE(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) == 3);
+  r->UpdateTimeStep(0.01);
+  auto* mb = vtkMultiBlockDataSet::SafeDownCast(r->GetOutputDataObject(0));
+  REQUIRE(mb->GetNumberOfBlocks() == 2);
+  auto* particles = vtkPolyData::SafeDownCast(mb->GetBlock(0));
+  REQUIRE(particles->GetNumberOfPoints() == 27);
+  CHECK(particles->GetFieldData()->GetArray("flask_radius_m")->GetComponent(0, 0) == 0.025);
+  CHECK(particles->GetFieldData()->GetArray("plate_z_m")->GetComponent(0, 0) == Approx(0.09));
+  CHECK(particles->GetPointData()->GetArray("radius") != nullptr);
+  auto* hist = vtkTable::SafeDownCast(r->GetOutputDataObject(1));
+  REQUIRE(hist->GetNumberOfRows() == 3);
+  CHECK(hist->GetNumberOfColumns() == 10);
+  CHECK(vtkStringArray::SafeDownCast(hist->GetColumnByName("phase"))->GetValue(2) == "hold");
+  CHECK(hist->GetColumnByName("plate_pressure_Pa")->GetVariantValue(2).ToDouble() == 9.8e5);
+  r->UpdateTimeStep(0.015); // between outputs: the last one before
+  mb = vtkMultiBlockDataSet::SafeDownCast(r->GetOutputDataObject(0));
+  CHECK(mb->GetBlock(0)->GetNumberOfElements(0) == 27);
+}
