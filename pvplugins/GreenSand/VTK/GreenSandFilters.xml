@@ -4,7 +4,7 @@
     <SourceProxy name="GreenSandCoordinationNumber" class="vtkGreenSandCoordination"
                  label="Coordination Number">
       <Documentation short_help="Contacts per particle of a sphere packing."
-                     long_help="Counts, for every sphere, the spheres whose centres are closer than the sum of the radii (times 1 + Tolerance), using a static point locator (N log N).">
+                     long_help="Counts, for every sphere, the spheres whose centres are closer than the sum of the radii (times 1 + Tolerance), using the buckets of a static point locator (a cell list, O(N)).">
         Adds point data `coordination` (int) and field data `mean_coordination`, `contacts`
         (number of pairs) and, when a class array exists (`class`, or `type` from a LIGGGHTS
         dump), `class_ids`, `class_count` and `class_mean_coordination` (one value per class).

@@ -8,6 +8,7 @@ namespace greensand
 SphereColumns::SphereColumns(int n)
 {
   n = std::max(n, 2);
+  this->N = n;
   const double s = 2.0 / n;
   double sampled = 0;
   for (int j = 0; j < n; ++j)
@@ -18,8 +19,8 @@ SphereColumns::SphereColumns(int n)
       const double q = 1.0 - u * u - v * v;
       if (q > 0)
       {
-        this->U.push_back(u);
-        this->V.push_back(v);
+        this->I.push_back(i);
+        this->J.push_back(j);
         this->H.push_back(std::sqrt(q));
         sampled += 2.0 * std::sqrt(q) * s * s;
       }
@@ -27,7 +28,29 @@ SphereColumns::SphereColumns(int n)
   }
   // Midpoint sampling misses part of the rim; rescale so a whole sphere is exact.
   this->Weight = s * s * (4.0 * M_PI / 3.0) / sampled;
-  this->Half = 0.5 * s;
+}
+
+namespace
+{
+// The voxels (at most two, as columns are narrower than voxels in practice; more are
+// handled too) that column strip [lo, hi) of a sphere overlaps along one axis, in voxel units.
+struct Strip
+{
+  int First = 0, Count = 0;
+  double W[8] = { 0 }; // share of the strip in voxel First + c
+};
+
+void Overlap(double lo, double hi, int cells, Strip& s)
+{
+  s.Count = 0;
+  const int a = std::max(0, static_cast<int>(std::floor(lo)));
+  const int b = std::min(cells - 1, static_cast<int>(std::floor(hi)));
+  s.First = a;
+  for (int c = a; c <= b && s.Count < 8; ++c)
+  {
+    s.W[s.Count++] = (std::min(hi, c + 1.0) - std::max(lo, static_cast<double>(c))) / (hi - lo);
+  }
+}
 }
 
 void SphereColumns::Deposit(const VoxelGrid& g, const double c[3], double R, double* vol) const
@@ -38,53 +61,67 @@ void SphereColumns::Deposit(const VoxelGrid& g, const double c[3], double R, dou
   {
     return;
   }
+  // The column strips are the same for every row (x) and every column (y) of the sphere:
+  // find their voxels and shares once. A strip cut by a voxel face is shared in proportion
+  // to its width on each side (the chord is taken as constant across the column).
+  const int n = this->N;
+  Strip xs[256], ys[256];
+  const double wx = 2.0 * R / n / g.Spacing[0], wy = 2.0 * R / n / g.Spacing[1];
+  const double x0 = (c[0] - R - g.Origin[0]) / g.Spacing[0];
+  const double y0 = (c[1] - R - g.Origin[1]) / g.Spacing[1];
+  for (int i = 0; i < n; ++i)
+  {
+    Overlap(x0 + i * wx, x0 + (i + 1) * wx, nx, xs[i]);
+    Overlap(y0 + i * wy, y0 + (i + 1) * wy, ny, ys[i]);
+  }
   const double w = this->Weight * R * R;
-  // Column centre and half width in voxel units.
-  const double fx0 = (c[0] - g.Origin[0]) / g.Spacing[0], sx = R / g.Spacing[0];
-  const double fy0 = (c[1] - g.Origin[1]) / g.Spacing[1], sy = R / g.Spacing[1];
-  const double ax = this->Half * sx, ay = this->Half * sy;
+  // The voxel layers the sphere spans, as bounds relative to its centre: each column's chord
+  // [-R h, R h] is then cut by a few min/max, with no division in the column loop.
   const double dz = g.Spacing[2];
-  const long long layer = static_cast<long long>(nx) * ny;
-  const size_t m = this->U.size();
+  const int k0 = std::max(0, std::min(nz - 1, static_cast<int>(std::floor((c[2] - R - zmin) / dz))));
+  const int k1 = std::max(0, std::min(nz - 1, static_cast<int>(std::floor((c[2] + R - zmin) / dz))));
+  const int nl = k1 - k0 + 1;
+  // Stack buffers for the usual few layers; the heap only for spheres spanning many voxels.
+  double stackBuffer[2 * 64 + 1];
+  std::vector<double> heapBuffer;
+  double* bounds = stackBuffer;
+  if (nl > 64)
+  {
+    heapBuffer.resize(2 * static_cast<size_t>(nl) + 1);
+    bounds = heapBuffer.data();
+  }
+  double* seg = bounds + nl + 1;
+  for (int l = 0; l <= nl; ++l)
+  {
+    bounds[l] = zmin + (k0 + l) * dz - c[2];
+  }
+  bounds[0] = std::max(bounds[0], zmin - c[2]);
+  bounds[nl] = std::min(bounds[nl], zmax - c[2]);
+  const size_t m = this->H.size();
   for (size_t k = 0; k < m; ++k)
   {
-    const double za = std::max(c[2] - R * this->H[k], zmin);
-    const double zb = std::min(c[2] + R * this->H[k], zmax);
-    if (zb <= za)
+    const Strip& sx = xs[this->I[k]];
+    const Strip& sy = ys[this->J[k]];
+    if (sx.Count == 0 || sy.Count == 0)
     {
-      continue;
+      continue; // outside the grid in x or y
     }
-    // The column's square footprint is shared between the x-y voxels it overlaps in
-    // proportion to the overlapped area (the chord is taken constant across the column).
-    const double xl = fx0 + sx * this->U[k] - ax, xr = xl + 2 * ax;
-    const double yl = fy0 + sy * this->V[k] - ay, yr = yl + 2 * ay;
-    const int ix0 = std::max(0, static_cast<int>(std::floor(xl)));
-    const int ix1 = std::min(nx - 1, static_cast<int>(std::floor(xr)));
-    const int iy0 = std::max(0, static_cast<int>(std::floor(yl)));
-    const int iy1 = std::min(ny - 1, static_cast<int>(std::floor(yr)));
-    for (int iy = iy0; iy <= iy1; ++iy)
+    // Exact split of the chord between the voxel layers it crosses.
+    const double hk = R * this->H[k];
+    for (int l = 0; l < nl; ++l)
     {
-      const double wy = (std::min(yr, iy + 1.0) - std::max(yl, static_cast<double>(iy))) / (yr - yl);
-      for (int ix = ix0; ix <= ix1; ++ix)
+      seg[l] = std::max(0.0, std::min(hk, bounds[l + 1]) - std::max(-hk, bounds[l])) * w;
+    }
+    for (int b = 0; b < sy.Count; ++b)
+    {
+      for (int a = 0; a < sx.Count; ++a)
       {
-        const double wx = (std::min(xr, ix + 1.0) - std::max(xl, static_cast<double>(ix))) / (xr - xl);
-        const double wk = w * wx * wy;
-        if (wk <= 0)
+        const double share = sx.W[a] * sy.W[b];
+        double* column =
+          vol + (static_cast<long long>(sx.First + a) * ny + sy.First + b) * nz + k0;
+        for (int l = 0; l < nl; ++l)
         {
-          continue;
-        }
-        double* column = vol + (static_cast<long long>(iy) * nx + ix);
-        int iz = std::min(static_cast<int>((za - zmin) / dz), nz - 1);
-        double z = za;
-        while (z < zb && iz < nz)
-        {
-          const double top = std::min(zmin + (iz + 1) * dz, zb);
-          if (top > z) // guards the round-off of the first layer index
-          {
-            column[iz * layer] += (top - z) * wk;
-            z = top;
-          }
-          ++iz;
+          column[l] += seg[l] * share;
         }
       }
     }

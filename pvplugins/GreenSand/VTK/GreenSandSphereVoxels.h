@@ -27,14 +27,16 @@ class SphereColumns
 {
 public:
   explicit SphereColumns(int samplesPerDiameter);
-  // Adds the volume (m^3) of the sphere (centre c, radius R) to vol[ix + nx (iy + ny iz)];
-  // parts outside the grid are dropped.
+  // Adds the volume (m^3) of the sphere (centre c, radius R) to vol[iz + nz (iy + ny ix)]
+  // (z fastest: a column's layers are contiguous in memory); parts outside the grid are
+  // dropped.
   void Deposit(const VoxelGrid& g, const double c[3], double R, double* vol) const;
 
 private:
-  std::vector<double> U, V, H; // unit-sphere column centres and half chords
+  int N = 2;                   // columns per diameter (at most 256)
+  std::vector<int> I, J;       // column indices of the columns inside the unit disk
+  std::vector<double> H;       // their half chords on the unit sphere
   double Weight = 0;           // normalised column area on the unit sphere
-  double Half = 0;             // half the column width on the unit sphere
 };
 
 // Exact volume (m^3) of the sphere (centre height zc, radius R) between heights a < b.

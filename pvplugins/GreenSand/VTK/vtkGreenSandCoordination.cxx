@@ -57,47 +57,116 @@ int vtkGreenSandCoordination::RequestData(
   const double rmax = *std::max_element(r.begin(), r.end());
   const double f = 1.0 + this->Tolerance;
 
+  // Buckets of a static point locator at least one contact reach wide: every contact of a
+  // particle is then in its own or one of the 26 neighbouring buckets (a cell list), so the
+  // search is O(N). Buckets are capped at ~8 per particle for sparse data (wider buckets
+  // stay correct, they only hold more candidates).
+  const double reach = 2.0 * rmax * f;
+  double b[6];
+  input->GetBounds(b);
+  int div[3];
+  double cells = 1;
+  for (int a = 0; a < 3; ++a)
+  {
+    div[a] = std::max(1, static_cast<int>((b[2 * a + 1] - b[2 * a]) / reach));
+    cells *= div[a];
+  }
+  const double cap = 8.0 * static_cast<double>(n) + 1000.0;
+  if (cells > cap)
+  {
+    const double shrink = std::cbrt(cap / cells);
+    for (int a = 0; a < 3; ++a)
+    {
+      div[a] = std::max(1, static_cast<int>(div[a] * shrink));
+    }
+  }
   vtkNew<vtkStaticPointLocator> locator;
   locator->SetDataSet(input);
-  // A few points per bucket keeps the bucket walk short for the ~2r search radius.
-  locator->SetNumberOfPointsPerBucket(2);
+  locator->AutomaticOff();
+  locator->SetDivisions(div);
   locator->BuildLocator();
+  locator->GetDivisions(div);
+  const double* h = locator->GetSpacing();
+  for (int a = 0; a < 3; ++a)
+  {
+    // One bucket along an axis holds everything; more must each be at least a reach wide.
+    if (div[a] > 1 && h[a] < reach)
+    {
+      vtkErrorMacro("Locator buckets narrower than the contact reach along axis " << a);
+      return 0;
+    }
+  }
+
+  // The bucket lists copied once into flat arrays (CSR), so the pair loops touch plain memory.
+  const vtkIdType nb = static_cast<vtkIdType>(div[0]) * div[1] * div[2];
+  std::vector<vtkIdType> start(static_cast<size_t>(nb) + 1, 0), members;
+  members.reserve(static_cast<size_t>(n));
+  {
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType k = 0; k < nb; ++k)
+    {
+      start[k] = static_cast<vtkIdType>(members.size());
+      if (locator->GetNumberOfPointsInBucket(k) > 0)
+      {
+        locator->GetBucketIds(k, ids);
+        for (vtkIdType m = 0; m < ids->GetNumberOfIds(); ++m)
+        {
+          members.push_back(ids->GetId(m));
+        }
+      }
+    }
+    start[nb] = static_cast<vtkIdType>(members.size());
+  }
 
   std::vector<int> count(static_cast<size_t>(n), 0);
   const bool wantNetwork = this->GenerateContactNetwork;
   std::vector<std::vector<vtkIdType>> pairs; // per thread: i, j, i, j...
+  const int nx = div[0], ny = div[1], nz = div[2];
 
 #pragma omp parallel
   {
-    vtkNew<vtkIdList> ids;
     std::vector<vtkIdType> mine;
-#pragma omp for schedule(dynamic, 2048)
-    for (vtkIdType i = 0; i < n; ++i)
+#pragma omp for schedule(dynamic, 256)
+    for (vtkIdType k = 0; k < nb; ++k)
     {
-      const double* xi = &x[3 * i];
-      locator->FindPointsWithinRadius((r[i] + rmax) * f, xi, ids);
-      int c = 0;
-      for (vtkIdType k = 0, m = ids->GetNumberOfIds(); k < m; ++k)
+      if (start[k] == start[k + 1])
       {
-        const vtkIdType j = ids->GetId(k);
-        if (j == i)
+        continue;
+      }
+      const int bi = static_cast<int>(k % nx), bj = static_cast<int>((k / nx) % ny),
+                bk = static_cast<int>(k / (static_cast<vtkIdType>(nx) * ny));
+      for (vtkIdType p = start[k]; p < start[k + 1]; ++p)
+      {
+        const vtkIdType i = members[p];
+        const double* xi = &x[3 * i];
+        int c = 0;
+        for (int dk = std::max(bk - 1, 0); dk <= std::min(bk + 1, nz - 1); ++dk)
         {
-          continue;
-        }
-        const double* xj = &x[3 * j];
-        const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
-        const double reach = (r[i] + r[j]) * f;
-        if (dx * dx + dy * dy + dz * dz < reach * reach)
-        {
-          ++c;
-          if (wantNetwork && j > i)
+          for (int dj = std::max(bj - 1, 0); dj <= std::min(bj + 1, ny - 1); ++dj)
           {
-            mine.push_back(i);
-            mine.push_back(j);
+            const vtkIdType row = (static_cast<vtkIdType>(dk) * ny + dj) * nx;
+            const vtkIdType lo = start[row + std::max(bi - 1, 0)];
+            const vtkIdType hi = start[row + std::min(bi + 1, nx - 1) + 1];
+            for (vtkIdType q = lo; q < hi; ++q) // three buckets in a row are contiguous
+            {
+              const vtkIdType j = members[q];
+              const double* xj = &x[3 * j];
+              const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+              const double sum = (r[i] + r[j]) * f;
+              if (dx * dx + dy * dy + dz * dz < sum * sum && j != i)
+              {
+                ++c;
+                if (wantNetwork && j > i)
+                {
+                  mine.push_back(i);
+                  mine.push_back(j);
+                }
+              }
+            }
           }
         }
+        count[i] = c;
       }
-      count[i] = c;
     }
 #pragma omp critical
     pairs.push_back(std::move(mine));

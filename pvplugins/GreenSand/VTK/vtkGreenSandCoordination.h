@@ -3,8 +3,9 @@
  * @brief Coordination number of a sphere packing (contacts per particle).
  *
  * Two spheres i, j are in contact when |x_i - x_j| < (r_i + r_j) (1 + Tolerance).
- * Neighbours are found with a vtkStaticPointLocator (search radius r_i + r_max), so the cost
- * grows as N log N, not N^2.
+ * Neighbours are found in the buckets of a vtkStaticPointLocator sized to the contact reach
+ * 2 r_max (1 + Tolerance), each particle checking its own and the 26 neighbouring buckets (a
+ * cell list), so the cost grows as N, not N^2.
  *
  * Output port 0: the input particles with point data `coordination` (int) and field data
  * `mean_coordination`, `contacts` (pairs) and, when the class array (default `class`, then

@@ -257,7 +257,11 @@ int vtkGreenSandVoidFraction::RequestData(
     }
     const long long nv = g.Size();
     std::vector<double> vol(static_cast<size_t>(nv), 0.0);
-    greensand::SphereColumns columns(this->SamplesPerDiameter);
+    // Columns no wider than a voxel, so a column strip meets at most two voxels.
+    const double rmax = n > 0 ? *std::max_element(r.begin(), r.end()) : 0.0;
+    const int samples = std::min(256, std::max(this->SamplesPerDiameter,
+      static_cast<int>(std::ceil(2.0 * rmax / h))));
+    greensand::SphereColumns columns(samples);
 #pragma omp parallel
     {
       // One private grid per thread: spheres next to each other write the same voxels.
@@ -283,10 +287,20 @@ int vtkGreenSandVoidFraction::RequestData(
     vf->SetName("void_fraction");
     vf->SetNumberOfTuples(nv);
     const double cell = h * h * h;
-    for (long long k = 0; k < nv; ++k)
+    const int nx = g.Dims[0], ny = g.Dims[1], nz = g.Dims[2];
+    for (int ix = 0; ix < nx; ++ix)
     {
-      sf->SetValue(k, vol[k] / cell);
-      vf->SetValue(k, 1.0 - vol[k] / cell);
+      for (int iy = 0; iy < ny; ++iy)
+      {
+        const double* column = &vol[(static_cast<size_t>(ix) * ny + iy) * nz];
+        for (int iz = 0; iz < nz; ++iz)
+        {
+          // Deposit's z-fastest order to VTK's x-fastest cell order.
+          const vtkIdType k = ix + static_cast<vtkIdType>(nx) * (iy + static_cast<vtkIdType>(ny) * iz);
+          sf->SetValue(k, column[iz] / cell);
+          vf->SetValue(k, 1.0 - column[iz] / cell);
+        }
+      }
     }
     voxels->GetCellData()->AddArray(sf);
     voxels->GetCellData()->AddArray(vf);
