@@ -16,6 +16,7 @@
 #include "contact_table.hpp"
 #include "contact_tangential.hpp"
 #include "effects.hpp"
+#include "inline.hpp"
 
 namespace gsdem {
 
@@ -43,7 +44,7 @@ struct ContactResult {
 // Returns false (and leaves `out` untouched) when the bodies do not interact. `history` points at the
 // contact's 3-vector tangential spring (only read with kFriction; it is reset when the contact opens).
 template <unsigned Effects>
-inline bool evaluate_contact(const PairParams& p, const ContactGeometry& g, const BodyMotion& bi,
+GSDEM_INLINE bool evaluate_contact(const PairParams& p, const ContactGeometry& g, const BodyMotion& bi,
                              const BodyMotion& bj, double dt_s, double* history, ContactResult& out) {
   if (g.delta <= 0) {
     if constexpr (Effects & kFriction) history[0] = history[1] = history[2] = 0;

@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "inline.hpp"
+
 namespace gsdem {
 
 struct TangentialParams {
@@ -16,19 +18,19 @@ struct TangentialParams {
 // The history is first turned into the current tangent plane (keeping its length), so a rolling
 // contact does not build a normal component. At the slider limit the spring is reset to the length
 // that gives exactly mu F_n, so unloading starts from the slip force (no stored over-stretch).
-inline Eigen::Vector3d tangential_force(const TangentialParams& p, const Eigen::Vector3d& n,
+GSDEM_INLINE Eigen::Vector3d tangential_force(const TangentialParams& p, const Eigen::Vector3d& n,
                                         const Eigen::Vector3d& v_t, double normal_force, double dt,
                                         Eigen::Vector3d& xi) {
-  const double len0 = xi.norm();
+  const double len0_sq = xi.squaredNorm();
   xi -= xi.dot(n) * n;
-  const double len1 = xi.norm();
-  if (len1 > 0) xi *= len0 / len1;
+  const double len1_sq = xi.squaredNorm();
+  if (len1_sq > 0) xi *= std::sqrt(len0_sq / len1_sq);
   xi += v_t * dt;
   Eigen::Vector3d f = -p.stiffness * xi - p.damping * v_t;
   const double f_max = p.friction * normal_force;
-  const double f_len = f.norm();
-  if (f_len > f_max) {
-    f *= f_max / f_len;
+  const double f_sq = f.squaredNorm();
+  if (f_sq > f_max * f_max) {
+    f *= f_max / std::sqrt(f_sq);
     xi = -(f + p.damping * v_t) / p.stiffness;
   }
   return f;

@@ -59,6 +59,8 @@ void compute_forces(ForceContext& ctx) {
     std::fill(M, M + n3, 0.0);
     ContactResult r;
 
+    // Static contiguous shares: the particles are sorted in space (spatial_sort.hpp), so each
+    // thread works on a slab, the same slab the integrator gives it.
 #pragma omp for schedule(static) reduction(+ : plate_N, side_N, bottom_N)
     for (int i = 0; i < n; ++i) {
       const Vec3 xi = P.x(i);
@@ -97,7 +99,7 @@ void compute_forces(ForceContext& ctx) {
       // Walls: the class's wall row of the table, body j is the wall. The loads are what the particle
       // pushes on each wall: the reaction to the force it receives.
       const PairParams& pw = T.wall[ci];
-      double* wh = (Effects & kFriction) ? &ctx.wall_history[9 * static_cast<std::size_t>(i)] : nullptr;
+      double* wh = (Effects & kFriction) ? &ctx.wall_history[3 * kWallCount * static_cast<std::size_t>(i)] : nullptr;
       auto wall = [&](const ContactGeometry& g, const BodyMotion& wm, int w) -> bool {
         if (!evaluate_contact<Effects>(pw, g, bi, wm, dt, wh ? wh + 3 * w : nullptr, r)) return false;
         fi += r.force_i;

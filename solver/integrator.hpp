@@ -26,6 +26,7 @@ class Integrator {
  private:
   void kick(Particles& p, double dt_s) const;   // v += a dt, w += T/I dt
   static void drift(Particles& p, double dt_s);  // x += v dt
+  void kick_drift(Particles& p, double dt_s) const;  // both, in one pass
   Scheme scheme_;
   Eigen::Vector3d g_;
 };

@@ -10,10 +10,13 @@ NeighbourList::NeighbourList(double skin_m, double extra_range_m, int history_do
     : skin_m_(skin_m), extra_range_m_(extra_range_m), history_doubles_(history_doubles) {}
 
 bool NeighbourList::update(const Particles& p) {
-  if (ref_pos_.size() != p.pos.size()) {
-    build(p);
-    return true;
-  }
+  if (!needs_rebuild(p)) return false;
+  build(p);
+  return true;
+}
+
+bool NeighbourList::needs_rebuild(const Particles& p) const {
+  if (ref_pos_.size() != p.pos.size()) return true;
   const double limit2 = 0.25 * skin_m_ * skin_m_;
   const std::size_t n3 = p.pos.size();
   bool moved = false;
@@ -21,8 +24,43 @@ bool NeighbourList::update(const Particles& p) {
     const double dx = p.pos[k] - ref_pos_[k], dy = p.pos[k + 1] - ref_pos_[k + 1], dz = p.pos[k + 2] - ref_pos_[k + 2];
     moved = dx * dx + dy * dy + dz * dz > limit2;
   }
-  if (moved) build(p);
   return moved;
+}
+
+void NeighbourList::renumber(const std::vector<int>& new_of_old) {
+  const int n = static_cast<int>(start_.size()) - 1;
+  if (n <= 0) return;
+  struct Entry {
+    int a, b, k;
+    bool flipped;
+  };
+  std::vector<Entry> e;
+  e.reserve(partner_.size());
+  for (int i = 0; i < n; ++i)
+    for (int k = start_[i]; k < start_[i + 1]; ++k) {
+      const int a = new_of_old[i], b = new_of_old[partner_[k]];
+      e.push_back(a < b ? Entry{a, b, k, false} : Entry{b, a, k, true});
+    }
+  std::sort(e.begin(), e.end(), [](const Entry& x, const Entry& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+  new_start_.assign(n + 1, 0);
+  new_partner_.resize(e.size());
+  new_history_.resize(e.size() * history_doubles_);
+  for (std::size_t q = 0; q < e.size(); ++q) {
+    ++new_start_[e[q].a + 1];
+    new_partner_[q] = e[q].b;
+    // The history is i's displacement relative to j: swapping the roles flips its sign.
+    const double sign = e[q].flipped ? -1.0 : 1.0;
+    for (int h = 0; h < history_doubles_; ++h)
+      new_history_[q * history_doubles_ + h] = sign * history_[static_cast<std::size_t>(e[q].k) * history_doubles_ + h];
+  }
+  std::partial_sum(new_start_.begin(), new_start_.end(), new_start_.begin());
+  start_.swap(new_start_);
+  partner_.swap(new_partner_);
+  history_.swap(new_history_);
+  std::vector<double> ref(ref_pos_.size());
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) ref[3 * new_of_old[i] + c] = ref_pos_[3 * i + c];
+  ref_pos_.swap(ref);
 }
 
 void NeighbourList::build(const Particles& p) {

@@ -16,9 +16,14 @@ class NeighbourList {
   // history_doubles: per-pair history size (3 with friction, 0 without).
   NeighbourList(double skin_m, double extra_range_m, int history_doubles);
 
-  // Rebuilds if any particle moved more than skin / 2 since the last build; returns true if it did.
+  // True once some particle has moved more than skin / 2 since the last build.
+  bool needs_rebuild(const Particles& p) const;
+  // Rebuilds if needed; returns true if it did.
   bool update(const Particles& p);
   void build(const Particles& p);
+  // The particles were re-ordered (new index = new_of_old[old index]): renumber the list and its
+  // history, so the next build() still finds each contact's history.
+  void renumber(const std::vector<int>& new_of_old);
 
   std::size_t size() const { return partner_.size(); }
   int begin(std::size_t i) const { return start_[i]; }

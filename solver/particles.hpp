@@ -41,6 +41,25 @@ struct Particles {
     layer.push_back(-1);
   }
 
+  // Re-orders every array: new index k holds the particle that was at old_of_new[k].
+  void permute(const std::vector<int>& old_of_new) {
+    permute_each(old_of_new, 1, id, cls, layer);
+    permute_each(old_of_new, 1, radius, core_radius, mass, inv_mass, inv_inertia);
+    permute_each(old_of_new, 3, pos, vel, omega, force, torque, initial_pos);
+  }
+
+  template <class... Arrays>
+  static void permute_each(const std::vector<int>& old_of_new, int width, Arrays&... arrays) {
+    (permute_array(old_of_new, width, arrays), ...);
+  }
+  template <class T>
+  static void permute_array(const std::vector<int>& old_of_new, int width, std::vector<T>& a) {
+    std::vector<T> out(a.size());
+    for (std::size_t k = 0; k < old_of_new.size(); ++k)
+      for (int c = 0; c < width; ++c) out[width * k + c] = a[width * static_cast<std::size_t>(old_of_new[k]) + c];
+    a.swap(out);
+  }
+
   Eigen::Map<Eigen::Vector3d> x(std::size_t i) { return Eigen::Map<Eigen::Vector3d>(&pos[3 * i]); }
   Eigen::Map<const Eigen::Vector3d> x(std::size_t i) const { return Eigen::Map<const Eigen::Vector3d>(&pos[3 * i]); }
   Eigen::Map<Eigen::Vector3d> v(std::size_t i) { return Eigen::Map<Eigen::Vector3d>(&vel[3 * i]); }

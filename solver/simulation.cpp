@@ -7,6 +7,7 @@
 #include "diagnostics.hpp"
 #include "effects.hpp"
 #include "insertion.hpp"
+#include "spatial_sort.hpp"
 
 namespace gsdem {
 
@@ -34,16 +35,22 @@ double pair_range(const ContactTable& t) {
 }
 }  // namespace
 
-Simulation::Simulation(const Scene& scene)
+Simulation::Simulation(const Scene& scene) : Simulation(scene, [&] {
+  Particles p;
+  insert_random(p, scene.classes, scene.material.density_kg_per_m3, scene.flask, scene.insertion_height_m, scene.seed);
+  return p;
+}()) {}
+
+Simulation::Simulation(const Scene& scene, Particles particles)
     : scene_(scene),
+      particles_(std::move(particles)),
       table_(build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects)),
       dt_(resolve_time_step(scene, table_)),
       neighbours_(scene.skin_m, pair_range(table_), (scene.effects & kFriction) ? 3 : 0),
       kernel_(select_force_kernel(scene.effects)),
       integrator_(scene.scheme, Eigen::Vector3d(0, 0, (scene.effects & kGravity) ? -scene.gravity_m_per_s2 : 0.0)) {
-  insert_random(particles_, scene.classes, scene.material.density_kg_per_m3, scene.flask,
-                scene.insertion_height_m, scene.seed);
-  if (scene.effects & kFriction) wall_history_.assign(9 * particles_.size(), 0.0);
+  if (scene.effects & kFriction) wall_history_.assign(3 * kWallCount * particles_.size(), 0.0);
+  sort_in_space();
   neighbours_.build(particles_);
   // Forces at t = 0, which velocity Verlet's first half kick uses.
   ForceContext ctx{particles_, neighbours_, table_, scene_.flask, plate_, scene_.material, wall_history_, dt_.dt_s, {}};
@@ -55,13 +62,27 @@ void Simulation::step() {
   const double dt = dt_.dt_s;
   integrator_.before_forces(particles_, dt);
   if (plate_.present) plate_.z_m += plate_.vz_m_per_s * dt;
-  neighbours_.update(particles_);
+  if (neighbours_.needs_rebuild(particles_)) {
+    sort_in_space();
+    neighbours_.build(particles_);
+  }
   ForceContext ctx{particles_, neighbours_, table_, scene_.flask, plate_, scene_.material, wall_history_, dt, {}};
   kernel_(ctx);
   loads_ = ctx.loads;
   integrator_.after_forces(particles_, dt);
   time_s_ += dt;
   ++steps_;
+}
+
+void Simulation::sort_in_space() {
+  double r_max = 0;
+  for (double r : particles_.radius) r_max = std::max(r_max, r);
+  const std::vector<int> old_of_new = spatial_order(particles_, 2 * r_max + scene_.skin_m);
+  std::vector<int> new_of_old(old_of_new.size());
+  for (std::size_t k = 0; k < old_of_new.size(); ++k) new_of_old[old_of_new[k]] = static_cast<int>(k);
+  particles_.permute(old_of_new);
+  if (!wall_history_.empty()) Particles::permute_array(old_of_new, 3 * kWallCount, wall_history_);
+  neighbours_.renumber(new_of_old);
 }
 
 const std::vector<int>& Simulation::coordination() const {

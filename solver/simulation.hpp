@@ -56,7 +56,10 @@ TimeStepInfo resolve_time_step(const Scene& s, const ContactTable& t);
 
 class Simulation {
  public:
+  // Inserts the scene's elements at random (insertion.hpp).
   explicit Simulation(const Scene& scene);
+  // Starts from the given particles instead (tests, restarts).
+  Simulation(const Scene& scene, Particles particles);
 
   void run(RunObserver& observer);
   void step();  // one time step at the current plate motion
@@ -80,6 +83,7 @@ class Simulation {
   Sample sample(PhaseType phase) const;
 
  private:
+  void sort_in_space();  // re-order the particles by cell, before each neighbour list build
   void run_phase(const Phase& ph, RunObserver& obs, double& next_sample, double& next_snapshot);
 
   Scene scene_;

@@ -38,7 +38,7 @@ inline ContactGeometry plate_contact(const Eigen::Vector3d& x, double radius, co
 }
 
 inline ContactGeometry cylinder_contact(const Eigen::Vector3d& x, double radius, const Flask& flask) {
-  const double rho = std::hypot(x.x(), x.y());
+  const double rho = std::sqrt(x.x() * x.x() + x.y() * x.y());  // not hypot: a libm call
   // At the axis any direction is as good; the overlap there is negative unless R > flask radius.
   const Eigen::Vector3d n = rho > 0 ? Eigen::Vector3d(-x.x() / rho, -x.y() / rho, 0) : Eigen::Vector3d(-1, 0, 0);
   return {n, radius - (flask.radius_m - rho), radius, 0};

@@ -1,0 +1,33 @@
+// Helpers shared by the tests: scenes from YAML text, and hand-placed particles.
+#pragma once
+#include <string>
+
+#include "contact_table.hpp"
+#include "particles.hpp"
+#include "scene.hpp"
+
+namespace gsdem::test {
+
+// A scene from YAML text (missing keys take their defaults).
+inline Scene scene_from(const std::string& yaml) { return parse_scene(YAML::Load(yaml), "test scene"); }
+
+// A particle of element class `c` of the scene at x, with velocity v.
+inline void place(Particles& p, const Scene& s, int c, const Eigen::Vector3d& x,
+                  const Eigen::Vector3d& v = Eigen::Vector3d::Zero()) {
+  const ElementClass& ec = s.classes.at(c);
+  p.add(static_cast<std::int64_t>(p.size()), c, ec.diameter_m / 2, ec.core_diameter_m / 2,
+        element_mass_kg(ec, s.material.density_kg_per_m3), x);
+  p.v(p.size() - 1) = v;
+}
+
+// A minimal scene: #650 Table 2 classes, the listed effects, no gravity unless listed. `extra` adds
+// top-level keys; it may replace the default material block.
+inline std::string base_scene(const std::string& effects, const std::string& extra = "") {
+  const bool own_material = extra.find("material:") != std::string::npos;
+  return "sand: {preset: \"650\", elements: 942}\n" +
+         std::string(own_material ? "" : "material: {restitution: 0.5, friction: 0.5, cohesion_strength_N_per_m: 160}\n") +
+         "effects: [" + effects + "]\n"
+         "phases: [{type: fill, max_time_s: 0.01}]\n" + extra;
+}
+
+}  // namespace gsdem::test
