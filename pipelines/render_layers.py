@@ -4,7 +4,10 @@ the layer it was in at the reference, as the paper's Fig. 8.
 
     xvfb-run -a pvpython pipelines/render_layers.py RUN/run.json docs/images/layers.png \
         [--plugin build/lib/paraview-5.11/plugins/GreenSand/GreenSand.so] \
-        [--reference-index 0] [--time-index -1] [--layers 5] [--size 1200 900]
+        [--reference-index N] [--time-index -1] [--layers 5] [--size 1200 900]
+
+The reference step defaults to the first output after the fill phase of history.csv (the
+paper's layers are those of the filled flask), or the first step of a dump.
 
 Without --plugin, the GreenSand proxies must already be loaded (PV_PLUGIN_PATH and
 LoadDistributedPlugin) or the plugin is looked for in the build tree next to this script.
@@ -62,10 +65,31 @@ def spheres(source, view, lut):
     return d
 
 
-def render(path, out, reference_index=0, time_index=-1, layers=5, size=(1200, 900)):
+def end_of_fill_index(src, times):
+    """Index of the first output at or after the end of the fill phase (history.csv), as the
+    paper's layers are defined; 0 when the run has no history or no fill phase."""
+    from paraview import servermanager as sm
+    hist = sm.Fetch(src, idx=1)
+    phase, time = hist.GetColumnByName("phase"), hist.GetColumnByName("time_s")
+    if phase is None or time is None:
+        return 0
+    fill_end = None
+    for k in range(hist.GetNumberOfRows()):
+        if phase.GetValue(k) == "fill":
+            fill_end = time.GetValue(k)
+    if fill_end is None:
+        return 0
+    return next((i for i, t in enumerate(times) if t >= fill_end - 1e-12), len(times) - 1)
+
+
+def render(path, out, reference_index=None, time_index=-1, layers=5, size=(1200, 900)):
+    """Render to `out`; reference_index None = the end of the fill for a gsdem run, else 0."""
     src = OpenDataFile(path)
     src.UpdatePipelineInformation()
     times = list(src.TimestepValues) or [0.0]
+    if reference_index is None:
+        is_run = src.GetXMLName() == "GreenSandRunReader"
+        reference_index = end_of_fill_index(src, times) if is_run else 0
     coloured = LayerColouring(Input=src, NumberOfLayers=layers,
                               ReferenceTimeIndex=reference_index)
     particles = coloured
@@ -124,7 +148,8 @@ def main(argv=None):
     p.add_argument("input", help="run.json of a gsdem run, or a LIGGGHTS/LAMMPS dump")
     p.add_argument("output", help="PNG to write")
     p.add_argument("--plugin", help="path of GreenSand.so")
-    p.add_argument("--reference-index", type=int, default=0)
+    p.add_argument("--reference-index", type=int, default=None,
+                   help="reference output index (default: the end of the fill, or 0)")
     p.add_argument("--time-index", type=int, default=-1)
     p.add_argument("--layers", type=int, default=5)
     p.add_argument("--size", type=int, nargs=2, default=(1200, 900))

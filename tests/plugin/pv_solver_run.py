@@ -59,7 +59,10 @@ pc.check(same >= 0.99 * cn.GetNumberOfPoints(),
 vf = sm.Fetch(ForceTime(Input=VoidFraction(Input=run), ForcedTime=times[-1],
                         IgnorePipelineTime=1), idx=0)
 phi = vf.GetColumnByName("void_fraction").GetValue(0)
-pc.check(0.0 < phi < 1.0, "void fraction of the last step %.4f" % phi)
+vcol = hist.GetColumnByName("void_fraction")
+solver_phi = vcol.GetValue(hist.GetNumberOfRows() - 1)
+pc.check(abs(phi - solver_phi) < 0.01,
+         "void fraction of the last step %.4f, solver's history %.4f" % (phi, solver_phi))
 lay = sm.Fetch(ForceTime(Input=LayerColouring(Input=run), ForcedTime=times[-1],
                          IgnorePipelineTime=1)).GetBlock(0)
 pc.check(lay.GetPointData().GetArray("layer").GetRange()[1] == 4, "five layers")
