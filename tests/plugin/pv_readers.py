@@ -74,6 +74,14 @@ expected = 1 - solid / (math.pi * 0.025 ** 2 * height)
 pc.check(abs(g.GetColumnByName("void_fraction").GetValue(0) - expected) < 1e-12,
          "run void fraction = 1 - V_solid / (pi R^2 h) = %.4f" % expected)
 
+# Over time: Plot Data Over Time on the one-row table (Rows) gives one row per output.
+over = sm.Fetch(PlotDataOverTime(Input=vf, OnlyReportSelectionStatistics=0,
+                                 FieldAssociation="Rows")).GetBlock(0)
+pc.check(over.GetNumberOfRows() == 4, "void fraction over time: one row per output")
+phis = [over.GetColumnByName("void_fraction").GetValue(k) for k in range(4)]
+pc.check(all(b < a for a, b in zip(phis, phis[1:])), "void fraction falls in the squeeze %s"
+         % ["%.3f" % p for p in phis])
+
 # Layers on the multiblock: the particles coloured, the walls passed through.
 lay = sm.Fetch(ForceTime(Input=LayerColouring(Input=run), ForcedTime=0.15, IgnorePipelineTime=1))
 pc.check(lay.GetBlock(0).GetPointData().GetArray("layer") is not None, "layers on the run")

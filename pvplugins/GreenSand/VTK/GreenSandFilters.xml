@@ -69,7 +69,8 @@
         Output 0 is a one-row table (time_s, void_fraction, solid_fraction, solid_volume_m3,
         region_volume_m3, region_height_m, region_radius_m, particles_in_region): the solid
         volume is that of the spheres whose centre is inside the region, as the solver
-        counts it. Use Plot Data Over Time on it for the curve over a run.
+        counts it. For the curve over a run, apply Plot Data Over Time to it with
+        Field Association = Rows.
         Output 1 is an image (voxels) with cell data `solid_fraction` and `void_fraction`:
         each sphere is split between voxels by exact z chords over a fine grid of x-y columns,
         normalised so that each sphere deposits exactly its volume (error only at voxel faces,
