@@ -91,4 +91,15 @@ for t in times:
 counts = [list(by_time[0].values()).count(k) for k in range(5)]
 pc.check(counts == [300] * 5, "five equal-count layers at the reference: %s" % counts)
 pc.check(all(b == by_time[0] for b in by_time[1:]), "layer of every id stable over time")
+
+
+# --- The categorical colour-map preset shipped with the plugin ---------------------------
+preset = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "pvplugins",
+                      "GreenSand", "GreenSandLayers.json")
+ImportPresets(preset)
+lut = GetColorTransferFunction("layer")
+lut.ApplyPreset("GreenSand Layers", True)
+pc.check(len(lut.IndexedColors) == 15 and abs(lut.IndexedColors[12] - 215 / 255.0) < 1e-6,
+         "GreenSand Layers preset: five categorical colours")
+pc.check(lut.InterpretValuesAsCategories == 1, "preset is categorical")
 print("all filter checks passed")
