@@ -201,7 +201,7 @@ int main(int argc, char** argv)
 
     vtkNew<vtkGreenSandVoidFraction> vox;
     vox->SetInputData(pd);
-    vox->SetDivisions(64);
+    vox->SetDivisions(64, 64, 64);
     vox->SetComputeProfile(false);
     auto tv = Time([&] { vox->Modified(); vox->Update(); }, reps);
     int dims[3];

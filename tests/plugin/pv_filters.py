@@ -23,14 +23,14 @@ def column(table, name, row=0):
 n, r = 10, 0.5e-3
 pc.write_vtp(pc.polydata(pc.simple_cubic(n, r), [r] * n ** 3), os.path.join(work, "sc.vtp"))
 sc = XMLPolyDataReader(FileName=[os.path.join(work, "sc.vtp")])
-vf = VoidFraction(Input=sc, VoxelSize=2 * r, NumberOfSlices=n)
+vf = VoidFraction(Input=sc, Divisions=[n, n, n], NumberOfSlices=n)
 glob = sm.Fetch(vf, idx=0)
 pc.check(abs(column(glob, "void_fraction") - (1 - math.pi / 6)) < 1e-12,
          "simple cubic void fraction = 1 - pi/6 (%.12f)" % column(glob, "void_fraction"))
 vox = sm.Fetch(vf, idx=1)
 sf = vox.GetCellData().GetArray("solid_fraction")
-h = vox.GetSpacing()[0]
-total = sum(sf.GetValue(k) for k in range(sf.GetNumberOfTuples())) * h ** 3
+h = vox.GetSpacing()
+total = sum(sf.GetValue(k) for k in range(sf.GetNumberOfTuples())) * h[0] * h[1] * h[2]
 spheres = n ** 3 * 4.0 / 3.0 * math.pi * r ** 3
 pc.check(vox.GetNumberOfCells() == n ** 3, "one voxel per lattice cell")
 pc.check(abs(total - spheres) / spheres < 0.005, "voxel total = sphere volume within 0.5%")
@@ -42,13 +42,12 @@ pc.check(prof.GetNumberOfRows() == n and all(
     "height profile at pi/6 in every slice")
 
 # A coarser, unaligned voxel grid: the total is still the sphere volume.
-vf.VoxelSize = 0.0
-vf.Divisions = 13
+vf.Divisions = [13, 11, 17]
 vox = sm.Fetch(vf, idx=1)
 sf = vox.GetCellData().GetArray("solid_fraction")
-h = vox.GetSpacing()[0]
-total = sum(sf.GetValue(k) for k in range(sf.GetNumberOfTuples())) * h ** 3
-pc.check(abs(total - spheres) / spheres < 0.005, "13^3 voxels: total within 0.5%")
+h = vox.GetSpacing()
+total = sum(sf.GetValue(k) for k in range(sf.GetNumberOfTuples())) * h[0] * h[1] * h[2]
+pc.check(abs(total - spheres) / spheres < 0.005, "13 x 11 x 17 voxels: total within 0.5%")
 
 # --- Coordination: simple cubic 6, face-centred cubic 12 --------------------------------
 cn = CoordinationNumber(Input=sc, Tolerance=1e-6, GenerateContactNetwork=1)

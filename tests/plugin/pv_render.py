@@ -43,4 +43,21 @@ up_red = sum(red_rows) / len(red_rows)
 up_blue = sum(blue_rows) / len(blue_rows)
 pc.check(up_red > up_blue + 0.2 * h, "red on top (row %.0f), blue at the bottom (row %.0f)"
          % (up_red, up_blue))
+# The voxel output renders too (its extent is only known after RequestData).
+from paraview.simple import OpenDataFile, CreateView, Show, Slice, Render, SaveScreenshot, OutputPort
+vf = rl.VoidFraction(Input=OpenDataFile(run), Divisions=[8, 8, 16])
+view = CreateView("RenderView")
+Show(OutputPort(vf, 1), view).SetRepresentationType("Surface")
+cut = Slice(Input=OutputPort(vf, 1))
+cut.SliceType.Normal = [0, 1, 0]
+cut.SliceType.Origin = [0, 0, 0.05]
+Show(cut, view)
+Render(view)
+SaveScreenshot(os.path.join(work, "voxels.png"), view, ImageResolution=[400, 300])
+pc.check(cut.GetDataInformation().GetNumberOfCells() > 0, "slice of the voxel field")
+# Downstream filters see the whole grid at every time (its extent is known up front).
+for t in (0.0, 0.15):
+    cut.UpdatePipeline(t)
+    pc.check(cut.GetDataInformation().GetNumberOfCells() == 2 * 8 * 16,
+             "slice at t = %g: 8 x 16 quads as triangles" % t)
 print("render check passed")

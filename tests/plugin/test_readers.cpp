@@ -27,14 +27,15 @@ namespace
 {
 const std::string dir = GSDEM_PLUGIN_TEST_DIR;
 
-// One snapshot of a LIGGGHTS `dump custom` with its columns in a peer's order.
+// One snapshot of a LIGGGHTS `dump custom` with its columns in a peer's order; with `time`,
+// as LAMMPS writes it with dump_modify units/time yes (UNITS and TIME before TIMESTEP).
 void WriteSnapshot(std::ostream& o, long long step, int n, bool time)
 {
-  o << "ITEM: TIMESTEP\n" << step << "\n";
   if (time)
   {
-    o << "ITEM: TIME\n" << step * 1e-6 << "\n";
+    o << "ITEM: UNITS\nsi\nITEM: TIME\n" << step * 1e-6 << "\n";
   }
+  o << "ITEM: TIMESTEP\n" << step << "\n";
   o << "ITEM: NUMBER OF ATOMS\n" << n << "\n";
   o << "ITEM: BOX BOUNDS ff ff ff\n-0.025 0.025\n-0.025 0.025\n0 0.17\n";
   o << "ITEM: ATOMS id type x y z ix vx vy vz fx fy fz omegax omegay omegaz radius c_p[1] c_p[2] c_p[3] mass\n";
@@ -95,7 +96,7 @@ TEST_CASE("dump reader: one file, three snapshots, columns by name", "[plugin][r
   CHECK(pd->GetNumberOfVerts() == 10);
 }
 
-TEST_CASE("dump reader: numbered series with ITEM: TIME", "[plugin][readers]")
+TEST_CASE("dump reader: numbered series, LAMMPS ITEM: TIME before TIMESTEP", "[plugin][readers]")
 {
   mkdir((dir + "/series").c_str(), 0755);
   for (long long step : { 2000LL, 0LL, 500LL })
@@ -104,6 +105,7 @@ TEST_CASE("dump reader: numbered series with ITEM: TIME", "[plugin][readers]")
     WriteSnapshot(o, step, 4, true);
   }
   vtkNew<vtkLIGGGHTSDumpReader> r;
+  REQUIRE(r->CanReadFile((dir + "/series/dump.500.liggghts").c_str()) == 1);
   r->SetFileName((dir + "/series/dump.500.liggghts").c_str());
   r->UpdateInformation();
   REQUIRE(r->GetNumberOfSnapshots() == 3);
@@ -116,6 +118,25 @@ TEST_CASE("dump reader: numbered series with ITEM: TIME", "[plugin][readers]")
   r->SetReadSeries(false);
   r->UpdateInformation();
   CHECK(r->GetNumberOfSnapshots() == 1);
+}
+
+TEST_CASE("dump reader: LAMMPS times in one file belong to the right snapshot", "[plugin][readers]")
+{
+  const std::string file = dir + "/timed.dump";
+  {
+    std::ofstream o(file);
+    WriteSnapshot(o, 100, 2, true);
+    WriteSnapshot(o, 300, 2, true);
+  }
+  vtkNew<vtkLIGGGHTSDumpReader> r;
+  r->SetFileName(file.c_str());
+  r->SetReadSeries(false);
+  r->UpdateInformation();
+  REQUIRE(r->GetNumberOfSnapshots() == 2);
+  const double* t = r->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  CHECK(t[0] == Approx(100e-6));
+  CHECK(t[1] == Approx(300e-6));
+  CHECK(ReadAt(r, 300e-6)->GetFieldData()->GetArray("timestep")->GetComponent(0, 0) == 300);
 }
 
 TEST_CASE("run reader: particles, walls and history of a run directory", "[plugin][readers]")

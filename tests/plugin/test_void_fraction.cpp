@@ -9,7 +9,9 @@
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
+#include <vtkInformation.h>
 #include <vtkNew.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkTable.h>
 
 #include <catch2/catch.hpp>
@@ -51,7 +53,7 @@ TEST_CASE("simple cubic lattice has solid fraction pi/6", "[plugin][voidfraction
   auto sc = packings::SimpleCubic(n, r);
   vtkNew<vtkGreenSandVoidFraction> f;
   f->SetInputData(sc);
-  f->SetVoxelSize(2 * r); // one voxel per lattice cell
+  f->SetDivisions(n, n, n); // one voxel per lattice cell of the box around the spheres
   f->SetNumberOfSlices(n);
   f->Update();
   // Global: the box around the spheres is exactly the lattice.
@@ -137,7 +139,7 @@ TEST_CASE("voxel total equals the sphere volume in the grid within 0.5%", "[plug
   f->SetRegionMode(vtkGreenSandVoidFraction::BOX);
   const double b[6] = { 0, 0.02, 0, 0.02, 0, 0.02 };
   f->SetBounds(b);
-  f->SetDivisions(37); // voxels not aligned with anything
+  f->SetDivisions(37, 29, 41); // voxels not aligned with anything, not cubic
   f->Update();
   auto* img = vtkImageData::SafeDownCast(f->GetOutputDataObject(1));
   const double vox = VoxelTotal(img);
@@ -145,6 +147,27 @@ TEST_CASE("voxel total equals the sphere volume in the grid within 0.5%", "[plug
   CHECK(std::fabs(vox - total) / total < 1e-9); // in fact exact by construction
   auto* g = vtkTable::SafeDownCast(f->GetOutputDataObject(0));
   CHECK(Value(g, "solid_volume_m3") == Approx(total).epsilon(1e-12));
+}
+
+TEST_CASE("voxel size: cubic voxels over a given cylinder, extent known before the data",
+  "[plugin][voidfraction]")
+{
+  auto sc = packings::SimpleCubic(4, 1e-3);
+  vtkNew<vtkGreenSandVoidFraction> f;
+  f->SetInputData(sc);
+  f->SetRegionMode(vtkGreenSandVoidFraction::CYLINDER);
+  f->SetCylinderRadius(0.01);
+  f->SetCylinderHeight(0.0175);
+  f->SetVoxelSize(0.002);
+  f->UpdateInformation();
+  const int* whole = f->GetOutputInformation(1)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+  CHECK(whole[1] == 10);
+  CHECK(whole[5] == 9); // ceil(17.5 / 2)
+  f->Update();
+  auto* img = vtkImageData::SafeDownCast(f->GetOutputDataObject(1));
+  CHECK(img->GetSpacing()[2] == 0.002);
+  CHECK(img->GetOrigin()[0] == -0.01);
+  CHECK(img->GetNumberOfCells() == 10 * 10 * 9);
 }
 
 TEST_CASE("auto region: flask radius and plate from field data", "[plugin][voidfraction]")

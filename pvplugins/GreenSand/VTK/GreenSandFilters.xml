@@ -71,7 +71,7 @@
         volume is that of the spheres whose centre is inside the region, as the solver
         counts it. For the curve over a run, apply Plot Data Over Time to it with
         Field Association = Rows.
-        Output 1 is an image (voxels) with cell data `solid_fraction` and `void_fraction`:
+        Output 1 is an image (voxels, Divisions or Voxel Size) with cell data `solid_fraction` and `void_fraction`:
         each sphere is split between voxels by exact z chords over a fine grid of x-y columns,
         normalised so that each sphere deposits exactly its volume (error only at voxel faces,
         under 1% of a sphere's volume at the default 16 samples per diameter).
@@ -161,13 +161,15 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="VoxelSize" command="SetVoxelSize" number_of_elements="1"
                             default_values="0">
-        <Documentation>Edge of the cubic voxels (m); 0 means the region's longest side divided
-          by Divisions.</Documentation>
+        <Documentation>Edge of cubic voxels (m), for a region given by the properties (Region
+          Mode Cylinder with a height, or Box with bounds): ParaView needs the voxel counts
+          before the data are read. 0, or a region found in the data: Divisions.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="Divisions" command="SetDivisions" number_of_elements="1"
-                         default_values="32">
-        <IntRangeDomain name="range" min="1" max="1024" />
-        <Documentation>Voxels along the region's longest side when Voxel Size is 0.</Documentation>
+      <IntVectorProperty name="Divisions" command="SetDivisions" number_of_elements="3"
+                         default_values="32 32 32">
+        <IntRangeDomain name="range" min="1 1 1" max="1024 1024 1024" />
+        <Documentation>Voxels along x, y and z over the region's bounding box when Voxel Size
+          does not apply (the voxel edges are then the region's sides divided by these).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SamplesPerDiameter" command="SetSamplesPerDiameter"
                          number_of_elements="1" default_values="16" panel_visibility="advanced">

@@ -96,13 +96,44 @@ int vtkGreenSandVoidFraction::FillOutputPortInformation(int port, vtkInformation
   return 1;
 }
 
+void vtkGreenSandVoidFraction::VoxelCounts(int dims[3], bool& fromSize) const
+{
+  double len[3] = { 0, 0, 0 };
+  fromSize = false;
+  if (this->VoxelSize > 0 && this->RegionMode == CYLINDER && this->CylinderHeight > 0)
+  {
+    len[0] = len[1] = 2 * this->CylinderRadius;
+    len[2] = this->CylinderHeight;
+    fromSize = len[0] > 0;
+  }
+  else if (this->VoxelSize > 0 && this->RegionMode == BOX && this->Bounds[1] > this->Bounds[0] &&
+    this->Bounds[3] > this->Bounds[2] && this->Bounds[5] > this->Bounds[4])
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      len[a] = this->Bounds[2 * a + 1] - this->Bounds[2 * a];
+    }
+    fromSize = true;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    // Enough voxels of the requested size to cover the region (round-off tolerant).
+    dims[a] = fromSize ? std::max(1, static_cast<int>(std::ceil(len[a] / this->VoxelSize - 1e-9)))
+                       : std::max(1, this->Divisions[a]);
+  }
+}
+
 int vtkGreenSandVoidFraction::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  // The voxel grid depends on the data (region, bounds), unknown before RequestData: leave
-  // the image's extent open so the pipeline does not crop what RequestData produces.
-  vtkInformation* imageInfo = outputVector->GetInformationObject(1);
-  imageInfo->Remove(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+  // Downstream filters size their requests on the image's whole extent, before any data
+  // exist: the voxel counts must follow from the properties (the geometry may come later).
+  int dims[3];
+  bool fromSize = false;
+  this->VoxelCounts(dims, fromSize);
+  const int extent[6] = { 0, dims[0], 0, dims[1], 0, dims[2] };
+  outputVector->GetInformationObject(1)->Set(
+    vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   return 1;
 }
 
@@ -241,26 +272,26 @@ int vtkGreenSandVoidFraction::RequestData(
   if (this->ComputeVoxels)
   {
     greensand::VoxelGrid g;
-    double longest = 0;
-    for (int a = 0; a < 3; ++a)
+    bool fromSize = false;
+    this->VoxelCounts(g.Dims, fromSize);
+    if (this->VoxelSize > 0 && !fromSize)
     {
-      longest = std::max(longest, region.B[2 * a + 1] - region.B[2 * a]);
+      vtkWarningMacro("VoxelSize needs a Cylinder region with a height or a Box with bounds "
+                      "(the voxel counts must be known before the data); using Divisions.");
     }
-    const double h = this->VoxelSize > 0 ? this->VoxelSize : longest / this->Divisions;
+    double hmin = std::numeric_limits<double>::max();
     for (int a = 0; a < 3; ++a)
     {
-      const double len = region.B[2 * a + 1] - region.B[2 * a];
       g.Origin[a] = region.B[2 * a];
-      g.Spacing[a] = h;
-      // Enough voxels of the requested size to cover the region (round-off tolerant).
-      g.Dims[a] = std::max(1, static_cast<int>(std::ceil(len / h - 1e-9)));
+      g.Spacing[a] = fromSize ? this->VoxelSize : (region.B[2 * a + 1] - region.B[2 * a]) / g.Dims[a];
+      hmin = std::min(hmin, g.Spacing[a]);
     }
     const long long nv = g.Size();
     std::vector<double> vol(static_cast<size_t>(nv), 0.0);
     // Columns no wider than a voxel, so a column strip meets at most two voxels.
     const double rmax = n > 0 ? *std::max_element(r.begin(), r.end()) : 0.0;
     const int samples = std::min(256, std::max(this->SamplesPerDiameter,
-      static_cast<int>(std::ceil(2.0 * rmax / h))));
+      static_cast<int>(std::ceil(2.0 * rmax / hmin))));
     greensand::SphereColumns columns(samples);
 #pragma omp parallel
     {
@@ -286,7 +317,7 @@ int vtkGreenSandVoidFraction::RequestData(
     vtkNew<vtkDoubleArray> vf;
     vf->SetName("void_fraction");
     vf->SetNumberOfTuples(nv);
-    const double cell = h * h * h;
+    const double cell = g.Spacing[0] * g.Spacing[1] * g.Spacing[2];
     const int nx = g.Dims[0], ny = g.Dims[1], nz = g.Dims[2];
     for (int ix = 0; ix < nx; ++ix)
     {
@@ -360,7 +391,8 @@ void vtkGreenSandVoidFraction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CylinderBottom: " << this->CylinderBottom << "\n";
   os << indent << "CylinderHeight: " << this->CylinderHeight << "\n";
   os << indent << "VoxelSize: " << this->VoxelSize << "\n";
-  os << indent << "Divisions: " << this->Divisions << "\n";
+  os << indent << "Divisions: " << this->Divisions[0] << " " << this->Divisions[1] << " "
+     << this->Divisions[2] << "\n";
   os << indent << "SamplesPerDiameter: " << this->SamplesPerDiameter << "\n";
   os << indent << "NumberOfSlices: " << this->NumberOfSlices << "\n";
 }

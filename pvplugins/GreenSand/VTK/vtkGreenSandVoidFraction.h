@@ -19,9 +19,12 @@
  * time_s, void_fraction = 1 - V_solid / V_region, solid_volume_m3 (volumes of the spheres whose
  * centre is in the region, the solver's definition), region_volume_m3, region_height_m,
  * region_radius_m (0 for a box), particles_in_region.
- * Output port 1: vtkImageData over the region's bounding box, voxel size VoxelSize (<= 0:
- * longest side / Divisions), cell data `solid_fraction` and `void_fraction` from the sphere
- * volume inside each voxel (see GreenSandSphereVoxels.h for the method and its error).
+ * Output port 1: vtkImageData over the region's bounding box, cell data `solid_fraction` and
+ * `void_fraction` from the sphere volume inside each voxel (see GreenSandSphereVoxels.h for the
+ * method and its error). The pipeline needs the voxel counts before the data exist
+ * (RequestInformation), so they come from the properties: cubic voxels of edge VoxelSize when
+ * the region is given by the properties too (Cylinder with a height, or Box with bounds);
+ * otherwise Divisions (nx, ny, nz) voxels over the region found in the data.
  * Output port 2: height profile, NumberOfSlices horizontal slices of the region, with exact
  * (spherical-cap) solid volume of the spheres whose centre is inside the region's cross-section.
  */
@@ -67,8 +70,8 @@ public:
   vtkGetMacro(ComputeVoxels, bool);
   vtkSetMacro(VoxelSize, double);
   vtkGetMacro(VoxelSize, double);
-  vtkSetClampMacro(Divisions, int, 1, 4096);
-  vtkGetMacro(Divisions, int);
+  vtkSetVector3Macro(Divisions, int);
+  vtkGetVector3Macro(Divisions, int);
   vtkSetClampMacro(SamplesPerDiameter, int, 2, 256);
   vtkGetMacro(SamplesPerDiameter, int);
 
@@ -89,6 +92,9 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  // Voxel counts (x, y, z) known from the properties alone, and whether VoxelSize sets them.
+  void VoxelCounts(int dims[3], bool& fromSize) const;
+
   char* RadiusArrayName = nullptr;
   int RegionMode = AUTO;
   double CylinderRadius = 0.025;
@@ -97,7 +103,7 @@ protected:
   double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
   bool ComputeVoxels = true;
   double VoxelSize = 0.0;
-  int Divisions = 32;
+  int Divisions[3] = { 32, 32, 32 };
   int SamplesPerDiameter = 16;
   bool ComputeProfile = true;
   int NumberOfSlices = 20;

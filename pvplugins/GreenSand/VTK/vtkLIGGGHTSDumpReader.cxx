@@ -54,6 +54,10 @@ void ScanFile(const std::string& path, std::vector<Snapshot>& out)
   std::string line;
   Snapshot cur;
   bool open = false;
+  bool atoms = false; // the current snapshot's atom lines are behind us
+  // LAMMPS writes ITEM: UNITS / ITEM: TIME *before* ITEM: TIMESTEP (dump_modify time yes);
+  // a TIME seen after a snapshot's atoms belongs to the next snapshot.
+  double pendingTime = std::numeric_limits<double>::quiet_NaN();
   while (true)
   {
     const std::streamoff pos = in.tellg();
@@ -70,7 +74,10 @@ void ScanFile(const std::string& path, std::vector<Snapshot>& out)
       cur = Snapshot();
       cur.File = path;
       cur.Offset = pos;
+      cur.Time = pendingTime;
+      pendingTime = std::numeric_limits<double>::quiet_NaN();
       open = true;
+      atoms = false;
       if (std::getline(in, line))
       {
         cur.Step = std::atoll(line.c_str());
@@ -80,7 +87,7 @@ void ScanFile(const std::string& path, std::vector<Snapshot>& out)
     {
       if (std::getline(in, line))
       {
-        cur.Time = std::atof(line.c_str());
+        (open && !atoms ? cur.Time : pendingTime) = std::atof(line.c_str());
       }
     }
     else if (StartsWith(line, "ITEM: NUMBER OF ATOMS"))
@@ -102,6 +109,7 @@ void ScanFile(const std::string& path, std::vector<Snapshot>& out)
       {
         in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
       }
+      atoms = true;
     }
   }
   if (open)
@@ -197,7 +205,11 @@ int vtkLIGGGHTSDumpReader::CanReadFile(const char* fname)
   {
     if (!greensand::Trim(line).empty())
     {
-      return StartsWith(line, "ITEM: TIMESTEP") ? 1 : 0;
+      // LIGGGHTS starts with TIMESTEP; LAMMPS may put UNITS or TIME first.
+      return StartsWith(line, "ITEM: TIMESTEP") || StartsWith(line, "ITEM: TIME") ||
+          StartsWith(line, "ITEM: UNITS")
+        ? 1
+        : 0;
     }
   }
   return 0;

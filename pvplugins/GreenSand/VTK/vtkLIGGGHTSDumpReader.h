@@ -11,7 +11,8 @@
  * `type` -> int `type`, `radius` as is, `diameter` also gives `radius`; every other column
  * becomes a double point array of its own name.
  *
- * Time: `ITEM: TIME` when the dump has it (dump_modify time yes), else TIMESTEP x
+ * Time: `ITEM: TIME` when the dump has it (LAMMPS dump_modify time yes, written before
+ * ITEM: TIMESTEP; after it is accepted too), else TIMESTEP x
  * TimeStepSize when TimeStepSize > 0, else the TIMESTEP number itself. Field data `timestep`
  * (the step number) and `box_bounds` (xlo xhi ylo yhi zlo zhi) come with each snapshot.
  */
@@ -45,7 +46,7 @@ public:
   /// Number of snapshots found (after RequestInformation / UpdateInformation).
   int GetNumberOfSnapshots() const;
 
-  /// 1 if the file starts with `ITEM: TIMESTEP`.
+  /// 1 if the file starts with `ITEM: TIMESTEP` (or LAMMPS' `ITEM: UNITS` / `ITEM: TIME`).
   int CanReadFile(const char* fname);
 
 protected:
