@@ -101,4 +101,15 @@ lut.ApplyPreset("GreenSand Layers", True)
 pc.check(len(lut.IndexedColors) == 15 and abs(lut.IndexedColors[12] - 215 / 255.0) < 1e-6,
          "GreenSand Layers preset: five categorical colours")
 pc.check(lut.InterpretValuesAsCategories == 1, "preset is categorical")
+
+# --- Every proxy and property documented (shown in ParaView's help) ----------------------
+import xml.etree.ElementTree as ET
+xml_dir = os.path.join(os.path.dirname(preset), "VTK")
+for name in ("GreenSandFilters.xml", "GreenSandReaders.xml"):
+    for proxy in ET.parse(os.path.join(xml_dir, name)).getroot().iter("SourceProxy"):
+        pc.check(proxy.find("Documentation") is not None, "%s documented" % proxy.get("name"))
+        for prop in proxy:
+            if prop.tag.endswith("Property") or prop.tag == "OutputPort":
+                pc.check(prop.find("Documentation") is not None,
+                         "%s.%s documented" % (proxy.get("name"), prop.get("name")))
 print("all filter checks passed")
