@@ -32,15 +32,15 @@ unsigned parse_effects(const std::vector<std::string>& names) {
     if (!found) {
       std::string known;
       for (const auto& e : kNames) known += (known.empty() ? "" : ", ") + std::string(e.name);
-      throw std::invalid_argument("effects: unknown effect '" + n + "' (known: " + known + ")");
+      throw std::invalid_argument("unknown effect '" + n + "' (known: " + known + ")");
     }
-    if (effects & found) throw std::invalid_argument("effects: '" + n + "' is listed twice");
+    if (effects & found) throw std::invalid_argument("'" + n + "' is listed twice");
     effects |= found;
   }
   if (!(effects & kHcss))
-    throw std::invalid_argument("effects: 'hcss' (the normal contact law) is required");
+    throw std::invalid_argument("'hcss' (the normal contact law) is required");
   if ((effects & kRolling) && !(effects & kFriction))
-    throw std::invalid_argument("effects: 'rolling' needs 'friction' (rolling resistance acts on rolling contacts)");
+    throw std::invalid_argument("'rolling' needs 'friction' (rolling resistance acts on rolling contacts)");
   return effects;
 }
 

@@ -1,6 +1,7 @@
 #include "scene.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -242,6 +243,9 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     MapReader r(top.child("sand"), "sand", s.source);
     if (r.has("preset") && r.has("sieve_file")) r.fail("sand.sieve_file", "give either preset or sieve_file, not both");
     s.sieve_file = r.get<std::string>("sieve_file", "");
+    // A relative sieve file is found beside the scene file.
+    if (!s.sieve_file.empty() && std::filesystem::path(s.sieve_file).is_relative())
+      s.sieve_file = (std::filesystem::path(source).parent_path() / s.sieve_file).string();
     s.sand = r.get<std::string>("preset", s.sieve_file.empty() ? "650" : "custom");
     s.elements = r.get<int>("elements", 942);
     if (s.elements < 1) r.fail("sand.elements", "must be at least 1, got " + std::to_string(s.elements));
@@ -280,7 +284,7 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
   }
   {
     const YAML::Node e = top.child("effects");
-    if (!e) top.fail("effects", "required: list the effects to simulate, e.g. [hcss, damping, friction, cohesion, gravity]");
+    if (!e || e.IsNull()) top.fail("effects", "required: list the effects to simulate, e.g. [hcss, damping, friction, cohesion, gravity]");
     if (!e.IsSequence()) top.fail("effects", "must be a list of names");
     for (const auto& n : e) s.effect_list.push_back(n.as<std::string>());
     try {
@@ -335,7 +339,7 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
   }
   {
     const YAML::Node ph = top.child("phases");
-    if (!ph || !ph.IsSequence() || ph.size() == 0) top.fail("phases", "required: a list of phases (fill, squeeze, hold, release)");
+    if (!ph || ph.IsNull() || !ph.IsSequence() || ph.size() == 0) top.fail("phases", "required: a list of phases (fill, squeeze, hold, release)");
     for (size_t k = 0; k < ph.size(); ++k) {
       MapReader r(ph[k], "phases." + std::to_string(k), s.source);
       Phase p;

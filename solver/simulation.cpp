@@ -134,6 +134,9 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sampl
     case PhaseType::kRelease: plate_.vz_m_per_s = ph.speed_m_per_s; break;
   }
   std::string ended_by = "max_time_s";
+  // A fill has settled when the kinetic energy, having risen in the fall, is down again below the
+  // threshold (elements inserted at rest start below it, which is not "settled").
+  double peak_energy_per_element = 0;
   // Sample times are absolute multiples of the cadence; a step lands within dt of them.
   const double eps = 1e-3 * dt_.dt_s;
   while (time_s_ - t0 < ph.max_time_s - eps) {
@@ -148,8 +151,10 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sampl
       const Sample s = sample(ph.type);
       obs.on_sample(*this, s);
       next_sample += scene_.history_every_s;
+      peak_energy_per_element = std::max(peak_energy_per_element, s.kinetic_energy_J / n);
       settled = ph.type == PhaseType::kFill && time_s_ - t0 >= ph.min_time_s &&
-                s.kinetic_energy_J / n < ph.kinetic_energy_per_element_J;
+                s.kinetic_energy_J / n < ph.kinetic_energy_per_element_J &&
+                peak_energy_per_element > ph.kinetic_energy_per_element_J;
     }
     if (time_s_ >= next_snapshot - eps) {
       obs.on_snapshot(*this, sample(ph.type));

@@ -14,3 +14,21 @@ catch_discover_tests(gsdem_tests WORKING_DIRECTORY ${test_work_dir}
 if(GSDEM_WITH_PLUGIN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/CMakeLists.txt)
   add_subdirectory(plugin)
 endif()
+
+# Bad input: every malformed scene in the fixture folder must fail with a message naming the key.
+file(GLOB bad_scenes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/bad_scenes/*.yaml)
+foreach(scene ${bad_scenes})
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME bad_scene.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_scene.sh $<TARGET_FILE:gsdem> ${scene})
+endforeach()
+
+# The command line itself.
+add_test(NAME cli.missing_scene_file COMMAND $<TARGET_FILE:gsdem> check no_such_scene.yaml)
+set_tests_properties(cli.missing_scene_file PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.psd_table2 COMMAND $<TARGET_FILE:gsdem> psd --sand 650 --elements 942 --csv)
+set_tests_properties(cli.psd_table2 PROPERTIES PASS_REGULAR_EXPRESSION
+  "class,count,diameter_m,core_diameter_m,shell_m,core_stiffness_N_per_m,shell_stiffness_N_per_m,sieve_mm\n0,4,[^\n]*\n1,146,[^\n]*\n2,439,[^\n]*\n3,353,")
+add_test(NAME cli.psd_unknown_sand COMMAND $<TARGET_FILE:gsdem> psd --sand olivine)
+set_tests_properties(cli.psd_unknown_sand PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.check_main_job COMMAND $<TARGET_FILE:gsdem> check ${PROJECT_SOURCE_DIR}/examples/squeeze-650.yaml)
+set_tests_properties(cli.check_main_job PROPERTIES PASS_REGULAR_EXPRESSION "contact time")

@@ -1,0 +1,87 @@
+// The output contract (DESIGN.md) read back through VTK, history.csv and run.json included.
+#include <catch2/catch.hpp>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "run_directory.hpp"
+#include "support.hpp"
+
+using namespace gsdem;
+namespace fs = std::filesystem;
+
+TEST_CASE("a run directory holds the contract's files with the contract's arrays", "[output]") {
+  Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, gravity",
+      "phases: [{type: fill, min_time_s: 0.004, max_time_s: 0.004}, {type: squeeze, max_time_s: 0.002}]\n"
+      "output: {every_s: 0.002, history_every_s: 0.001}\n"));
+  const std::string dir = "test_output_run";
+  fs::remove_all(dir);
+  Simulation sim(s);
+  {
+    RunDirectory out(dir, sim, true);
+    sim.run(out);
+    out.finish(sim);
+  }
+  for (const char* f : {"particles.pvd", "walls.pvd", "history.csv", "run.json", "scene.yaml"}) CHECK(fs::exists(fs::path(dir) / f));
+  CHECK(fs::exists(fs::path(dir) / "particles" / "particles_000003.vtp"));  // t = 0, 2, 4, 6 ms
+
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName((fs::path(dir) / "particles" / "particles_000003.vtp").c_str());
+  reader->Update();
+  vtkPolyData* pd = reader->GetOutput();
+  REQUIRE(pd->GetNumberOfPoints() == 942);
+  CHECK(pd->GetNumberOfVerts() == 942);
+  struct A {
+    const char* name;
+    int components;
+    int type;
+  };
+  for (const A a : {A{"id", 1, VTK_LONG_LONG}, A{"class", 1, VTK_INT}, A{"radius", 1, VTK_DOUBLE}, A{"core_radius", 1, VTK_DOUBLE},
+                    A{"velocity", 3, VTK_DOUBLE}, A{"angular_velocity", 3, VTK_DOUBLE}, A{"force", 3, VTK_DOUBLE},
+                    A{"coordination", 1, VTK_INT}, A{"layer", 1, VTK_INT}, A{"initial_position", 3, VTK_DOUBLE}}) {
+    INFO(a.name);
+    vtkDataArray* arr = pd->GetPointData()->GetArray(a.name);
+    REQUIRE(arr);
+    CHECK(arr->GetNumberOfComponents() == a.components);
+    CHECK((arr->GetDataType() == a.type || (a.type == VTK_LONG_LONG && arr->GetDataType() == VTK_LONG)));
+  }
+  // Ids are a permutation of 0..N-1; layers were assigned at the end of the fill: 5 equal counts.
+  vtkDataArray* ids = pd->GetPointData()->GetArray("id");
+  std::vector<int> seen(942, 0), per_layer(5, 0);
+  for (vtkIdType i = 0; i < 942; ++i) ++seen.at(static_cast<int>(ids->GetTuple1(i)));
+  CHECK(std::count(seen.begin(), seen.end(), 1) == 942);
+  vtkDataArray* layer = pd->GetPointData()->GetArray("layer");
+  for (vtkIdType i = 0; i < 942; ++i) ++per_layer.at(static_cast<int>(layer->GetTuple1(i)));
+  for (int c : per_layer) CHECK(std::abs(c - 942 / 5) <= 1);
+  CHECK(pd->GetFieldData()->GetArray("TimeValue")->GetTuple1(0) == Approx(0.006).margin(1e-5));
+
+  std::ifstream pvd(fs::path(dir) / "particles.pvd");
+  const std::string text((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+  CHECK(text.find("file=\"particles/particles_000003.vtp\"") != std::string::npos);
+  CHECK(text.find("timestep=\"0.006") != std::string::npos);
+
+  std::ifstream h(fs::path(dir) / "history.csv");
+  std::string header, row;
+  std::getline(h, header);
+  CHECK(header == "time_s,phase,plate_z_m,plate_pressure_Pa,side_pressure_Pa,bottom_pressure_Pa,void_fraction,"
+                  "kinetic_energy_J,contacts,mean_coordination");
+  int rows = 0;
+  while (std::getline(h, row)) ++rows;
+  CHECK(rows == 7);  // t = 0 .. 6 ms every 1 ms
+
+  std::ifstream js(fs::path(dir) / "run.json");
+  const nlohmann::json j = nlohmann::json::parse(js);
+  CHECK(j["status"] == "finished");
+  CHECK(j["element_count"] == 942);
+  CHECK(j["steps"].get<long>() == sim.steps());
+  CHECK(j["dt_s"].get<double>() == sim.time_step().dt_s);
+  CHECK(j["elements"].size() == 4);
+  CHECK(j["scene"]["material"]["friction"] == 0.5);
+  CHECK(j["outputs"]["particles"] == "particles.pvd");
+  CHECK(j["phases"][1]["type"] == "squeeze");
+}
