@@ -111,7 +111,13 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
   j["neighbour_list_builds"] = sim.neighbours().builds();
   nlohmann::json phases = nlohmann::json::array();
   for (const auto& p : sim.phases_done())
-    phases.push_back({{"type", phase_name(p.type)}, {"start_s", p.start_s}, {"end_s", p.end_s}, {"ended_by", p.ended_by}});
+    phases.push_back({{"type", phase_name(p.type)},
+                      {"start_s", p.start_s},
+                      {"end_s", p.end_s},
+                      {"ended_by", p.ended_by},
+                      {"steps", p.steps},
+                      {"wall_s", p.wall_s},
+                      {"particle_steps_per_s", p.wall_s > 0 ? sim.particles().size() * static_cast<double>(p.steps) / p.wall_s : 0.0}});
   j["phases"] = phases;
   j["target_pressure_reached"] = sim.target_reached();
   j["final"] = {{"time_s", last_.time_s},

@@ -315,6 +315,37 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
   {
     MapReader r(top.child("insertion"), "insertion", s.source);
     s.insertion_height_m = r.positive("height_m", s.flask.height_m);
+    const YAML::Node list = r.child("particles");
+    if (list && !list.IsNull()) {
+      if (!list.IsSequence()) r.fail("insertion.particles", "must be a list of {class, position, velocity}");
+      for (size_t k = 0; k < list.size(); ++k) {
+        MapReader e(list[k], "insertion.particles." + std::to_string(k), s.source);
+        PlacedElement pe;
+        pe.element_class = e.get<int>("class", 0);
+        if (pe.element_class < 0 || pe.element_class >= static_cast<int>(s.classes.size()))
+          e.fail(e.key("class"), "must name a row of the element table, 0.." + std::to_string(s.classes.size() - 1));
+        const auto vec3 = [&](const char* key, double* out, bool required) {
+          const YAML::Node v = e.child(key);
+          if (!v || v.IsNull()) {
+            if (required) e.fail(e.key(key), "required: [x, y, z] in m");
+            return;
+          }
+          if (!v.IsSequence() || v.size() != 3) e.fail(e.key(key), "must be a list of three numbers");
+          try {
+            for (int c = 0; c < 3; ++c) out[c] = v[c].as<double>();
+          } catch (const YAML::Exception&) {
+            e.fail(e.key(key), "must be a list of three numbers");
+          }
+        };
+        vec3("position", pe.position_m, true);
+        vec3("velocity", pe.velocity_m_per_s, false);
+        e.check_all_used();
+        const double r_e = s.classes[pe.element_class].diameter_m / 2;
+        if (std::hypot(pe.position_m[0], pe.position_m[1]) > s.flask.radius_m - r_e || pe.position_m[2] < r_e)
+          e.fail(e.key("position"), "the element is not inside the flask");
+        s.placed.push_back(pe);
+      }
+    }
     r.check_all_used();
   }
   {
@@ -408,6 +439,13 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
   y["flask"]["radius_m"] = s.flask.radius_m;
   y["flask"]["height_m"] = s.flask.height_m;
   y["insertion"]["height_m"] = s.insertion_height_m;
+  for (const auto& pe : s.placed) {
+    YAML::Node n;
+    n["class"] = pe.element_class;
+    for (int c = 0; c < 3; ++c) n["position"].push_back(pe.position_m[c]);
+    for (int c = 0; c < 3; ++c) n["velocity"].push_back(pe.velocity_m_per_s[c]);
+    y["insertion"]["particles"].push_back(n);
+  }
   y["time_step"]["integrator"] = scheme_name(s.scheme);
   if (s.dt_s) y["time_step"]["dt_s"] = *s.dt_s;
   else y["time_step"]["fraction_of_contact_time"] = s.dt_fraction;

@@ -35,6 +35,13 @@ struct Phase {
   double servo_speed_m_per_s = 0.05;
 };
 
+// An element placed by hand (physics scenes: a two-sphere impact, a sphere on the bottom).
+struct PlacedElement {
+  int element_class = 0;
+  double position_m[3] = {0, 0, 0};
+  double velocity_m_per_s[3] = {0, 0, 0};
+};
+
 struct Scene {
   std::string source;  // the file it came from
   std::string name;
@@ -54,6 +61,7 @@ struct Scene {
   double gravity_m_per_s2 = 9.81;
   Flask flask;
   double insertion_height_m = 0.17;    // elements are inserted between the bottom and this height
+  std::vector<PlacedElement> placed;   // if given, these instead of the random insertion
   unsigned seed = 1;
   // time stepping
   Scheme scheme = Scheme::kSymplecticEuler;

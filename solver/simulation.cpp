@@ -1,6 +1,7 @@
 #include "simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -37,7 +38,15 @@ double pair_range(const ContactTable& t) {
 
 Simulation::Simulation(const Scene& scene) : Simulation(scene, [&] {
   Particles p;
-  insert_random(p, scene.classes, scene.material.density_kg_per_m3, scene.flask, scene.insertion_height_m, scene.seed);
+  if (scene.placed.empty()) {
+    insert_random(p, scene.classes, scene.material.density_kg_per_m3, scene.flask, scene.insertion_height_m, scene.seed);
+  }
+  for (const PlacedElement& e : scene.placed) {
+    const ElementClass& c = scene.classes[e.element_class];
+    p.add(static_cast<std::int64_t>(p.size()), e.element_class, c.diameter_m / 2, c.core_diameter_m / 2,
+          element_mass_kg(c, scene.material.density_kg_per_m3), Eigen::Vector3d(e.position_m));
+    p.v(p.size() - 1) = Eigen::Vector3d(e.velocity_m_per_s);
+  }
   return p;
 }()) {}
 
@@ -119,6 +128,8 @@ void Simulation::run(RunObserver& obs) {
 
 void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sample, double& next_snapshot) {
   const double t0 = time_s_;
+  const long step0 = steps_;
+  const auto wall0 = std::chrono::steady_clock::now();
   const double area = disc_area_m2(scene_.flask);
   const double n = static_cast<double>(std::max<std::size_t>(1, particles_.size()));
   switch (ph.type) {
@@ -172,7 +183,8 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sampl
   }
   if (ph.type == PhaseType::kFill) assign_layers(particles_, scene_.layers);
   if (ph.type == PhaseType::kSqueeze || ph.type == PhaseType::kRelease) plate_.vz_m_per_s = 0;
-  phases_done_.push_back({ph.type, t0, time_s_, ended_by});
+  phases_done_.push_back({ph.type, t0, time_s_, ended_by, steps_ - step0,
+                          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()});
   obs.on_phase_end(*this, sample(ph.type));
 }
 

@@ -42,6 +42,8 @@ struct PhaseSummary {
   PhaseType type;
   double start_s, end_s;
   std::string ended_by;  // e.g. "target pressure", "settled", "max_time_s"
+  long steps = 0;
+  double wall_s = 0;     // wall-clock time of the phase, for per-phase throughput (bench/)
 };
 
 struct TimeStepInfo {
