@@ -32,12 +32,13 @@ SphereColumns::SphereColumns(int n)
 
 namespace
 {
-// The voxels (at most two, as columns are narrower than voxels in practice; more are
-// handled too) that column strip [lo, hi) of a sphere overlaps along one axis, in voxel units.
+// The voxels that column strip [lo, hi) of a sphere overlaps along one axis (voxel units).
+// The filter keeps columns no wider than a voxel, so a strip meets at most two voxels; up to
+// four are kept for direct callers. No initialiser: this sits on the stack for every sphere.
 struct Strip
 {
-  int First = 0, Count = 0;
-  double W[8] = { 0 }; // share of the strip in voxel First + c
+  int First, Count;
+  double W[4]; // share of the strip in voxel First + c
 };
 
 void Overlap(double lo, double hi, int cells, Strip& s)
@@ -46,7 +47,7 @@ void Overlap(double lo, double hi, int cells, Strip& s)
   const int a = std::max(0, static_cast<int>(std::floor(lo)));
   const int b = std::min(cells - 1, static_cast<int>(std::floor(hi)));
   s.First = a;
-  for (int c = a; c <= b && s.Count < 8; ++c)
+  for (int c = a; c <= b && s.Count < 4; ++c)
   {
     s.W[s.Count++] = (std::min(hi, c + 1.0) - std::max(lo, static_cast<double>(c))) / (hi - lo);
   }

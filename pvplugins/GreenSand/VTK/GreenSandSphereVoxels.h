@@ -29,7 +29,8 @@ public:
   explicit SphereColumns(int samplesPerDiameter);
   // Adds the volume (m^3) of the sphere (centre c, radius R) to vol[iz + nz (iy + ny ix)]
   // (z fastest: a column's layers are contiguous in memory); parts outside the grid are
-  // dropped.
+  // dropped. Columns should be no wider than a voxel (2R/n <= voxel edge): a column strip
+  // then meets at most two voxels per axis (the filter raises n to ensure it).
   void Deposit(const VoxelGrid& g, const double c[3], double R, double* vol) const;
 
 private:

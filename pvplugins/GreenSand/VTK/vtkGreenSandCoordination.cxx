@@ -22,6 +22,10 @@
 #include <map>
 #include <vector>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 vtkStandardNewMacro(vtkGreenSandCoordination);
 
 vtkGreenSandCoordination::vtkGreenSandCoordination()
@@ -120,13 +124,24 @@ int vtkGreenSandCoordination::RequestData(
 
   std::vector<int> count(static_cast<size_t>(n), 0);
   const bool wantNetwork = this->GenerateContactNetwork;
-  std::vector<std::vector<vtkIdType>> pairs; // per thread: i, j, i, j...
+  // Per thread: i, j, i, j... A static schedule hands out the buckets in contiguous blocks in
+  // thread order, so joining the lists in thread order gives the same network for any number
+  // of threads.
+  int threads = 1;
+#ifdef _OPENMP
+  threads = omp_get_max_threads();
+#endif
+  std::vector<std::vector<vtkIdType>> pairs(static_cast<size_t>(threads));
   const int nx = div[0], ny = div[1], nz = div[2];
 
-#pragma omp parallel
+#pragma omp parallel num_threads(threads)
   {
-    std::vector<vtkIdType> mine;
-#pragma omp for schedule(dynamic, 256)
+    int tid = 0;
+#ifdef _OPENMP
+    tid = omp_get_thread_num();
+#endif
+    std::vector<vtkIdType>& mine = pairs[tid];
+#pragma omp for schedule(static)
     for (vtkIdType k = 0; k < nb; ++k)
     {
       if (start[k] == start[k + 1])
@@ -168,8 +183,6 @@ int vtkGreenSandCoordination::RequestData(
         count[i] = c;
       }
     }
-#pragma omp critical
-    pairs.push_back(std::move(mine));
   }
 
   vtkNew<vtkIntArray> coord;

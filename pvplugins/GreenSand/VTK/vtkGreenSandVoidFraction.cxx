@@ -23,6 +23,10 @@
 #include <limits>
 #include <vector>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 vtkStandardNewMacro(vtkGreenSandVoidFraction);
 
 namespace
@@ -293,19 +297,36 @@ int vtkGreenSandVoidFraction::RequestData(
     const int samples = std::min(256, std::max(this->SamplesPerDiameter,
       static_cast<int>(std::ceil(2.0 * rmax / hmin))));
     greensand::SphereColumns columns(samples);
-#pragma omp parallel
+    // One private grid per thread (spheres next to each other write the same voxels), added
+    // up in thread order so that the result does not depend on which thread finished first.
+    int threads = 1;
+#ifdef _OPENMP
+    threads = omp_get_max_threads();
+#endif
+    std::vector<std::vector<double>> partial(static_cast<size_t>(threads - 1));
+#pragma omp parallel num_threads(threads)
     {
-      // One private grid per thread: spheres next to each other write the same voxels.
-      std::vector<double> mine(static_cast<size_t>(nv), 0.0);
+      int tid = 0;
+#ifdef _OPENMP
+      tid = omp_get_thread_num();
+#endif
+      double* mine = vol.data();
+      if (tid > 0)
+      {
+        partial[tid - 1].assign(static_cast<size_t>(nv), 0.0);
+        mine = partial[tid - 1].data();
+      }
 #pragma omp for schedule(static)
       for (vtkIdType i = 0; i < n; ++i)
       {
-        columns.Deposit(g, &x[3 * i], r[i], mine.data());
+        columns.Deposit(g, &x[3 * i], r[i], mine);
       }
-#pragma omp critical
+    }
+    for (const auto& p : partial)
+    {
       for (long long k = 0; k < nv; ++k)
       {
-        vol[k] += mine[k];
+        vol[k] += p[k];
       }
     }
     voxels->SetOrigin(g.Origin);
