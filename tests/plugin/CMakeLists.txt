@@ -28,6 +28,9 @@ if(GSDEM_PVPYTHON)
     COMMAND ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pv_filters.py ${plugin} ${work_dir}/pv_filters)
   add_test(NAME plugin.pv.readers
     COMMAND ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pv_readers.py ${plugin} ${work_dir}/pv_readers)
+  add_test(NAME plugin.pv.void_profile
+    COMMAND ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pv_pipelines.py ${plugin}
+            ${work_dir}/pv_pipelines ${PROJECT_SOURCE_DIR}/pipelines)
   # A real solver run: skipped (exit 77) until the solver and its tiny scene exist.
   add_test(NAME plugin.pv.solver_run
     COMMAND ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pv_solver_run.py ${plugin}
