@@ -2,6 +2,7 @@
 the run opened through run.json, checked against run.json, particles.pvd and history.csv,
 and the plugin's coordination compared with the solver's own `coordination` array.
 Exits 77 (CTest SKIP_RETURN_CODE) while the solver or the scene does not exist yet.
+With GSDEM_PLUGIN_TEST_RUN_DIR set, checks that run directory instead of running the solver.
 Usage: pvpython pv_solver_run.py PLUGIN WORKDIR GSDEM SCENE"""
 import json
 import os
@@ -13,7 +14,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pv_common as pc
 
 plugin, work, gsdem, scene = sys.argv[1:5]
-for path in (gsdem, scene):
+existing = os.environ.get("GSDEM_PLUGIN_TEST_RUN_DIR")  # check a run made earlier instead
+for path in ((existing,) if existing else (gsdem, scene)):
     if not os.path.exists(path):
         print("SKIP: %s does not exist yet" % path)
         sys.exit(77)
@@ -22,8 +24,11 @@ from paraview.simple import *
 from paraview import servermanager as sm
 
 LoadPlugin(plugin, ns=globals())
-shutil.rmtree(work, ignore_errors=True)
-subprocess.run([gsdem, "run", scene, "-o", work, "--quiet"], check=True, timeout=500)
+if existing:
+    work = existing
+else:
+    shutil.rmtree(work, ignore_errors=True)
+    subprocess.run([gsdem, "run", scene, "-o", work, "--quiet"], check=True, timeout=500)
 with open(os.path.join(work, "run.json")) as f:
     meta = json.load(f)
 
@@ -66,4 +71,19 @@ pc.check(abs(phi - solver_phi) < 0.01,
 lay = sm.Fetch(ForceTime(Input=LayerColouring(Input=run), ForcedTime=times[-1],
                          IgnorePipelineTime=1)).GetBlock(0)
 pc.check(lay.GetPointData().GetArray("layer").GetRange()[1] == 4, "five layers")
+
+# With the reference at the end of the fill, our layers are the solver's own `layer` array.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "pipelines"))
+import render_layers
+k = render_layers.end_of_fill_index(run, times)
+ours = sm.Fetch(ForceTime(Input=LayerColouring(Input=run, ReferenceTimeIndex=k),
+                          ForcedTime=times[-1], IgnorePipelineTime=1)).GetBlock(0)
+mine = {ours.GetPointData().GetArray("id").GetValue(i): ours.GetPointData().GetArray("layer").GetValue(i)
+        for i in range(ours.GetNumberOfPoints())}
+solver = {pd.GetArray("id").GetValue(i): pd.GetArray("layer").GetValue(i)
+          for i in range(particles.GetNumberOfPoints())}
+same = sum(mine[i] == solver.get(i) for i in mine)
+pc.check(same >= 0.95 * len(mine), "layers from the end of the fill equal the solver's for %d of %d"
+         % (same, len(mine)))
 print("solver run checks passed")
