@@ -197,3 +197,26 @@ TEST_CASE("auto region: flask radius and plate from field data", "[plugin][voidf
   const double solid = 8 * 4.0 / 3.0 * M_PI * std::pow(0.5e-3, 3);
   CHECK(Value(g, "void_fraction") == Approx(1 - solid / (M_PI * 25e-6 * 8e-3)).epsilon(1e-12));
 }
+
+TEST_CASE("no particles yet: NaN, not an error", "[plugin][voidfraction]")
+{
+  auto pd = packings::Make({}, {});
+  vtkNew<vtkGreenSandVoidFraction> f;
+  f->SetInputData(pd);
+  f->Update();
+  auto* g = vtkTable::SafeDownCast(f->GetOutputDataObject(0));
+  CHECK(std::isnan(Value(g, "void_fraction")));
+  // In a flask with the plate known, the region exists and holds no solid.
+  vtkNew<vtkDoubleArray> radius, plate;
+  radius->SetName("flask_radius_m");
+  radius->InsertNextValue(0.025);
+  plate->SetName("plate_z_m");
+  plate->InsertNextValue(0.1);
+  pd->GetFieldData()->AddArray(radius);
+  pd->GetFieldData()->AddArray(plate);
+  f->Modified();
+  f->Update();
+  g = vtkTable::SafeDownCast(f->GetOutputDataObject(0));
+  CHECK(Value(g, "void_fraction") == 1.0);
+  CHECK(Value(g, "region_height_m") == Approx(0.1));
+}

@@ -207,7 +207,12 @@ int vtkGreenSandVoidFraction::RequestData(
       flaskR = 0.5 * std::min(wb[1] - wb[0], wb[3] - wb[2]);
     }
   }
-  const double autoTop = std::isnan(plateZ) ? bedTop : std::min(plateZ, bedTop);
+  // No bed yet (the first outputs of a fill): up to the plate, else the flask's top.
+  const double emptyTop = std::isnan(plateZ)
+    ? greensand::FieldValue(particles->GetFieldData(), "flask_height_m", 0.0)
+    : plateZ;
+  const double autoTop =
+    n == 0 ? emptyTop : (std::isnan(plateZ) ? bedTop : std::min(plateZ, bedTop));
 
   Region region;
   if (this->RegionMode == CYLINDER || (this->RegionMode == AUTO && !std::isnan(flaskR)))
@@ -229,8 +234,26 @@ int vtkGreenSandVoidFraction::RequestData(
   }
   if (!(region.Volume() > 0))
   {
-    vtkErrorMacro("The void-fraction region is empty (check the radius, height or bounds).");
-    return 0;
+    if (n > 0)
+    {
+      vtkErrorMacro("The void-fraction region is empty (check the radius, height or bounds).");
+      return 0;
+    }
+    // Nothing to measure yet: NaN values, an all-zero grid of the announced size.
+    global->AddColumn(Scalar("void_fraction", nan));
+    if (this->ComputeVoxels)
+    {
+      int dims[3];
+      bool fromSize = false;
+      this->VoxelCounts(dims, fromSize);
+      voxels->SetDimensions(dims[0] + 1, dims[1] + 1, dims[2] + 1);
+      vtkNew<vtkDoubleArray> sf;
+      sf->SetName("solid_fraction");
+      sf->SetNumberOfTuples(voxels->GetNumberOfCells());
+      sf->Fill(0.0);
+      voxels->GetCellData()->AddArray(sf);
+    }
+    return 1;
   }
 
   // (a) Global: spheres whose centre is inside the region, as the solver counts them.
