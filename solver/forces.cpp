@@ -1,7 +1,6 @@
 #include "forces.hpp"
 
-#include <omp.h>
-
+#include <algorithm>
 #include <array>
 #include <iterator>
 #include <cmath>
@@ -14,34 +13,24 @@ namespace gsdem {
 
 namespace {
 
-// Per-thread force and torque buffers: with a half list, both bodies of a pair get their share
-// without atomics; the buffers are summed in thread order, so a run is reproducible for a given
-// thread count and differs across thread counts only by round-off.
-struct ThreadBuffers {
-  std::vector<std::vector<double>> force, torque;
-  void resize(int threads, std::size_t n3) {
-    force.resize(threads);
-    torque.resize(threads);
-    for (auto& f : force) f.assign(n3, 0.0);
-    for (auto& t : torque) t.assign(n3, 0.0);
-  }
-};
-ThreadBuffers& buffers() {
-  static ThreadBuffers b;
-  return b;
-}
-
 template <unsigned Effects>
-void compute_forces(ForceContext& ctx) {
+void compute_forces(ForceContext& ctx, ThreadShare& share) {
   Particles& P = ctx.particles;
   NeighbourList& L = ctx.neighbours;
   const ContactTable& T = ctx.table;
-  const int n = static_cast<int>(P.size());
-  const std::size_t n3 = 3 * static_cast<std::size_t>(n);
   const double dt = ctx.dt_s;
-  ThreadBuffers& buf = buffers();
-  const int threads = omp_get_max_threads();
-  if (static_cast<int>(buf.force.size()) != threads || buf.force[0].size() != n3) buf.resize(threads, n3);
+  const int begin = share.begin, end = share.end;
+  double* F = P.force.data();
+  double* M = P.torque.data();
+  std::fill(F + 3 * begin, F + 3 * end, 0.0);
+  std::fill(M + 3 * begin, M + 3 * end, 0.0);
+  if (share.spill_end > end) {
+    std::fill(share.spill_force.begin() + 3 * end, share.spill_force.begin() + 3 * share.spill_end, 0.0);
+    std::fill(share.spill_torque.begin() + 3 * end, share.spill_torque.begin() + 3 * share.spill_end, 0.0);
+  }
+  int spill_end = end;
+  double* SF = share.spill_force.data();
+  double* SM = share.spill_torque.data();
 
   double plate_N = 0, side_N = 0, bottom_N = 0;
   const BodyMotion still{Vec3::Zero(), Vec3::Zero()};
@@ -49,92 +38,75 @@ void compute_forces(ForceContext& ctx) {
   const bool plate_present = ctx.plate.present;
   // Drag: F = -1/2 rho_air C_d A |v| v (paper eq. 1's f_d).
   const double drag_factor = 0.5 * ctx.material.air_density_kg_per_m3 * ctx.material.drag_coefficient * M_PI;
+  ContactResult r;
 
-#pragma omp parallel
-  {
-    const int t = omp_get_thread_num();
-    double* F = buf.force[t].data();
-    double* M = buf.torque[t].data();
-    std::fill(F, F + n3, 0.0);
-    std::fill(M, M + n3, 0.0);
-    ContactResult r;
+  for (int i = begin; i < end; ++i) {
+    const Vec3 xi = P.x(i);
+    const double Ri = P.radius[i];
+    const int ci = P.cls[i];
+    const BodyMotion bi{P.v(i), P.w(i)};
+    Vec3 fi = Vec3::Zero(), mi = Vec3::Zero();
 
-    // Static contiguous shares: the particles are sorted in space (spatial_sort.hpp), so each
-    // thread works on a slab, the same slab the integrator gives it.
-#pragma omp for schedule(static) reduction(+ : plate_N, side_N, bottom_N)
-    for (int i = 0; i < n; ++i) {
-      const Vec3 xi = P.x(i);
-      const double Ri = P.radius[i];
-      const int ci = P.cls[i];
-      const BodyMotion bi{P.v(i), P.w(i)};
-      Vec3 fi = Vec3::Zero(), mi = Vec3::Zero();
-
-      for (int k = L.begin(i); k < L.end(i); ++k) {
-        const int j = L.partner(k);
-        const PairParams& pp = T.between(ci, P.cls[j]);
-        const Vec3 d = xi - P.x(j);
-        const double reach = Ri + P.radius[j] + ((Effects & kCohesion) ? pp.range_m : 0.0);
-        const double dist2 = d.squaredNorm();
-        if (dist2 >= reach * reach) {
-          if constexpr (Effects & kFriction) {
-            double* h = L.history(k);
-            h[0] = h[1] = h[2] = 0;
-          }
-          continue;
+    for (int k = L.begin(i); k < L.end(i); ++k) {
+      const int j = L.partner(k);
+      const PairParams& pp = T.between(ci, P.cls[j]);
+      const Vec3 d = xi - P.x(j);
+      const double reach = Ri + P.radius[j] + ((Effects & kCohesion) ? pp.range_m : 0.0);
+      const double dist2 = d.squaredNorm();
+      if (dist2 >= reach * reach) {
+        if constexpr (Effects & kFriction) {
+          double* h = L.history(k);
+          h[0] = h[1] = h[2] = 0;
         }
-        const double dist = std::sqrt(dist2);
-        const Vec3 nrm = d / dist;
-        const ContactGeometry g{nrm, Ri + P.radius[j] - dist, Ri, P.radius[j]};
-        const BodyMotion bj{P.v(j), P.w(j)};
-        double* hist = (Effects & kFriction) ? L.history(k) : nullptr;
-        if (!evaluate_contact<Effects>(pp, g, bi, bj, dt, hist, r)) continue;
-        fi += r.force_i;
-        mi += r.torque_i;
-        for (int a = 0; a < 3; ++a) {
-          F[3 * j + a] -= r.force_i[a];
-          M[3 * j + a] += r.torque_j[a];
-        }
+        continue;
       }
-
-      // Walls: the class's wall row of the table, body j is the wall. The loads are what the particle
-      // pushes on each wall: the reaction to the force it receives.
-      const PairParams& pw = T.wall[ci];
-      double* wh = (Effects & kFriction) ? &ctx.wall_history[3 * kWallCount * static_cast<std::size_t>(i)] : nullptr;
-      auto wall = [&](const ContactGeometry& g, const BodyMotion& wm, int w) -> bool {
-        if (!evaluate_contact<Effects>(pw, g, bi, wm, dt, wh ? wh + 3 * w : nullptr, r)) return false;
-        fi += r.force_i;
-        mi += r.torque_i;
-        return true;
-      };
-      if (wall(bottom_contact(xi, Ri), still, kBottomWall)) bottom_N += r.force_i.z();
-      const ContactGeometry gc = cylinder_contact(xi, Ri, ctx.flask);
-      if (wall(gc, still, kCylinderWall)) side_N += r.force_i.dot(gc.n);
-      if (plate_present && wall(plate_contact(xi, Ri, ctx.plate), plate_motion, kPlateWall))
-        plate_N -= r.force_i.z();
-      if constexpr (Effects & kDrag) {
-        const Vec3 v = P.v(i);
-        fi -= (drag_factor * Ri * Ri * v.norm()) * v;
+      const double dist = std::sqrt(dist2);
+      const Vec3 nrm = d / dist;
+      const ContactGeometry g{nrm, Ri + P.radius[j] - dist, Ri, P.radius[j]};
+      const BodyMotion bj{P.v(j), P.w(j)};
+      double* hist = (Effects & kFriction) ? L.history(k) : nullptr;
+      if (!evaluate_contact<Effects>(pp, g, bi, bj, dt, hist, r)) continue;
+      fi += r.force_i;
+      mi += r.torque_i;
+      double* Fj = F;
+      double* Mj = M;
+      if (j >= end) {
+        Fj = SF;
+        Mj = SM;
+        spill_end = std::max(spill_end, j + 1);
       }
-
       for (int a = 0; a < 3; ++a) {
-        F[3 * i + a] += fi[a];
-        M[3 * i + a] += mi[a];
+        Fj[3 * j + a] -= r.force_i[a];
+        Mj[3 * j + a] += r.torque_j[a];
       }
     }
 
-    // Sum the thread buffers (implicit barrier above: every thread has finished writing).
-#pragma omp for schedule(static)
-    for (std::size_t k = 0; k < n3; ++k) {
-      double f = 0, m = 0;
-      for (int s = 0; s < threads; ++s) {
-        f += buf.force[s][k];
-        m += buf.torque[s][k];
-      }
-      P.force[k] = f;
-      P.torque[k] = m;
+    // Walls: the class's wall row of the table, body j is the wall. The loads are what the particle
+    // pushes on each wall: the reaction to the force it receives.
+    const PairParams& pw = T.wall[ci];
+    double* wh = (Effects & kFriction) ? &ctx.wall_history[3 * kWallCount * static_cast<std::size_t>(i)] : nullptr;
+    auto wall = [&](const ContactGeometry& g, const BodyMotion& wm, int w) -> bool {
+      if (!evaluate_contact<Effects>(pw, g, bi, wm, dt, wh ? wh + 3 * w : nullptr, r)) return false;
+      fi += r.force_i;
+      mi += r.torque_i;
+      return true;
+    };
+    if (wall(bottom_contact(xi, Ri), still, kBottomWall)) bottom_N += r.force_i.z();
+    const ContactGeometry gc = cylinder_contact(xi, Ri, ctx.flask);
+    if (wall(gc, still, kCylinderWall)) side_N += r.force_i.dot(gc.n);
+    if (plate_present && wall(plate_contact(xi, Ri, ctx.plate), plate_motion, kPlateWall)) plate_N -= r.force_i.z();
+    if constexpr (Effects & kDrag) {
+      const Vec3 v = P.v(i);
+      fi -= (drag_factor * Ri * Ri * v.norm()) * v;
+    }
+
+    for (int a = 0; a < 3; ++a) {
+      F[3 * i + a] += fi[a];
+      M[3 * i + a] += mi[a];
     }
   }
-  ctx.loads = {plate_N, side_N, bottom_N};
+  share.spill_end = spill_end;
+  share.loads = {plate_N, side_N, bottom_N};
 }
 
 // The effects that shape the kernel, one bit each of a compact index 0..31.
@@ -165,6 +137,18 @@ const auto kKernels = make_kernels(std::make_index_sequence<kKernelCount>{});
 }  // namespace
 
 ForceKernel select_force_kernel(unsigned effects) { return kKernels[index_of(effects)]; }
+
+void gather_spills(Particles& p, std::vector<ThreadShare>& shares, int t) {
+  ThreadShare& own = shares[t];
+  for (int s = 0; s < t; ++s) {
+    const ThreadShare& other = shares[s];
+    const int hi = std::min(other.spill_end, own.end);
+    for (int k = 3 * own.begin; k < 3 * hi; ++k) {
+      p.force[k] += other.spill_force[k];
+      p.torque[k] += other.spill_torque[k];
+    }
+  }
+}
 
 long count_contacts(const Particles& p, const NeighbourList& list, std::vector<int>& coordination) {
   const int n = static_cast<int>(p.size());

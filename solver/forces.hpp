@@ -20,10 +20,25 @@ struct ForceContext {
   const Material& material;
   std::vector<double>& wall_history;  // 3 doubles x kWallCount per particle with friction, else empty
   double dt_s;
-  WallLoads loads;  // out
 };
 
-using ForceKernel = void (*)(ForceContext&);
+// One thread's share of a step: a contiguous range of particles (a slab of the flask, as the
+// particles are sorted in space). The thread writes the forces of its own particles directly; a
+// pair whose partner j lies beyond the range (j > i always, the list is a half list) puts j's share
+// into the spill buffer, which the owner of j adds after a barrier. So only the slab boundaries
+// cross between cores, and each particle's sum is in a fixed order: reproducible for a thread
+// count, different across thread counts only by round-off.
+struct ThreadShare {
+  int begin = 0, end = 0;
+  std::vector<double> spill_force, spill_torque;  // 3N, used from `end` up to spill_end
+  int spill_end = 0;
+  WallLoads loads;
+};
+
+using ForceKernel = void (*)(ForceContext&, ThreadShare&);
+
+// Adds the spills of the shares before `t` into share t's particles (call after a barrier).
+void gather_spills(Particles& p, std::vector<ThreadShare>& shares, int t);
 
 // Only the bits of kContactEffects | kDrag matter; the others are ignored.
 ForceKernel select_force_kernel(unsigned effects);

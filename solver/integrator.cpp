@@ -15,27 +15,25 @@ std::string scheme_name(Scheme s) {
   return s == Scheme::kSymplecticEuler ? "symplectic_euler" : "velocity_verlet";
 }
 
-void Integrator::kick(Particles& p, double dt_s) const {
-  const long n = static_cast<long>(p.size());
-  const double gx = g_.x() * dt_s, gy = g_.y() * dt_s, gz = g_.z() * dt_s;
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
+void Integrator::kick(Particles& p, double dt_s, int begin, int end) const {
+  const double g[3] = {g_.x() * dt_s, g_.y() * dt_s, g_.z() * dt_s};
+  for (int i = begin; i < end; ++i) {
     const double a = p.inv_mass[i] * dt_s, b = p.inv_inertia[i] * dt_s;
-    p.vel[3 * i] += a * p.force[3 * i] + gx;
-    p.vel[3 * i + 1] += a * p.force[3 * i + 1] + gy;
-    p.vel[3 * i + 2] += a * p.force[3 * i + 2] + gz;
-    for (int k = 0; k < 3; ++k) p.omega[3 * i + k] += b * p.torque[3 * i + k];
+    for (int k = 0; k < 3; ++k) {
+      p.vel[3 * i + k] += a * p.force[3 * i + k] + g[k];
+      p.omega[3 * i + k] += b * p.torque[3 * i + k];
+    }
   }
 }
 
-void Integrator::kick_drift(Particles& p, double dt_s) const {
-  // Symplectic Euler in one pass (one parallel loop per step instead of two).
-  const long n = static_cast<long>(p.size());
-  const double gx = g_.x() * dt_s, gy = g_.y() * dt_s, gz = g_.z() * dt_s;
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
+void Integrator::drift(Particles& p, double dt_s, int begin, int end) {
+  for (int k = 3 * begin; k < 3 * end; ++k) p.pos[k] += p.vel[k] * dt_s;
+}
+
+void Integrator::kick_drift(Particles& p, double dt_s, int begin, int end) const {
+  const double g[3] = {g_.x() * dt_s, g_.y() * dt_s, g_.z() * dt_s};
+  for (int i = begin; i < end; ++i) {
     const double a = p.inv_mass[i] * dt_s, b = p.inv_inertia[i] * dt_s;
-    const double g[3] = {gx, gy, gz};
     for (int k = 0; k < 3; ++k) {
       p.vel[3 * i + k] += a * p.force[3 * i + k] + g[k];
       p.pos[3 * i + k] += p.vel[3 * i + k] * dt_s;
@@ -44,24 +42,18 @@ void Integrator::kick_drift(Particles& p, double dt_s) const {
   }
 }
 
-void Integrator::drift(Particles& p, double dt_s) {
-  const long n3 = static_cast<long>(p.pos.size());
-#pragma omp parallel for schedule(static)
-  for (long k = 0; k < n3; ++k) p.pos[k] += p.vel[k] * dt_s;
-}
-
-void Integrator::before_forces(Particles& p, double dt_s) const {
+void Integrator::before_forces(Particles& p, double dt_s, int begin, int end) const {
   if (scheme_ == Scheme::kVelocityVerlet) {
-    kick(p, 0.5 * dt_s);
-    drift(p, dt_s);
+    kick(p, 0.5 * dt_s, begin, end);
+    drift(p, dt_s, begin, end);
   }
 }
 
-void Integrator::after_forces(Particles& p, double dt_s) const {
+void Integrator::after_forces(Particles& p, double dt_s, int begin, int end) const {
   if (scheme_ == Scheme::kVelocityVerlet) {
-    kick(p, 0.5 * dt_s);
+    kick(p, 0.5 * dt_s, begin, end);
   } else {
-    kick_drift(p, dt_s);
+    kick_drift(p, dt_s, begin, end);
   }
 }
 

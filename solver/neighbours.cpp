@@ -16,15 +16,17 @@ bool NeighbourList::update(const Particles& p) {
 }
 
 bool NeighbourList::needs_rebuild(const Particles& p) const {
+  return needs_rebuild(p, 0, static_cast<int>(p.size()));
+}
+
+bool NeighbourList::needs_rebuild(const Particles& p, int begin, int end) const {
   if (ref_pos_.size() != p.pos.size()) return true;
   const double limit2 = 0.25 * skin_m_ * skin_m_;
-  const std::size_t n3 = p.pos.size();
-  bool moved = false;
-  for (std::size_t k = 0; k < n3 && !moved; k += 3) {
+  for (std::size_t k = 3 * static_cast<std::size_t>(begin); k < 3 * static_cast<std::size_t>(end); k += 3) {
     const double dx = p.pos[k] - ref_pos_[k], dy = p.pos[k + 1] - ref_pos_[k + 1], dz = p.pos[k + 2] - ref_pos_[k + 2];
-    moved = dx * dx + dy * dy + dz * dz > limit2;
+    if (dx * dx + dy * dy + dz * dz > limit2) return true;
   }
-  return moved;
+  return false;
 }
 
 void NeighbourList::renumber(const std::vector<int>& new_of_old) {

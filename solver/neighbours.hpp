@@ -18,6 +18,7 @@ class NeighbourList {
 
   // True once some particle has moved more than skin / 2 since the last build.
   bool needs_rebuild(const Particles& p) const;
+  bool needs_rebuild(const Particles& p, int begin, int end) const;  // for particles [begin, end)
   // Rebuilds if needed; returns true if it did.
   bool update(const Particles& p);
   void build(const Particles& p);

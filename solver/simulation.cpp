@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <omp.h>
+
 #include "diagnostics.hpp"
 #include "effects.hpp"
 #include "insertion.hpp"
@@ -62,25 +64,63 @@ Simulation::Simulation(const Scene& scene, Particles particles)
   sort_in_space();
   neighbours_.build(particles_);
   // Forces at t = 0, which velocity Verlet's first half kick uses.
-  ForceContext ctx{particles_, neighbours_, table_, scene_.flask, plate_, scene_.material, wall_history_, dt_.dt_s, {}};
-  kernel_(ctx);
-  loads_ = ctx.loads;
+  advance(false);
 }
 
 void Simulation::step() {
-  const double dt = dt_.dt_s;
-  integrator_.before_forces(particles_, dt);
-  if (plate_.present) plate_.z_m += plate_.vz_m_per_s * dt;
-  if (neighbours_.needs_rebuild(particles_)) {
+  if (moved_beyond_skin_) {
     sort_in_space();
     neighbours_.build(particles_);
   }
-  ForceContext ctx{particles_, neighbours_, table_, scene_.flask, plate_, scene_.material, wall_history_, dt, {}};
-  kernel_(ctx);
-  loads_ = ctx.loads;
-  integrator_.after_forces(particles_, dt);
-  time_s_ += dt;
+  if (plate_.present) plate_.z_m += plate_.vz_m_per_s * dt_.dt_s;
+  advance(true);
+  time_s_ += dt_.dt_s;
   ++steps_;
+}
+
+void Simulation::advance(bool integrate) {
+  const int threads = omp_get_max_threads();
+  const int n = static_cast<int>(particles_.size());
+  if (static_cast<int>(shares_.size()) != threads || shares_.back().end != n) {
+    shares_.assign(threads, ThreadShare{});
+    for (int t = 0; t < threads; ++t) {
+      shares_[t].begin = static_cast<int>(static_cast<long>(n) * t / threads);
+      shares_[t].end = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
+      shares_[t].spill_force.assign(3 * static_cast<std::size_t>(n), 0.0);
+      shares_[t].spill_torque.assign(3 * static_cast<std::size_t>(n), 0.0);
+      shares_[t].spill_end = shares_[t].end;
+    }
+  }
+  const double dt = dt_.dt_s;
+  ForceContext ctx{particles_, neighbours_, table_, scene_.flask, plate_, scene_.material, wall_history_, dt};
+  std::vector<char> moved(threads, 0);
+  // The whole step in one parallel region: each thread integrates and computes its own share;
+  // the only synchronisation is the barrier before the spills are gathered (and, for velocity
+  // Verlet, one after the drift).
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    ThreadShare& share = shares_[t];
+    if (integrate) integrator_.before_forces(particles_, dt, share.begin, share.end);
+    if (integrate && integrator_.moves_before_forces()) {
+#pragma omp barrier
+    }
+    kernel_(ctx, share);
+#pragma omp barrier
+    gather_spills(particles_, shares_, t);
+    if (integrate) {
+      integrator_.after_forces(particles_, dt, share.begin, share.end);
+      moved[t] = neighbours_.needs_rebuild(particles_, share.begin, share.end);
+    }
+  }
+  loads_ = WallLoads{};
+  for (const ThreadShare& s : shares_) {
+    loads_.plate_N += s.loads.plate_N;
+    loads_.side_N += s.loads.side_N;
+    loads_.bottom_N += s.loads.bottom_N;
+  }
+  moved_beyond_skin_ = false;
+  for (char m : moved) moved_beyond_skin_ = moved_beyond_skin_ || m;
 }
 
 void Simulation::sort_in_space() {

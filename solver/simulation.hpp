@@ -85,6 +85,7 @@ class Simulation {
   Sample sample(PhaseType phase) const;
 
  private:
+  void advance(bool integrate);  // one step's forces (and integration), in one parallel region
   void sort_in_space();  // re-order the particles by cell, before each neighbour list build
   void run_phase(const Phase& ph, RunObserver& obs, double& next_sample, double& next_snapshot);
 
@@ -98,6 +99,8 @@ class Simulation {
   Plate plate_;
   WallLoads loads_;
   std::vector<double> wall_history_;
+  std::vector<ThreadShare> shares_;
+  bool moved_beyond_skin_ = false;
   double time_s_ = 0;
   long steps_ = 0;
   bool target_reached_ = false;
