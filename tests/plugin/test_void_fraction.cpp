@@ -220,3 +220,40 @@ TEST_CASE("no particles yet: NaN, not an error", "[plugin][voidfraction]")
   CHECK(Value(g, "void_fraction") == 1.0);
   CHECK(Value(g, "region_height_m") == Approx(0.1));
 }
+
+TEST_CASE("sphere over many small voxels: total and halves exact", "[plugin][voidfraction]")
+{
+  // 14 voxels a side (14 layers: the general path) and 6 (6 layers: the row-wise path).
+  for (const int m : { 14, 6 })
+  {
+    auto pd = packings::Make({ { 1.05, 1.05, 1.05 } }, { 1.0 });
+    vtkNew<vtkGreenSandVoidFraction> f;
+    f->SetInputData(pd);
+    f->SetRegionMode(vtkGreenSandVoidFraction::BOX);
+    const double b[6] = { 0, 2.1, 0, 2.1, 0, 2.1 };
+    f->SetBounds(b);
+    f->SetVoxelSize(2.1 / m);
+    f->Update();
+    auto* img = vtkImageData::SafeDownCast(f->GetOutputDataObject(1));
+    REQUIRE(img->GetNumberOfCells() == m * m * m);
+    auto* sf = img->GetCellData()->GetArray("solid_fraction");
+    const double cell = std::pow(2.1 / m, 3);
+    double total = 0, lowX = 0, lowY = 0, lowZ = 0;
+    for (int k = 0; k < m; ++k)
+      for (int j = 0; j < m; ++j)
+        for (int i = 0; i < m; ++i)
+        {
+          const double v = sf->GetComponent(i + m * (j + m * k), 0) * cell;
+          total += v;
+          lowX += i < m / 2 ? v : 0;
+          lowY += j < m / 2 ? v : 0;
+          lowZ += k < m / 2 ? v : 0;
+        }
+    const double V = 4.0 / 3.0 * M_PI;
+    INFO("voxels per side " << m);
+    CHECK(total == Approx(V).epsilon(1e-12));
+    CHECK(lowX == Approx(V / 2).epsilon(1e-9));
+    CHECK(lowY == Approx(V / 2).epsilon(1e-9));
+    CHECK(lowZ == Approx(V / 2).epsilon(1e-9));
+  }
+}

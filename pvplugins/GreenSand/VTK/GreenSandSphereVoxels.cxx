@@ -13,6 +13,7 @@ SphereColumns::SphereColumns(int n)
   double sampled = 0;
   for (int j = 0; j < n; ++j)
   {
+    this->RowStart.push_back(static_cast<int>(this->H.size()));
     for (int i = 0; i < n; ++i)
     {
       const double u = -1.0 + (i + 0.5) * s, v = -1.0 + (j + 0.5) * s;
@@ -26,6 +27,7 @@ SphereColumns::SphereColumns(int n)
       }
     }
   }
+  this->RowStart.push_back(static_cast<int>(this->H.size()));
   // Midpoint sampling misses part of the rim; rescale so a whole sphere is exact.
   this->Weight = s * s * (4.0 * M_PI / 3.0) / sampled;
 }
@@ -50,6 +52,93 @@ void Overlap(double lo, double hi, int cells, Strip& s)
   for (int c = a; c <= b && s.Count < 4; ++c)
   {
     s.W[s.Count++] = (std::min(hi, c + 1.0) - std::max(lo, static_cast<double>(c))) / (hi - lo);
+  }
+}
+
+// The usual case, NL <= 8 voxel layers and strips meeting at most two voxels, row by row:
+// along a row the columns fall in one x voxel (or straddle the next one), so their volumes
+// are summed in registers and written once per voxel and row instead of once per column
+// (the repeated read-modify-write of one voxel was the cost of the plain loop).
+template <int NL>
+void DepositRows(const Strip* xs, const Strip* ys, const int* rowStart, const int* colI,
+  const double* H, int n, const double* bounds, double R, double w, int ny, int nz, int k0,
+  double* vol)
+{
+  for (int j = 0; j < n; ++j)
+  {
+    const Strip& sy = ys[j];
+    if (sy.Count == 0 || rowStart[j] == rowStart[j + 1])
+    {
+      continue;
+    }
+    double cur[NL] = {}, next[NL] = {}; // volumes of voxel `cell` and of `cell + 1`
+    int cell = -1;
+    auto flush = [&](int cx, double* acc) {
+      for (int b = 0; b < sy.Count; ++b)
+      {
+        double* column = vol + (static_cast<long long>(cx) * ny + sy.First + b) * nz + k0;
+        const double f = sy.W[b] * w;
+        for (int l = 0; l < NL; ++l)
+        {
+          column[l] += acc[l] * f;
+        }
+      }
+      for (int l = 0; l < NL; ++l)
+      {
+        acc[l] = 0;
+      }
+    };
+    // `next` is written only when a strip reached into that voxel (which then exists).
+    auto flushNext = [&](int cx) {
+      bool any = false;
+      for (int l = 0; l < NL; ++l)
+      {
+        any = any || next[l] != 0;
+      }
+      if (any)
+      {
+        flush(cx, next);
+      }
+    };
+    for (int k = rowStart[j]; k < rowStart[j + 1]; ++k)
+    {
+      const Strip& sx = xs[colI[k]];
+      if (sx.Count == 0)
+      {
+        continue; // outside the grid in x
+      }
+      if (sx.First != cell)
+      {
+        if (cell >= 0)
+        {
+          flush(cell, cur);
+          if (sx.First == cell + 1)
+          {
+            std::swap(cur, next); // the straddled voxel is the new current one
+          }
+          else
+          {
+            flushNext(cell + 1);
+          }
+        }
+        cell = sx.First;
+      }
+      const double hk = R * H[k];
+      for (int l = 0; l < NL; ++l)
+      {
+        const double seg = std::max(0.0, std::min(hk, bounds[l + 1]) - std::max(-hk, bounds[l]));
+        cur[l] += seg * sx.W[0];
+        if (sx.Count > 1)
+        {
+          next[l] += seg * sx.W[1];
+        }
+      }
+    }
+    if (cell >= 0)
+    {
+      flush(cell, cur);
+      flushNext(cell + 1);
+    }
   }
 }
 }
@@ -92,12 +181,52 @@ void SphereColumns::Deposit(const VoxelGrid& g, const double c[3], double R, dou
     bounds = heapBuffer.data();
   }
   double* seg = bounds + nl + 1;
+
   for (int l = 0; l <= nl; ++l)
   {
     bounds[l] = zmin + (k0 + l) * dz - c[2];
   }
   bounds[0] = std::max(bounds[0], zmin - c[2]);
   bounds[nl] = std::min(bounds[nl], zmax - c[2]);
+
+  bool narrow = true; // every strip within two voxels: the row-wise fast path applies
+  for (int i = 0; i < n && narrow; ++i)
+  {
+    narrow = xs[i].Count <= 2 && ys[i].Count <= 2;
+  }
+  if (narrow && nl <= 8)
+  {
+    const int* rs = this->RowStart.data();
+    const int* ci = this->I.data();
+    const double* h = this->H.data();
+    switch (nl)
+    {
+      case 1:
+        DepositRows<1>(xs, ys, rs, ci, h, n, bounds, R, w, ny, nz, k0, vol);
+        return;
+      case 2:
+        DepositRows<2>(xs, ys, rs, ci, h, n, bounds, R, w, ny, nz, k0, vol);
+        return;
+      case 3:
+        DepositRows<3>(xs, ys, rs, ci, h, n, bounds, R, w, ny, nz, k0, vol);
+        return;
+      case 4:
+        DepositRows<4>(xs, ys, rs, ci, h, n, bounds, R, w, ny, nz, k0, vol);
+        return;
+      case 5:
+        DepositRows<5>(xs, ys, rs, ci, h, n, bounds, R, w, ny, nz, k0, vol);
+        return;
+      case 6:
+        DepositRows<6>(xs, ys, rs, ci, h, n, bounds, R, w, ny, nz, k0, vol);
+        return;
+      case 7:
+        DepositRows<7>(xs, ys, rs, ci, h, n, bounds, R, w, ny, nz, k0, vol);
+        return;
+      default:
+        DepositRows<8>(xs, ys, rs, ci, h, n, bounds, R, w, ny, nz, k0, vol);
+        return;
+    }
+  }
   const size_t m = this->H.size();
   for (size_t k = 0; k < m; ++k)
   {

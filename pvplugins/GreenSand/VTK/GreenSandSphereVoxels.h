@@ -37,6 +37,7 @@ private:
   int N = 2;                   // columns per diameter (at most 256)
   std::vector<int> I, J;       // column indices of the columns inside the unit disk
   std::vector<double> H;       // their half chords on the unit sphere
+  std::vector<int> RowStart;   // row j's columns are RowStart[j] .. RowStart[j + 1] - 1
   double Weight = 0;           // normalised column area on the unit sphere
 };
 
