@@ -177,7 +177,11 @@ int main(int argc, char** argv)
             ? ""
             : " (plugin files modified)")
      << " |\n";
-  md << "| packing | jittered face-centred cubic, radii 1.02-1.06 x touching (most neighbours overlap), in a cube |\n";
+  md << "| packing | jittered face-centred cubic, radii 1.02-1.06 x touching (most neighbours overlap), in a cube |\n";  md << "| load average at start | " << Shell("cut -d' ' -f1-3 /proc/loadavg") << " |\n";
+  md << "| filters | defaults: Coordination (tolerance 0, no network); Layer Colouring (5 equal-count "
+        "layers; input without time, so one pass builds the reference and assigns); Void "
+        "Fraction (auto region = box around the spheres, 16 samples per diameter) |\n";
+
   md << "| timing | best / median of " << reps << " runs, wall clock, Release build |\n\n";
 
   md << "| particles | Coordination Number | Layer Colouring | Void Fraction 64^3 voxels | "
