@@ -173,11 +173,12 @@ int main(int argc, char** argv)
   md << "| niceness | " << getpriority(PRIO_PROCESS, 0)
      << " (shared machine: other builds may have been running) |\n";
   md << "| commit | " << Shell("git -C " GSDEM_SOURCE_DIR " rev-parse --short HEAD")
-     << (Shell("git -C " GSDEM_SOURCE_DIR " status --porcelain -- pvplugins bench/plugin").empty()
+     << (Shell("git -C " GSDEM_SOURCE_DIR " status --porcelain -- pvplugins bench/plugin ':!bench/plugin/results.md'").empty()
             ? ""
             : " (plugin files modified)")
      << " |\n";
-  md << "| packing | jittered face-centred cubic, radii 1.02-1.06 x touching (most neighbours overlap), in a cube |\n";  md << "| load average at start | " << Shell("cut -d' ' -f1-3 /proc/loadavg") << " |\n";
+  md << "| packing | jittered face-centred cubic, radii 1.02-1.06 x touching (most neighbours overlap), in a cube |\n";
+  md << "| load average at start | " << Shell("cut -d' ' -f1-3 /proc/loadavg") << " |\n";
   md << "| filters | defaults: Coordination (tolerance 0, no network); Layer Colouring (5 equal-count "
         "layers; input without time, so one pass builds the reference and assigns); Void "
         "Fraction (auto region = box around the spheres, 16 samples per diameter) |\n";
