@@ -29,7 +29,6 @@ class Integrator {
  private:
   void kick(Particles& p, double dt_s, int begin, int end) const;  // v += a dt, w += T/I dt
   static void drift(Particles& p, double dt_s, int begin, int end);  // x += v dt
-  void kick_drift(Particles& p, double dt_s, int begin, int end) const;  // both, in one pass
   Scheme scheme_;
   Eigen::Vector3d g_;
 };
