@@ -21,7 +21,7 @@ catch_discover_tests(gsdem_plugin_tests TEST_PREFIX "plugin.cxx.")
 
 # pvpython tests: the plugin's generated path is passed as the first argument.
 find_program(GSDEM_PVPYTHON pvpython)
-find_program(GSDEM_XVFB_RUN xvfb-run)
+find_program(GSDEM_XVFB Xvfb)
 if(GSDEM_PVPYTHON)
   set(plugin "$<TARGET_FILE:GreenSand>")
   add_test(NAME plugin.pv.filters
@@ -37,12 +37,14 @@ if(GSDEM_PVPYTHON)
             ${work_dir}/pv_solver_run "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/gsdem"
             ${PROJECT_SOURCE_DIR}/examples/tiny-fill.yaml)
   set_tests_properties(plugin.pv.solver_run PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
-  if(GSDEM_XVFB_RUN)
-    # Rendering needs an X server: xvfb-run -a provides one. Two xvfb-run -a started at the
-    # same moment can pick the same display, so these tests never run together (RESOURCE_LOCK)
-    # and start their search away from xvfb-run's default display 99 that other tests use.
+  if(GSDEM_XVFB)
+    # Rendering needs an X server: with_xvfb.sh starts an Xvfb of its own and waits until it is
+    # up (xvfb-run -a, the usual way, lost its display now and then under ctest -j). The two
+    # X tests never run together (RESOURCE_LOCK) and search displays from 151, away from the
+    # default 99 of other xvfb-run users.
+    set(with_xvfb "${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh")
     add_test(NAME plugin.pv.render_layers
-      COMMAND ${GSDEM_XVFB_RUN} -a -n 151 -e /dev/stderr ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pv_render.py
+      COMMAND ${with_xvfb} 151 ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pv_render.py
               ${plugin} ${work_dir}/pv_render ${PROJECT_SOURCE_DIR}/pipelines/render_layers.py)
     set_tests_properties(plugin.pv.render_layers PROPERTIES RESOURCE_LOCK xvfb)
     # The GUI itself: PV_PLUGIN_PATH auto-loads the plugin; the script leaves a marker file.
@@ -50,7 +52,7 @@ if(GSDEM_PVPYTHON)
     if(GSDEM_PARAVIEW)
       set(marker "${work_dir}/gui_load.ok")
       add_test(NAME plugin.gui.load
-        COMMAND sh -c "rm -f '${marker}' && '${GSDEM_XVFB_RUN}' -a -n 161 -e /dev/stderr '${GSDEM_PARAVIEW}' --script='${CMAKE_CURRENT_SOURCE_DIR}/gui_load.py' --exit && test -f '${marker}'")
+        COMMAND sh -c "rm -f '${marker}' && '${with_xvfb}' 161 '${GSDEM_PARAVIEW}' --script='${CMAKE_CURRENT_SOURCE_DIR}/gui_load.py' --exit && test -f '${marker}'")
       set_tests_properties(plugin.gui.load PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb ENVIRONMENT
         "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:GreenSand>;GSDEM_TEST_DIR=${work_dir}/gui_load;GSDEM_GUI_MARKER=${marker};GSDEM_TEST_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/gui_load.py")
     endif()
