@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "contact_table.hpp"
@@ -14,6 +15,9 @@
 #include "sand_presets.hpp"
 #include "scene.hpp"
 #include "simulation.hpp"
+#ifdef GSDEM_HAVE_CATALYST
+#include "catalyst_adaptor.hpp"
+#endif
 
 using namespace gsdem;
 
@@ -100,20 +104,38 @@ void print_check(const Scene& s) {
 }
 
 int cmd_run(const std::string& scene_path, const std::string& out_dir, int threads,
-            const std::vector<std::string>& overrides, bool quiet) {
+            const std::vector<std::string>& overrides, const std::vector<std::string>& catalyst_scripts, bool quiet) {
   if (threads > 0) omp_set_num_threads(threads);
   Scene scene = load_scene(scene_path, overrides);
   if (!out_dir.empty()) {
     scene.output_dir = out_dir;
     scene.resolved_yaml["output"]["directory"] = out_dir;
   }
+  for (const auto& c : catalyst_scripts) {
+    scene.catalyst_scripts.push_back(c);
+    scene.resolved_yaml["output"]["catalyst"].push_back(c);
+  }
+#ifndef GSDEM_HAVE_CATALYST
+  if (!scene.catalyst_scripts.empty())
+    throw std::runtime_error("--catalyst / output.catalyst: this build of gsdem has no ParaView Catalyst "
+                             "(configure with ParaView installed and -DGSDEM_WITH_CATALYST=ON)");
+#endif
   Simulation sim(scene);
   RunDirectory out(scene.output_dir, sim, quiet);
+  ObserverList observers;
+  observers.add(out);
+#ifdef GSDEM_HAVE_CATALYST
+  std::unique_ptr<CatalystAdaptor> catalyst;
+  if (!scene.catalyst_scripts.empty()) {
+    catalyst = std::make_unique<CatalystAdaptor>(scene.catalyst_scripts);
+    observers.add(*catalyst);
+  }
+#endif
   if (!quiet)
     std::fprintf(stderr, "gsdem: %zu elements, dt %.3e s, %d threads, writing %s\n", sim.particles().size(),
                  sim.time_step().dt_s, omp_get_max_threads(), scene.output_dir.c_str());
   try {
-    sim.run(out);
+    sim.run(observers);
   } catch (const std::exception& e) {
     out.finish(sim, e.what());
     throw;
@@ -168,6 +190,9 @@ int main(int argc, char** argv) {
   run->add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")->check(CLI::PositiveNumber);
   run->add_option("--set", overrides, "override a scene key: key=value (dotted keys, e.g. seed=3)");
   run->add_flag("-q,--quiet", quiet, "no progress line");
+  std::vector<std::string> catalyst_scripts;
+  run->add_option("--catalyst", catalyst_scripts, "run a ParaView Catalyst (V2) script in situ (repeatable)")
+      ->check(CLI::ExistingFile);
 
   try {
     app.parse(argc, argv);
@@ -180,7 +205,7 @@ int main(int argc, char** argv) {
       print_check(load_scene(scene_path, overrides));
       return 0;
     }
-    if (*run) return cmd_run(scene_path, out_dir, threads, overrides, quiet);
+    if (*run) return cmd_run(scene_path, out_dir, threads, overrides, catalyst_scripts, quiet);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gsdem: error: %s\n", e.what());
     return 2;

@@ -406,6 +406,16 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     s.write_walls = r.get<bool>("walls", s.write_walls);
     s.layers = r.get<int>("layers", s.layers);
     if (s.layers < 1) r.fail("output.layers", "must be at least 1");
+    const YAML::Node scripts = r.child("catalyst");
+    if (scripts && !scripts.IsNull()) {
+      if (!scripts.IsSequence()) r.fail("output.catalyst", "must be a list of Catalyst script paths");
+      for (const auto& n : scripts) {
+        std::filesystem::path script = n.as<std::string>();
+        // A relative script is found beside the scene file.
+        if (script.is_relative()) script = std::filesystem::path(source).parent_path() / script;
+        s.catalyst_scripts.push_back(script.string());
+      }
+    }
     r.check_all_used();
   }
   top.check_all_used();
@@ -470,6 +480,7 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
   y["output"]["particles"] = s.write_particles;
   y["output"]["walls"] = s.write_walls;
   y["output"]["layers"] = s.layers;
+  for (const auto& c : s.catalyst_scripts) y["output"]["catalyst"].push_back(c);
   s.resolved_yaml = y;
   return s;
 }

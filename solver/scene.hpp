@@ -76,6 +76,7 @@ struct Scene {
   bool write_particles = true;
   bool write_walls = true;
   int layers = 5;
+  std::vector<std::string> catalyst_scripts;  // ParaView Catalyst (V2) scripts run in situ
 
   YAML::Node resolved_yaml;  // the fully resolved scene, defaults included, echoed into the run
 };

@@ -197,6 +197,7 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sampl
       plate_.vz_m_per_s = -ph.servo_speed_m_per_s * std::clamp(4 * error, -1.0, 1.0);
     }
     step();
+    obs.on_step(*this, ph.type);
     bool settled = false;
     if (time_s_ >= next_sample - eps) {
       const Sample s = sample(ph.type);

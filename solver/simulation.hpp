@@ -30,12 +30,36 @@ struct Sample {
 
 class Simulation;
 
+// What watches a run: output writers, the progress line, in-situ processing (Catalyst).
+// The hooks run between steps, outside the force loop. An exception from a hook stops the run.
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
+  virtual void on_step(const Simulation&, PhaseType) {}          // after every step (keep it cheap)
   virtual void on_sample(const Simulation&, const Sample&) {}    // every history_every_s
   virtual void on_snapshot(const Simulation&, const Sample&) {}  // every output every_s
   virtual void on_phase_end(const Simulation&, const Sample&) {}
+};
+
+// Several observers as one, called in the order added.
+class ObserverList : public RunObserver {
+ public:
+  void add(RunObserver& o) { list_.push_back(&o); }
+  void on_step(const Simulation& s, PhaseType p) override {
+    for (auto* o : list_) o->on_step(s, p);
+  }
+  void on_sample(const Simulation& s, const Sample& x) override {
+    for (auto* o : list_) o->on_sample(s, x);
+  }
+  void on_snapshot(const Simulation& s, const Sample& x) override {
+    for (auto* o : list_) o->on_snapshot(s, x);
+  }
+  void on_phase_end(const Simulation& s, const Sample& x) override {
+    for (auto* o : list_) o->on_phase_end(s, x);
+  }
+
+ private:
+  std::vector<RunObserver*> list_;
 };
 
 struct PhaseSummary {
