@@ -32,3 +32,7 @@ add_test(NAME cli.psd_unknown_sand COMMAND $<TARGET_FILE:gsdem> psd --sand olivi
 set_tests_properties(cli.psd_unknown_sand PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.check_main_job COMMAND $<TARGET_FILE:gsdem> check ${PROJECT_SOURCE_DIR}/examples/squeeze-650.yaml)
 set_tests_properties(cli.check_main_job PROPERTIES PASS_REGULAR_EXPRESSION "contact time")
+
+if(TARGET gsdem_catalyst AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/catalyst/CMakeLists.txt)
+  add_subdirectory(catalyst)
+endif()
