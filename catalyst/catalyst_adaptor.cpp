@@ -1,0 +1,183 @@
+#include "catalyst_adaptor.hpp"
+
+#include <vtkCPDataDescription.h>
+#include <vtkCPInputDataDescription.h>
+#include <vtkCPProcessor.h>
+#include <vtkCPPythonScriptV2Pipeline.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPythonInterpreter.h>
+#include <vtkSmartPointer.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "output_vtk.hpp"
+
+namespace gsdem {
+
+namespace {
+
+const char* const kParticles = "particles";
+const char* const kWalls = "walls";
+
+// Python's error text (tracebacks go to sys.stderr, which ParaView's interpreter forwards as
+// ErrorEvent of every vtkPythonInterpreter instance). Collected so that the exception carries the
+// script's own message; it is still printed on stderr as usual.
+void collect_error(vtkObject*, unsigned long, void* client, void* call) {
+  if (call) static_cast<std::string*>(client)->append(static_cast<const char*>(call));
+}
+
+// Python string literal of a path (for the compile check).
+std::string py_literal(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\\' || c == '\'') out += '\\';
+    out += c;
+  }
+  return out + "'";
+}
+
+// Drops the point arrays the request does not name (all are kept when it asks for all fields).
+// The arrays are wrapped solver memory, so this saves the scripts' work, not a copy.
+void keep_requested_fields(vtkPolyData* pd, vtkCPInputDataDescription* in) {
+  if (in->GetAllFields()) return;
+  vtkPointData* d = pd->GetPointData();
+  for (int k = d->GetNumberOfArrays() - 1; k >= 0; --k) {
+    const char* name = d->GetArrayName(k);
+    if (name && !in->IsFieldNeeded(name, vtkDataObject::POINT)) d->RemoveArray(k);
+  }
+}
+
+}  // namespace
+
+// One vtkCPProcessor per script, each with its own data description: every script decides on its
+// own which steps and channels it wants, and gets VTK objects of its own (two scripts sharing one
+// vtkPolyData through one processor saw an empty channel in the second: a data object can be the
+// output of one trivial producer only).
+struct Pipeline {
+  std::string script;
+  vtkSmartPointer<vtkCPProcessor> processor;
+  vtkSmartPointer<vtkCPDataDescription> description;
+};
+
+struct CatalystAdaptor::Impl {
+  std::vector<Pipeline> pipelines;
+  vtkNew<vtkPythonInterpreter> interpreter;  // only to observe Python's error output
+  vtkNew<vtkCallbackCommand> on_error;
+  std::string errors;
+  bool run_dir_set = false;
+
+  // Throws with Python's message if `ok` is false or Python reported an error meanwhile.
+  void check(bool ok, const std::string& what) {
+    if (ok && errors.empty()) return;
+    std::string msg = "Catalyst: " + what;
+    if (!errors.empty()) msg += ":\n" + errors;
+    errors.clear();
+    throw std::runtime_error(msg);
+  }
+};
+
+CatalystAdaptor::CatalystAdaptor(const std::vector<std::string>& scripts) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.on_error->SetCallback(collect_error);
+  m.on_error->SetClientData(&m.errors);
+  m.interpreter->AddObserver(vtkCommand::ErrorEvent, m.on_error);
+  vtkPythonInterpreter::Initialize();
+
+  for (const auto& path : scripts) {
+    namespace fs = std::filesystem;
+    if (!fs::is_regular_file(path) || !std::ifstream(path))
+      throw std::runtime_error("Catalyst: cannot read script " + path);
+    const std::string abs = fs::absolute(path).string();
+    // V2 scripts are imported only at the first co-processing call: compile them now, so that a
+    // syntax error stops the run before it starts, with Python's message.
+    const int rc = vtkPythonInterpreter::RunSimpleString(
+        ("compile(open(" + py_literal(abs) + ").read(), " + py_literal(abs) + ", 'exec')").c_str());
+    m.check(rc == 0, "script " + path + " does not compile");
+    Pipeline p{path, vtkSmartPointer<vtkCPProcessor>::New(), vtkSmartPointer<vtkCPDataDescription>::New()};
+    if (!p.processor->Initialize()) throw std::runtime_error("Catalyst: vtkCPProcessor::Initialize failed");
+    auto pipeline = vtkSmartPointer<vtkCPPythonScriptV2Pipeline>::New();
+    m.check(pipeline->Initialize(abs.c_str()), "cannot load script " + path);
+    p.processor->AddPipeline(pipeline);
+    p.description->AddInput(kParticles);
+    p.description->AddInput(kWalls);
+    m.pipelines.push_back(std::move(p));
+  }
+}
+
+CatalystAdaptor::~CatalystAdaptor() {
+  // Runs each script's catalyst_finalize (a CSV is closed there, for example). Errors are printed
+  // by Python; a destructor must not throw.
+  for (auto& p : impl_->pipelines) p.processor->Finalize();
+}
+
+void CatalystAdaptor::on_snapshot(const Simulation& sim, const Sample& s) {
+  if (initial_done_) return;
+  initial_done_ = true;
+  if (sim.steps() == 0) coprocess(sim, s.phase);
+}
+
+void CatalystAdaptor::on_step(const Simulation& sim, PhaseType phase) {
+  initial_done_ = true;
+  coprocess(sim, phase);
+}
+
+void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
+  Impl& m = *impl_;
+  if (!m.run_dir_set) {
+    // The scripts are imported at the first co-processing call: they find the run directory here.
+    m.run_dir_set = true;
+    // (Python copied the environment when it started, in the constructor: set it there too.)
+    const std::string dir = std::filesystem::absolute(sim.scene().output_dir).string();
+    ::setenv("GSDEM_RUN_DIR", dir.c_str(), 1);
+    vtkPythonInterpreter::RunSimpleString(("import os; os.environ['GSDEM_RUN_DIR'] = " + py_literal(dir)).c_str());
+  }
+  // Built at most once per step, on the first script that asks; each script gets a shallow copy.
+  vtkSmartPointer<vtkPolyData> particles, walls;
+  bool have_sample = false;
+  Sample s;
+  for (Pipeline& pl : m.pipelines) {
+    vtkCPDataDescription* dd = pl.description;
+    dd->SetTimeData(sim.time_s(), static_cast<vtkIdType>(sim.steps()));
+    if (pl.processor->RequestDataDescription(dd) == 0) {
+      m.check(true, "script " + pl.script + " failed in RequestDataDescription at step " + std::to_string(sim.steps()));
+      continue;  // this script does not want this step: nothing is built for it
+    }
+    if (!have_sample) {
+      s = sim.sample(phase);
+      have_sample = true;
+    }
+    vtkCPInputDataDescription* p = dd->GetInputDescriptionByName(kParticles);
+    vtkCPInputDataDescription* w = dd->GetInputDescriptionByName(kWalls);
+    // The particle arrays wrap solver memory that the next neighbour-list rebuild re-orders: the
+    // data is built for this call only and released right after it.
+    if (p->GetIfGridIsNecessary()) {
+      if (!particles) particles = particles_polydata(sim, s);
+      auto mine = vtkSmartPointer<vtkPolyData>::New();
+      mine->ShallowCopy(particles);
+      keep_requested_fields(mine, p);
+      p->SetGrid(mine);
+    }
+    if (w->GetIfGridIsNecessary()) {
+      if (!walls) walls = walls_polydata(sim, s);
+      auto mine = vtkSmartPointer<vtkPolyData>::New();
+      mine->ShallowCopy(walls);
+      w->SetGrid(mine);
+    }
+    const int ok = pl.processor->CoProcess(dd);
+    p->SetGrid(nullptr);
+    w->SetGrid(nullptr);
+    m.check(ok != 0, "script " + pl.script + " failed at step " + std::to_string(sim.steps()) +
+                         ", t = " + std::to_string(sim.time_s()) + " s");
+  }
+  if (have_sample) ++coprocessed_;
+}
+
+}  // namespace gsdem
