@@ -1,0 +1,109 @@
+# script-version: 2
+# gsdem Catalyst script: the paper's Fig. 8 in situ. Every N steps it renders the flask cut open
+# along its axis (the half nearer the camera removed), each element a true-size sphere coloured by
+# its layer (the `layer` array: five equal-count layers from the heights at the end of the fill,
+# bottom blue to top red, the GreenSand plugin's colours), the flask wall and plate behind, and
+# writes a PNG.
+#
+#   xvfb-run -a gsdem run SCENE --catalyst pipelines/catalyst/render_layers.py
+#
+# (rendering needs an X server: run under xvfb-run on a machine without a display.)
+# Settings (environment, read when the script is loaded):
+#   GSDEM_CATALYST_EVERY   steps between images (default 1000)
+#   GSDEM_CATALYST_OUTPUT  folder of the images (default RUN_DIR/catalyst)
+#   GSDEM_CATALYST_SIZE    image size "W H" in pixels (default "800 1000")
+# Files: layers_SSSSSS.png (SSSSSS = solver step).
+import os
+
+from paraview.simple import *  # noqa: F401,F403
+from paraview import catalyst
+
+EVERY = int(os.environ.get("GSDEM_CATALYST_EVERY", "1000"))
+OUT = os.environ.get("GSDEM_CATALYST_OUTPUT",
+                     os.path.join(os.environ.get("GSDEM_RUN_DIR", "."), "catalyst"))
+SIZE = [int(v) for v in os.environ.get("GSDEM_CATALYST_SIZE", "800 1000").split()]
+# The GreenSand plugin's layer colours (vtkGreenSandLayers), bottom to top.
+COLOURS = [(44, 123, 182), (77, 175, 74), (255, 217, 47), (253, 141, 60), (215, 25, 28)]
+
+particles = TrivialProducer(registrationName="particles")
+walls = TrivialProducer(registrationName="walls")
+
+# Cut open: keep the half y >= 0, look at it from -y.
+def cut(source):
+    c = Clip(Input=source)
+    c.ClipType = "Plane"
+    c.ClipType.Origin = [0.0, 0.0, 0.0]
+    c.ClipType.Normal = [0.0, 1.0, 0.0]
+    c.Invert = 0  # keep the side the normal points to
+    return c
+
+cut_particles = cut(particles)
+cut_walls = cut(walls)
+
+view = CreateView("RenderView")
+view.ViewSize = SIZE
+view.OrientationAxesVisibility = 0
+try:
+    view.UseColorPaletteForBackground = 0
+except AttributeError:
+    pass
+view.Background = [1.0, 1.0, 1.0]
+view.CameraParallelProjection = 1
+
+lut = GetColorTransferFunction("layer")
+lut.InterpretValuesAsCategories = 1
+annotations, colours = [], []
+for k, rgb in enumerate(COLOURS):
+    annotations += [str(k), "layer %d" % k]
+    colours += [c / 255.0 for c in rgb]
+lut.Annotations = annotations
+lut.IndexedColors = colours
+
+spheres = Show(cut_particles, view)
+spheres.SetRepresentationType("Point Gaussian")
+spheres.ShaderPreset = "Sphere"
+spheres.ScaleByArray = 1
+spheres.SetScaleArray = ["POINTS", "radius"]
+spheres.UseScaleFunction = 0
+spheres.GaussianRadius = 1.0
+ColorBy(spheres, ("POINTS", "layer"))
+spheres.LookupTable = lut
+
+flask = Show(cut_walls, view)
+flask.SetRepresentationType("Surface")
+flask.ColorArrayName = ["POINTS", ""]
+flask.AmbientColor = flask.DiffuseColor = [0.78, 0.78, 0.80]
+
+label = Text(registrationName="label")
+label_display = Show(label, view)
+label_display.Color = [0.0, 0.0, 0.0]
+label_display.FontSize = 14
+label_display.WindowLocation = "Upper Left Corner"
+
+png = CreateExtractor("PNG", view, registrationName="layers_png")
+png.Trigger = "TimeStep"
+png.Trigger.Frequency = EVERY
+png.Writer.FileName = "layers_{timestep:06d}.png"
+png.Writer.ImageResolution = SIZE
+
+options = catalyst.Options()
+options.ExtractsOutputDirectory = OUT
+options.GlobalTrigger = "TimeStep"
+options.GlobalTrigger.Frequency = EVERY
+
+
+def catalyst_execute(info):
+    # Side view of the whole flask, z up (the walls' bounds: radius and height of the flask).
+    walls.UpdatePipeline(info.time)
+    x0, x1, y0, y1, z0, z1 = walls.GetDataInformation().GetBounds()
+    xc, zc = 0.5 * (x0 + x1), 0.5 * (z0 + z1)
+    view.CameraFocalPoint = [xc, 0.0, zc]
+    view.CameraPosition = [xc, -10.0 * (z1 - z0), zc]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    view.CameraParallelScale = 0.55 * max(z1 - z0, (x1 - x0) * SIZE[1] / float(SIZE[0]))
+    fd = walls.GetClientSideObject().GetOutputDataObject(0).GetFieldData()
+    phase = fd.GetAbstractArray("phase").GetValue(0)
+    pressure = fd.GetArray("plate_pressure_Pa").GetValue(0)
+    vf = fd.GetArray("void_fraction").GetValue(0)
+    label.Text = "t = %.4f s  step %d  (%s)\nplate %.3g MPa, void fraction %.3f" % (
+        info.time, info.timestep, phase, pressure / 1e6, vf)
