@@ -2,7 +2,7 @@
 the bed at the reference step (left) and at a later step (right), each particle coloured by
 the layer it was in at the reference, as the paper's Fig. 8.
 
-    xvfb-run -a pvpython pipelines/render_layers.py RUN/run.json docs/images/layers.png \
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" pvpython pipelines/render_layers.py RUN/run.json docs/images/layers.png \
         [--plugin build/lib/paraview-5.11/plugins/GreenSand/GreenSand.so] \
         [--reference-index N] [--time-index -1] [--layers 5] [--size 1200 900]
 

@@ -6,7 +6,7 @@ to the bottom. Writes a CSV (one void-fraction column per step) and, with --png,
         [--png profile.png] [--plugin build/lib/paraview-5.11/plugins/GreenSand/GreenSand.so]
 
 --steps are output indices (default: the end of the fill and the last output). The chart
-needs an X server: run under xvfb-run -a.
+needs an X server: run under xvfb-run -a -s "-screen 0 1280x1024x24 -noreset".
 """
 import argparse
 import csv

@@ -39,22 +39,20 @@ if(GSDEM_PVPYTHON)
   set_tests_properties(plugin.pv.solver_run PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
   if(GSDEM_XVFB)
     # Rendering needs an X server: with_xvfb.sh starts an Xvfb of its own and waits until it is
-    # up (xvfb-run -a, the usual way, lost its display now and then under ctest -j). The two
-    # X tests never run together (RESOURCE_LOCK) and search displays from 151, away from the
-    # default 99 of other xvfb-run users.
+    # up; it searches displays from 151, away from the default 99 of xvfb-run users.
     set(with_xvfb "${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh")
     add_test(NAME plugin.pv.render_layers
       COMMAND ${with_xvfb} 151 ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pv_render.py
               ${plugin} ${work_dir}/pv_render ${PROJECT_SOURCE_DIR}/pipelines/render_layers.py)
-    set_tests_properties(plugin.pv.render_layers PROPERTIES RESOURCE_LOCK xvfb)
     # The GUI itself: PV_PLUGIN_PATH auto-loads the plugin; the script leaves a marker file.
     find_program(GSDEM_PARAVIEW paraview)
     if(GSDEM_PARAVIEW)
       set(marker "${work_dir}/gui_load.ok")
       add_test(NAME plugin.gui.load
         COMMAND sh -c "rm -f '${marker}' && '${with_xvfb}' 161 '${GSDEM_PARAVIEW}' --script='${CMAKE_CURRENT_SOURCE_DIR}/gui_load.py' --exit && test -f '${marker}'")
-      set_tests_properties(plugin.gui.load PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb ENVIRONMENT
+      set_tests_properties(plugin.gui.load PROPERTIES TIMEOUT 300 ENVIRONMENT
         "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:GreenSand>;GSDEM_TEST_DIR=${work_dir}/gui_load;GSDEM_GUI_MARKER=${marker};GSDEM_TEST_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/gui_load.py")
     endif()
   endif()
 endif()
+

@@ -1,4 +1,4 @@
-"""pvpython rendering test (under xvfb-run -a): pipelines/render_layers.py on a synthetic
+"""pvpython rendering test (under Xvfb, tests/plugin/with_xvfb.sh): pipelines/render_layers.py on a synthetic
 run; the image must show the bed with the bottom layers blue and the top ones red.
 Usage: pvpython pv_render.py PLUGIN WORKDIR RENDER_SCRIPT"""
 import importlib.util
