@@ -52,7 +52,8 @@ view.CameraParallelProjection = 1
 
 lut = GetColorTransferFunction("layer")
 lut.InterpretValuesAsCategories = 1
-annotations, colours = [], []
+# layer is -1 during the fill (the layers are fixed at its end): sand colour until then.
+annotations, colours = ["-1", "fill (no layers yet)"], [0.80, 0.70, 0.52]
 for k, rgb in enumerate(COLOURS):
     annotations += [str(k), "layer %d" % k]
     colours += [c / 255.0 for c in rgb]
@@ -100,7 +101,7 @@ def catalyst_execute(info):
     view.CameraFocalPoint = [xc, 0.0, zc]
     view.CameraPosition = [xc, -10.0 * (z1 - z0), zc]
     view.CameraViewUp = [0.0, 0.0, 1.0]
-    view.CameraParallelScale = 0.55 * max(z1 - z0, (x1 - x0) * SIZE[1] / float(SIZE[0]))
+    view.CameraParallelScale = 0.58 * max(z1 - z0, (x1 - x0) * SIZE[1] / float(SIZE[0]))
     fd = walls.GetClientSideObject().GetOutputDataObject(0).GetFieldData()
     phase = fd.GetAbstractArray("phase").GetValue(0)
     pressure = fd.GetArray("plate_pressure_Pa").GetValue(0)

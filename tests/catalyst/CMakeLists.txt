@@ -1,0 +1,32 @@
+# Catalyst tests: a short squeeze (tiny-squeeze cut to 1562 steps) run with each script of
+# pipelines/catalyst, products checked against the solver's own output (test_catalyst.py).
+find_program(GSDEM_PVPYTHON pvpython)
+find_program(GSDEM_XVFB_RUN xvfb-run)
+if(NOT GSDEM_PVPYTHON)
+  message(WARNING "pvpython not found: Catalyst tests skipped")
+  return()
+endif()
+
+set(catalyst_work ${CMAKE_CURRENT_BINARY_DIR}/work)
+file(MAKE_DIRECTORY ${catalyst_work})
+set(catalyst_env "GSDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};GSDEM_BIN=$<TARGET_FILE:gsdem>")
+set(driver ${CMAKE_CURRENT_SOURCE_DIR}/test_catalyst.py)
+
+foreach(case extract csv same_as_vtp script_error syntax_error import_error asks_nothing)
+  add_test(NAME catalyst.${case} COMMAND ${GSDEM_PVPYTHON} ${driver} ${case} ${catalyst_work})
+  set_tests_properties(catalyst.${case} PROPERTIES ENVIRONMENT "${catalyst_env}"
+    PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 300)
+endforeach()
+
+# The in-situ render needs an X server. -noreset: ParaView opens and closes a first X connection
+# before its render window's, which a resetting Xvfb can drop (tests/plugin/with_xvfb.sh);
+# displays from 171 up, apart from the plugin tests' 151 and 161.
+if(GSDEM_XVFB_RUN)
+  add_test(NAME catalyst.render
+    COMMAND ${GSDEM_XVFB_RUN} -a -n 171 -s "-screen 0 1280x1024x24 -noreset"
+            ${GSDEM_PVPYTHON} ${driver} render ${catalyst_work})
+  set_tests_properties(catalyst.render PROPERTIES ENVIRONMENT "${catalyst_env}"
+    PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 300)
+else()
+  message(WARNING "xvfb-run not found: the Catalyst render test is skipped")
+endif()

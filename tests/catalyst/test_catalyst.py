@@ -1,0 +1,246 @@
+"""Catalyst tests: runs a short gsdem squeeze with the scripts of pipelines/catalyst and checks
+their products against the solver's own output.
+
+    pvpython tests/catalyst/test_catalyst.py CASE WORKDIR
+    CASE: extract | csv | render | same_as_vtp | script_error | syntax_error | import_error |
+          asks_nothing
+
+Environment: GSDEM_BIN (the gsdem program), GSDEM_SOURCE_DIR (the source tree). The render case
+needs an X server (CTest runs it under xvfb-run).
+"""
+import csv
+import glob
+import math
+import os
+import re
+import subprocess
+import sys
+
+SOURCE = os.environ["GSDEM_SOURCE_DIR"]
+GSDEM = os.environ["GSDEM_BIN"]
+SCRIPTS = os.path.join(SOURCE, "pipelines", "catalyst")
+TEST_SCRIPTS = os.path.join(SOURCE, "tests", "catalyst", "scripts")
+SCENE = os.path.join(SOURCE, "examples", "tiny-squeeze.yaml")
+# tiny-squeeze cut short: 0.004 s of fill, 0.002 s of squeeze, 0.0002 s of hold (1562 steps).
+SHORT = ["--set", "phases.0.min_time_s=0.004", "--set", "phases.0.max_time_s=0.004",
+         "--set", "phases.1.max_time_s=0.002", "--set", "phases.2.max_time_s=0.0002"]
+N_PARTICLES = 300
+
+
+def fail(msg):
+    print("FAIL:", msg)
+    sys.exit(1)
+
+
+def check(cond, msg):
+    if not cond:
+        fail(msg)
+
+
+def run(out, scripts, extra=(), env=None, expect_ok=True):
+    cmd = [GSDEM, "run", SCENE, "-o", out, "--quiet", "--threads", "1"] + SHORT + list(extra)
+    for s in scripts:
+        cmd += ["--catalyst", s]
+    e = dict(os.environ)
+    e.update(env or {})
+    p = subprocess.run(cmd, env=e, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True)
+    print(" ".join(cmd))
+    print(p.stdout)
+    print(p.stderr)
+    if expect_ok:
+        check(p.returncode == 0, "gsdem exited with %d" % p.returncode)
+    return p
+
+
+def read_vtk(path):
+    from paraview.vtk.vtkIOXML import vtkXMLGenericDataObjectReader
+    r = vtkXMLGenericDataObjectReader()
+    r.SetFileName(path)
+    r.Update()
+    return r.GetOutputDataObject(0)
+
+
+def array(data, name):
+    a = data.GetPointData().GetArray(name)
+    check(a is not None, "array %s missing" % name)
+    return [a.GetTuple(i) for i in range(a.GetNumberOfTuples())]
+
+
+def field(data, name):
+    return data.GetFieldData().GetArray(name).GetValue(0)
+
+
+def steps_of(out):
+    import json
+    with open(os.path.join(out, "run.json")) as f:
+        return int(json.load(f)["steps"])
+
+
+def case_extract(work):
+    out = os.path.join(work, "extract")
+    run(out, [os.path.join(SCRIPTS, "extract_vtp.py")], env={"GSDEM_CATALYST_EVERY": "250"})
+    steps = steps_of(out)
+    files = sorted(glob.glob(os.path.join(out, "catalyst", "particles_*.pvtp")))
+    expected = [250 * k for k in range(steps // 250 + 1)]
+    got = [int(re.search(r"particles_(\d+)\.pvtp", f).group(1)) for f in files]
+    check(got == expected, "extract steps %s, expected %s" % (got, expected))
+    reference = read_vtk(sorted(glob.glob(os.path.join(out, "particles", "*.vtp")))[0])
+    ids = sorted(int(v[0]) for v in array(reference, "id"))
+    for f in files:
+        d = read_vtk(f)
+        check(d.GetNumberOfPoints() == N_PARTICLES, "%s: %d points" % (f, d.GetNumberOfPoints()))
+        check(sorted(int(v[0]) for v in array(d, "id")) == ids, "%s: ids differ" % f)
+        check(int(field(d, "step")) == int(re.search(r"_(\d+)\.pvtp", f).group(1)),
+              "%s: step field" % f)
+        for name in ("class", "radius", "core_radius", "velocity", "angular_velocity", "force",
+                     "coordination", "layer", "initial_position"):
+            array(d, name)
+    walls = sorted(glob.glob(os.path.join(out, "catalyst", "walls_*.pvtp")))
+    check(len(walls) == len(files), "%d wall extracts for %d particle extracts" % (len(walls), len(files)))
+    print("extract: %d extracts of %d particles at steps %s" % (len(files), N_PARTICLES, got))
+
+
+def case_csv(work):
+    out = os.path.join(work, "csv")
+    # history.csv every step, so that every in-situ row has its solver row at the same time.
+    csv_path = os.path.join(out, "insitu.csv")
+    run(out, [os.path.join(SCRIPTS, "history_csv.py")], ["--set", "output.history_every_s=1e-9"],
+        env={"GSDEM_CATALYST_EVERY": "100", "GSDEM_CATALYST_CSV": csv_path})
+    steps = steps_of(out)
+    with open(os.path.join(out, "history.csv")) as f:
+        history = list(csv.DictReader(f))
+    with open(csv_path) as f:
+        insitu = list(csv.DictReader(f))
+    check(len(insitu) == steps // 100 + 1, "%d rows for %d steps" % (len(insitu), steps))
+    by_time = {}
+    for row in history:
+        by_time.setdefault(float(row["time_s"]), row)
+    times = sorted(by_time)
+    for row in insitu:
+        t = float(row["time_s"])
+        # history.csv prints 10 significant digits: the nearest row, within that precision.
+        k = min(range(len(times)), key=lambda i: abs(times[i] - t))
+        h = by_time[times[k]]
+        check(abs(times[k] - t) <= 1e-9 * max(abs(t), 1e-12) + 1e-15,
+              "no history row at t = %r (nearest %r)" % (t, times[k]))
+        check(h["phase"] == row["phase"], "phase at t = %r: %s vs %s" % (t, h["phase"], row["phase"]))
+        for name in ("plate_z_m", "plate_pressure_Pa", "side_pressure_Pa", "bottom_pressure_Pa",
+                     "void_fraction"):
+            a, b = float(row[name]), float(h[name])
+            check(abs(a - b) <= 1e-9 * max(abs(a), abs(b)) + 1e-12,
+                  "%s at t = %r: in situ %r, history.csv %r" % (name, t, a, b))
+    print("csv: %d rows equal to history.csv" % len(insitu))
+
+
+def case_render(work):
+    out = os.path.join(work, "render")
+    run(out, [os.path.join(SCRIPTS, "render_layers.py")],
+        env={"GSDEM_CATALYST_EVERY": "500", "GSDEM_CATALYST_SIZE": "400 500"})
+    steps = steps_of(out)
+    files = sorted(glob.glob(os.path.join(out, "catalyst", "layers_*.png")))
+    check(len(files) == steps // 500 + 1, "%d PNGs for %d steps" % (len(files), steps))
+    from paraview.vtk.vtkIOImage import vtkPNGReader
+    for f in files:
+        r = vtkPNGReader()
+        r.SetFileName(f)
+        r.Update()
+        img = r.GetOutput()
+        dims = img.GetDimensions()
+        check(dims[0] == 400 and dims[1] == 500, "%s: size %s" % (f, dims))
+        scalars = img.GetPointData().GetScalars()
+        colours = set()
+        for i in range(0, scalars.GetNumberOfTuples(), 7):
+            colours.add(tuple(int(v) for v in scalars.GetTuple(i)[:3]))
+        check(len(colours) > 50, "%s: only %d colours" % (f, len(colours)))
+        # After the fill the layer colours are there (bottom blue ... top red, shaded); during
+        # the fill (layer -1) the sand colour.
+        blue = [c for c in colours if c[2] > c[0] + 60 and c[2] > c[1]]
+        red = [c for c in colours if c[0] > c[1] + 100 and c[0] > c[2] + 100]
+        sand = [c for c in colours if c[0] > c[1] > c[2] + 30 and c[0] < c[2] + 110]
+        step = int(re.search(r"layers_(\d+)\.png", f).group(1))
+        if step >= 1100:  # the fill ends at 0.004 s, step 1007
+            check(blue and red, "%s: layer colours missing" % f)
+        else:
+            check(sand and not blue, "%s: fill colour missing" % f)
+    print("render: %d PNGs of 400 x 500" % len(files))
+
+
+def case_same_as_vtp(work):
+    """The data Catalyst receives at a step equals what the VTP writer writes at that step."""
+    out = os.path.join(work, "same")
+    run(out, [os.path.join(SCRIPTS, "extract_vtp.py")],
+        ["--set", "phases.0.max_time_s=0.0006", "--set", "phases.0.min_time_s=0.0006",
+         "--set", "phases.1.max_time_s=0.0004", "--set", "output.every_s=0.0001"],
+        env={"GSDEM_CATALYST_EVERY": "1"})
+    snapshots = sorted(glob.glob(os.path.join(out, "particles", "particles_*.vtp")))
+    check(len(snapshots) >= 5, "only %d snapshots" % len(snapshots))
+    compared = 0
+    for f in snapshots:
+        d = read_vtk(f)
+        step = int(field(d, "step"))
+        ex = os.path.join(out, "catalyst", "particles_%06d.pvtp" % step)
+        check(os.path.exists(ex), "no extract for step %d" % step)
+        e = read_vtk(ex)
+        check(e.GetNumberOfPoints() == d.GetNumberOfPoints(), "step %d: point counts" % step)
+        pd, pe = d.GetPoints(), e.GetPoints()
+        for i in range(d.GetNumberOfPoints()):
+            check(pd.GetPoint(i) == pe.GetPoint(i), "step %d: point %d differs" % (step, i))
+        pda = d.GetPointData()
+        for k in range(pda.GetNumberOfArrays()):
+            name = pda.GetArrayName(k)
+            check(array(d, name) == array(e, name), "step %d: array %s differs" % (step, name))
+        for name in ("TimeValue", "plate_z_m", "plate_pressure_Pa", "void_fraction"):
+            check(field(d, name) == field(e, name), "step %d: field %s differs" % (step, name))
+        compared += 1
+    print("same_as_vtp: %d steps identical (points, %d point arrays, fields)" %
+          (compared, d.GetPointData().GetNumberOfArrays()))
+
+
+def case_script_error(work):
+    out = os.path.join(work, "error")
+    p = run(out, [os.path.join(TEST_SCRIPTS, "raises.py")], expect_ok=False)
+    check(p.returncode != 0, "a failing script must stop the run with a non-zero exit")
+    check("deliberate failure at step 50" in p.stderr, "the script's message is not reported")
+    text = open(os.path.join(out, "run.json")).read()
+    check('"failed"' in text and "deliberate failure" in text, "run.json does not record the failure")
+    # The outputs written so far are closed cleanly: the collection reads, its files exist.
+    pvd = open(os.path.join(out, "particles.pvd")).read()
+    check(pvd.rstrip().endswith("</VTKFile>"), "particles.pvd not closed")
+    for name in re.findall(r'file="([^"]+)"', pvd):
+        check(read_vtk(os.path.join(out, name)).GetNumberOfPoints() == N_PARTICLES, name)
+    check(len(open(os.path.join(out, "history.csv")).readlines()) > 1, "history.csv empty")
+    print("script_error: exit %d, message reported, run.json failed, outputs readable" % p.returncode)
+
+
+def case_load_error(work, script, words):
+    out = os.path.join(work, os.path.basename(script))
+    p = run(out, [os.path.join(TEST_SCRIPTS, script)], expect_ok=False)
+    check(p.returncode != 0, "a script that cannot load must fail the run")
+    for w in words:
+        check(w in p.stderr, "%r not in the error" % w)
+    print("%s: exit %d with %s" % (script, p.returncode, words))
+
+
+def case_asks_nothing(work):
+    out = os.path.join(work, "nothing")
+    p = run(out, [os.path.join(TEST_SCRIPTS, "asks_nothing.py")])
+    check(p.stdout.count("asks_nothing: executed") == 1 and "at step 0" in p.stdout,
+          "the script must run at step 0 only")
+    print("asks_nothing: executed once (step 0)")
+
+
+def main():
+    case, work = sys.argv[1], sys.argv[2]
+    os.makedirs(work, exist_ok=True)
+    if case == "syntax_error":
+        case_load_error(work, "syntax_error.py", ["syntax_error.py", "SyntaxError"])
+    elif case == "import_error":
+        case_load_error(work, "import_error.py", ["gsdem_no_such_module"])
+    else:
+        globals()["case_" + case](work)
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
