@@ -3,7 +3,7 @@ the run opened through run.json, checked against run.json, particles.pvd and his
 and the plugin's coordination compared with the solver's own `coordination` array.
 Exits 77 (CTest SKIP_RETURN_CODE) while the solver or the scene does not exist yet.
 With GSDEM_PLUGIN_TEST_RUN_DIR set, checks that run directory instead of running the solver.
-Usage: pvpython pv_solver_run.py PLUGIN WORKDIR GSDEM SCENE"""
+Usage: pvpython pv_solver_run.py PLUGIN WORKDIR GSDEM SCENE [SCENE...] (the first that exists)"""
 import json
 import os
 import shutil
@@ -13,7 +13,9 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pv_common as pc
 
-plugin, work, gsdem, scene = sys.argv[1:5]
+plugin, work, gsdem = sys.argv[1:4]
+# The first scene that exists: the small fill scene, else the coarse squeeze.
+scene = next((s for s in sys.argv[4:] if os.path.exists(s)), sys.argv[4])
 existing = os.environ.get("GSDEM_PLUGIN_TEST_RUN_DIR")  # check a run made earlier instead
 for path in ((existing,) if existing else (gsdem, scene)):
     if not os.path.exists(path):
