@@ -12,7 +12,7 @@ file(MAKE_DIRECTORY ${catalyst_work})
 set(catalyst_env "GSDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};GSDEM_BIN=$<TARGET_FILE:gsdem>")
 set(driver ${CMAKE_CURRENT_SOURCE_DIR}/test_catalyst.py)
 
-foreach(case extract csv same_as_vtp script_error syntax_error import_error asks_nothing)
+foreach(case extract csv same_as_vtp script_error syntax_error import_error asks_nothing live_no_gui)
   add_test(NAME catalyst.${case} COMMAND ${GSDEM_PVPYTHON} ${driver} ${case} ${catalyst_work})
   set_tests_properties(catalyst.${case} PROPERTIES ENVIRONMENT "${catalyst_env}"
     PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 300)
@@ -29,4 +29,12 @@ if(GSDEM_XVFB_RUN)
     PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 300)
 else()
   message(WARNING "xvfb-run not found: the Catalyst render test is skipped")
+endif()
+
+# The plugin's filters inside a Catalyst script, when the plugin is part of this build.
+if(TARGET GreenSand)
+  add_test(NAME catalyst.plugin COMMAND ${GSDEM_PVPYTHON} ${driver} plugin ${catalyst_work})
+  set_tests_properties(catalyst.plugin PROPERTIES
+    ENVIRONMENT "${catalyst_env};GSDEM_PLUGIN=$<TARGET_FILE:GreenSand>"
+    PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 300)
 endif()

@@ -3,7 +3,7 @@ their products against the solver's own output.
 
     pvpython tests/catalyst/test_catalyst.py CASE WORKDIR
     CASE: extract | csv | render | same_as_vtp | script_error | syntax_error | import_error |
-          asks_nothing
+          asks_nothing | live_no_gui | plugin (GSDEM_PLUGIN = GreenSand.so)
 
 Environment: GSDEM_BIN (the gsdem program), GSDEM_SOURCE_DIR (the source tree). The render case
 needs an X server (CTest runs it under xvfb-run).
@@ -228,6 +228,33 @@ def case_asks_nothing(work):
     check(p.stdout.count("asks_nothing: executed") == 1 and "at step 0" in p.stdout,
           "the script must run at step 0 only")
     print("asks_nothing: executed once (step 0)")
+
+
+def case_live_no_gui(work):
+    """The Live script with no GUI listening (port 1 refuses): the run goes on and completes."""
+    out = os.path.join(work, "live")
+    run(out, [os.path.join(SCRIPTS, "live.py")],
+        env={"GSDEM_CATALYST_LIVE_URL": "localhost:1", "GSDEM_CATALYST_EVERY": "500"})
+    check(steps_of(out) > 1000, "the run did not complete")
+    print("live_no_gui: run completed with no GUI attached")
+
+
+def case_plugin(work):
+    """The GreenSand plugin's filters in a Catalyst script (GSDEM_PLUGIN = GreenSand.so)."""
+    out = os.path.join(work, "plugin")
+    csv_path = os.path.join(out, "plugin.csv")
+    run(out, [os.path.join(SCRIPTS, "plugin_void_fraction.py")],
+        env={"GSDEM_CATALYST_EVERY": "250", "GSDEM_CATALYST_CSV": csv_path})
+    with open(csv_path) as f:
+        rows = list(csv.DictReader(f))
+    check(len(rows) == steps_of(out) // 250 + 1, "%d rows" % len(rows))
+    for row in rows:
+        a, b = float(row["plugin_void_fraction"]), float(row["solver_void_fraction"])
+        # Same spheres, same flask; the plugin's region ends at the bed top or the plate,
+        # whichever is lower, the solver's at the plate during the squeeze.
+        check(abs(a - b) < 0.01, "step %s: plugin %r, solver %r" % (row["step"], a, b))
+        check(float(row["plugin_mean_coordination"]) >= 0, "coordination")
+    print("plugin: %d rows, void fraction within 0.01 of the solver's" % len(rows))
 
 
 def main():

@@ -1,0 +1,128 @@
+#!/usr/bin/env bash
+# Cost of in-situ processing (issue 4): the 3181-element #650 squeeze scene of bench/scenes, a
+# fixed stretch of STEPS steps from its start, run
+#   base     without Catalyst (no particle output)
+#   nothing  with a script that asks for nothing (tests/catalyst/scripts/asks_nothing.py)
+#   extract  VTP extract + in-situ CSV every 100 steps (pipelines/catalyst/extract_vtp.py,
+#            history_csv.py)
+#   render   the Fig. 8 render every 1000 steps (pipelines/catalyst/render_layers.py, xvfb-run)
+#   vtp      no Catalyst, the solver's own VTP writer every step (particles + walls), over the
+#            first VTP_STEPS steps only (it writes a file pair per step), compared per step
+# each REPEATS times, interleaved, on each of THREADS; the fastest repeat counts (the machine is
+# shared). Times: the time loop (sum of the phases' wall_s in run.json: what Catalyst adds per
+# step) and the whole process (with Catalyst's start-up: Python, ParaView, the first import).
+# Writes bench/catalyst/results.md and results.json.
+#
+#   bench/catalyst/run_bench.sh [build dir]  (env: STEPS=5000 VTP_STEPS=1000 REPEATS=3 THREADS="1 2")
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+build=${1:-$root/build}
+gsdem=$build/bin/gsdem
+[ -x "$gsdem" ] || { echo "build gsdem first"; exit 1; }
+STEPS=${STEPS:-5000}
+REPEATS=${REPEATS:-3}
+THREADS=${THREADS:-"1 2"}
+scene=$root/bench/scenes/squeeze-3181.yaml
+dt=2e-6  # the bench scene's time step
+VTP_STEPS=${VTP_STEPS:-1000}
+stretch=$(python3 -c "print($STEPS * $dt)")
+vtp_stretch=$(python3 -c "print($VTP_STEPS * $dt)")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+# The stretch: the first STEPS steps of the fill (and a single step of the squeeze phase).
+common=(--quiet --set "phases.0.min_time_s=$stretch" --set "phases.0.max_time_s=$stretch"
+        --set "phases.1.max_time_s=1e-12")
+rows=$work/rows.txt
+: > "$rows"
+
+run_case() {  # name threads [args...]
+  local name=$1 t=$2
+  shift 2
+  local out=$work/$name-$t
+  rm -rf "$out"
+  local t0 t1
+  t0=$(date +%s.%N)
+  "$@" "$gsdem" run "$scene" -o "$out" --threads "$t" "${common[@]}" "${ARGS[@]}" > "$out.log" 2>&1 ||
+    { cat "$out.log"; exit 1; }
+  t1=$(date +%s.%N)
+  python3 - "$out/run.json" "$name" "$t" "$t0" "$t1" >> "$rows" <<'PY'
+import json, sys
+path, name, t, t0, t1 = sys.argv[1:]
+d = json.load(open(path))
+loop = sum(p["wall_s"] for p in d["phases"])
+print(name, t, d["steps"], loop, float(t1) - float(t0))
+PY
+  rm -rf "$out"
+}
+
+for t in $THREADS; do
+  for r in $(seq "$REPEATS"); do
+    echo "threads $t, repeat $r"
+    ARGS=(); run_case base "$t" env
+    ARGS=(--catalyst "$root/tests/catalyst/scripts/asks_nothing.py"); run_case nothing "$t" env
+    ARGS=(--catalyst "$root/pipelines/catalyst/extract_vtp.py" --catalyst "$root/pipelines/catalyst/history_csv.py")
+    run_case extract "$t" env GSDEM_CATALYST_EVERY=100
+    ARGS=(--catalyst "$root/pipelines/catalyst/render_layers.py")
+    run_case render "$t" env GSDEM_CATALYST_EVERY=1000 xvfb-run -a -n 181 -s "-screen 0 1280x1024x24 -noreset"
+    # (fewer steps: each writes 3181 particles; compared per step)
+    ARGS=(--set output.particles=true --set output.walls=true --set "output.every_s=$dt"
+          --set "phases.0.min_time_s=$vtp_stretch" --set "phases.0.max_time_s=$vtp_stretch")
+    run_case vtp "$t" env
+  done
+done
+
+commit=$(git -C "$root" rev-parse --short HEAD)
+cpu=$(grep -m1 "model name" /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
+python3 - "$rows" "$here/results.md" "$here/results.json" "$commit" "$cpu" "$(nproc)" "$STEPS" "$REPEATS" \
+  "$(uptime | sed 's/.*load average: //')" <<'PY'
+import json, sys
+rows_path, md, js, commit, cpu, ncpu, steps, repeats, load = sys.argv[1:]
+best = {}
+for line in open(rows_path):
+    name, t, n, loop, wall = line.split()
+    key = (name, int(t))
+    cur = best.get(key)
+    if cur is None or float(loop) < cur["loop_s"]:
+        best[key] = {"case": name, "threads": int(t), "steps": int(n), "loop_s": float(loop),
+                     "process_s": float(wall)}
+    best[key]["process_s"] = min(best[key]["process_s"], float(wall))
+json.dump(sorted(best.values(), key=lambda r: (r["threads"], r["case"])), open(js, "w"), indent=1)
+label = {
+    "base": "no Catalyst",
+    "nothing": "(a) Catalyst, script asks for nothing",
+    "extract": "(b) VTP extract + CSV every 100 steps",
+    "render": "(c) Fig. 8 render every 1000 steps",
+    "vtp": "solver VTP output every step, no Catalyst",
+}
+out = ["# Catalyst cost benchmark", "",
+       "Written by `bench/catalyst/run_bench.sh` (do not edit by hand).", "",
+       "- commit %s; %s, %s cores (shared with other work; load average at the end: %s)" % (commit, cpu, ncpu, load),
+       "- scene: `bench/scenes/squeeze-3181.yaml` (#650, 3181 elements, dt 2e-6 s), the first %s steps "
+       "(the start of the fill: loose bed, few contacts, so the solver's step is at its cheapest and "
+       "the overheads below are upper bounds for the dense squeeze)" % steps,
+       "- fastest of %s interleaved repeats; loop = the time loop (sum of the phases' wall time in "
+       "run.json), process = the whole program (adds Catalyst's start-up: Python, ParaView, first import)" % repeats,
+       ""]
+for t in sorted({k[1] for k in best}):
+    base = best[("base", t)]
+    out += ["## %d thread%s" % (t, "s" if t > 1 else ""), "",
+            "| case | steps | loop s | per step us | overhead per step | process s | process overhead |",
+            "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    for name in ("base", "nothing", "extract", "render", "vtp"):
+        r = best.get((name, t))
+        if not r:
+            continue
+        per, base_per = r["loop_s"] / r["steps"], base["loop_s"] / base["steps"]
+        over = 100 * (per / base_per - 1)
+        pover = 100 * (r["process_s"] / base["process_s"] - 1)
+        if r["steps"] != base["steps"]:
+            pover = None
+        out.append("| %s | %d | %.3f | %.1f | %s | %.2f | %s |" % (
+            label[name], r["steps"], r["loop_s"], 1e6 * r["loop_s"] / r["steps"],
+            "-" if name == "base" else "%+.1f %%" % over, r["process_s"],
+            "-" if name == "base" or pover is None else "%+.1f %%" % pover))
+    out.append("")
+open(md, "w").write("\n".join(out))
+print("\n".join(out))
+PY
