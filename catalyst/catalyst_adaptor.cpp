@@ -74,10 +74,19 @@ struct CatalystAdaptor::Impl {
   std::string errors;
   bool run_dir_set = false;
 
-  // Throws with Python's message if `ok` is false or Python reported an error meanwhile.
-  void check(bool ok, const std::string& what) {
-    if (ok && errors.empty()) return;
-    std::string msg = "Catalyst: " + what;
+  // Throws with Python's message if `ok` is false or Python printed an exception meanwhile (some
+  // Catalyst calls report a script's exception only that way). Other text on Python's stderr
+  // (warnings) has been shown already and is dropped.
+  void check(bool ok, const char* what, const std::string& script, const Simulation* sim = nullptr) {
+    if (errors.empty() && ok) return;  // the per-step path: no string is built
+    const bool raised = errors.find("Traceback (most recent call last)") != std::string::npos ||
+                        errors.find("Error:") != std::string::npos;
+    if (ok && !raised) {
+      errors.clear();
+      return;
+    }
+    std::string msg = "Catalyst: script " + script + " " + what;
+    if (sim) msg += " at step " + std::to_string(sim->steps()) + ", t = " + std::to_string(sim->time_s()) + " s";
     if (!errors.empty()) msg += ":\n" + errors;
     errors.clear();
     throw std::runtime_error(msg);
@@ -100,11 +109,11 @@ CatalystAdaptor::CatalystAdaptor(const std::vector<std::string>& scripts) : impl
     // syntax error stops the run before it starts, with Python's message.
     const int rc = vtkPythonInterpreter::RunSimpleString(
         ("compile(open(" + py_literal(abs) + ").read(), " + py_literal(abs) + ", 'exec')").c_str());
-    m.check(rc == 0, "script " + path + " does not compile");
+    m.check(rc == 0, "does not compile", path);
     Pipeline p{path, vtkSmartPointer<vtkCPProcessor>::New(), vtkSmartPointer<vtkCPDataDescription>::New()};
     if (!p.processor->Initialize()) throw std::runtime_error("Catalyst: vtkCPProcessor::Initialize failed");
     auto pipeline = vtkSmartPointer<vtkCPPythonScriptV2Pipeline>::New();
-    m.check(pipeline->Initialize(abs.c_str()), "cannot load script " + path);
+    m.check(pipeline->Initialize(abs.c_str()), "cannot be loaded", path);
     p.processor->AddPipeline(pipeline);
     p.description->AddInput(kParticles);
     p.description->AddInput(kWalls);
@@ -147,7 +156,7 @@ void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
     vtkCPDataDescription* dd = pl.description;
     dd->SetTimeData(sim.time_s(), static_cast<vtkIdType>(sim.steps()));
     if (pl.processor->RequestDataDescription(dd) == 0) {
-      m.check(true, "script " + pl.script + " failed in RequestDataDescription at step " + std::to_string(sim.steps()));
+      m.check(true, "failed in RequestDataDescription", pl.script, &sim);
       continue;  // this script does not want this step: nothing is built for it
     }
     if (!have_sample) {
@@ -174,8 +183,7 @@ void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
     const int ok = pl.processor->CoProcess(dd);
     p->SetGrid(nullptr);
     w->SetGrid(nullptr);
-    m.check(ok != 0, "script " + pl.script + " failed at step " + std::to_string(sim.steps()) +
-                         ", t = " + std::to_string(sim.time_s()) + " s");
+    m.check(ok != 0, "failed", pl.script, &sim);
   }
   if (have_sample) ++coprocessed_;
 }
