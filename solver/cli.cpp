@@ -1,5 +1,8 @@
 // The gsdem program: `gsdem psd`, `gsdem check SCENE`, `gsdem run SCENE`.
 #include <omp.h>
+#include <unistd.h>
+
+#include <cstdlib>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -103,6 +106,18 @@ void print_check(const Scene& s) {
   std::printf("output: %s every %.3g s, history every %.3g s\n", s.output_dir.c_str(), s.output_every_s, s.history_every_s);
 }
 
+// The threads meet at every step (a few tens of microseconds apart): on a machine whose cores are
+// taken by other work they wait for each other's time slices, and a run can be many times slower.
+void warn_if_busy(int threads) {
+  double load = 0;
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  if (threads > 1 && getloadavg(&load, 1) == 1 && load > cores - threads + 0.75)
+    std::fprintf(stderr,
+                 "gsdem: warning: the machine is busy (load %.1f on %ld cores); %d threads will wait for each other "
+                 "at every step: --threads 1 may be faster\n",
+                 load, cores, threads);
+}
+
 int cmd_run(const std::string& scene_path, const std::string& out_dir, int threads,
             const std::vector<std::string>& overrides, const std::vector<std::string>& catalyst_scripts, bool quiet) {
   if (threads > 0) omp_set_num_threads(threads);
@@ -131,9 +146,11 @@ int cmd_run(const std::string& scene_path, const std::string& out_dir, int threa
     observers.add(*catalyst);
   }
 #endif
-  if (!quiet)
+  if (!quiet) {
     std::fprintf(stderr, "gsdem: %zu elements, dt %.3e s, %d threads, writing %s\n", sim.particles().size(),
                  sim.time_step().dt_s, omp_get_max_threads(), scene.output_dir.c_str());
+    warn_if_busy(omp_get_max_threads());
+  }
   try {
     sim.run(observers);
   } catch (const std::exception& e) {

@@ -79,8 +79,10 @@ void Simulation::step() {
 }
 
 void Simulation::advance(bool integrate) {
-  const int threads = omp_get_max_threads();
   const int n = static_cast<int>(particles_.size());
+  // A thread's share must be worth the per-step meeting: at least kMinShare particles each.
+  constexpr int kMinShare = 128;
+  const int threads = std::max(1, std::min(omp_get_max_threads(), n / kMinShare));
   if (static_cast<int>(shares_.size()) != threads || shares_.back().end != n) {
     shares_.assign(threads, ThreadShare{});
     for (int t = 0; t < threads; ++t) {
