@@ -3,13 +3,16 @@
 # fixed stretch of STEPS steps from its start, run
 #   base     without Catalyst (no particle output)
 #   nothing  with a script that asks for nothing (tests/catalyst/scripts/asks_nothing.py)
-#   extract  VTP extract + in-situ CSV every 100 steps (pipelines/catalyst/extract_vtp.py,
-#            history_csv.py)
+#   csv      the in-situ CSV every 100 steps (pipelines/catalyst/history_csv.py)
+#   extract  VTP extracts (particles + walls) every 100 steps (pipelines/catalyst/extract_vtp.py)
 #   render   the Fig. 8 render every 1000 steps (pipelines/catalyst/render_layers.py, xvfb-run)
 #   vtp      no Catalyst, the solver's own VTP writer every step (particles + walls), over the
 #            first VTP_STEPS steps only (it writes a file pair per step), compared per step
 # each REPEATS times, interleaved, on each of THREADS; the fastest repeat counts (the machine is
-# shared). Times: the time loop (sum of the phases' wall_s in run.json: what Catalyst adds per
+# shared). The stretch is the loose start of the fill, where the solver's step is cheapest; one
+# more run per thread count (no Catalyst, the whole scene: fill, then 0.1 s of squeeze) gives the
+# step time of the dense squeeze, and the overheads are also given relative to it (the extra time
+# per step measured on the stretch over the squeeze's step time). Times: the time loop (sum of the phases' wall_s in run.json: what Catalyst adds per
 # step) and the whole process (with Catalyst's start-up: Python, ParaView, the first import).
 # Writes bench/catalyst/results.md and results.json.
 #
@@ -61,8 +64,8 @@ for t in $THREADS; do
     echo "threads $t, repeat $r"
     ARGS=(); run_case base "$t" env
     ARGS=(--catalyst "$root/tests/catalyst/scripts/asks_nothing.py"); run_case nothing "$t" env
-    ARGS=(--catalyst "$root/pipelines/catalyst/extract_vtp.py" --catalyst "$root/pipelines/catalyst/history_csv.py")
-    run_case extract "$t" env GSDEM_CATALYST_EVERY=100
+    ARGS=(--catalyst "$root/pipelines/catalyst/history_csv.py"); run_case csv "$t" env GSDEM_CATALYST_EVERY=100
+    ARGS=(--catalyst "$root/pipelines/catalyst/extract_vtp.py"); run_case extract "$t" env GSDEM_CATALYST_EVERY=100
     ARGS=(--catalyst "$root/pipelines/catalyst/render_layers.py")
     run_case render "$t" env GSDEM_CATALYST_EVERY=1000 xvfb-run -a -n 181 -s "-screen 0 1280x1024x24 -noreset"
     # (fewer steps: each writes 3181 particles; compared per step)
@@ -72,12 +75,24 @@ for t in $THREADS; do
   done
 done
 
+dense=$work/dense.txt
+: > "$dense"
+for t in $THREADS; do
+  echo "threads $t, the whole scene without Catalyst (squeeze step time)"
+  "$gsdem" run "$scene" -o "$work/dense-$t" --threads "$t" --quiet > /dev/null 2>&1
+  python3 -c "
+import json; d = json.load(open('$work/dense-$t/run.json'))
+sq = [p for p in d['phases'] if p['type'] == 'squeeze'][0]
+print($t, sq['steps'], sq['wall_s'])" >> "$dense"
+  rm -rf "$work/dense-$t"
+done
+
 commit=$(git -C "$root" rev-parse --short HEAD)
 cpu=$(grep -m1 "model name" /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
-python3 - "$rows" "$here/results.md" "$here/results.json" "$commit" "$cpu" "$(nproc)" "$STEPS" "$REPEATS" \
+python3 - "$rows" "$dense" "$here/results.md" "$here/results.json" "$commit" "$cpu" "$(nproc)" "$STEPS" "$REPEATS" \
   "$(uptime | sed 's/.*load average: //')" <<'PY'
 import json, sys
-rows_path, md, js, commit, cpu, ncpu, steps, repeats, load = sys.argv[1:]
+rows_path, dense_path, md, js, commit, cpu, ncpu, steps, repeats, load = sys.argv[1:]
 best = {}
 for line in open(rows_path):
     name, t, n, loop, wall = line.split()
@@ -87,11 +102,17 @@ for line in open(rows_path):
         best[key] = {"case": name, "threads": int(t), "steps": int(n), "loop_s": float(loop),
                      "process_s": float(wall)}
     best[key]["process_s"] = min(best[key]["process_s"], float(wall))
-json.dump(sorted(best.values(), key=lambda r: (r["threads"], r["case"])), open(js, "w"), indent=1)
+dense = {}
+for line in open(dense_path):
+    t, n, wall = line.split()
+    dense[int(t)] = float(wall) / int(n)
+json.dump({"stretch": sorted(best.values(), key=lambda r: (r["threads"], r["case"])),
+           "squeeze_step_s": dense}, open(js, "w"), indent=1)
 label = {
     "base": "no Catalyst",
     "nothing": "(a) Catalyst, script asks for nothing",
-    "extract": "(b) VTP extract + CSV every 100 steps",
+    "csv": "(b) in-situ CSV every 100 steps",
+    "extract": "(b) VTP extracts every 100 steps",
     "render": "(c) Fig. 8 render every 1000 steps",
     "vtp": "solver VTP output every step, no Catalyst",
 }
@@ -107,9 +128,11 @@ out = ["# Catalyst cost benchmark", "",
 for t in sorted({k[1] for k in best}):
     base = best[("base", t)]
     out += ["## %d thread%s" % (t, "s" if t > 1 else ""), "",
-            "| case | steps | loop s | per step us | overhead per step | process s | process overhead |",
-            "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
-    for name in ("base", "nothing", "extract", "render", "vtp"):
+            "Dense squeeze (no Catalyst): %.1f us per step." % (1e6 * dense[t]) if t in dense else "",
+            "",
+            "| case | steps | loop s | per step us | extra us per step | overhead (stretch) | overhead (dense squeeze) | process s | process overhead |",
+            "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    for name in ("base", "nothing", "csv", "extract", "render", "vtp"):
         r = best.get((name, t))
         if not r:
             continue
@@ -118,9 +141,12 @@ for t in sorted({k[1] for k in best}):
         pover = 100 * (r["process_s"] / base["process_s"] - 1)
         if r["steps"] != base["steps"]:
             pover = None
-        out.append("| %s | %d | %.3f | %.1f | %s | %.2f | %s |" % (
-            label[name], r["steps"], r["loop_s"], 1e6 * r["loop_s"] / r["steps"],
-            "-" if name == "base" else "%+.1f %%" % over, r["process_s"],
+        extra = per - base_per
+        dover = "-" if name == "base" or t not in dense else "%+.1f %%" % (100 * extra / dense[t])
+        out.append("| %s | %d | %.3f | %.1f | %s | %s | %s | %.2f | %s |" % (
+            label[name], r["steps"], r["loop_s"], 1e6 * per,
+            "-" if name == "base" else "%+.1f" % (1e6 * extra),
+            "-" if name == "base" else "%+.1f %%" % over, dover, r["process_s"],
             "-" if name == "base" or pover is None else "%+.1f %%" % pover))
     out.append("")
 open(md, "w").write("\n".join(out))

@@ -49,7 +49,8 @@ def catalyst_initialize():
 
 
 def catalyst_execute(info):
-    walls.UpdatePipeline(info.time)
+    # The producer holds this step's data already (no pipeline update needed: that costs more
+    # than the row itself).
     fd = walls.GetClientSideObject().GetOutputDataObject(0).GetFieldData()
 
     def value(name):

@@ -3,7 +3,7 @@ their products against the solver's own output.
 
     pvpython tests/catalyst/test_catalyst.py CASE WORKDIR
     CASE: extract | csv | render | same_as_vtp | script_error | syntax_error | import_error |
-          asks_nothing | live_no_gui | plugin (GSDEM_PLUGIN = GreenSand.so)
+          asks_nothing | live_no_gui | fields | plugin (GSDEM_PLUGIN = GreenSand.so)
 
 Environment: GSDEM_BIN (the gsdem program), GSDEM_SOURCE_DIR (the source tree). The render case
 needs an X server (CTest runs it under xvfb-run).
@@ -81,9 +81,9 @@ def case_extract(work):
     out = os.path.join(work, "extract")
     run(out, [os.path.join(SCRIPTS, "extract_vtp.py")], env={"GSDEM_CATALYST_EVERY": "250"})
     steps = steps_of(out)
-    files = sorted(glob.glob(os.path.join(out, "catalyst", "particles_*.pvtp")))
+    files = sorted(glob.glob(os.path.join(out, "catalyst", "particles_*.vtp")))
     expected = [250 * k for k in range(steps // 250 + 1)]
-    got = [int(re.search(r"particles_(\d+)\.pvtp", f).group(1)) for f in files]
+    got = [int(re.search(r"particles_(\d+)\.vtp", f).group(1)) for f in files]
     check(got == expected, "extract steps %s, expected %s" % (got, expected))
     reference = read_vtk(sorted(glob.glob(os.path.join(out, "particles", "*.vtp")))[0])
     ids = sorted(int(v[0]) for v in array(reference, "id"))
@@ -91,13 +91,19 @@ def case_extract(work):
         d = read_vtk(f)
         check(d.GetNumberOfPoints() == N_PARTICLES, "%s: %d points" % (f, d.GetNumberOfPoints()))
         check(sorted(int(v[0]) for v in array(d, "id")) == ids, "%s: ids differ" % f)
-        check(int(field(d, "step")) == int(re.search(r"_(\d+)\.pvtp", f).group(1)),
+        check(int(field(d, "step")) == int(re.search(r"_(\d+)\.vtp", f).group(1)),
               "%s: step field" % f)
         for name in ("class", "radius", "core_radius", "velocity", "angular_velocity", "force",
                      "coordination", "layer", "initial_position"):
             array(d, name)
-    walls = sorted(glob.glob(os.path.join(out, "catalyst", "walls_*.pvtp")))
+    walls = sorted(glob.glob(os.path.join(out, "catalyst", "walls_*.vtp")))
     check(len(walls) == len(files), "%d wall extracts for %d particle extracts" % (len(walls), len(files)))
+    # The collection lists every extract with its simulated time, in order.
+    pvd = open(os.path.join(out, "catalyst", "particles.pvd")).read()
+    listed = re.findall(r'timestep="([^"]+)" part="0" file="([^"]+)"', pvd)
+    check([f for _, f in listed] == [os.path.basename(f) for f in files], "particles.pvd lists %s" % listed)
+    times = [float(t) for t, _ in listed]
+    check(times == sorted(times) and times[0] == 0.0, "particles.pvd times %s" % times)
     print("extract: %d extracts of %d particles at steps %s" % (len(files), N_PARTICLES, got))
 
 
@@ -179,7 +185,7 @@ def case_same_as_vtp(work):
     for f in snapshots:
         d = read_vtk(f)
         step = int(field(d, "step"))
-        ex = os.path.join(out, "catalyst", "particles_%06d.pvtp" % step)
+        ex = os.path.join(out, "catalyst", "particles_%06d.vtp" % step)
         check(os.path.exists(ex), "no extract for step %d" % step)
         e = read_vtk(ex)
         check(e.GetNumberOfPoints() == d.GetNumberOfPoints(), "step %d: point counts" % step)
@@ -255,6 +261,18 @@ def case_plugin(work):
         check(abs(a - b) < 0.01, "step %s: plugin %r, solver %r" % (row["step"], a, b))
         check(float(row["plugin_mean_coordination"]) >= 0, "coordination")
     print("plugin: %d rows, void fraction within 0.01 of the solver's" % len(rows))
+
+
+def case_fields(work):
+    """A script that names the fields it wants gets those point arrays only."""
+    out = os.path.join(work, "fields")
+    p = run(out, [os.path.join(TEST_SCRIPTS, "fields.py")])
+    lines = [l for l in p.stdout.splitlines() if l.startswith("fields at step")]
+    steps = steps_of(out)
+    check(len(lines) == steps // 500 + 1, "%d executions" % len(lines))
+    for l in lines[1:]:  # step 0 is the V2 pipeline's first call: it asks for everything
+        check(l.endswith(": radius points %d" % N_PARTICLES), l)
+    print("fields: %d executions, the particles with `radius` only after step 0" % len(lines))
 
 
 def main():
