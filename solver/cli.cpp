@@ -184,7 +184,7 @@ int main(int argc, char** argv) {
   bool csv = false;
   psd->add_option("--sand", sand, "a sand of Table 1: silica, M650, M950, 650, 950 (default 650)");
   psd->add_option("--sieve", sieve, "a sieve analysis CSV with columns sieve_mm, mass_percent")->check(CLI::ExistingFile);
-  psd->add_option("--elements", elements, "total number of elements")->check(CLI::PositiveNumber);
+  psd->add_option("--elements", elements, "total number of elements")->check(CLI::Range(1, 1000000000));
   psd->add_option("--solid-volume", solid_volume, "solid volume of the sample to conserve (m^3)")->check(CLI::PositiveNumber);
   psd->add_option("--mass", mass, "sample mass (kg), with --density")->check(CLI::PositiveNumber);
   psd->add_option("--density", density, "particle density (kg/m^3), with --mass")->check(CLI::PositiveNumber);
