@@ -12,6 +12,7 @@
 #include <vtkPythonInterpreter.h>
 #include <vtkSmartPointer.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -73,6 +74,11 @@ struct CatalystAdaptor::Impl {
   vtkNew<vtkCallbackCommand> on_error;
   std::string errors;
   bool run_dir_set = false;
+  // GSDEM_CATALYST_TIMING=1: time spent in the adaptor, on steps no script wanted (idle) and on
+  // the others, printed when the run ends (bench/catalyst). Off: not a single clock read.
+  bool timing = false;
+  double idle_s = 0, busy_s = 0;
+  long idle_n = 0, busy_n = 0;
 
   // Throws with Python's message if `ok` is false or Python printed an exception meanwhile (some
   // Catalyst calls report a script's exception only that way). Other text on Python's stderr
@@ -98,6 +104,8 @@ CatalystAdaptor::CatalystAdaptor(const std::vector<std::string>& scripts) : impl
   m.on_error->SetCallback(collect_error);
   m.on_error->SetClientData(&m.errors);
   m.interpreter->AddObserver(vtkCommand::ErrorEvent, m.on_error);
+  const char* timing = std::getenv("GSDEM_CATALYST_TIMING");
+  m.timing = timing && *timing && std::string(timing) != "0";
   vtkPythonInterpreter::Initialize();
 
   for (const auto& path : scripts) {
@@ -125,6 +133,13 @@ CatalystAdaptor::~CatalystAdaptor() {
   // Runs each script's catalyst_finalize (a CSV is closed there, for example). Errors are printed
   // by Python; a destructor must not throw.
   for (auto& p : impl_->pipelines) p.processor->Finalize();
+  const Impl& m = *impl_;
+  if (m.timing)
+    std::fprintf(stderr,
+                 "gsdem catalyst timing: idle steps %ld, %.6f s, %.3f us per step; steps with data %ld, %.6f s, "
+                 "%.3f ms per step\n",
+                 m.idle_n, m.idle_s, m.idle_n ? 1e6 * m.idle_s / m.idle_n : 0.0, m.busy_n, m.busy_s,
+                 m.busy_n ? 1e3 * m.busy_s / m.busy_n : 0.0);
 }
 
 void CatalystAdaptor::on_snapshot(const Simulation& sim, const Sample& s) {
@@ -135,7 +150,22 @@ void CatalystAdaptor::on_snapshot(const Simulation& sim, const Sample& s) {
 
 void CatalystAdaptor::on_step(const Simulation& sim, PhaseType phase) {
   initial_done_ = true;
+  Impl& m = *impl_;
+  if (!m.timing) {
+    coprocess(sim, phase);
+    return;
+  }
+  const long before = coprocessed_;
+  const auto t0 = std::chrono::steady_clock::now();
   coprocess(sim, phase);
+  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (coprocessed_ == before) {
+    m.idle_s += dt;
+    ++m.idle_n;
+  } else {
+    m.busy_s += dt;
+    ++m.busy_n;
+  }
 }
 
 void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {

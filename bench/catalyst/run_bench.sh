@@ -16,7 +16,8 @@
 # step) and the whole process (with Catalyst's start-up: Python, ParaView, the first import).
 # Writes bench/catalyst/results.md and results.json.
 #
-#   bench/catalyst/run_bench.sh [build dir]  (env: STEPS=5000 VTP_STEPS=1000 REPEATS=3 THREADS="1 2")
+#   bench/catalyst/run_bench.sh [build dir]  (env: STEPS=5000 VTP_STEPS=1000 REPEATS=3 THREADS="1 2";
+#                                             DENSE=0 skips the whole-scene runs)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -46,15 +47,18 @@ run_case() {  # name threads [args...]
   rm -rf "$out"
   local t0 t1
   t0=$(date +%s.%N)
-  "$@" "$gsdem" run "$scene" -o "$out" --threads "$t" "${common[@]}" "${ARGS[@]}" > "$out.log" 2>&1 ||
+  GSDEM_CATALYST_TIMING=1 "$@" "$gsdem" run "$scene" -o "$out" --threads "$t" "${common[@]}" "${ARGS[@]}" > "$out.log" 2>&1 ||
     { cat "$out.log"; exit 1; }
   t1=$(date +%s.%N)
-  python3 - "$out/run.json" "$name" "$t" "$t0" "$t1" >> "$rows" <<'PY'
-import json, sys
-path, name, t, t0, t1 = sys.argv[1:]
+  python3 - "$out/run.json" "$name" "$t" "$t0" "$t1" "$out.log" >> "$rows" <<'PY'
+import json, re, sys
+path, name, t, t0, t1, log = sys.argv[1:]
 d = json.load(open(path))
 loop = sum(p["wall_s"] for p in d["phases"])
-print(name, t, d["steps"], loop, float(t1) - float(t0))
+# The adaptor's own clock (GSDEM_CATALYST_TIMING=1): seconds on idle steps and on steps with data.
+m = re.search(r"idle steps (\d+), ([0-9.e+-]+) s, .*steps with data (\d+), ([0-9.e+-]+) s", open(log).read())
+idle_n, idle_s, busy_n, busy_s = (m.groups() if m else (0, 0, 0, 0))
+print(name, t, d["steps"], loop, float(t1) - float(t0), idle_n, idle_s, busy_n, busy_s)
 PY
   rm -rf "$out"
 }
@@ -77,7 +81,7 @@ done
 
 dense=$work/dense.txt
 : > "$dense"
-for t in $THREADS; do
+for t in $( [ "${DENSE:-1}" = 1 ] && echo $THREADS ); do
   echo "threads $t, the whole scene without Catalyst (squeeze step time)"
   "$gsdem" run "$scene" -o "$work/dense-$t" --threads "$t" --quiet > /dev/null 2>&1
   python3 -c "
@@ -95,13 +99,18 @@ import json, sys
 rows_path, dense_path, md, js, commit, cpu, ncpu, steps, repeats, load = sys.argv[1:]
 best = {}
 for line in open(rows_path):
-    name, t, n, loop, wall = line.split()
+    name, t, n, loop, wall, idle_n, idle_s, busy_n, busy_s = line.split()
     key = (name, int(t))
     cur = best.get(key)
     if cur is None or float(loop) < cur["loop_s"]:
         best[key] = {"case": name, "threads": int(t), "steps": int(n), "loop_s": float(loop),
-                     "process_s": float(wall)}
-    best[key]["process_s"] = min(best[key]["process_s"], float(wall))
+                     "process_s": float(wall), "idle_us": 1e9, "busy_ms": 1e9, "busy_n": int(busy_n)}
+    r = best[key]
+    r["process_s"] = min(r["process_s"], float(wall))
+    if int(idle_n):
+        r["idle_us"] = min(r["idle_us"], 1e6 * float(idle_s) / int(idle_n))
+    if int(busy_n):
+        r["busy_ms"] = min(r["busy_ms"], 1e3 * float(busy_s) / int(busy_n))
 dense = {}
 for line in open(dense_path):
     t, n, wall = line.split()
@@ -114,7 +123,7 @@ label = {
     "csv": "(b) in-situ CSV every 100 steps",
     "extract": "(b) VTP extracts every 100 steps",
     "render": "(c) Fig. 8 render every 1000 steps",
-    "vtp": "solver VTP output every step, no Catalyst",
+    "vtp": "solver VTP output every step, no Catalyst (wall clock vs no Catalyst)",
 }
 out = ["# Catalyst cost benchmark", "",
        "Written by `bench/catalyst/run_bench.sh` (do not edit by hand).", "",
@@ -130,24 +139,32 @@ for t in sorted({k[1] for k in best}):
     out += ["## %d thread%s" % (t, "s" if t > 1 else ""), "",
             "Dense squeeze (no Catalyst): %.1f us per step." % (1e6 * dense[t]) if t in dense else "",
             "",
-            "| case | steps | loop s | per step us | extra us per step | overhead (stretch) | overhead (dense squeeze) | process s | process overhead |",
+            "In the adaptor (its own clock, fastest repeat): an idle step (no script due), a step with",
+            "data, and the mean over the run relative to the solver's step on the stretch and in the",
+            "dense squeeze. This is the reliable figure; the wall-clock columns after it carry the",
+            "noise of the shared machine (a negative overhead is noise).",
+            "",
+            "| case | idle step us | step with data ms | adaptor us per step | overhead (stretch) | overhead (dense squeeze) | loop s | per step us | process s |",
             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for name in ("base", "nothing", "csv", "extract", "render", "vtp"):
         r = best.get((name, t))
         if not r:
             continue
         per, base_per = r["loop_s"] / r["steps"], base["loop_s"] / base["steps"]
-        over = 100 * (per / base_per - 1)
-        pover = 100 * (r["process_s"] / base["process_s"] - 1)
-        if r["steps"] != base["steps"]:
-            pover = None
-        extra = per - base_per
-        dover = "-" if name == "base" or t not in dense else "%+.1f %%" % (100 * extra / dense[t])
-        out.append("| %s | %d | %.3f | %.1f | %s | %s | %s | %.2f | %s |" % (
-            label[name], r["steps"], r["loop_s"], 1e6 * per,
-            "-" if name == "base" else "%+.1f" % (1e6 * extra),
-            "-" if name == "base" else "%+.1f %%" % over, dover, r["process_s"],
-            "-" if name == "base" or pover is None else "%+.1f %%" % pover))
+        if name in ("base", "vtp"):
+            extra = per - base_per if name == "vtp" else 0.0
+            idle = busy = "-"
+        else:
+            n = r["steps"]
+            idle_us = 0.0 if r["idle_us"] >= 1e9 else r["idle_us"]
+            busy_ms = 0.0 if r["busy_ms"] >= 1e9 else r["busy_ms"]
+            extra = (idle_us * 1e-6 * (n - r["busy_n"]) + busy_ms * 1e-3 * r["busy_n"]) / n
+            idle, busy = "%.2f" % idle_us, ("%.2f" % busy_ms if r["busy_n"] else "-")
+        sover = "-" if name == "base" else "%+.2f %%" % (100 * extra / base_per)
+        dover = "-" if name == "base" or t not in dense else "%+.2f %%" % (100 * extra / dense[t])
+        out.append("| %s | %s | %s | %s | %s | %s | %.3f | %.1f | %.2f |" % (
+            label[name], idle, busy, "-" if name == "base" else "%.2f" % (1e6 * extra), sover, dover,
+            r["loop_s"], 1e6 * per, r["process_s"]))
     out.append("")
 open(md, "w").write("\n".join(out))
 print("\n".join(out))
