@@ -21,12 +21,14 @@ json=$work/results.json
 echo "[]" > "$json"
 
 record() {  # name, case, threads, particle_steps_per_s, contacts_per_particle, peak_rss_kB, wall_s
-  python3 - "$json" "$@" <<'PY'
+  # The 1-minute load average at the end of the measurement: other work on this shared machine.
+  python3 - "$json" "$@" "$(cut -d' ' -f1 /proc/loadavg)" <<'PY'
 import json, sys
-path, name, case, threads, rate, coord, rss, wall = sys.argv[1:]
+path, name, case, threads, rate, coord, rss, wall, load = sys.argv[1:]
 rows = json.load(open(path))
 rows.append({"code": name, "elements": int(case), "threads": int(threads), "particle_steps_per_s": float(rate),
-             "contacts_per_particle": float(coord), "peak_rss_MB": float(rss) / 1024, "wall_s": float(wall)})
+             "contacts_per_particle": float(coord), "peak_rss_MB": float(rss) / 1024, "wall_s": float(wall),
+             "load": float(load)})
 json.dump(rows, open(path, "w"), indent=1)
 PY
 }
@@ -61,15 +63,16 @@ done
 
 echo "main job, 2 threads"
 "$gsdem" run "$root/examples/squeeze-650.yaml" -o "$work/main" --threads 2 --quiet > /dev/null
+main_load=$(cut -d' ' -f1 /proc/loadavg)
 main_wall=$(python3 -c "import json; print(json.load(open('$work/main/run.json'))['wall_time_s'])")
 main_rate=$(python3 -c "import json; print(json.load(open('$work/main/run.json'))['particle_steps_per_s'])")
 
 commit=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)
 cpu=$(lscpu | sed -n 's/^Model name:[[:space:]]*//p' | head -n 1)
 cp "$json" "$here/results.json"
-python3 - "$here/results.json" "$here/results.md" "$commit" "$cpu" "$(nproc)" "$main_wall" "$main_rate" <<'PY'
+python3 - "$here/results.json" "$here/results.md" "$commit" "$cpu" "$(nproc)" "$main_wall" "$main_rate" "$main_load" <<'PY'
 import json, sys, datetime
-src, out, commit, cpu, cores, main_wall, main_rate = sys.argv[1:]
+src, out, commit, cpu, cores, main_wall, main_rate, main_load = sys.argv[1:]
 rows = json.load(open(src))
 def rate(code, n, t):
     return next(r["particle_steps_per_s"] for r in rows if r["code"].startswith(code) and r["elements"] == n and r["threads"] == t)
@@ -81,18 +84,19 @@ L = ["# gsdem speed benchmark (issue 2)", "",
      "  Soft-Shell, dash-pot, friction with history, cohesion, walls and plate. LAMMPS: gran/hooke/history, its",
      "  own settled packing of the same elements (bench/peers, from the team's peer decks). Threads = OpenMP",
      "  threads for gsdem, MPI ranks for LAMMPS.",
-     "- command: `bench/run_bench.sh`", "",
-     "| code | elements | threads | Mparticle-steps/s | contacts/particle | peak RSS MB | timed s |",
-     "| --- | --- | --- | --- | --- | --- | --- |"]
+     "- command: `bench/run_bench.sh`; load = the 1-minute load average after each measurement (above",
+     "  the thread count, other work shared the cores and the figure is low)", "",
+     "| code | elements | threads | Mparticle-steps/s | contacts/particle | peak RSS MB | timed s | load |",
+     "| --- | --- | --- | --- | --- | --- | --- | --- |"]
 for r in rows:
     L.append(f"| {r['code']} | {r['elements']} | {r['threads']} | {r['particle_steps_per_s']/1e6:.2f} | "
-             f"{r['contacts_per_particle']:.2f} | {r['peak_rss_MB']:.0f} | {r['wall_s']:.2f} |")
+             f"{r['contacts_per_particle']:.2f} | {r['peak_rss_MB']:.0f} | {r['wall_s']:.2f} | {r['load']:.1f} |")
 L += ["", "Ratios gsdem / LAMMPS, same run:", ""]
 for n in (942, 3181):
     for t in (1, 2):
         L.append(f"- {n} elements, {t} thread(s)/rank(s): {rate('gsdem', n, t) / rate('LAMMPS', n, t):.2f}")
 L += ["", f"Whole main job (examples/squeeze-650.yaml: fill + squeeze to 0.98 MPa + hold), 2 threads: "
-      f"{float(main_wall):.1f} s wall, {float(main_rate)/1e6:.2f} Mparticle-steps/s overall.", ""]
+      f"{float(main_wall):.1f} s wall, {float(main_rate)/1e6:.2f} Mparticle-steps/s overall (load {float(main_load):.1f}).", ""]
 open(out, "w").write("\n".join(L))
 print("\n".join(L))
 PY
