@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -135,6 +136,15 @@ int cmd_run(const std::string& scene_path, const std::string& out_dir, int threa
     throw std::runtime_error("--catalyst / output.catalyst: this build of gsdem has no ParaView Catalyst "
                              "(configure with ParaView installed and -DGSDEM_WITH_CATALYST=ON)");
 #endif
+  if (!scene.start_from.empty()) {
+    // A run must not overwrite the snapshot it starts from.
+    namespace fs = std::filesystem;
+    const fs::path from = fs::weakly_canonical(scene.start_from), dir = fs::weakly_canonical(scene.output_dir);
+    const auto [d, f] = std::mismatch(dir.begin(), dir.end(), from.begin(), from.end());
+    if (d == dir.end())
+      throw SceneError("scene '" + scene.source + "': insertion.from: " + scene.start_from +
+                       " is in the output directory " + scene.output_dir + " that this run writes; use another -o");
+  }
   Simulation sim(scene);
   RunDirectory out(scene.output_dir, sim, quiet);
   ObserverList observers;

@@ -22,9 +22,16 @@ GSDEM_INLINE Eigen::Vector3d tangential_force(const TangentialParams& p, const E
                                         const Eigen::Vector3d& v_t, double normal_force, double dt,
                                         Eigen::Vector3d& xi) {
   const double len0_sq = xi.squaredNorm();
-  xi -= xi.dot(n) * n;
-  const double len1_sq = xi.squaredNorm();
-  if (len1_sq > 0) xi *= std::sqrt(len0_sq / len1_sq);
+  if (len0_sq > 0) {  // a new contact has no spring to turn
+    const double along_n = xi.dot(n);
+    xi -= along_n * n;
+    // Back to the old length: sqrt(len0^2 / len1^2) = (1 - u)^(-1/2), u = along_n^2 / len0^2. In one
+    // step the normal turns by ~ |v_t| dt / R (~1e-4 rad), so u ~ 1e-8 and the series 1 + u/2 + 3u^2/8
+    // is exact to round-off without the square root on the kernel's critical path.
+    const double u = along_n * along_n / len0_sq;
+    if (u < 1e-4) xi *= 1 + u * (0.5 + 0.375 * u);
+    else if (u < 1) xi *= 1 / std::sqrt(1 - u);
+  }
   xi += v_t * dt;
   Eigen::Vector3d f = -p.stiffness * xi - p.damping * v_t;
   const double f_max = p.friction * normal_force;

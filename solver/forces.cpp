@@ -38,8 +38,6 @@ void compute_forces(ForceContext& ctx, ThreadShare& share) {
   const bool plate_present = ctx.plate.present;
   // Drag: F = -1/2 rho_air C_d A |v| v (paper eq. 1's f_d).
   const double drag_factor = 0.5 * ctx.material.air_density_kg_per_m3 * ctx.material.drag_coefficient * M_PI;
-  ContactResult r;
-
   for (int i = begin; i < end; ++i) {
     const Vec3 xi = P.x(i);
     const double Ri = P.radius[i];
@@ -53,18 +51,19 @@ void compute_forces(ForceContext& ctx, ThreadShare& share) {
       const Vec3 d = xi - P.x(j);
       const double reach = Ri + P.radius[j] + ((Effects & kCohesion) ? pp.range_m : 0.0);
       const double dist2 = d.squaredNorm();
-      if (dist2 >= reach * reach) {
+      if (dist2 >= reach * reach) {  // within the skin, not (or no longer) interacting
         if constexpr (Effects & kFriction) {
           double* h = L.history(k);
           h[0] = h[1] = h[2] = 0;
         }
         continue;
       }
-      const double dist = std::sqrt(dist2);
-      const Vec3 nrm = d / dist;
-      const ContactGeometry g{nrm, Ri + P.radius[j] - dist, Ri, P.radius[j]};
+      // One division for the normal and the distance (d / dist would divide each component).
+      const double inv_dist = 1 / std::sqrt(dist2);
+      const ContactGeometry g{d * inv_dist, Ri + P.radius[j] - dist2 * inv_dist, Ri, P.radius[j]};
       const BodyMotion bj{P.v(j), P.w(j)};
       double* hist = (Effects & kFriction) ? L.history(k) : nullptr;
+      ContactResult r;  // local to the contact, so it can live in registers
       if (!evaluate_contact<Effects>(pp, g, bi, bj, dt, hist, r)) continue;
       fi += r.force_i;
       mi += r.torque_i;
@@ -81,20 +80,29 @@ void compute_forces(ForceContext& ctx, ThreadShare& share) {
       }
     }
 
-    // Walls: the class's wall row of the table, body j is the wall. The loads are what the particle
-    // pushes on each wall: the reaction to the force it receives.
+    // Walls: the class's wall row of the table, body j is the wall. Each returns its load, what the
+    // particle pushes on the wall: the reaction to the force it receives, along the wall's normal.
+    // Most particles touch no wall: the gap test comes first, without the contact's set-up.
     const PairParams& pw = T.wall[ci];
     double* wh = (Effects & kFriction) ? &ctx.wall_history[3 * kWallCount * static_cast<std::size_t>(i)] : nullptr;
-    auto wall = [&](const ContactGeometry& g, const BodyMotion& wm, int w) -> bool {
-      if (!evaluate_contact<Effects>(pw, g, bi, wm, dt, wh ? wh + 3 * w : nullptr, r)) return false;
+    auto no_wall_contact = [&](int w) {
+      if constexpr (Effects & kFriction) wh[3 * w] = wh[3 * w + 1] = wh[3 * w + 2] = 0;
+      return 0.0;
+    };
+    auto wall = [&](const ContactGeometry& g, const BodyMotion& wm, int w) -> double {
+      if (g.delta <= -pw.range_m) return no_wall_contact(w);
+      ContactResult r;
+      if (!evaluate_contact<Effects>(pw, g, bi, wm, dt, wh ? wh + 3 * w : nullptr, r)) return 0.0;
       fi += r.force_i;
       mi += r.torque_i;
-      return true;
+      return r.force_i.dot(g.n);
     };
-    if (wall(bottom_contact(xi, Ri), still, kBottomWall)) bottom_N += r.force_i.z();
-    const ContactGeometry gc = cylinder_contact(xi, Ri, ctx.flask);
-    if (wall(gc, still, kCylinderWall)) side_N += r.force_i.dot(gc.n);
-    if (plate_present && wall(plate_contact(xi, Ri, ctx.plate), plate_motion, kPlateWall)) plate_N -= r.force_i.z();
+    bottom_N += wall(bottom_contact(xi, Ri), still, kBottomWall);
+    const double free_radius = ctx.flask.radius_m - Ri - pw.range_m;  // a centre inside it is off the cylinder
+    side_N += free_radius > 0 && xi.x() * xi.x() + xi.y() * xi.y() < free_radius * free_radius
+                  ? no_wall_contact(kCylinderWall)
+                  : wall(cylinder_contact(xi, Ri, ctx.flask), still, kCylinderWall);
+    if (plate_present) plate_N += wall(plate_contact(xi, Ri, ctx.plate), plate_motion, kPlateWall);
     if constexpr (Effects & kDrag) {
       const Vec3 v = P.v(i);
       fi -= (drag_factor * Ri * Ri * v.norm()) * v;
@@ -137,6 +145,28 @@ const auto kKernels = make_kernels(std::make_index_sequence<kKernelCount>{});
 }  // namespace
 
 ForceKernel select_force_kernel(unsigned effects) { return kKernels[index_of(effects)]; }
+
+void split_by_cost(const NeighbourList& list, int n, int threads, std::vector<ThreadShare>& shares) {
+  shares.resize(threads);
+  const double total = n + static_cast<double>(n > 0 ? list.end(n - 1) : 0);
+  int i = 0;
+  double cost = 0;  // of particles [0, i)
+  for (int t = 0; t < threads; ++t) {
+    ThreadShare& s = shares[t];
+    s.begin = i;
+    const double target = total * (t + 1) / threads;
+    for (; i < n && t < threads - 1; ++i) {  // the last share takes the rest
+      const double c = 1 + list.end(i) - list.begin(i);
+      if (cost + 0.5 * c >= target) break;  // i goes to the share whose target it is nearer
+      cost += c;
+    }
+    if (t == threads - 1) i = n;
+    s.end = i;
+    s.spill_force.assign(3 * static_cast<std::size_t>(n), 0.0);
+    s.spill_torque.assign(3 * static_cast<std::size_t>(n), 0.0);
+    s.spill_end = s.end;
+  }
+}
 
 void gather_spills(Particles& p, std::vector<ThreadShare>& shares, int t) {
   ThreadShare& own = shares[t];

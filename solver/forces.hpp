@@ -37,6 +37,13 @@ struct ThreadShare {
 
 using ForceKernel = void (*)(ForceContext&, ThreadShare&);
 
+// Splits particles [0, n) into `threads` contiguous shares of about equal work, counting a
+// particle's own cost (walls, integration) as one pair: 1 + its list entries. The bottom of a bed
+// under a plate has more contacts per element than its top, so equal counts would leave one thread
+// waiting at every step. Depends on the list only: a run is the same for the same thread count.
+// Clears the spill buffers (sized 3n).
+void split_by_cost(const NeighbourList& list, int n, int threads, std::vector<ThreadShare>& shares);
+
 // Adds the spills of the shares before `t` into share t's particles (call after a barrier).
 void gather_spills(Particles& p, std::vector<ThreadShare>& shares, int t);
 

@@ -27,6 +27,7 @@ class PvdSeries {
   PvdSeries(std::string dir, std::string name);  // writes DIR/NAME.pvd and DIR/NAME/NAME_NNNNNN.vtp
   void write(vtkPolyData* data, double time_s);
   int count() const { return static_cast<int>(entries_.size()); }
+  double last_time_s() const { return entries_.empty() ? -1.0 : entries_.back().first; }
 
  private:
   void write_collection() const;

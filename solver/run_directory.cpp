@@ -84,7 +84,10 @@ void RunDirectory::on_snapshot(const Simulation& sim, const Sample& s) {
 void RunDirectory::on_phase_end(const Simulation& sim, const Sample& s) {
   last_ = s;
   if (s.phase == PhaseType::kFill) void_after_fill_ = s.void_fraction;
-  (void)sim;
+  // Every phase's end state is on disk (the settled fill, the packing at the target pressure):
+  // later runs start from it (insertion.from), the plugin's layers refer to it.
+  const bool written = particles_ ? particles_->last_time_s() >= s.time_s : !walls_ || walls_->last_time_s() >= s.time_s;
+  if (!written) on_snapshot(sim, s);
 }
 
 nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& status) const {
@@ -109,6 +112,9 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
   j["wall_time_s"] = wall;
   j["particle_steps_per_s"] = wall > 0 ? sim.particles().size() * static_cast<double>(sim.steps()) / wall : 0.0;
   j["neighbour_list_builds"] = sim.neighbours().builds();
+  // List entries per particle (a half list: each pair once), against the contacts: the share of
+  // the force loop spent on pairs within the skin that do not touch.
+  j["neighbour_pairs_per_particle"] = sim.particles().size() ? double(sim.neighbours().size()) / sim.particles().size() : 0.0;
   nlohmann::json phases = nlohmann::json::array();
   for (const auto& p : sim.phases_done())
     phases.push_back({{"type", phase_name(p.type)},

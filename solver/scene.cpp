@@ -315,6 +315,15 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
   {
     MapReader r(top.child("insertion"), "insertion", s.source);
     s.insertion_height_m = r.positive("height_m", s.flask.height_m);
+    s.start_from = r.get<std::string>("from", "");
+    if (!s.start_from.empty()) {
+      // Like a sieve file, a relative path is found beside the scene file.
+      if (std::filesystem::path(s.start_from).is_relative())
+        s.start_from = (std::filesystem::path(source).parent_path() / s.start_from).string();
+      if (!std::filesystem::exists(s.start_from))
+        r.fail("insertion.from", "no such file or run directory: " + s.start_from);
+      if (r.has("particles")) r.fail("insertion.from", "give either from or particles, not both");
+    }
     const YAML::Node list = r.child("particles");
     if (list && !list.IsNull()) {
       if (!list.IsSequence()) r.fail("insertion.particles", "must be a list of {class, position, velocity}");
@@ -389,7 +398,8 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
       if (p.type == PhaseType::kHold) p.servo_speed_m_per_s = r.positive("servo_speed_m_per_s", p.servo_speed_m_per_s);
       r.check_all_used();
       if (p.type == PhaseType::kFill && k != 0) r.fail(r.key("type"), "fill must be the first phase");
-      if (p.type != PhaseType::kFill && k == 0) r.fail(r.key("type"), "the first phase must be a fill");
+      if (p.type != PhaseType::kFill && k == 0 && s.start_from.empty())
+        r.fail(r.key("type"), "the first phase must be a fill (or start from a saved packing: insertion.from)");
       if (p.type == PhaseType::kHold && s.phases.back().type != PhaseType::kSqueeze && s.phases.back().type != PhaseType::kHold)
         r.fail(r.key("type"), "hold must follow a squeeze");
       if (p.type == PhaseType::kRelease && s.phases.back().type == PhaseType::kFill)
@@ -449,6 +459,7 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
   y["flask"]["radius_m"] = s.flask.radius_m;
   y["flask"]["height_m"] = s.flask.height_m;
   y["insertion"]["height_m"] = s.insertion_height_m;
+  if (!s.start_from.empty()) y["insertion"]["from"] = s.start_from;
   for (const auto& pe : s.placed) {
     YAML::Node n;
     n["class"] = pe.element_class;

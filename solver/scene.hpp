@@ -62,6 +62,7 @@ struct Scene {
   Flask flask;
   double insertion_height_m = 0.17;    // elements are inserted between the bottom and this height
   std::vector<PlacedElement> placed;   // if given, these instead of the random insertion
+  std::string start_from;              // or the packing of a saved snapshot (snapshot_reader.hpp)
   unsigned seed = 1;
   // time stepping
   Scheme scheme = Scheme::kSymplecticEuler;

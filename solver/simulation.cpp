@@ -10,6 +10,7 @@
 #include "diagnostics.hpp"
 #include "effects.hpp"
 #include "insertion.hpp"
+#include "snapshot_reader.hpp"
 #include "spatial_sort.hpp"
 
 namespace gsdem {
@@ -40,6 +41,13 @@ double pair_range(const ContactTable& t) {
 
 Simulation::Simulation(const Scene& scene) : Simulation(scene, [&] {
   Particles p;
+  if (!scene.start_from.empty()) {
+    try {
+      return read_particles_snapshot(scene.start_from, scene.classes, scene.material.density_kg_per_m3);
+    } catch (const std::runtime_error& e) {
+      throw SceneError("scene '" + scene.source + "': insertion.from: " + e.what());
+    }
+  }
   if (scene.placed.empty()) {
     insert_random(p, scene.classes, scene.material.density_kg_per_m3, scene.flask, scene.insertion_height_m, scene.seed);
   }
@@ -83,15 +91,10 @@ void Simulation::advance(bool integrate) {
   // A thread's share must be worth the per-step meeting: at least kMinShare particles each.
   constexpr int kMinShare = 128;
   const int threads = std::max(1, std::min(omp_get_max_threads(), n / kMinShare));
-  if (static_cast<int>(shares_.size()) != threads || shares_.back().end != n) {
-    shares_.assign(threads, ThreadShare{});
-    for (int t = 0; t < threads; ++t) {
-      shares_[t].begin = static_cast<int>(static_cast<long>(n) * t / threads);
-      shares_[t].end = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
-      shares_[t].spill_force.assign(3 * static_cast<std::size_t>(n), 0.0);
-      shares_[t].spill_torque.assign(3 * static_cast<std::size_t>(n), 0.0);
-      shares_[t].spill_end = shares_[t].end;
-    }
+  // Re-split after each neighbour list build (the particles were re-sorted and the work moved).
+  if (static_cast<int>(shares_.size()) != threads || shares_.back().end != n || shares_build_ != neighbours_.builds()) {
+    split_by_cost(neighbours_, n, threads, shares_);
+    shares_build_ = neighbours_.builds();
   }
   const double dt = dt_.dt_s;
   ForceContext ctx{particles_, neighbours_, table_, scene_.flask, plate_, scene_.material, wall_history_, dt};
@@ -161,8 +164,9 @@ Sample Simulation::sample(PhaseType phase) const {
 
 void Simulation::run(RunObserver& obs) {
   double next_sample = 0, next_snapshot = 0;
-  obs.on_sample(*this, sample(PhaseType::kFill));
-  obs.on_snapshot(*this, sample(PhaseType::kFill));
+  const PhaseType first = scene_.phases.empty() ? PhaseType::kFill : scene_.phases.front().type;
+  obs.on_sample(*this, sample(first));
+  obs.on_snapshot(*this, sample(first));
   next_sample += scene_.history_every_s;
   next_snapshot += scene_.output_every_s;
   for (const Phase& ph : scene_.phases) run_phase(ph, obs, next_sample, next_snapshot);

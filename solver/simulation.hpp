@@ -124,6 +124,7 @@ class Simulation {
   WallLoads loads_;
   std::vector<double> wall_history_;
   std::vector<ThreadShare> shares_;
+  int shares_build_ = -1;  // the neighbour list build the shares were split for
   bool moved_beyond_skin_ = false;
   double time_s_ = 0;
   long steps_ = 0;

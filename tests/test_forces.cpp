@@ -26,3 +26,35 @@ TEST_CASE("coordination counts touching pairs only", "[forces]") {
   CHECK(c == std::vector<int>{1, 1, 0});
   CHECK(l.size() == 2);  // pairs 0-1 and 0-2; 1 and 2 are too far apart
 }
+
+TEST_CASE("threads get contiguous shares of equal work, counted in list entries", "[forces]") {
+  // A column of 400 elements, 2 mm apart, loosely at the bottom and in contact at the top half:
+  // the top particles own more pairs, so equal work is not equal counts.
+  const Scene s = test::scene_from(test::base_scene("hcss"));
+  Particles p;
+  const double R = s.classes[3].diameter_m / 2;
+  for (int k = 0; k < 400; ++k) {
+    const double z = k < 200 ? 0.01 + k * 4 * R : 0.01 + 200 * 4 * R + (k - 200) * 1.5 * R;
+    test::place(p, s, 3, Eigen::Vector3d(0, 0, z));
+  }
+  NeighbourList l(0.5e-3, 0, 0);
+  l.build(p);
+  std::vector<ThreadShare> shares;
+  for (int threads : {1, 2, 3}) {
+    split_by_cost(l, 400, threads, shares);
+    REQUIRE(static_cast<int>(shares.size()) == threads);
+    CHECK(shares.front().begin == 0);
+    CHECK(shares.back().end == 400);
+    const double total = 400 + static_cast<double>(l.size());
+    for (int t = 0; t < threads; ++t) {
+      if (t > 0) CHECK(shares[t].begin == shares[t - 1].end);
+      double cost = 0;
+      for (int i = shares[t].begin; i < shares[t].end; ++i) cost += 1 + l.end(i) - l.begin(i);
+      CHECK(std::abs(cost - total / threads) <= 3);  // within one particle's cost (1 + 2 entries)
+      CHECK(shares[t].spill_end == shares[t].end);
+      CHECK(shares[t].spill_force.size() == 3 * 400);
+    }
+  }
+  split_by_cost(l, 400, 2, shares);
+  CHECK(shares[0].end > 200);  // the loose bottom half is cheaper than the packed top half
+}
