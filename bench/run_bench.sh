@@ -33,31 +33,38 @@ json.dump(rows, open(path, "w"), indent=1)
 PY
 }
 
+# Each code's figure is the best of $reps runs, gsdem and LAMMPS taking turns, so that a slow
+# moment of this shared machine hits both alike; the median is kept beside it.
+reps=${REPS:-3}
 for n in 942 3181; do
-  for t in 1 2; do
-    echo "gsdem $n elements, $t thread(s)"
-    /usr/bin/time -f "%M" -o "$work/rss" "$gsdem" run "$here/scenes/squeeze-$n.yaml" -o "$work/g$n-$t" --threads "$t" --quiet > /dev/null
-    read -r rate coord wall < <(python3 -c "
+  # gsdem's packing: one fill (bench/scenes/fill-N.yaml), which every timed squeeze starts from.
+  echo "gsdem $n elements: the fill"
+  "$gsdem" run "$here/scenes/fill-$n.yaml" -o "$root/out/bench/fill-$n" --threads 2 --quiet > /dev/null
+  # The peer: LAMMPS settles its own random packing (0.3 s), then the same 50000 squeeze steps.
+  echo "LAMMPS $n elements: the fill"
+  ( cd "$work" && cp "$here"/peers/* . && python3 gen_packing.py "$n" "init_$n.data" > /dev/null &&
+    mpirun --allow-run-as-root -np 2 lmp -in in.settle -var case "$n" -log "log.settle_$n" > /dev/null )
+  for rep in $(seq "$reps"); do
+    for t in 1 2; do
+      echo "gsdem $n elements, $t thread(s), run $rep of $reps"
+      /usr/bin/time -f "%M" -o "$work/rss" "$gsdem" run "$here/scenes/squeeze-$n.yaml" -o "$work/g$n-$t" --threads "$t" --quiet > /dev/null
+      read -r rate coord wall < <(python3 -c "
 import json; d = json.load(open('$work/g$n-$t/run.json'))
 sq = [p for p in d['phases'] if p['type'] == 'squeeze'][0]
 print(sq['particle_steps_per_s'], d['final']['mean_coordination'], sq['wall_s'])")
-    record gsdem "$n" "$t" "$rate" "$coord" "$(cat "$work/rss")" "$wall"
-  done
-  # The peer: LAMMPS settles its own random packing (0.3 s), then the same 50000 squeeze steps.
-  ( cd "$work" && cp "$here"/peers/* . && python3 gen_packing.py "$n" "init_$n.data" > /dev/null &&
-    mpirun --allow-run-as-root -np 2 lmp -in in.settle -var case "$n" -log "log.settle_$n" > /dev/null )
-  for np in 1 2; do
-    echo "LAMMPS $n elements, $np rank(s)"
-    ( cd "$work" && /usr/bin/time -f "%M" -o "$work/rss" mpirun --allow-run-as-root -np "$np" -x OMP_NUM_THREADS=1 \
-        lmp -in in.squeeze -var case "$n" -var model H -var modelfile "model_H_$n.in" -var tag "np$np" \
-        -var nsteps 50000 -log "log.sq_${n}_np$np" > /dev/null )
-    read -r rate coord wall < <(python3 -c "
-import re; t = open('$work/log.sq_${n}_np$np').read()
+      record gsdem "$n" "$t" "$rate" "$coord" "$(cat "$work/rss")" "$wall"
+      echo "LAMMPS $n elements, $t rank(s), run $rep of $reps"
+      ( cd "$work" && /usr/bin/time -f "%M" -o "$work/rss" mpirun --allow-run-as-root -np "$t" -x OMP_NUM_THREADS=1 \
+          lmp -in in.squeeze -var case "$n" -var model H -var modelfile "model_H_$n.in" -var tag "np$t" \
+          -var nsteps 50000 -log "log.sq_${n}_np$t" > /dev/null )
+      read -r rate coord wall < <(python3 -c "
+import re; t = open('$work/log.sq_${n}_np$t').read()
 m = re.search(r'Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms', t)
 loop, steps, atoms = float(m.group(1)), int(m.group(3)), int(m.group(4))
 c = re.findall(r'contacts/particle ([\d.]+)', t)
 print(atoms * steps / loop, c[-1] if c else 'nan', loop)")
-    record "LAMMPS gran/hooke/history" "$n" "$np" "$rate" "$coord" "$(cat "$work/rss")" "$wall"
+      record "LAMMPS gran/hooke/history" "$n" "$t" "$rate" "$coord" "$(cat "$work/rss")" "$wall"
+    done
   done
 done
 
@@ -74,27 +81,37 @@ python3 - "$here/results.json" "$here/results.md" "$commit" "$cpu" "$(nproc)" "$
 import json, sys, datetime
 src, out, commit, cpu, cores, main_wall, main_rate, main_load = sys.argv[1:]
 rows = json.load(open(src))
-def rate(code, n, t):
-    return next(r["particle_steps_per_s"] for r in rows if r["code"].startswith(code) and r["elements"] == n and r["threads"] == t)
+import statistics
+def runs(code, n, t):
+    return [r for r in rows if r["code"].startswith(code) and r["elements"] == n and r["threads"] == t]
+def best(code, n, t):
+    return max(runs(code, n, t), key=lambda r: r["particle_steps_per_s"])
+def median(code, n, t):
+    return statistics.median(r["particle_steps_per_s"] for r in runs(code, n, t))
 L = ["# gsdem speed benchmark (issue 2)", "",
      f"- date: {datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC, commit {commit}",
-     f"- machine: {cpu}, {cores} cores (shared: compare the ratios, measured in the same run)",
+     f"- machine: {cpu}, {cores} cores (shared with other work: compare the ratios, measured in the same run)",
      "- scene: #650 squeeze, Table 2 (942) and Table 4 (3181) elements, phi 50 x 170 mm flask, dt 2e-6 s, skin 0.5 mm;",
-     "  timed stretch: 50000 steps of the squeeze at 0.05 m/s after the fill (bench/scenes/). gsdem: Hard-Core/",
-     "  Soft-Shell, dash-pot, friction with history, cohesion, walls and plate. LAMMPS: gran/hooke/history, its",
-     "  own settled packing of the same elements (bench/peers, from the team's peer decks). Threads = OpenMP",
-     "  threads for gsdem, MPI ranks for LAMMPS.",
-     "- command: `bench/run_bench.sh`; load = the 1-minute load average after each measurement (above",
-     "  the thread count, other work shared the cores and the figure is low)", "",
-     "| code | elements | threads | Mparticle-steps/s | contacts/particle | peak RSS MB | timed s | load |",
-     "| --- | --- | --- | --- | --- | --- | --- | --- |"]
-for r in rows:
-    L.append(f"| {r['code']} | {r['elements']} | {r['threads']} | {r['particle_steps_per_s']/1e6:.2f} | "
-             f"{r['contacts_per_particle']:.2f} | {r['peak_rss_MB']:.0f} | {r['wall_s']:.2f} | {r['load']:.1f} |")
-L += ["", "Ratios gsdem / LAMMPS, same run:", ""]
+     "  timed stretch: 50000 steps of the squeeze at 0.05 m/s from the settled fill (bench/scenes/fill-N.yaml, then",
+     "  squeeze-N.yaml). gsdem: Hard-Core/Soft-Shell, dash-pot, friction with history, cohesion, walls and plate.",
+     "  LAMMPS: gran/hooke/history, its own settled packing of the same elements (bench/peers, from the team's",
+     "  peer decks). Threads = OpenMP threads for gsdem, MPI ranks for LAMMPS.",
+     f"- command: `bench/run_bench.sh` (REPS={len(runs('gsdem', 942, 1))}): each figure is the best of that many runs, the two",
+     "  codes taking turns; the median beside it. load = the 1-minute load average after the best run (above",
+     "  the thread count, other work shared the cores).", "",
+     "| code | elements | threads | Mparticle-steps/s best | median | contacts/particle | peak RSS MB | timed s | load |",
+     "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
 for n in (942, 3181):
     for t in (1, 2):
-        L.append(f"- {n} elements, {t} thread(s)/rank(s): {rate('gsdem', n, t) / rate('LAMMPS', n, t):.2f}")
+        for code in ("gsdem", "LAMMPS"):
+            r = best(code, n, t)
+            L.append(f"| {r['code']} | {n} | {t} | {r['particle_steps_per_s']/1e6:.2f} | {median(code, n, t)/1e6:.2f} | "
+                     f"{r['contacts_per_particle']:.2f} | {r['peak_rss_MB']:.0f} | {r['wall_s']:.2f} | {r['load']:.1f} |")
+L += ["", "Ratios gsdem / LAMMPS, same run (best; median):", ""]
+for n in (942, 3181):
+    for t in (1, 2):
+        L.append(f"- {n} elements, {t} thread(s)/rank(s): {best('gsdem', n, t)['particle_steps_per_s'] / best('LAMMPS', n, t)['particle_steps_per_s']:.2f}; "
+                 f"{median('gsdem', n, t) / median('LAMMPS', n, t):.2f}")
 L += ["", f"Whole main job (examples/squeeze-650.yaml: fill + squeeze to 0.98 MPa + hold), 2 threads: "
       f"{float(main_wall):.1f} s wall, {float(main_rate)/1e6:.2f} Mparticle-steps/s overall (load {float(main_load):.1f}).", ""]
 open(out, "w").write("\n".join(L))

@@ -12,6 +12,7 @@
 #include <vtkPythonInterpreter.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -99,7 +100,8 @@ struct CatalystAdaptor::Impl {
   }
 };
 
-CatalystAdaptor::CatalystAdaptor(const std::vector<std::string>& scripts) : impl_(std::make_unique<Impl>()) {
+CatalystAdaptor::CatalystAdaptor(const std::vector<std::string>& scripts, int ask_every_steps)
+    : impl_(std::make_unique<Impl>()), ask_every_steps_(std::max(1, ask_every_steps)) {
   Impl& m = *impl_;
   m.on_error->SetCallback(collect_error);
   m.on_error->SetClientData(&m.errors);
@@ -150,6 +152,7 @@ void CatalystAdaptor::on_snapshot(const Simulation& sim, const Sample& s) {
 
 void CatalystAdaptor::on_step(const Simulation& sim, PhaseType phase) {
   initial_done_ = true;
+  if (sim.steps() % ask_every_steps_ != 0) return;  // not asked: the scripts never hear of this step
   Impl& m = *impl_;
   if (!m.timing) {
     coprocess(sim, phase);

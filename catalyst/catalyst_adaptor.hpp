@@ -21,7 +21,8 @@ class CatalystAdaptor : public RunObserver {
  public:
   // Initializes Catalyst and loads one V2 pipeline per script. Throws std::runtime_error with the
   // script's own error (Python's message) if a script cannot be read or does not compile.
-  explicit CatalystAdaptor(const std::vector<std::string>& scripts);
+  // The scripts are asked on steps that are multiples of ask_every_steps only (output.catalyst_every_steps).
+  explicit CatalystAdaptor(const std::vector<std::string>& scripts, int ask_every_steps = 1);
   ~CatalystAdaptor() override;  // finalizes the pipelines (catalyst_finalize) and Catalyst
   CatalystAdaptor(const CatalystAdaptor&) = delete;
   CatalystAdaptor& operator=(const CatalystAdaptor&) = delete;
@@ -40,6 +41,7 @@ class CatalystAdaptor : public RunObserver {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   long coprocessed_ = 0;
+  long ask_every_steps_ = 1;
   bool initial_done_ = false;
 };
 

@@ -152,7 +152,7 @@ int cmd_run(const std::string& scene_path, const std::string& out_dir, int threa
 #ifdef GSDEM_HAVE_CATALYST
   std::unique_ptr<CatalystAdaptor> catalyst;
   if (!scene.catalyst_scripts.empty()) {
-    catalyst = std::make_unique<CatalystAdaptor>(scene.catalyst_scripts);
+    catalyst = std::make_unique<CatalystAdaptor>(scene.catalyst_scripts, scene.catalyst_every_steps);
     observers.add(*catalyst);
   }
 #endif

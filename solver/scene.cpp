@@ -416,6 +416,8 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     s.write_walls = r.get<bool>("walls", s.write_walls);
     s.layers = r.get<int>("layers", s.layers);
     if (s.layers < 1) r.fail("output.layers", "must be at least 1");
+    s.catalyst_every_steps = r.get<int>("catalyst_every_steps", s.catalyst_every_steps);
+    if (s.catalyst_every_steps < 1) r.fail("output.catalyst_every_steps", "must be at least 1 (ask the Catalyst scripts every N steps)");
     const YAML::Node scripts = r.child("catalyst");
     if (scripts && !scripts.IsNull()) {
       if (!scripts.IsSequence()) r.fail("output.catalyst", "must be a list of Catalyst script paths");
@@ -492,6 +494,7 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
   y["output"]["walls"] = s.write_walls;
   y["output"]["layers"] = s.layers;
   for (const auto& c : s.catalyst_scripts) y["output"]["catalyst"].push_back(c);
+  y["output"]["catalyst_every_steps"] = s.catalyst_every_steps;
   s.resolved_yaml = y;
   return s;
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Cost of in-situ processing (issue 4): the 3181-element #650 squeeze scene of bench/scenes, a
-# fixed stretch of STEPS steps from its start, run
+# Cost of in-situ processing (issue 4): the 3181-element #650 squeeze of bench/scenes (the dense
+# squeeze from the settled fill, bench/scenes/fill-3181.yaml, run first if out/bench has none), a
+# fixed stretch of STEPS steps, run
 #   base     without Catalyst (no particle output)
 #   nothing  with a script that asks for nothing (tests/catalyst/scripts/asks_nothing.py)
 #   csv      the in-situ CSV every 100 steps (pipelines/catalyst/history_csv.py)
@@ -9,15 +10,12 @@
 #   vtp      no Catalyst, the solver's own VTP writer every step (particles + walls), over the
 #            first VTP_STEPS steps only (it writes a file pair per step), compared per step
 # each REPEATS times, interleaved, on each of THREADS; the fastest repeat counts (the machine is
-# shared). The stretch is the loose start of the fill, where the solver's step is cheapest; one
-# more run per thread count (no Catalyst, the whole scene: fill, then 0.1 s of squeeze) gives the
-# step time of the dense squeeze, and the overheads are also given relative to it (the extra time
-# per step measured on the stretch over the squeeze's step time). Times: the time loop (sum of the phases' wall_s in run.json: what Catalyst adds per
-# step) and the whole process (with Catalyst's start-up: Python, ParaView, the first import).
+# shared). The scripts are asked every output.catalyst_every_steps steps (default 10). Times: the
+# adaptor's own clock (GSDEM_CATALYST_TIMING=1), the time loop (the phase's wall_s in run.json) and
+# the whole process (with Catalyst's start-up: Python, ParaView, the first import).
 # Writes bench/catalyst/results.md and results.json.
 #
-#   bench/catalyst/run_bench.sh [build dir]  (env: STEPS=5000 VTP_STEPS=1000 REPEATS=3 THREADS="1 2";
-#                                             DENSE=0 skips the whole-scene runs)
+#   bench/catalyst/run_bench.sh [build dir]  (env: STEPS=5000 VTP_STEPS=1000 REPEATS=3 THREADS="1 2")
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -34,9 +32,10 @@ stretch=$(python3 -c "print($STEPS * $dt)")
 vtp_stretch=$(python3 -c "print($VTP_STEPS * $dt)")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# The stretch: the first STEPS steps of the fill (and a single step of the squeeze phase).
-common=(--quiet --set "phases.0.min_time_s=$stretch" --set "phases.0.max_time_s=$stretch"
-        --set "phases.1.max_time_s=1e-12")
+[ -f "$root/out/bench/fill-3181/particles.pvd" ] ||
+  "$gsdem" run "$root/bench/scenes/fill-3181.yaml" -o "$root/out/bench/fill-3181" --threads 2 --quiet > /dev/null
+# The stretch: the first STEPS steps of the squeeze.
+common=(--quiet --set "phases.0.max_time_s=$stretch")
 rows=$work/rows.txt
 : > "$rows"
 
@@ -74,29 +73,17 @@ for t in $THREADS; do
     run_case render "$t" env GSDEM_CATALYST_EVERY=1000 xvfb-run -a -n 181 -s "-screen 0 1280x1024x24 -noreset"
     # (fewer steps: each writes 3181 particles; compared per step)
     ARGS=(--set output.particles=true --set output.walls=true --set "output.every_s=$dt"
-          --set "phases.0.min_time_s=$vtp_stretch" --set "phases.0.max_time_s=$vtp_stretch")
+          --set "phases.0.max_time_s=$vtp_stretch")
     run_case vtp "$t" env
   done
 done
 
-dense=$work/dense.txt
-: > "$dense"
-for t in $( [ "${DENSE:-1}" = 1 ] && echo $THREADS ); do
-  echo "threads $t, the whole scene without Catalyst (squeeze step time)"
-  "$gsdem" run "$scene" -o "$work/dense-$t" --threads "$t" --quiet > /dev/null 2>&1
-  python3 -c "
-import json; d = json.load(open('$work/dense-$t/run.json'))
-sq = [p for p in d['phases'] if p['type'] == 'squeeze'][0]
-print($t, sq['steps'], sq['wall_s'])" >> "$dense"
-  rm -rf "$work/dense-$t"
-done
-
 commit=$(git -C "$root" rev-parse --short HEAD)
 cpu=$(grep -m1 "model name" /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
-python3 - "$rows" "$dense" "$here/results.md" "$here/results.json" "$commit" "$cpu" "$(nproc)" "$STEPS" "$REPEATS" \
+python3 - "$rows" "$here/results.md" "$here/results.json" "$commit" "$cpu" "$(nproc)" "$STEPS" "$REPEATS" \
   "$(uptime | sed 's/.*load average: //')" <<'PY'
 import json, sys
-rows_path, dense_path, md, js, commit, cpu, ncpu, steps, repeats, load = sys.argv[1:]
+rows_path, md, js, commit, cpu, ncpu, steps, repeats, load = sys.argv[1:]
 best = {}
 for line in open(rows_path):
     name, t, n, loop, wall, idle_n, idle_s, busy_n, busy_s = line.split()
@@ -104,19 +91,15 @@ for line in open(rows_path):
     cur = best.get(key)
     if cur is None or float(loop) < cur["loop_s"]:
         best[key] = {"case": name, "threads": int(t), "steps": int(n), "loop_s": float(loop),
-                     "process_s": float(wall), "idle_us": 1e9, "busy_ms": 1e9, "busy_n": int(busy_n)}
+                     "process_s": float(wall), "idle_us": 1e9, "busy_ms": 1e9, "busy_n": int(busy_n),
+                     "idle_n": int(idle_n)}
     r = best[key]
     r["process_s"] = min(r["process_s"], float(wall))
     if int(idle_n):
         r["idle_us"] = min(r["idle_us"], 1e6 * float(idle_s) / int(idle_n))
     if int(busy_n):
         r["busy_ms"] = min(r["busy_ms"], 1e3 * float(busy_s) / int(busy_n))
-dense = {}
-for line in open(dense_path):
-    t, n, wall = line.split()
-    dense[int(t)] = float(wall) / int(n)
-json.dump({"stretch": sorted(best.values(), key=lambda r: (r["threads"], r["case"])),
-           "squeeze_step_s": dense}, open(js, "w"), indent=1)
+json.dump({"stretch": sorted(best.values(), key=lambda r: (r["threads"], r["case"]))}, open(js, "w"), indent=1)
 label = {
     "base": "no Catalyst",
     "nothing": "(a) Catalyst, script asks for nothing",
@@ -128,24 +111,22 @@ label = {
 out = ["# Catalyst cost benchmark", "",
        "Written by `bench/catalyst/run_bench.sh` (do not edit by hand).", "",
        "- commit %s; %s, %s cores (shared with other work; load average at the end: %s)" % (commit, cpu, ncpu, load),
-       "- scene: `bench/scenes/squeeze-3181.yaml` (#650, 3181 elements, dt 2e-6 s), the first %s steps "
-       "(the start of the fill: loose bed, few contacts, so the solver's step is at its cheapest and "
-       "the overheads below are upper bounds for the dense squeeze)" % steps,
+       "- scene: `bench/scenes/squeeze-3181.yaml` (#650, 3181 elements, dt 2e-6 s), the first %s steps of "
+       "the squeeze from the settled fill (dense bed, about 4.7 contacts per element); the scripts are asked "
+       "every 10 steps (output.catalyst_every_steps, the default)" % steps,
        "- fastest of %s interleaved repeats; loop = the time loop (sum of the phases' wall time in "
        "run.json), process = the whole program (adds Catalyst's start-up: Python, ParaView, first import)" % repeats,
        ""]
 for t in sorted({k[1] for k in best}):
     base = best[("base", t)]
     out += ["## %d thread%s" % (t, "s" if t > 1 else ""), "",
-            "Dense squeeze (no Catalyst): %.1f us per step." % (1e6 * dense[t]) if t in dense else "",
+            "In the adaptor (its own clock, fastest repeat): a step the scripts were asked about and",
+            "none wanted (idle), a step with data, and the mean over all steps relative to the solver's",
+            "step. This is the reliable figure; the wall-clock columns after it carry the noise of the",
+            "shared machine (a negative overhead is noise).",
             "",
-            "In the adaptor (its own clock, fastest repeat): an idle step (no script due), a step with",
-            "data, and the mean over the run relative to the solver's step on the stretch and in the",
-            "dense squeeze. This is the reliable figure; the wall-clock columns after it carry the",
-            "noise of the shared machine (a negative overhead is noise).",
-            "",
-            "| case | idle step us | step with data ms | adaptor us per step | overhead (stretch) | overhead (dense squeeze) | loop s | per step us | process s |",
-            "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+            "| case | idle step us | step with data ms | adaptor us per step | overhead | loop s | per step us | process s |",
+            "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for name in ("base", "nothing", "csv", "extract", "render", "vtp"):
         r = best.get((name, t))
         if not r:
@@ -155,15 +136,13 @@ for t in sorted({k[1] for k in best}):
             extra = per - base_per if name == "vtp" else 0.0
             idle = busy = "-"
         else:
-            n = r["steps"]
             idle_us = 0.0 if r["idle_us"] >= 1e9 else r["idle_us"]
             busy_ms = 0.0 if r["busy_ms"] >= 1e9 else r["busy_ms"]
-            extra = (idle_us * 1e-6 * (n - r["busy_n"]) + busy_ms * 1e-3 * r["busy_n"]) / n
+            extra = (idle_us * 1e-6 * r["idle_n"] + busy_ms * 1e-3 * r["busy_n"]) / r["steps"]
             idle, busy = "%.2f" % idle_us, ("%.2f" % busy_ms if r["busy_n"] else "-")
-        sover = "-" if name == "base" else "%+.2f %%" % (100 * extra / base_per)
-        dover = "-" if name == "base" or t not in dense else "%+.2f %%" % (100 * extra / dense[t])
-        out.append("| %s | %s | %s | %s | %s | %s | %.3f | %.1f | %.2f |" % (
-            label[name], idle, busy, "-" if name == "base" else "%.2f" % (1e6 * extra), sover, dover,
+        over = "-" if name == "base" else "%+.2f %%" % (100 * extra / base_per)
+        out.append("| %s | %s | %s | %s | %s | %.3f | %.1f | %.2f |" % (
+            label[name], idle, busy, "-" if name == "base" else "%.2f" % (1e6 * extra), over,
             r["loop_s"], 1e6 * per, r["process_s"]))
     out.append("")
 open(md, "w").write("\n".join(out))

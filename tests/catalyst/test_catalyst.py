@@ -2,7 +2,7 @@
 their products against the solver's own output.
 
     pvpython tests/catalyst/test_catalyst.py CASE WORKDIR
-    CASE: extract | csv | render | same_as_vtp | script_error | syntax_error | import_error |
+    CASE: extract | csv | cadence | render | same_as_vtp | script_error | syntax_error | import_error |
           asks_nothing | live_no_gui | fields | plugin (GSDEM_PLUGIN = GreenSand.so)
 
 Environment: GSDEM_BIN (the gsdem program), GSDEM_SOURCE_DIR (the source tree). The render case
@@ -177,7 +177,8 @@ def case_same_as_vtp(work):
     out = os.path.join(work, "same")
     run(out, [os.path.join(SCRIPTS, "extract_vtp.py")],
         ["--set", "phases.0.max_time_s=0.0006", "--set", "phases.0.min_time_s=0.0006",
-         "--set", "phases.1.max_time_s=0.0004", "--set", "output.every_s=0.0001"],
+         "--set", "phases.1.max_time_s=0.0004", "--set", "output.every_s=0.0001",
+         "--set", "output.catalyst_every_steps=1"],  # asked at every step, not every 10th
         env={"GSDEM_CATALYST_EVERY": "1"})
     snapshots = sorted(glob.glob(os.path.join(out, "particles", "particles_*.vtp")))
     check(len(snapshots) >= 5, "only %d snapshots" % len(snapshots))
@@ -261,6 +262,21 @@ def case_plugin(work):
         check(abs(a - b) < 0.01, "step %s: plugin %r, solver %r" % (row["step"], a, b))
         check(float(row["plugin_mean_coordination"]) >= 0, "coordination")
     print("plugin: %d rows, void fraction within 0.01 of the solver's" % len(rows))
+
+
+def case_cadence(work):
+    """output.catalyst_every_steps: the scripts are asked on every N-th step only; the default is 10."""
+    for every, extra in ((None, []), (70, ["--set", "output.catalyst_every_steps=70"])):
+        out = os.path.join(work, "cadence_%s" % every)
+        csv_path = os.path.join(out, "insitu.csv")
+        run(out, [os.path.join(SCRIPTS, "history_csv.py")], extra,
+            env={"GSDEM_CATALYST_EVERY": "1", "GSDEM_CATALYST_CSV": csv_path})  # the script wants every step
+        with open(csv_path) as f:
+            got = [int(r["step"]) for r in csv.DictReader(f)]
+        n = every or 10
+        want = list(range(0, steps_of(out) + 1, n))
+        check(got == want, "every %d: rows at steps %s..., expected %s..." % (n, got[:5], want[:5]))
+    print("cadence: rows every 10 steps by default, every 70 when asked")
 
 
 def case_fields(work):
