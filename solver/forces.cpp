@@ -146,22 +146,38 @@ const auto kKernels = make_kernels(std::make_index_sequence<kKernelCount>{});
 
 ForceKernel select_force_kernel(unsigned effects) { return kKernels[index_of(effects)]; }
 
-void split_by_cost(const NeighbourList& list, int n, int threads, std::vector<ThreadShare>& shares) {
+void split_by_cost(const Particles& p, const NeighbourList& list, int threads, std::vector<ThreadShare>& shares) {
+  const int n = static_cast<int>(p.size());
   shares.resize(threads);
-  const double total = n + static_cast<double>(n > 0 ? list.end(n - 1) : 0);
+  std::vector<double> cost_of(n);
+  for (int i = 0; i < n; ++i) {
+    int touching = 0;
+    for (int k = list.begin(i); k < list.end(i); ++k) {
+      const int j = list.partner(k);
+      const double reach = p.radius[i] + p.radius[j];
+      touching += (p.x(i) - p.x(j)).squaredNorm() < reach * reach;
+    }
+    cost_of[i] = 1 + (list.end(i) - list.begin(i)) + touching;
+  }
+  double total = 0;
+  for (double c : cost_of) total += c;
   int i = 0;
   double cost = 0;  // of particles [0, i)
+  int reached = 0;  // one past the highest partner of particles [0, i) (partners are sorted)
   for (int t = 0; t < threads; ++t) {
     ThreadShare& s = shares[t];
     s.begin = i;
     const double target = total * (t + 1) / threads;
     for (; i < n && t < threads - 1; ++i) {  // the last share takes the rest
-      const double c = 1 + list.end(i) - list.begin(i);
+      const double c = cost_of[i];
       if (cost + 0.5 * c >= target) break;  // i goes to the share whose target it is nearer
       cost += c;
     }
     if (t == threads - 1) i = n;
     s.end = i;
+    s.shared_end = std::clamp(reached, s.begin, s.end);
+    for (int k = s.begin; k < s.end; ++k)
+      if (list.end(k) > list.begin(k)) reached = std::max(reached, list.partner(list.end(k) - 1) + 1);
     s.spill_force.assign(3 * static_cast<std::size_t>(n), 0.0);
     s.spill_torque.assign(3 * static_cast<std::size_t>(n), 0.0);
     s.spill_end = s.end;

@@ -32,17 +32,21 @@ struct ThreadShare {
   int begin = 0, end = 0;
   std::vector<double> spill_force, spill_torque;  // 3N, used from `end` up to spill_end
   int spill_end = 0;
+  // [begin, shared_end) are the particles of this share that earlier shares' pairs reach (they
+  // get spills, and are read by those threads): the rest, [shared_end, end), no other thread
+  // touches in a step, so they can be integrated as soon as this thread's forces are done.
+  int shared_end = 0;
   WallLoads loads;
 };
 
 using ForceKernel = void (*)(ForceContext&, ThreadShare&);
 
-// Splits particles [0, n) into `threads` contiguous shares of about equal work, counting a
-// particle's own cost (walls, integration) as one pair: 1 + its list entries. The bottom of a bed
-// under a plate has more contacts per element than its top, so equal counts would leave one thread
-// waiting at every step. Depends on the list only: a run is the same for the same thread count.
-// Clears the spill buffers (sized 3n).
-void split_by_cost(const NeighbourList& list, int n, int threads, std::vector<ThreadShare>& shares);
+// Splits the particles into `threads` contiguous shares of about equal work: a particle costs 1
+// (walls, integration), 1 per list entry and 1 more per entry that touches (the contact law). The
+// bottom of a bed under a plate has more contacts per element than its top, so equal counts would
+// leave one thread waiting at every step. Depends on the state only, not on timings: a run is the
+// same for the same thread count. Clears the spill buffers and sets each share's shared_end.
+void split_by_cost(const Particles& p, const NeighbourList& list, int threads, std::vector<ThreadShare>& shares);
 
 // Adds the spills of the shares before `t` into share t's particles (call after a barrier).
 void gather_spills(Particles& p, std::vector<ThreadShare>& shares, int t);

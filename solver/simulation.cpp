@@ -93,7 +93,7 @@ void Simulation::advance(bool integrate) {
   const int threads = std::max(1, std::min(omp_get_max_threads(), n / kMinShare));
   // Re-split after each neighbour list build (the particles were re-sorted and the work moved).
   if (static_cast<int>(shares_.size()) != threads || shares_.back().end != n || shares_build_ != neighbours_.builds()) {
-    split_by_cost(neighbours_, n, threads, shares_);
+    split_by_cost(particles_, neighbours_, threads, shares_);
     shares_build_ = neighbours_.builds();
   }
   const double dt = dt_.dt_s;
@@ -101,7 +101,8 @@ void Simulation::advance(bool integrate) {
   std::vector<char> moved(threads, 0);
   // The whole step in one parallel region: each thread integrates and computes its own share;
   // the only synchronisation is the barrier before the spills are gathered (and, for velocity
-  // Verlet, one after the drift).
+  // Verlet, one after the drift). The particles no other thread touches are integrated before
+  // that barrier, so a thread with the lighter share does its work there instead of waiting.
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
@@ -111,10 +112,11 @@ void Simulation::advance(bool integrate) {
 #pragma omp barrier
     }
     kernel_(ctx, share);
+    if (integrate) integrator_.after_forces(particles_, dt, share.shared_end, share.end);
 #pragma omp barrier
     gather_spills(particles_, shares_, t);
     if (integrate) {
-      integrator_.after_forces(particles_, dt, share.begin, share.end);
+      integrator_.after_forces(particles_, dt, share.begin, share.shared_end);
       moved[t] = neighbours_.needs_rebuild(particles_, share.begin, share.end);
     }
   }
@@ -131,7 +133,7 @@ void Simulation::advance(bool integrate) {
 void Simulation::sort_in_space() {
   double r_max = 0;
   for (double r : particles_.radius) r_max = std::max(r_max, r);
-  const std::vector<int> old_of_new = spatial_order(particles_, 2 * r_max + scene_.skin_m);
+  const std::vector<int> old_of_new = spatial_order(particles_, (2 * r_max + scene_.skin_m) / 2);
   std::vector<int> new_of_old(old_of_new.size());
   for (std::size_t k = 0; k < old_of_new.size(); ++k) new_of_old[old_of_new[k]] = static_cast<int>(k);
   particles_.permute(old_of_new);
