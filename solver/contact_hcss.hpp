@@ -5,6 +5,7 @@
 // shell range t_ij = t_i + t_j the shells are squeezed flat and the cores take the increment (k_c).
 // Pair stiffnesses combine in series, k = k_i k_j / (k_i + k_j): the two bodies are springs in a row.
 #pragma once
+#include <algorithm>
 
 namespace gsdem {
 
@@ -18,9 +19,10 @@ struct HcssPair {
 
 // Elastic normal force (N, repulsive positive) at overlap delta >= 0 (m). Continuous at t_ij:
 // F = k_s delta for delta <= t_ij, k_s t_ij + k_c (delta - t_ij) beyond.
+// Written as k_s delta + (k_c - k_s) max(delta - t_ij, 0): the same function without a branch,
+// which the contact loop would mispredict wherever shell and core contacts mix.
 inline double hcss_force(const HcssPair& p, double delta) {
-  return delta <= p.shell_range ? p.k_shell * delta
-                                : p.k_shell * p.shell_range + p.k_core * (delta - p.shell_range);
+  return p.k_shell * delta + (p.k_core - p.k_shell) * std::max(delta - p.shell_range, 0.0);
 }
 
 // The slope dF/d(delta) at overlap delta: what the dash-pot and tangential spring scale with.
