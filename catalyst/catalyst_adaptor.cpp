@@ -106,6 +106,17 @@ CatalystAdaptor::CatalystAdaptor(const std::vector<std::string>& scripts, int as
   m.on_error->SetCallback(collect_error);
   m.on_error->SetClientData(&m.errors);
   m.interpreter->AddObserver(vtkCommand::ErrorEvent, m.on_error);
+  // The pipelines' scripts take their frequency from GSDEM_CATALYST_EVERY: one that the ask cadence
+  // does not divide would silently see fewer steps than it asks for.
+  if (const char* every = std::getenv("GSDEM_CATALYST_EVERY")) {
+    const long n = std::atol(every);
+    if (n > 0 && n % ask_every_steps_ != 0)
+      std::fprintf(stderr,
+                   "gsdem: warning: GSDEM_CATALYST_EVERY=%ld is not a multiple of output.catalyst_every_steps=%ld: "
+                   "the scripts are asked every %ld steps only, so they run at the steps both divide "
+                   "(--set output.catalyst_every_steps=1 asks at every step)\n",
+                   n, ask_every_steps_, ask_every_steps_);
+  }
   const char* timing = std::getenv("GSDEM_CATALYST_TIMING");
   m.timing = timing && *timing && std::string(timing) != "0";
   vtkPythonInterpreter::Initialize();

@@ -111,14 +111,15 @@ def case_csv(work):
     out = os.path.join(work, "csv")
     # history.csv every step, so that every in-situ row has its solver row at the same time.
     csv_path = os.path.join(out, "insitu.csv")
-    run(out, [os.path.join(SCRIPTS, "history_csv.py")], ["--set", "output.history_every_s=1e-9"],
-        env={"GSDEM_CATALYST_EVERY": "100", "GSDEM_CATALYST_CSV": csv_path})
+    p = run(out, [os.path.join(SCRIPTS, "history_csv.py")], ["--set", "output.history_every_s=1e-9"],
+            env={"GSDEM_CATALYST_EVERY": "100", "GSDEM_CATALYST_CSV": csv_path})
     steps = steps_of(out)
     with open(os.path.join(out, "history.csv")) as f:
         history = list(csv.DictReader(f))
     with open(csv_path) as f:
         insitu = list(csv.DictReader(f))
     check(len(insitu) == steps // 100 + 1, "%d rows for %d steps" % (len(insitu), steps))
+    check("not a multiple" not in p.stderr, "a warning for a frequency the cadence divides")
     by_time = {}
     for row in history:
         by_time.setdefault(float(row["time_s"]), row)
@@ -269,14 +270,16 @@ def case_cadence(work):
     for every, extra in ((None, []), (70, ["--set", "output.catalyst_every_steps=70"])):
         out = os.path.join(work, "cadence_%s" % every)
         csv_path = os.path.join(out, "insitu.csv")
-        run(out, [os.path.join(SCRIPTS, "history_csv.py")], extra,
-            env={"GSDEM_CATALYST_EVERY": "1", "GSDEM_CATALYST_CSV": csv_path})  # the script wants every step
+        p = run(out, [os.path.join(SCRIPTS, "history_csv.py")], extra,
+                env={"GSDEM_CATALYST_EVERY": "1", "GSDEM_CATALYST_CSV": csv_path})  # the script wants every step
+        check("GSDEM_CATALYST_EVERY=1 is not a multiple of output.catalyst_every_steps" in p.stderr,
+              "no warning that the script sees fewer steps than it asks for")
         with open(csv_path) as f:
             got = [int(r["step"]) for r in csv.DictReader(f)]
         n = every or 10
         want = list(range(0, steps_of(out) + 1, n))
         check(got == want, "every %d: rows at steps %s..., expected %s..." % (n, got[:5], want[:5]))
-    print("cadence: rows every 10 steps by default, every 70 when asked")
+    print("cadence: rows every 10 steps by default, every 70 when asked, with a warning")
 
 
 def case_fields(work):
