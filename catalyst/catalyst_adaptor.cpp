@@ -75,6 +75,7 @@ struct CatalystAdaptor::Impl {
   vtkNew<vtkCallbackCommand> on_error;
   std::string errors;
   bool run_dir_set = false;
+  vtkSmartPointer<vtkPolyData> walls;  // the walls channel's data, updated in place each call
   // GSDEM_CATALYST_TIMING=1: time spent in the adaptor, on steps no script wanted (idle) and on
   // the others, printed when the run ends (bench/catalyst). Off: not a single clock read.
   bool timing = false;
@@ -204,7 +205,7 @@ void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
       continue;  // this script does not want this step: nothing is built for it
     }
     if (!have_sample) {
-      s = sim.sample(phase);
+      s = sim.sample(phase, false);  // the channels' field data has no contact count
       have_sample = true;
     }
     vtkCPInputDataDescription* p = dd->GetInputDescriptionByName(kParticles);
@@ -219,7 +220,11 @@ void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
       p->SetGrid(mine);
     }
     if (w->GetIfGridIsNecessary()) {
-      if (!walls) walls = walls_polydata(sim, s);
+      if (!walls) {
+        // Kept from call to call and updated in place: the flask does not change.
+        if (!m.walls || !update_walls_polydata(m.walls, sim, s)) m.walls = walls_polydata(sim, s);
+        walls = m.walls;
+      }
       auto mine = vtkSmartPointer<vtkPolyData>::New();
       mine->ShallowCopy(walls);
       w->SetGrid(mine);

@@ -100,9 +100,50 @@ vtkSmartPointer<vtkPolyData> particles_polydata(const Simulation& sim, const Sam
   return pd;
 }
 
+namespace {
+constexpr int kWallSegments = 72;  // points per ring: bottom, top of the cylinder, plate
+
+// Sets a one-value field array made by add_field / add_sample_fields; false if it is not there.
+bool set_field(vtkFieldData* fd, const char* name, double value) {
+  auto* a = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(name));
+  if (!a || a->GetNumberOfTuples() != 1) return false;
+  a->SetValue(0, value);
+  a->Modified();
+  return true;
+}
+}  // namespace
+
+bool update_walls_polydata(vtkPolyData* pd, const Simulation& sim, const Sample& s) {
+  const bool plate = sim.plate().present;
+  vtkPoints* points = pd->GetPoints();
+  if (!points || points->GetNumberOfPoints() != (plate ? 3 : 2) * kWallSegments) return false;
+  vtkFieldData* fd = pd->GetFieldData();
+  auto* phase = vtkStringArray::SafeDownCast(fd->GetAbstractArray("phase"));
+  if (!phase || phase->GetNumberOfValues() != 1) return false;
+  const bool fields = set_field(fd, "TimeValue", s.time_s) && set_field(fd, "step", static_cast<double>(s.step)) &&
+                      set_field(fd, "plate_z_m", s.plate_z_m) && set_field(fd, "plate_pressure_Pa", s.plate_pressure_Pa) &&
+                      set_field(fd, "void_fraction", s.void_fraction) &&
+                      set_field(fd, "side_pressure_Pa", s.side_pressure_Pa) &&
+                      set_field(fd, "bottom_pressure_Pa", s.bottom_pressure_Pa);
+  if (!fields) return false;
+  phase->SetValue(0, phase_name(s.phase));
+  phase->Modified();
+  if (plate) {
+    for (int k = 0; k < kWallSegments; ++k) {
+      double x[3];
+      points->GetPoint(2 * kWallSegments + k, x);
+      x[2] = sim.plate().z_m;
+      points->SetPoint(2 * kWallSegments + k, x);
+    }
+    points->Modified();
+  }
+  pd->Modified();
+  return true;
+}
+
 vtkSmartPointer<vtkPolyData> walls_polydata(const Simulation& sim, const Sample& s) {
   const Flask& f = sim.scene().flask;
-  const int segments = 72;
+  const int segments = kWallSegments;
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto polys = vtkSmartPointer<vtkCellArray>::New();
   auto wall = vtkSmartPointer<vtkIntArray>::New();

@@ -21,6 +21,10 @@ vtkSmartPointer<vtkPolyData> particles_polydata(const Simulation& sim, const Sam
 // Flask cylinder, bottom and (when present) the plate as polygons; cell data `wall` (0 bottom,
 // 1 cylinder, 2 plate); field data plate_z_m and the pressures.
 vtkSmartPointer<vtkPolyData> walls_polydata(const Simulation& sim, const Sample& s);
+// Brings walls data made by walls_polydata up to date in place (the plate's height, the sample's
+// field values), creating no VTK object: in situ, every vtkX::New() walks ParaView's object
+// factories. Returns false when it cannot (the plate came or went since): then make it anew.
+bool update_walls_polydata(vtkPolyData* pd, const Simulation& sim, const Sample& s);
 
 class PvdSeries {
  public:

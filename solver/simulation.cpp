@@ -148,7 +148,7 @@ const std::vector<int>& Simulation::coordination() const {
   return coordination_;
 }
 
-Sample Simulation::sample(PhaseType phase) const {
+Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
   Sample s;
   s.time_s = time_s_;
   s.step = steps_;
@@ -161,8 +161,10 @@ Sample Simulation::sample(PhaseType phase) const {
   s.bottom_pressure_Pa = loads_.bottom_N / area;
   s.void_fraction = void_fraction(particles_, scene_.flask, height);
   s.kinetic_energy_J = kinetic_energy_J(particles_);
-  s.contacts = count_contacts(particles_, neighbours_, coordination_);
-  s.mean_coordination = particles_.size() ? 2.0 * s.contacts / particles_.size() : 0.0;
+  if (with_contacts) {
+    s.contacts = count_contacts(particles_, neighbours_, coordination_);
+    s.mean_coordination = particles_.size() ? 2.0 * s.contacts / particles_.size() : 0.0;
+  }
   return s;
 }
 

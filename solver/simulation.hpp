@@ -106,7 +106,10 @@ class Simulation {
   // Particle-particle contacts with overlap > 0, per particle (for `coordination`).
   const std::vector<int>& coordination() const;
 
-  Sample sample(PhaseType phase) const;
+  // The sample of the current state. Counting the contacts is the one part that walks the
+  // neighbour list; with_contacts = false leaves contacts and mean_coordination at 0 (Catalyst's
+  // field data does not carry them).
+  Sample sample(PhaseType phase, bool with_contacts = true) const;
 
  private:
   void advance(bool integrate);  // one step's forces (and integration), in one parallel region

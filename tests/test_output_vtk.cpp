@@ -85,3 +85,27 @@ TEST_CASE("a run directory holds the contract's files with the contract's arrays
   CHECK(j["outputs"]["particles"] == "particles.pvd");
   CHECK(j["phases"][1]["type"] == "squeeze");
 }
+
+TEST_CASE("walls data updated in place equals walls data made anew", "[output]") {
+  Scene s = test::scene_from(test::base_scene("hcss, gravity", "phases: [{type: fill, max_time_s: 0.001}]\n"));
+  Simulation sim(s);
+  const auto same = [](vtkPolyData* a, vtkPolyData* b) {
+    REQUIRE(a->GetNumberOfPoints() == b->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+      for (int c = 0; c < 3; ++c) CHECK(a->GetPoint(i)[c] == b->GetPoint(i)[c]);
+    for (const char* f : {"TimeValue", "step", "plate_z_m", "plate_pressure_Pa", "void_fraction", "side_pressure_Pa", "bottom_pressure_Pa"})
+      CHECK(vtkDataArray::SafeDownCast(a->GetFieldData()->GetAbstractArray(f))->GetTuple1(0) ==
+            vtkDataArray::SafeDownCast(b->GetFieldData()->GetAbstractArray(f))->GetTuple1(0));
+  };
+  auto kept = walls_polydata(sim, sim.sample(PhaseType::kFill));
+  sim.plate().present = true;  // the plate came: the shape changed, it must be made anew
+  sim.plate().z_m = 0.1;
+  CHECK_FALSE(update_walls_polydata(kept, sim, sim.sample(PhaseType::kSqueeze)));
+  kept = walls_polydata(sim, sim.sample(PhaseType::kSqueeze));
+  for (int k = 0; k < 20; ++k) sim.step();
+  sim.plate().z_m = 0.09;  // it moved
+  const Sample now = sim.sample(PhaseType::kSqueeze);
+  REQUIRE(update_walls_polydata(kept, sim, now));
+  same(kept, walls_polydata(sim, now));
+  CHECK(kept->GetPoint(2 * 72)[2] == Approx(0.09).epsilon(1e-6));  // points are floats
+}
