@@ -19,6 +19,8 @@
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "simulation.hpp"
 
@@ -46,13 +48,23 @@ void add_field(vtkFieldData* fd, const char* name, double value) {
   fd->AddArray(a);
 }
 
+// The sample's one-value field arrays: both channels carry these (and the phase), the walls also
+// the side and bottom pressures. One list each, for the writers and for update_walls_polydata.
+using Fields = std::vector<std::pair<const char*, double>>;
+Fields sample_fields(const Sample& s) {
+  return {{"TimeValue", s.time_s},
+          {"step", static_cast<double>(s.step)},
+          {"plate_z_m", s.plate_z_m},
+          {"plate_pressure_Pa", s.plate_pressure_Pa},
+          {"void_fraction", s.void_fraction}};
+}
+Fields wall_pressure_fields(const Sample& s) {
+  return {{"side_pressure_Pa", s.side_pressure_Pa}, {"bottom_pressure_Pa", s.bottom_pressure_Pa}};
+}
+
 void add_sample_fields(vtkPolyData* pd, const Sample& s) {
   vtkFieldData* fd = pd->GetFieldData();
-  add_field(fd, "TimeValue", s.time_s);
-  add_field(fd, "step", static_cast<double>(s.step));
-  add_field(fd, "plate_z_m", s.plate_z_m);
-  add_field(fd, "plate_pressure_Pa", s.plate_pressure_Pa);
-  add_field(fd, "void_fraction", s.void_fraction);
+  for (const auto& [name, value] : sample_fields(s)) add_field(fd, name, value);
   auto phase = vtkSmartPointer<vtkStringArray>::New();
   phase->SetName("phase");
   phase->InsertNextValue(phase_name(s.phase));
@@ -120,12 +132,9 @@ bool update_walls_polydata(vtkPolyData* pd, const Simulation& sim, const Sample&
   vtkFieldData* fd = pd->GetFieldData();
   auto* phase = vtkStringArray::SafeDownCast(fd->GetAbstractArray("phase"));
   if (!phase || phase->GetNumberOfValues() != 1) return false;
-  const bool fields = set_field(fd, "TimeValue", s.time_s) && set_field(fd, "step", static_cast<double>(s.step)) &&
-                      set_field(fd, "plate_z_m", s.plate_z_m) && set_field(fd, "plate_pressure_Pa", s.plate_pressure_Pa) &&
-                      set_field(fd, "void_fraction", s.void_fraction) &&
-                      set_field(fd, "side_pressure_Pa", s.side_pressure_Pa) &&
-                      set_field(fd, "bottom_pressure_Pa", s.bottom_pressure_Pa);
-  if (!fields) return false;
+  for (const Fields& fields : {sample_fields(s), wall_pressure_fields(s)})
+    for (const auto& [name, value] : fields)
+      if (!set_field(fd, name, value)) return false;
   phase->SetValue(0, phase_name(s.phase));
   phase->Modified();
   if (plate) {
@@ -174,8 +183,7 @@ vtkSmartPointer<vtkPolyData> walls_polydata(const Simulation& sim, const Sample&
   pd->SetPolys(polys);
   pd->GetCellData()->AddArray(wall);
   add_sample_fields(pd, s);
-  add_field(pd->GetFieldData(), "side_pressure_Pa", s.side_pressure_Pa);
-  add_field(pd->GetFieldData(), "bottom_pressure_Pa", s.bottom_pressure_Pa);
+  for (const auto& [name, value] : wall_pressure_fields(s)) add_field(pd->GetFieldData(), name, value);
   return pd;
 }
 
