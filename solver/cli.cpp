@@ -91,12 +91,8 @@ void print_check(const Scene& s) {
   std::printf("effects: %s\n", effects.c_str());
   if (!s.start_from.empty()) {
     // Read it now: a packing of another element table is refused by check, not after the start.
-    try {
-      const Particles p = read_particles_snapshot(s.start_from, s.classes, s.material.density_kg_per_m3);
-      std::printf("starts from the packing in %s: %zu elements\n", snapshot_file(s.start_from).c_str(), p.size());
-    } catch (const std::runtime_error& e) {
-      throw SceneError("scene '" + s.source + "': insertion.from: " + e.what());
-    }
+    const Particles p = read_start_packing(s);
+    std::printf("starts from the packing in %s: %zu elements\n", snapshot_file(s.start_from).c_str(), p.size());
   }
   std::printf("time step: %.4e s (%s) = contact time %.4e s x %.4g; stability limit %.4e s; integrator %s\n",
               dt.dt_s, s.dt_s ? "given" : "fraction of the contact time", dt.contact_time_s,

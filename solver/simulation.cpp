@@ -41,13 +41,7 @@ double pair_range(const ContactTable& t) {
 
 Simulation::Simulation(const Scene& scene) : Simulation(scene, [&] {
   Particles p;
-  if (!scene.start_from.empty()) {
-    try {
-      return read_particles_snapshot(scene.start_from, scene.classes, scene.material.density_kg_per_m3);
-    } catch (const std::runtime_error& e) {
-      throw SceneError("scene '" + scene.source + "': insertion.from: " + e.what());
-    }
-  }
+  if (!scene.start_from.empty()) return read_start_packing(scene);
   if (scene.placed.empty()) {
     insert_random(p, scene.classes, scene.material.density_kg_per_m3, scene.flask, scene.insertion_height_m, scene.seed);
   }

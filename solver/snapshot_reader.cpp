@@ -83,4 +83,12 @@ Particles read_particles_snapshot(const std::string& path, const std::vector<Ele
   return p;
 }
 
+Particles read_start_packing(const Scene& scene) {
+  try {
+    return read_particles_snapshot(scene.start_from, scene.classes, scene.material.density_kg_per_m3);
+  } catch (const std::runtime_error& e) {
+    throw SceneError("scene '" + scene.source + "': insertion.from: " + e.what());
+  }
+}
+
 }  // namespace gsdem

@@ -9,6 +9,7 @@
 
 #include "particles.hpp"
 #include "psd.hpp"
+#include "scene.hpp"
 
 namespace gsdem {
 
@@ -20,5 +21,9 @@ std::string snapshot_file(const std::string& path);
 // not this scene's).
 Particles read_particles_snapshot(const std::string& path, const std::vector<ElementClass>& classes,
                                   double density_kg_per_m3);
+
+// The packing a scene's insertion.from names, for that scene's element table and density; a
+// failure is a SceneError naming the scene and the key.
+Particles read_start_packing(const Scene& scene);
 
 }  // namespace gsdem
