@@ -146,18 +146,22 @@ const auto kKernels = make_kernels(std::make_index_sequence<kKernelCount>{});
 
 ForceKernel select_force_kernel(unsigned effects) { return kKernels[index_of(effects)]; }
 
+namespace {
+// Whether two elements overlap (the output contract's `coordination` counts these pairs).
+bool touching(const Particles& p, int i, int j) {
+  const double reach = p.radius[i] + p.radius[j];
+  return (p.x(i) - p.x(j)).squaredNorm() < reach * reach;
+}
+}  // namespace
+
 void split_by_cost(const Particles& p, const NeighbourList& list, int threads, std::vector<ThreadShare>& shares) {
   const int n = static_cast<int>(p.size());
   shares.resize(threads);
   std::vector<double> cost_of(n);
   for (int i = 0; i < n; ++i) {
-    int touching = 0;
-    for (int k = list.begin(i); k < list.end(i); ++k) {
-      const int j = list.partner(k);
-      const double reach = p.radius[i] + p.radius[j];
-      touching += (p.x(i) - p.x(j)).squaredNorm() < reach * reach;
-    }
-    cost_of[i] = 1 + (list.end(i) - list.begin(i)) + touching;
+    int touches = 0;
+    for (int k = list.begin(i); k < list.end(i); ++k) touches += touching(p, i, list.partner(k));
+    cost_of[i] = 1 + (list.end(i) - list.begin(i)) + touches;
   }
   double total = 0;
   for (double c : cost_of) total += c;
@@ -203,8 +207,7 @@ long count_contacts(const Particles& p, const NeighbourList& list, std::vector<i
   for (int i = 0; i < n; ++i)
     for (int k = list.begin(i); k < list.end(i); ++k) {
       const int j = list.partner(k);
-      const double reach = p.radius[i] + p.radius[j];
-      if ((p.x(i) - p.x(j)).squaredNorm() < reach * reach) {
+      if (touching(p, i, j)) {
         ++coordination[i];
         ++coordination[j];
         ++pairs;
