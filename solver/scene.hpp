@@ -78,9 +78,10 @@ struct Scene {
   bool write_walls = true;
   int layers = 5;
   std::vector<std::string> catalyst_scripts;  // ParaView Catalyst (V2) scripts run in situ
-  // The scripts are asked whether they want a step on every N-th step only: asking costs 3-5 us
-  // per script (bench/catalyst), 1-2 % of a dense 2-thread step. Script frequencies that are
-  // multiples of N (the pipelines' are 100 and 1000) are served exactly; 1 asks at every step.
+  // The scripts are asked whether they want a step on every N-th step only: asking costs 8 us
+  // per script at every step, 3 % of a dense 2-thread step (docs/catalyst.md, bench/catalyst).
+  // Script frequencies that are multiples of N (the pipelines' are 100 and 1000) are served
+  // exactly; 1 asks at every step.
   int catalyst_every_steps = 10;
 
   YAML::Node resolved_yaml;  // the fully resolved scene, defaults included, echoed into the run
