@@ -33,36 +33,60 @@ options = catalyst.Options()
 options.GlobalTrigger = "TimeStep"
 options.GlobalTrigger.Frequency = EVERY
 
-_series = {"particles": [], "walls": []}
 _writer = vtkXMLPolyDataWriter()
 _writer.SetDataModeToAppended()
 _writer.EncodeAppendedDataOff()
 _writer.SetCompressorTypeToNone()  # zlib would double the cost of an extract (bench/catalyst)
 
 
-def _write_collection(name):
-    path = os.path.join(OUT, name + ".pvd")
-    tmp = os.path.join(OUT, "." + name + ".pvd.tmp")
-    with open(tmp, "w") as f:
-        f.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n  <Collection>\n')
-        for t, file in _series[name]:
-            f.write('    <DataSet timestep="%r" part="0" file="%s"/>\n' % (t, file))
-        f.write("  </Collection>\n</VTKFile>\n")
-    os.replace(tmp, path)  # readers never see half a collection
+class _Collection:
+    """A .pvd collection that grows by one entry per extract, in place: the new entry and the
+    closing tags overwrite the old closing tags (a rewrite-and-rename costs ~1 ms per file on
+    ext4, more than writing the walls; bench/catalyst). After each extract the file is whole."""
+
+    TAIL = b"  </Collection>\n</VTKFile>\n"
+
+    def __init__(self, path):
+        self.file = open(path, "wb")
+        self.file.write(b'<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n'
+                        b"  <Collection>\n")
+        self.end = self.file.tell()  # where the next entry goes
+        self.file.write(self.TAIL)
+        self.file.flush()
+
+    def add(self, time, file):
+        entry = ('    <DataSet timestep="%r" part="0" file="%s"/>\n' % (time, file)).encode()
+        self.file.seek(self.end)
+        self.file.write(entry + self.TAIL)
+        self.file.flush()
+        self.end += len(entry)
+
+    def close(self):
+        self.file.close()
+
+
+_channels = []  # (name, the producer's VTK object, its collection), set up in catalyst_initialize
 
 
 def catalyst_initialize():
     os.makedirs(OUT, exist_ok=True)
+    for producer, name in ((particles, "particles"), (walls, "walls")):
+        # The producer's VTK object is looked up once: the look-up costs as much as a CSV row.
+        _channels.append((name, producer.GetClientSideObject(),
+                          _Collection(os.path.join(OUT, name + ".pvd"))))
 
 
 def catalyst_execute(info):
-    for producer, name in ((particles, "particles"), (walls, "walls")):
-        data = producer.GetClientSideObject().GetOutputDataObject(0)
+    for name, source, collection in _channels:
         file = "%s_%06d.vtp" % (name, info.timestep)
         _writer.SetFileName(os.path.join(OUT, file))
-        _writer.SetInputData(data)
+        _writer.SetInputData(source.GetOutputDataObject(0))
         if _writer.Write() != 1:
             raise RuntimeError("extract_vtp: cannot write " + os.path.join(OUT, file))
-        _series[name].append((info.time, file))
-        _write_collection(name)
+        collection.add(info.time, file)
     _writer.SetInputData(None)
+
+
+def catalyst_finalize():
+    for _, _, collection in _channels:
+        collection.close()

@@ -31,6 +31,7 @@ options.GlobalTrigger.Frequency = EVERY
 
 _file = None
 _writer = None
+_walls_source = None  # the producer's VTK object, looked up once (the look-up is half a row's cost)
 
 
 def RequestDataDescription(datadescription):
@@ -39,7 +40,8 @@ def RequestDataDescription(datadescription):
 
 
 def catalyst_initialize():
-    global _file, _writer
+    global _file, _writer, _walls_source
+    _walls_source = walls.GetClientSideObject()
     folder = os.path.dirname(PATH)
     if folder:
         os.makedirs(folder, exist_ok=True)
@@ -51,7 +53,7 @@ def catalyst_initialize():
 def catalyst_execute(info):
     # The producer holds this step's data already (no pipeline update needed: that costs more
     # than the row itself).
-    fd = walls.GetClientSideObject().GetOutputDataObject(0).GetFieldData()
+    fd = _walls_source.GetOutputDataObject(0).GetFieldData()
 
     def value(name):
         return fd.GetAbstractArray(name).GetValue(0)

@@ -15,6 +15,7 @@ import os
 import re
 import subprocess
 import sys
+from xml.etree import ElementTree
 
 SOURCE = os.environ["GSDEM_SOURCE_DIR"]
 GSDEM = os.environ["GSDEM_BIN"]
@@ -98,7 +99,14 @@ def case_extract(work):
             array(d, name)
     walls = sorted(glob.glob(os.path.join(out, "catalyst", "walls_*.vtp")))
     check(len(walls) == len(files), "%d wall extracts for %d particle extracts" % (len(walls), len(files)))
-    # The collection lists every extract with its simulated time, in order.
+    # The collection lists every extract with its simulated time, in order; both are whole XML
+    # (the script grows them in place) and open in ParaView's reader as a time series.
+    for name, count in (("particles", len(files)), ("walls", len(walls))):
+        path = os.path.join(out, "catalyst", name + ".pvd")
+        ElementTree.parse(path)
+        from paraview.simple import PVDReader
+        times = PVDReader(FileName=path).TimestepValues
+        check(len(times) == count, "%s: %d time steps, %d extracts" % (path, len(times), count))
     pvd = open(os.path.join(out, "catalyst", "particles.pvd")).read()
     listed = re.findall(r'timestep="([^"]+)" part="0" file="([^"]+)"', pvd)
     check([f for _, f in listed] == [os.path.basename(f) for f in files], "particles.pvd lists %s" % listed)
