@@ -14,7 +14,7 @@ namespace gsdem {
 namespace {
 
 template <unsigned Effects>
-void compute_forces(ForceContext& ctx, ThreadShare& share) {
+GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   Particles& P = ctx.particles;
   NeighbourList& L = ctx.neighbours;
   const ContactTable& T = ctx.table;

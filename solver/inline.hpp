@@ -4,6 +4,10 @@
 #pragma once
 #if defined(__GNUC__)
 #define GSDEM_INLINE inline __attribute__((always_inline))
+// On the kernel itself: everything it calls is inlined into it (the wall lambda and the Eigen
+// operations inside it were still out-of-line calls, 6% of a squeeze's time).
+#define GSDEM_FLATTEN __attribute__((flatten))
 #else
 #define GSDEM_INLINE inline
+#define GSDEM_FLATTEN
 #endif
