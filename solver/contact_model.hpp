@@ -3,8 +3,9 @@
 // The geometry (normal, overlap, lever arms) is computed once by the caller and handed to the pieces
 // in a fixed order: normal elasticity (HCSS), dash-pot, cohesion, tangential friction, rolling
 // resistance. `if constexpr` removes every piece not in Effects, with its branch and its history.
-// The same function serves particle-particle contacts and particle-wall contacts (for a wall, body j
-// is the wall: its lever arm and spin are zero, its velocity the wall's).
+// It serves the particle-wall contacts (body j is the wall: its lever arm and spin are zero, its
+// velocity the wall's); the particle-particle contacts go through the same law in batches of SIMD
+// lanes (contact_lanes.hpp), which tests/test_contact_lanes.cpp checks against this function.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <utility>
 
+#include "contact_lanes.hpp"
 #include "contact_model.hpp"
 #include "effects.hpp"
 
@@ -38,6 +39,40 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   const bool plate_present = ctx.plate.present;
   // Drag: F = -1/2 rho_air C_d A |v| v (paper eq. 1's f_d).
   const double drag_factor = 0.5 * ctx.material.air_density_kg_per_m3 * ctx.material.drag_coefficient * M_PI;
+  // Pairs in contact go through the contact law in batches of kLanes (contact_lanes.hpp: SIMD over
+  // the pairs), then their forces are added to both bodies, here, one pair at a time.
+  PairLanes lanes{};
+  int lane_i[kLanes], lane_j[kLanes];
+  double* lane_history[kLanes];
+  int used = 0;
+  auto flush = [&] {
+    evaluate_lanes<Effects>(lanes, dt);
+    for (int l = 0; l < used; ++l) {
+      const int i = lane_i[l], j = lane_j[l];
+      const double f[3] = {lanes.fx[l], lanes.fy[l], lanes.fz[l]};
+      const double ti[3] = {lanes.tix[l], lanes.tiy[l], lanes.tiz[l]};
+      const double tj[3] = {lanes.tjx[l], lanes.tjy[l], lanes.tjz[l]};
+      double* Fj = F + 3 * j;
+      double* Mj = M + 3 * j;
+      if (j >= end) {
+        Fj = SF + 3 * j;
+        Mj = SM + 3 * j;
+        spill_end = std::max(spill_end, j + 1);
+      }
+      for (int a = 0; a < 3; ++a) {
+        F[3 * i + a] += f[a];
+        M[3 * i + a] += ti[a];
+        Fj[a] -= f[a];
+        Mj[a] += tj[a];
+      }
+      if constexpr (Effects & kFriction) {
+        lane_history[l][0] = lanes.hx[l];
+        lane_history[l][1] = lanes.hy[l];
+        lane_history[l][2] = lanes.hz[l];
+      }
+    }
+    used = 0;
+  };
   for (int i = begin; i < end; ++i) {
     const Vec3 xi = P.x(i);
     const double Ri = P.radius[i];
@@ -58,26 +93,35 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
         }
         continue;
       }
-      // One division for the normal and the distance (d / dist would divide each component).
-      const double inv_dist = 1 / std::sqrt(dist2);
-      const ContactGeometry g{d * inv_dist, Ri + P.radius[j] - dist2 * inv_dist, Ri, P.radius[j]};
-      const BodyMotion bj{P.v(j), P.w(j)};
-      double* hist = (Effects & kFriction) ? L.history(k) : nullptr;
-      ContactResult r;  // local to the contact, so it can live in registers
-      if (!evaluate_contact<Effects>(pp, g, bi, bj, dt, hist, r)) continue;
-      fi += r.force_i;
-      mi += r.torque_i;
-      double* Fj = F;
-      double* Mj = M;
-      if (j >= end) {
-        Fj = SF;
-        Mj = SM;
-        spill_end = std::max(spill_end, j + 1);
+      // The pair takes a lane of the batch (the lanes find its normal and overlap).
+      const int l = used;
+      lanes.dx[l] = d.x();
+      lanes.dy[l] = d.y();
+      lanes.dz[l] = d.z();
+      lanes.dist2[l] = dist2;
+      lanes.arm_i[l] = Ri;
+      lanes.arm_j[l] = P.radius[j];
+      const Vec3 vj = P.v(j), wj = P.w(j);
+      lanes.vx[l] = bi.v.x() - vj.x();
+      lanes.vy[l] = bi.v.y() - vj.y();
+      lanes.vz[l] = bi.v.z() - vj.z();
+      lanes.wix[l] = bi.w.x();
+      lanes.wiy[l] = bi.w.y();
+      lanes.wiz[l] = bi.w.z();
+      lanes.wjx[l] = wj.x();
+      lanes.wjy[l] = wj.y();
+      lanes.wjz[l] = wj.z();
+      lanes.set_pair(l, pp);
+      if constexpr (Effects & kFriction) {
+        double* h = L.history(k);
+        lanes.hx[l] = h[0];
+        lanes.hy[l] = h[1];
+        lanes.hz[l] = h[2];
+        lane_history[l] = h;
       }
-      for (int a = 0; a < 3; ++a) {
-        Fj[3 * j + a] -= r.force_i[a];
-        Mj[3 * j + a] += r.torque_j[a];
-      }
+      lane_i[l] = i;
+      lane_j[l] = j;
+      if (++used == kLanes) flush();
     }
 
     // Walls: the class's wall row of the table, body j is the wall. Each returns its load, what the
@@ -113,6 +157,7 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
       M[3 * i + a] += mi[a];
     }
   }
+  if (used > 0) flush();
   share.spill_end = spill_end;
   share.loads = {plate_N, side_N, bottom_N};
 }

@@ -1,0 +1,163 @@
+// The particle-particle contact law over a batch of pairs, one SIMD lane per pair.
+//
+// The same law as evaluate_contact (contact_model.hpp: HCSS, dash-pot, cohesion, Cundall-Strack
+// spring with turn, rescale and slip, rolling resistance), written so that GCC vectorizes the loop
+// over the lanes: the inputs and outputs are structure-of-arrays, every decision is a per-lane
+// select instead of a branch (the contact is open or closed, the spring sticks or slips), and
+// the 3-vectors are plain doubles (Eigen's vectors as lane-local values block the vectorizer;
+// docs/performance.md). The walls keep evaluate_contact, one contact at a time.
+// tests/test_contact_lanes.cpp checks each lane against evaluate_contact on random contacts.
+#pragma once
+#include <algorithm>
+#include <cmath>
+
+#include "contact_table.hpp"
+#include "effects.hpp"
+
+namespace gsdem {
+
+constexpr int kLanes = 32;
+
+// One batch of pairs: filled lane by lane by the force loop, evaluated at once, then scattered.
+struct PairLanes {
+  // In: the geometry and motion of each pair (body i minus body j), its constants, its spring.
+  double dx[kLanes], dy[kLanes], dz[kLanes];     // m, x_i - x_j
+  double dist2[kLanes];                          // m^2, |x_i - x_j|^2
+  double arm_i[kLanes], arm_j[kLanes];           // m, the radii: centre to contact point
+  double vx[kLanes], vy[kLanes], vz[kLanes];     // m/s, v_i - v_j
+  double wix[kLanes], wiy[kLanes], wiz[kLanes];  // rad/s, spin of i
+  double wjx[kLanes], wjy[kLanes], wjz[kLanes];  // rad/s, spin of j
+  double k_shell[kLanes], k_core[kLanes], shell_range[kLanes];
+  double damp_shell[kLanes], damp_core[kLanes];
+  double kt_shell[kLanes], kt_core[kLanes], damp_t_shell[kLanes], damp_t_core[kLanes];
+  double friction[kLanes], pull[kLanes], rupture_gap[kLanes], rolling_arm[kLanes];
+  // In and out: the tangential spring (m); zero again when the contact has opened.
+  double hx[kLanes], hy[kLanes], hz[kLanes];
+  // Out: the force on i (j gets the opposite) and the torques on i and j.
+  double fx[kLanes], fy[kLanes], fz[kLanes];
+  double tix[kLanes], tiy[kLanes], tiz[kLanes];
+  double tjx[kLanes], tjy[kLanes], tjz[kLanes];
+
+  // Lane l's contact constants, from the pair's row of the table.
+  void set_pair(int l, const PairParams& p) {
+    k_shell[l] = p.hcss.k_shell;
+    k_core[l] = p.hcss.k_core;
+    shell_range[l] = p.hcss.shell_range;
+    damp_shell[l] = p.damp_shell;
+    damp_core[l] = p.damp_core;
+    kt_shell[l] = p.kt_shell;
+    kt_core[l] = p.kt_core;
+    damp_t_shell[l] = p.damp_t_shell;
+    damp_t_core[l] = p.damp_t_core;
+    friction[l] = p.friction;
+    pull[l] = p.cohesion.pull_N;
+    rupture_gap[l] = p.cohesion.rupture_gap_m;
+    rolling_arm[l] = p.rolling_arm_m;
+  }
+};
+
+// Fills every lane's outputs and springs (all kLanes: lanes the caller did not fill compute
+// harmless numbers that it ignores; PairLanes starts with every lane at a benign open contact).
+template <unsigned Effects>
+inline void evaluate_lanes(PairLanes& b, double dt_s) {
+#pragma omp simd
+  for (int l = 0; l < kLanes; ++l) {
+    // The geometry: one square root and one division, for the normal and the overlap.
+    const double inv_dist = 1 / std::sqrt(b.dist2[l]);
+    const double nx = b.dx[l] * inv_dist, ny = b.dy[l] * inv_dist, nz = b.dz[l] * inv_dist;
+    const double delta = b.arm_i[l] + b.arm_j[l] - b.dist2[l] * inv_dist;  // overlap (negative: a gap)
+    const bool touch = delta > 0;
+    const bool core = delta > b.shell_range[l];
+    // Velocity of i relative to j at the contact point: v_i - v_j - (a_i w_i + a_j w_j) x n.
+    const double sx = b.arm_i[l] * b.wix[l] + b.arm_j[l] * b.wjx[l];
+    const double sy = b.arm_i[l] * b.wiy[l] + b.arm_j[l] * b.wjy[l];
+    const double sz = b.arm_i[l] * b.wiz[l] + b.arm_j[l] * b.wjz[l];
+    const double rx = b.vx[l] - (sy * nz - sz * ny);
+    const double ry = b.vy[l] - (sz * nx - sx * nz);
+    const double rz = b.vz[l] - (sx * ny - sy * nx);
+    const double v_n = rx * nx + ry * ny + rz * nz;
+
+    // HCSS (contact_hcss.hpp) and the clamped dash-pot (contact_damping.hpp).
+    double fn = b.k_shell[l] * delta + (b.k_core[l] - b.k_shell[l]) * std::max(delta - b.shell_range[l], 0.0);
+    if constexpr (Effects & kDamping) fn = std::max(fn - (core ? b.damp_core[l] : b.damp_shell[l]) * v_n, 0.0);
+    fn = touch ? fn : 0.0;
+    // Cohesion (contact_cohesion.hpp): the full pull while touching, falling to zero at the gap.
+    double pull = 0;
+    if constexpr (Effects & kCohesion)
+      pull = touch ? b.pull[l] : b.pull[l] * std::max(1 + delta / b.rupture_gap[l], 0.0);
+    double fx = (fn - pull) * nx, fy = (fn - pull) * ny, fz = (fn - pull) * nz;
+    double tix = 0, tiy = 0, tiz = 0, tjx = 0, tjy = 0, tjz = 0;
+
+    if constexpr (Effects & kFriction) {
+      // Cundall-Strack (contact_tangential.hpp): turn the spring into the tangent plane keeping
+      // its length, stretch it by v_t dt, limit the force to mu F_n.
+      double hx = b.hx[l], hy = b.hy[l], hz = b.hz[l];
+      const double len0_sq = hx * hx + hy * hy + hz * hz;
+      const double along_n = hx * nx + hy * ny + hz * nz;
+      hx -= along_n * nx;
+      hy -= along_n * ny;
+      hz -= along_n * nz;
+      const double u = along_n * along_n / std::max(len0_sq, 1e-300);
+      const double grow = u < 1e-4 ? 1 + u * (0.5 + 0.375 * u) : (u < 1 ? 1 / std::sqrt(std::max(1 - u, 1e-300)) : 1.0);
+      const double tx = rx - v_n * nx, ty = ry - v_n * ny, tz = rz - v_n * nz;
+      hx = hx * grow + tx * dt_s;
+      hy = hy * grow + ty * dt_s;
+      hz = hz * grow + tz * dt_s;
+      const double kt = core ? b.kt_core[l] : b.kt_shell[l];
+      const double ct = core ? b.damp_t_core[l] : b.damp_t_shell[l];
+      double ftx = -kt * hx - ct * tx, fty = -kt * hy - ct * ty, ftz = -kt * hz - ct * tz;
+      const double f_max = b.friction[l] * fn;
+      const double f_sq = ftx * ftx + fty * fty + ftz * ftz;
+      const bool slip = f_sq > f_max * f_max;
+      const double scale = slip ? f_max / std::sqrt(std::max(f_sq, 1e-300)) : 1.0;
+      ftx *= scale;
+      fty *= scale;
+      ftz *= scale;
+      // At the slider the spring is reset to the length that gives exactly mu F_n.
+      const double inv_kt = 1 / kt;
+      hx = slip ? -(ftx + ct * tx) * inv_kt : hx;
+      hy = slip ? -(fty + ct * ty) * inv_kt : hy;
+      hz = slip ? -(ftz + ct * tz) * inv_kt : hz;
+      b.hx[l] = touch ? hx : 0.0;
+      b.hy[l] = touch ? hy : 0.0;
+      b.hz[l] = touch ? hz : 0.0;
+      ftx = touch ? ftx : 0.0;
+      fty = touch ? fty : 0.0;
+      ftz = touch ? ftz : 0.0;
+      fx += ftx;
+      fy += fty;
+      fz += ftz;
+      // Torques: -a n x F_t on each body.
+      const double mx = ny * ftz - nz * fty, my = nz * ftx - nx * ftz, mz = nx * fty - ny * ftx;
+      tix = -b.arm_i[l] * mx;
+      tiy = -b.arm_i[l] * my;
+      tiz = -b.arm_i[l] * mz;
+      tjx = -b.arm_j[l] * mx;
+      tjy = -b.arm_j[l] * my;
+      tjz = -b.arm_j[l] * mz;
+    }
+    if constexpr (Effects & kRolling) {
+      // Rolling resistance (contact_rolling.hpp), left out below a tiny relative spin.
+      const double wx = b.wix[l] - b.wjx[l], wy = b.wiy[l] - b.wjy[l], wz = b.wiz[l] - b.wjz[l];
+      const double w = std::sqrt(wx * wx + wy * wy + wz * wz);
+      const double c = w < 1e-9 ? 0.0 : -b.rolling_arm[l] * fn / std::max(w, 1e-9);
+      tix += c * wx;
+      tiy += c * wy;
+      tiz += c * wz;
+      tjx -= c * wx;
+      tjy -= c * wy;
+      tjz -= c * wz;
+    }
+    b.fx[l] = fx;
+    b.fy[l] = fy;
+    b.fz[l] = fz;
+    b.tix[l] = tix;
+    b.tiy[l] = tiy;
+    b.tiz[l] = tiz;
+    b.tjx[l] = tjx;
+    b.tjy[l] = tjy;
+    b.tjz[l] = tjz;
+  }
+}
+
+}  // namespace gsdem
