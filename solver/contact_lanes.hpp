@@ -4,10 +4,11 @@
 // spring with turn, rescale and slip, rolling resistance), written so that GCC vectorizes the loop
 // over the lanes: the inputs and outputs are structure-of-arrays, every decision is a per-lane
 // select instead of a branch (the contact is open or closed, the spring sticks or slips), and
-// the 3-vectors are plain doubles (Eigen's vectors as lane-local values block the vectorizer;
-// docs/performance.md). The walls keep evaluate_contact, one contact at a time.
+// the 3-vectors in the loop are plain doubles (Eigen's vectors as lane-local values block the
+// vectorizer; docs/performance.md). The walls keep evaluate_contact, one contact at a time.
 // tests/test_contact_lanes.cpp checks each lane against evaluate_contact on random contacts.
 #pragma once
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 
@@ -38,8 +39,30 @@ struct PairLanes {
   double tix[kLanes], tiy[kLanes], tiz[kLanes];
   double tjx[kLanes], tjy[kLanes], tjz[kLanes];
 
-  // Lane l's contact constants, from the pair's row of the table.
-  void set_pair(int l, const PairParams& p) {
+  // Lane l: the pair's constants (its row of the table), x_i - x_j and its square, the radii,
+  // v_i - v_j, the spins and the spring (none without friction).
+  void set(int l, const PairParams& p, const Eigen::Vector3d& d, double d_sq, double r_i, double r_j,
+           const Eigen::Vector3d& dv, const Eigen::Vector3d& w_i, const Eigen::Vector3d& w_j, const double* spring) {
+    dx[l] = d.x();
+    dy[l] = d.y();
+    dz[l] = d.z();
+    dist2[l] = d_sq;
+    arm_i[l] = r_i;
+    arm_j[l] = r_j;
+    vx[l] = dv.x();
+    vy[l] = dv.y();
+    vz[l] = dv.z();
+    wix[l] = w_i.x();
+    wiy[l] = w_i.y();
+    wiz[l] = w_i.z();
+    wjx[l] = w_j.x();
+    wjy[l] = w_j.y();
+    wjz[l] = w_j.z();
+    if (spring) {
+      hx[l] = spring[0];
+      hy[l] = spring[1];
+      hz[l] = spring[2];
+    }
     k_shell[l] = p.hcss.k_shell;
     k_core[l] = p.hcss.k_core;
     shell_range[l] = p.hcss.shell_range;

@@ -95,30 +95,9 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
       }
       // The pair takes a lane of the batch (the lanes find its normal and overlap).
       const int l = used;
-      lanes.dx[l] = d.x();
-      lanes.dy[l] = d.y();
-      lanes.dz[l] = d.z();
-      lanes.dist2[l] = dist2;
-      lanes.arm_i[l] = Ri;
-      lanes.arm_j[l] = P.radius[j];
-      const Vec3 vj = P.v(j), wj = P.w(j);
-      lanes.vx[l] = bi.v.x() - vj.x();
-      lanes.vy[l] = bi.v.y() - vj.y();
-      lanes.vz[l] = bi.v.z() - vj.z();
-      lanes.wix[l] = bi.w.x();
-      lanes.wiy[l] = bi.w.y();
-      lanes.wiz[l] = bi.w.z();
-      lanes.wjx[l] = wj.x();
-      lanes.wjy[l] = wj.y();
-      lanes.wjz[l] = wj.z();
-      lanes.set_pair(l, pp);
-      if constexpr (Effects & kFriction) {
-        double* h = L.history(k);
-        lanes.hx[l] = h[0];
-        lanes.hy[l] = h[1];
-        lanes.hz[l] = h[2];
-        lane_history[l] = h;
-      }
+      double* spring = (Effects & kFriction) ? L.history(k) : nullptr;
+      lanes.set(l, pp, d, dist2, Ri, P.radius[j], bi.v - P.v(j), bi.w, P.w(j), spring);
+      lane_history[l] = spring;
       lane_i[l] = i;
       lane_j[l] = j;
       if (++used == kLanes) flush();

@@ -30,4 +30,16 @@ inline std::string base_scene(const std::string& effects, const std::string& ext
          std::string(given("phases:") ? "" : "phases: [{type: fill, max_time_s: 0.01}]\n") + extra;
 }
 
+// A scene with the listed effects (restitution 0.5, friction 0.5, cohesion 100 N/m, rolling
+// friction 0.1) and the contact table built from it, for the contact-law tests.
+struct ContactSetup {
+  Scene scene;
+  ContactTable table;
+  explicit ContactSetup(const std::string& effects)
+      : scene(scene_from(base_scene(effects, "material: {restitution: 0.5, friction: 0.5, "
+                                             "cohesion_strength_N_per_m: 100, rolling_friction: 0.1}\n"))),
+        table(build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects)) {}
+  const PairParams& pair() const { return table.between(2, 2); }  // two class-2 (5.07 mm) elements
+};
+
 }  // namespace gsdem::test

@@ -56,26 +56,7 @@ void compare_on_random_contacts(const ContactTable& table, int classes) {
                   (e.r.force_i - e.r.normal_force * n + cohesion_pull(p.cohesion, delta) * n).norm() >=
                       0.999999 * p.friction * e.r.normal_force;
 
-      lanes.dx[l] = d.x();
-      lanes.dy[l] = d.y();
-      lanes.dz[l] = d.z();
-      lanes.dist2[l] = d.squaredNorm();
-      lanes.arm_i[l] = arm_i;
-      lanes.arm_j[l] = arm_j;
-      const V dv = bi.v - bj.v;
-      lanes.vx[l] = dv.x();
-      lanes.vy[l] = dv.y();
-      lanes.vz[l] = dv.z();
-      lanes.wix[l] = bi.w.x();
-      lanes.wiy[l] = bi.w.y();
-      lanes.wiz[l] = bi.w.z();
-      lanes.wjx[l] = bj.w.x();
-      lanes.wjy[l] = bj.w.y();
-      lanes.wjz[l] = bj.w.z();
-      lanes.hx[l] = spring.x();
-      lanes.hy[l] = spring.y();
-      lanes.hz[l] = spring.z();
-      lanes.set_pair(l, p);
+      lanes.set(l, p, d, d.squaredNorm(), arm_i, arm_j, V(bi.v - bj.v), bi.w, bj.w, spring.data());
     }
     evaluate_lanes<E>(lanes, dt);
     for (int l = 0; l < kLanes; ++l) {
@@ -93,14 +74,7 @@ void compare_on_random_contacts(const ContactTable& table, int classes) {
   if constexpr ((E & kFriction) != 0) CHECK(slipping > 100);
 }
 
-struct Setup {
-  Scene scene;
-  ContactTable table;
-  explicit Setup(const std::string& effects)
-      : scene(test::scene_from(test::base_scene(effects, "material: {restitution: 0.5, friction: 0.5, "
-                                                         "cohesion_strength_N_per_m: 160, rolling_friction: 0.1}\n"))),
-        table(build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects)) {}
-};
+using Setup = test::ContactSetup;
 
 }  // namespace
 

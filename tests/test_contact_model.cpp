@@ -8,15 +8,7 @@ using namespace gsdem;
 using V = Eigen::Vector3d;
 
 namespace {
-struct Setup {
-  Scene scene;
-  ContactTable table;
-  explicit Setup(const std::string& effects)
-      : scene(test::scene_from(test::base_scene(effects, "material: {restitution: 0.5, friction: 0.5, "
-                                                         "cohesion_strength_N_per_m: 100, rolling_friction: 0.1}\n"))),
-        table(build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects)) {}
-  const PairParams& pair() const { return table.between(2, 2); }
-};
+using Setup = test::ContactSetup;
 
 // Two 5.07 mm elements overlapping by delta along x; i moves with v_i, j at rest.
 template <unsigned E>
