@@ -25,7 +25,8 @@ struct ForceContext {
 // One thread's share of a step: a contiguous range of particles (a slab of the flask, as the
 // particles are sorted in space). The thread writes the forces of its own particles directly; a
 // pair whose partner j lies beyond the range (j > i always, the list is a half list) puts j's share
-// into the spill buffer, which the owner of j adds after a barrier. So only the slab boundaries
+// into the spill buffer, which is added to j after a barrier (Simulation::advance has the thread
+// before j's share do it, with j's integration: the spills are in its cache). So only the slab boundaries
 // cross between cores, and each particle's sum is in a fixed order: reproducible for a thread
 // count, different across thread counts only by round-off.
 struct ThreadShare {
@@ -48,7 +49,8 @@ using ForceKernel = void (*)(ForceContext&, ThreadShare&);
 // same for the same thread count. Clears the spill buffers and sets each share's shared_end.
 void split_by_cost(const Particles& p, const NeighbourList& list, int threads, std::vector<ThreadShare>& shares);
 
-// Adds the spills of the shares before `t` into share t's particles (call after a barrier).
+// Adds the spills of the shares before `t` into share t's particles (call after a barrier; they
+// reach only share t's band, [begin, shared_end)).
 void gather_spills(Particles& p, std::vector<ThreadShare>& shares, int t);
 
 // Only the bits of kContactEffects | kDrag matter; the others are ignored.

@@ -96,7 +96,8 @@ void Simulation::advance(bool integrate) {
   // The whole step in one parallel region: each thread integrates and computes its own share;
   // the only synchronisation is the barrier before the spills are gathered (and, for velocity
   // Verlet, one after the drift). The particles no other thread touches are integrated before
-  // that barrier, so a thread with the lighter share does its work there instead of waiting.
+  // that barrier, so a thread with the lighter share does its work there instead of waiting;
+  // after it, each thread gathers and integrates the next share's band.
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
@@ -108,11 +109,19 @@ void Simulation::advance(bool integrate) {
     kernel_(ctx, share);
     if (integrate) integrator_.after_forces(particles_, dt, share.shared_end, share.end);
 #pragma omp barrier
-    gather_spills(particles_, shares_, t);
-    if (integrate) {
-      integrator_.after_forces(particles_, dt, share.begin, share.shared_end);
-      moved[t] = neighbours_.needs_rebuild(particles_, share.begin, share.end);
+    // The band of the next share (the particles this share's pairs reach) is finished by this
+    // thread: the spills it adds are its own, still in this core's cache, and the next thread,
+    // which would otherwise gather them from here, is free. (The first share has no band.)
+    bool moved_here = false;
+    if (t + 1 < threads) {
+      const ThreadShare& next = shares_[t + 1];
+      gather_spills(particles_, shares_, t + 1);
+      if (integrate) {
+        integrator_.after_forces(particles_, dt, next.begin, next.shared_end);
+        moved_here = neighbours_.needs_rebuild(particles_, next.begin, next.shared_end);
+      }
     }
+    if (integrate) moved[t] = moved_here || neighbours_.needs_rebuild(particles_, share.shared_end, share.end);
   }
   loads_ = WallLoads{};
   for (const ThreadShare& s : shares_) {
