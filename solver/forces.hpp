@@ -26,9 +26,9 @@ struct ForceContext {
 // particles are sorted in space). The thread writes the forces of its own particles directly; a
 // pair whose partner j lies beyond the range (j > i always, the list is a half list) puts j's share
 // into the spill buffer, which is added to j after a barrier (Simulation::advance has the thread
-// before j's share do it, with j's integration: the spills are in its cache). So only the slab boundaries
-// cross between cores, and each particle's sum is in a fixed order: reproducible for a thread
-// count, different across thread counts only by round-off.
+// before j's share do it, with j's integration: the spills are in its cache). So only the slab
+// boundaries cross between cores, and each particle's sum is in a fixed order: reproducible for a
+// thread count, different across thread counts only by round-off.
 struct ThreadShare {
   int begin = 0, end = 0;
   std::vector<double> spill_force, spill_torque;  // 3N, used from `end` up to spill_end
