@@ -101,14 +101,18 @@ def case_extract(work):
     check(len(walls) == len(files), "%d wall extracts for %d particle extracts" % (len(walls), len(files)))
     # The collection lists every extract with its simulated time, in order; both are whole XML
     # (the script grows them in place) and open in ParaView's reader as a time series.
-    for name, count in (("particles", len(files)), ("walls", len(walls))):
+    from paraview.simple import PVDReader
+
+    def collection(name, count):  # the (timestep, file) entries of NAME.pvd, which has COUNT steps
         path = os.path.join(out, "catalyst", name + ".pvd")
-        ElementTree.parse(path)
-        from paraview.simple import PVDReader
-        times = PVDReader(FileName=path).TimestepValues
-        check(len(times) == count, "%s: %d time steps, %d extracts" % (path, len(times), count))
-    pvd = open(os.path.join(out, "catalyst", "particles.pvd")).read()
-    listed = re.findall(r'timestep="([^"]+)" part="0" file="([^"]+)"', pvd)
+        entries = [(e.get("timestep"), e.get("file"))
+                   for e in ElementTree.parse(path).getroot().iter("DataSet") if e.get("part") == "0"]
+        steps = PVDReader(FileName=path).TimestepValues
+        check(len(steps) == count, "%s: %d time steps, %d extracts" % (path, len(steps), count))
+        return entries
+
+    collection("walls", len(walls))
+    listed = collection("particles", len(files))
     check([f for _, f in listed] == [os.path.basename(f) for f in files], "particles.pvd lists %s" % listed)
     times = [float(t) for t, _ in listed]
     check(times == sorted(times) and times[0] == 0.0, "particles.pvd times %s" % times)
