@@ -5,13 +5,17 @@
 // over the lanes: the inputs and outputs are structure-of-arrays, every decision is a per-lane
 // select instead of a branch (the contact is open or closed, the spring sticks or slips), and
 // the 3-vectors in the loop are plain doubles (Eigen's vectors as lane-local values block the
-// vectorizer; docs/performance.md). The walls keep evaluate_contact, one contact at a time.
+// vectorizer; docs/performance.md). The HCSS force and the cohesive pull are the scalar pieces
+// themselves; the tangential spring and the rolling torque, written on Eigen vectors there, are
+// spelled out per component here. The walls keep evaluate_contact, one contact at a time.
 // tests/test_contact_lanes.cpp checks each lane against evaluate_contact on random contacts.
 #pragma once
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 
+#include "contact_cohesion.hpp"
+#include "contact_hcss.hpp"
 #include "contact_table.hpp"
 #include "effects.hpp"
 
@@ -90,7 +94,8 @@ inline void evaluate_lanes(PairLanes& b, double dt_s) {
     const double nx = b.dx[l] * inv_dist, ny = b.dy[l] * inv_dist, nz = b.dz[l] * inv_dist;
     const double delta = b.arm_i[l] + b.arm_j[l] - b.dist2[l] * inv_dist;  // overlap (negative: a gap)
     const bool touch = delta > 0;
-    const bool core = delta > b.shell_range[l];
+    const HcssPair hcss{b.k_shell[l], b.k_core[l], b.shell_range[l]};
+    const bool core = in_core_range(hcss, delta);
     // Velocity of i relative to j at the contact point: v_i - v_j - (a_i w_i + a_j w_j) x n.
     const double sx = b.arm_i[l] * b.wix[l] + b.arm_j[l] * b.wjx[l];
     const double sy = b.arm_i[l] * b.wiy[l] + b.arm_j[l] * b.wjy[l];
@@ -101,13 +106,12 @@ inline void evaluate_lanes(PairLanes& b, double dt_s) {
     const double v_n = rx * nx + ry * ny + rz * nz;
 
     // HCSS (contact_hcss.hpp) and the clamped dash-pot (contact_damping.hpp).
-    double fn = b.k_shell[l] * delta + (b.k_core[l] - b.k_shell[l]) * std::max(delta - b.shell_range[l], 0.0);
+    double fn = hcss_force(hcss, delta);
     if constexpr (Effects & kDamping) fn = std::max(fn - (core ? b.damp_core[l] : b.damp_shell[l]) * v_n, 0.0);
     fn = touch ? fn : 0.0;
     // Cohesion (contact_cohesion.hpp): the full pull while touching, falling to zero at the gap.
     double pull = 0;
-    if constexpr (Effects & kCohesion)
-      pull = touch ? b.pull[l] : b.pull[l] * std::max(1 + delta / b.rupture_gap[l], 0.0);
+    if constexpr (Effects & kCohesion) pull = cohesion_pull(CohesionParams{b.pull[l], b.rupture_gap[l]}, delta);
     double fx = (fn - pull) * nx, fy = (fn - pull) * ny, fz = (fn - pull) * nz;
     double tix = 0, tiy = 0, tiz = 0, tjx = 0, tjy = 0, tjz = 0;
 
