@@ -75,12 +75,20 @@ struct CatalystAdaptor::Impl {
   vtkNew<vtkCallbackCommand> on_error;
   std::string errors;
   bool run_dir_set = false;
-  vtkSmartPointer<vtkPolyData> walls;  // the walls channel's data, updated in place each call
+  // The channels' data, kept from call to call and updated in place (making VTK objects anew cost
+  // more than the rest of a CSV row: each vtkX::New() walks ParaView's object factories).
+  vtkSmartPointer<vtkPolyData> particles, walls;
   // GSDEM_CATALYST_TIMING=1: time spent in the adaptor, on steps no script wanted (idle) and on
   // the others, printed when the run ends (bench/catalyst). Off: not a single clock read.
   bool timing = false;
   double idle_s = 0, busy_s = 0;
   long idle_n = 0, busy_n = 0;
+  // Where the steps with data go: building the channels, the scripts' CoProcess (their Python);
+  // the last call's, and the sums over the steps with data.
+  double last_build_s = 0, last_script_s = 0, build_s = 0, script_s = 0;
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point now() const { return timing ? Clock::now() : Clock::time_point{}; }
+  static double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
   // Throws with Python's message if `ok` is false or Python printed an exception meanwhile (some
   // Catalyst calls report a script's exception only that way). Other text on Python's stderr
@@ -151,9 +159,10 @@ CatalystAdaptor::~CatalystAdaptor() {
   if (m.timing)
     std::fprintf(stderr,
                  "gsdem catalyst timing: idle steps %ld, %.6f s, %.3f us per step; steps with data %ld, %.6f s, "
-                 "%.3f ms per step\n",
+                 "%.3f ms per step (building the channels %.3f ms, the scripts' CoProcess %.3f ms)\n",
                  m.idle_n, m.idle_s, m.idle_n ? 1e6 * m.idle_s / m.idle_n : 0.0, m.busy_n, m.busy_s,
-                 m.busy_n ? 1e3 * m.busy_s / m.busy_n : 0.0);
+                 m.busy_n ? 1e3 * m.busy_s / m.busy_n : 0.0, m.busy_n ? 1e3 * m.build_s / m.busy_n : 0.0,
+                 m.busy_n ? 1e3 * m.script_s / m.busy_n : 0.0);
 }
 
 void CatalystAdaptor::on_snapshot(const Simulation& sim, const Sample& s) {
@@ -180,6 +189,8 @@ void CatalystAdaptor::on_step(const Simulation& sim, PhaseType phase) {
   } else {
     m.busy_s += dt;
     ++m.busy_n;
+    m.build_s += m.last_build_s;
+    m.script_s += m.last_script_s;
   }
 }
 
@@ -196,6 +207,7 @@ void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
   // Built at most once per step, on the first script that asks; each script gets a shallow copy.
   vtkSmartPointer<vtkPolyData> particles, walls;
   bool have_sample = false;
+  m.last_build_s = m.last_script_s = 0;
   Sample s;
   for (Pipeline& pl : m.pipelines) {
     vtkCPDataDescription* dd = pl.description;
@@ -204,6 +216,7 @@ void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
       m.check(true, "failed in RequestDataDescription", pl.script, &sim);
       continue;  // this script does not want this step: nothing is built for it
     }
+    const auto t0 = m.now();
     if (!have_sample) {
       s = sim.sample(phase, false);  // the channels' field data has no contact count
       have_sample = true;
@@ -211,9 +224,12 @@ void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
     vtkCPInputDataDescription* p = dd->GetInputDescriptionByName(kParticles);
     vtkCPInputDataDescription* w = dd->GetInputDescriptionByName(kWalls);
     // The particle arrays wrap solver memory that the next neighbour-list rebuild re-orders: the
-    // data is built for this call only and released right after it.
+    // kept data is pointed at it again on each call, and the scripts' grids released after it.
     if (p->GetIfGridIsNecessary()) {
-      if (!particles) particles = particles_polydata(sim, s);
+      if (!particles) {
+        if (!m.particles || !update_particles_polydata(m.particles, sim, s)) m.particles = particles_polydata(sim, s);
+        particles = m.particles;
+      }
       auto mine = vtkSmartPointer<vtkPolyData>::New();
       mine->ShallowCopy(particles);
       keep_requested_fields(mine, p);
@@ -221,7 +237,6 @@ void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
     }
     if (w->GetIfGridIsNecessary()) {
       if (!walls) {
-        // Kept from call to call and updated in place: the flask does not change.
         if (!m.walls || !update_walls_polydata(m.walls, sim, s)) m.walls = walls_polydata(sim, s);
         walls = m.walls;
       }
@@ -229,9 +244,13 @@ void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
       mine->ShallowCopy(walls);
       w->SetGrid(mine);
     }
+    const auto t1 = m.now();
     const int ok = pl.processor->CoProcess(dd);
     p->SetGrid(nullptr);
     w->SetGrid(nullptr);
+    const auto t2 = m.now();
+    m.last_build_s += Impl::seconds(t0, t1);
+    m.last_script_s += Impl::seconds(t1, t2);
     m.check(ok != 0, "failed", pl.script, &sim);
   }
   if (have_sample) ++coprocessed_;

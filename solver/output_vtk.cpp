@@ -12,7 +12,9 @@
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -29,16 +31,58 @@ namespace gsdem {
 namespace fs = std::filesystem;
 
 namespace {
-// Wraps solver memory: VTK must not free it (save = 1).
-template <class Array, class T>
-vtkSmartPointer<Array> wrap(const char* name, const std::vector<T>& data, int components) {
-  auto a = vtkSmartPointer<Array>::New();
-  a->SetName(name);
-  a->SetNumberOfComponents(components);
-  using V = typename Array::ValueType;
-  static_assert(sizeof(V) == sizeof(T), "VTK array type must match the solver's storage");
-  a->SetArray(reinterpret_cast<V*>(const_cast<T*>(data.data())), static_cast<vtkIdType>(data.size()), 1);
+template <class T> constexpr int vtk_type_of();
+template <> constexpr int vtk_type_of<double>() { return VTK_DOUBLE; }
+template <> constexpr int vtk_type_of<int>() { return VTK_INT; }
+template <> constexpr int vtk_type_of<std::int64_t>() { return VTK_TYPE_INT64; }
+
+// A per-particle array of the contract that VTK reads straight from the solver's storage.
+struct Wrapped {
+  const char* name;
+  int vtk_type;
+  void* data;
+  vtkIdType values;
+  int components;
+};
+template <class T>
+Wrapped wrapped(const char* name, const std::vector<T>& v, int components) {
+  return {name, vtk_type_of<T>(), const_cast<T*>(v.data()), static_cast<vtkIdType>(v.size()), components};
+}
+// All of them but `position` (the points) and `coordination` (computed for the output: a copy), in
+// the contract's order; particles_polydata makes them, update_particles_polydata re-points them.
+std::vector<Wrapped> wrapped_point_data(const Particles& p) {
+  return {wrapped("id", p.id, 1),
+          wrapped("class", p.cls, 1),
+          wrapped("radius", p.radius, 1),
+          wrapped("core_radius", p.core_radius, 1),
+          wrapped("velocity", p.vel, 3),
+          wrapped("angular_velocity", p.omega, 3),
+          wrapped("force", p.force, 3),
+          wrapped("layer", p.layer, 1),
+          wrapped("initial_position", p.initial_pos, 3)};
+}
+
+// save = 1: VTK must not free solver memory.
+void point_to(vtkDataArray* a, const Wrapped& w) { a->SetVoidArray(w.data, w.values, 1); }
+
+vtkSmartPointer<vtkDataArray> make_wrapped(const Wrapped& w) {
+  vtkSmartPointer<vtkDataArray> a;
+  a.TakeReference(vtkDataArray::CreateDataArray(w.vtk_type));
+  a->SetName(w.name);
+  a->SetNumberOfComponents(w.components);
+  point_to(a, w);
   return a;
+}
+
+bool repoint(vtkDataArray* a, const Wrapped& w) {
+  if (!a || a->GetDataType() != w.vtk_type || a->GetNumberOfComponents() != w.components) return false;
+  point_to(a, w);
+  return true;
+}
+
+void copy_coordination(vtkIntArray* a, const std::vector<int>& c) {
+  a->SetNumberOfValues(static_cast<vtkIdType>(c.size()));
+  std::copy(c.begin(), c.end(), a->GetPointer(0));
 }
 
 void add_field(vtkFieldData* fd, const char* name, double value) {
@@ -77,7 +121,7 @@ vtkSmartPointer<vtkPolyData> particles_polydata(const Simulation& sim, const Sam
   const vtkIdType n = static_cast<vtkIdType>(p.size());
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetData(wrap<vtkDoubleArray>("position", p.pos, 3));
+  points->SetData(make_wrapped(wrapped("position", p.pos, 3)));
   pd->SetPoints(points);
   // One vertex cell per element: connectivity 0..n-1, offsets 0..n.
   auto offsets = vtkSmartPointer<vtkTypeInt64Array>::New();
@@ -91,22 +135,11 @@ vtkSmartPointer<vtkPolyData> particles_polydata(const Simulation& sim, const Sam
   pd->SetVerts(verts);
 
   vtkPointData* d = pd->GetPointData();
-  d->AddArray(wrap<vtkTypeInt64Array>("id", p.id, 1));
-  d->AddArray(wrap<vtkIntArray>("class", p.cls, 1));
-  d->AddArray(wrap<vtkDoubleArray>("radius", p.radius, 1));
-  d->AddArray(wrap<vtkDoubleArray>("core_radius", p.core_radius, 1));
-  d->AddArray(wrap<vtkDoubleArray>("velocity", p.vel, 3));
-  d->AddArray(wrap<vtkDoubleArray>("angular_velocity", p.omega, 3));
-  d->AddArray(wrap<vtkDoubleArray>("force", p.force, 3));
-  // `coordination` is computed for the output (not stored by the solver): a copy.
+  for (const Wrapped& w : wrapped_point_data(p)) d->AddArray(make_wrapped(w));
   auto coord = vtkSmartPointer<vtkIntArray>::New();
   coord->SetName("coordination");
-  const std::vector<int>& c = sim.coordination();
-  coord->SetNumberOfValues(n);
-  for (vtkIdType i = 0; i < n; ++i) coord->SetValue(i, c[i]);
+  copy_coordination(coord, sim.coordination());
   d->AddArray(coord);
-  d->AddArray(wrap<vtkIntArray>("layer", p.layer, 1));
-  d->AddArray(wrap<vtkDoubleArray>("initial_position", p.initial_pos, 3));
   d->SetActiveScalars("layer");
   add_sample_fields(pd, s);
   return pd;
@@ -123,20 +156,43 @@ bool set_field(vtkFieldData* fd, const char* name, double value) {
   a->Modified();
   return true;
 }
+
+// Sets the one-value field arrays made by add_sample_fields (and `more`); false if one is not there.
+bool update_sample_fields(vtkFieldData* fd, const Sample& s, const Fields& more = {}) {
+  auto* phase = vtkStringArray::SafeDownCast(fd->GetAbstractArray("phase"));
+  if (!phase || phase->GetNumberOfValues() != 1) return false;
+  for (const Fields& fields : {sample_fields(s), more})
+    for (const auto& [name, value] : fields)
+      if (!set_field(fd, name, value)) return false;
+  phase->SetValue(0, phase_name(s.phase));
+  phase->Modified();
+  return true;
+}
 }  // namespace
+
+bool update_particles_polydata(vtkPolyData* pd, const Simulation& sim, const Sample& s) {
+  const Particles& p = sim.particles();
+  const vtkIdType n = static_cast<vtkIdType>(p.size());
+  vtkPoints* points = pd->GetPoints();
+  vtkPointData* d = pd->GetPointData();
+  if (!points || points->GetNumberOfPoints() != n || pd->GetNumberOfVerts() != n) return false;
+  if (!repoint(points->GetData(), wrapped("position", p.pos, 3))) return false;
+  for (const Wrapped& w : wrapped_point_data(p))
+    if (!repoint(d->GetArray(w.name), w)) return false;
+  auto* coord = vtkIntArray::SafeDownCast(d->GetArray("coordination"));
+  if (!coord || !update_sample_fields(pd->GetFieldData(), s)) return false;
+  copy_coordination(coord, sim.coordination());
+  coord->Modified();
+  points->Modified();
+  pd->Modified();
+  return true;
+}
 
 bool update_walls_polydata(vtkPolyData* pd, const Simulation& sim, const Sample& s) {
   const bool plate = sim.plate().present;
   vtkPoints* points = pd->GetPoints();
   if (!points || points->GetNumberOfPoints() != (plate ? 3 : 2) * kWallSegments) return false;
-  vtkFieldData* fd = pd->GetFieldData();
-  auto* phase = vtkStringArray::SafeDownCast(fd->GetAbstractArray("phase"));
-  if (!phase || phase->GetNumberOfValues() != 1) return false;
-  for (const Fields& fields : {sample_fields(s), wall_pressure_fields(s)})
-    for (const auto& [name, value] : fields)
-      if (!set_field(fd, name, value)) return false;
-  phase->SetValue(0, phase_name(s.phase));
-  phase->Modified();
+  if (!update_sample_fields(pd->GetFieldData(), s, wall_pressure_fields(s))) return false;
   if (plate) {
     for (int k = 0; k < kWallSegments; ++k) {
       double x[3];

@@ -18,6 +18,10 @@ struct Sample;
 // the solver stores in VTK's layout (positions, velocities, radii, ids...) are wrapped without a
 // copy, so the result is valid only while the simulation is unchanged (write or copy it at once).
 vtkSmartPointer<vtkPolyData> particles_polydata(const Simulation& sim, const Sample& s);
+// Brings particles data made by particles_polydata up to date in place: the arrays are pointed at
+// the solver's storage again (a neighbour-list rebuild re-orders it), coordination and the field
+// values are refreshed, no VTK object is made. False when it cannot (the element count changed).
+bool update_particles_polydata(vtkPolyData* pd, const Simulation& sim, const Sample& s);
 // Flask cylinder, bottom and (when present) the plate as polygons; cell data `wall` (0 bottom,
 // 1 cylinder, 2 plate); field data plate_z_m and the pressures.
 vtkSmartPointer<vtkPolyData> walls_polydata(const Simulation& sim, const Sample& s);

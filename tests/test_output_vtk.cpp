@@ -109,3 +109,32 @@ TEST_CASE("walls data updated in place equals walls data made anew", "[output]")
   same(kept, walls_polydata(sim, now));
   CHECK(kept->GetPoint(2 * 72)[2] == Approx(0.09).epsilon(1e-6));  // points are floats
 }
+
+TEST_CASE("particles data updated in place equals particles data made anew", "[output]") {
+  Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, gravity",
+                                              "phases: [{type: fill, max_time_s: 0.004}]\n"));
+  Simulation sim(s);
+  auto kept = particles_polydata(sim, sim.sample(PhaseType::kFill));
+  const void* storage = sim.particles().vel.data();
+  for (int k = 0; k < 400; ++k) sim.step();  // falling: neighbour lists rebuilt, storage re-ordered
+  REQUIRE(sim.particles().vel.data() != storage);  // (what the kept arrays must follow)
+  const Sample now = sim.sample(PhaseType::kFill);
+  REQUIRE(update_particles_polydata(kept, sim, now));
+  auto fresh = particles_polydata(sim, now);
+  const auto values = [](vtkDataArray* a) {
+    std::vector<double> v(a->GetNumberOfValues());
+    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+      for (int c = 0; c < a->GetNumberOfComponents(); ++c) v[i * a->GetNumberOfComponents() + c] = a->GetComponent(i, c);
+    return v;
+  };
+  CHECK(values(kept->GetPoints()->GetData()) == values(fresh->GetPoints()->GetData()));
+  vtkPointData* a = kept->GetPointData();
+  REQUIRE(a->GetNumberOfArrays() == fresh->GetPointData()->GetNumberOfArrays());
+  for (int k = 0; k < a->GetNumberOfArrays(); ++k) {
+    INFO(a->GetArrayName(k));
+    CHECK(values(a->GetArray(k)) == values(fresh->GetPointData()->GetArray(a->GetArrayName(k))));
+  }
+  for (const char* f : {"TimeValue", "step", "plate_z_m", "void_fraction"})
+    CHECK(kept->GetFieldData()->GetArray(f)->GetTuple1(0) == fresh->GetFieldData()->GetArray(f)->GetTuple1(0));
+  CHECK(kept->GetFieldData()->GetArray("step")->GetTuple1(0) == 400);
+}
