@@ -6,6 +6,9 @@
 #   nothing  with a script that asks for nothing (tests/catalyst/scripts/asks_nothing.py)
 #   csv      the in-situ CSV every 100 steps (pipelines/catalyst/history_csv.py)
 #   extract  VTP extracts (particles + walls) every 100 steps (pipelines/catalyst/extract_vtp.py)
+#   extract_vtk  the same with VTK's XML writer (bench/catalyst/extract_vtk_writer.py)
+#   extract_floor  the same files' bytes written from memory (bench/catalyst/extract_floor.py):
+#            the least an extract can cost here
 #   render   the Fig. 8 render every 1000 steps (pipelines/catalyst/render_layers.py, xvfb-run)
 #   vtp      no Catalyst, the solver's own VTP writer every step (particles + walls), over the
 #            first VTP_STEPS steps only (it writes a file pair per step), compared per step
@@ -55,9 +58,10 @@ path, name, t, t0, t1, log = sys.argv[1:]
 d = json.load(open(path))
 loop = sum(p["wall_s"] for p in d["phases"])
 # The adaptor's own clock (GSDEM_CATALYST_TIMING=1): seconds on idle steps and on steps with data.
-m = re.search(r"idle steps (\d+), ([0-9.e+-]+) s, .*steps with data (\d+), ([0-9.e+-]+) s", open(log).read())
-idle_n, idle_s, busy_n, busy_s = (m.groups() if m else (0, 0, 0, 0))
-print(name, t, d["steps"], loop, float(t1) - float(t0), idle_n, idle_s, busy_n, busy_s)
+m = re.search(r"idle steps (\d+), ([0-9.e+-]+) s, .*steps with data (\d+), ([0-9.e+-]+) s, .*"
+              r"building the channels ([0-9.e+-]+) ms, the scripts' CoProcess ([0-9.e+-]+) ms", open(log).read())
+idle_n, idle_s, busy_n, busy_s, build_ms, script_ms = (m.groups() if m else (0, 0, 0, 0, 0, 0))
+print(name, t, d["steps"], loop, float(t1) - float(t0), idle_n, idle_s, busy_n, busy_s, build_ms, script_ms)
 PY
   rm -rf "$out"
 }
@@ -69,6 +73,8 @@ for t in $THREADS; do
     ARGS=(--catalyst "$root/tests/catalyst/scripts/asks_nothing.py"); run_case nothing "$t" env
     ARGS=(--catalyst "$root/pipelines/catalyst/history_csv.py"); run_case csv "$t" env GSDEM_CATALYST_EVERY=100
     ARGS=(--catalyst "$root/pipelines/catalyst/extract_vtp.py"); run_case extract "$t" env GSDEM_CATALYST_EVERY=100
+    ARGS=(--catalyst "$here/extract_vtk_writer.py"); run_case extract_vtk "$t" env GSDEM_CATALYST_EVERY=100
+    ARGS=(--catalyst "$here/extract_floor.py"); run_case extract_floor "$t" env GSDEM_CATALYST_EVERY=100
     ARGS=(--catalyst "$root/pipelines/catalyst/render_layers.py")
     run_case render "$t" env GSDEM_CATALYST_EVERY=1000 xvfb-run -a -n 181 -s "-screen 0 1280x1024x24 -noreset"
     # (fewer steps: each writes 3181 particles; compared per step)
@@ -86,25 +92,29 @@ import json, sys
 rows_path, md, js, commit, cpu, ncpu, steps, repeats, load = sys.argv[1:]
 best = {}
 for line in open(rows_path):
-    name, t, n, loop, wall, idle_n, idle_s, busy_n, busy_s = line.split()
+    name, t, n, loop, wall, idle_n, idle_s, busy_n, busy_s, build_ms, script_ms = line.split()
     key = (name, int(t))
     cur = best.get(key)
     if cur is None or float(loop) < cur["loop_s"]:
         best[key] = {"case": name, "threads": int(t), "steps": int(n), "loop_s": float(loop),
                      "process_s": float(wall), "idle_us": 1e9, "busy_ms": 1e9, "busy_n": int(busy_n),
-                     "idle_n": int(idle_n)}
+                     "idle_n": int(idle_n), "build_ms": 1e9, "script_ms": 1e9}
     r = best[key]
     r["process_s"] = min(r["process_s"], float(wall))
     if int(idle_n):
         r["idle_us"] = min(r["idle_us"], 1e6 * float(idle_s) / int(idle_n))
     if int(busy_n):
         r["busy_ms"] = min(r["busy_ms"], 1e3 * float(busy_s) / int(busy_n))
+        r["build_ms"] = min(r["build_ms"], float(build_ms))
+        r["script_ms"] = min(r["script_ms"], float(script_ms))
 json.dump({"stretch": sorted(best.values(), key=lambda r: (r["threads"], r["case"]))}, open(js, "w"), indent=1)
 label = {
     "base": "no Catalyst",
     "nothing": "(a) Catalyst, script asks for nothing",
     "csv": "(b) in-situ CSV every 100 steps",
     "extract": "(b) VTP extracts every 100 steps",
+    "extract_vtk": "(b) the same extracts through VTK's XML writer",
+    "extract_floor": "(b) the same extracts' bytes from memory (the floor)",
     "render": "(c) Fig. 8 render every 1000 steps",
     "vtp": "solver VTP output every step, no Catalyst (wall clock vs no Catalyst)",
 }
@@ -123,26 +133,28 @@ for t in sorted({k[1] for k in best}):
             "In the adaptor (its own clock, fastest repeat): a step the scripts were asked about and",
             "none wanted (idle), a step with data, and the mean over all steps relative to the solver's",
             "step. This is the reliable figure; the wall-clock columns after it carry the noise of the",
-            "shared machine (a negative overhead is noise).",
+            "shared machine (a negative overhead is noise). A step with data splits into ParaView's",
+            "RequestDataDescription (the rest), building the channels and the scripts' CoProcess.",
             "",
-            "| case | idle step us | step with data ms | adaptor us per step | overhead | loop s | per step us | process s |",
-            "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
-    for name in ("base", "nothing", "csv", "extract", "render", "vtp"):
+            "| case | idle step us | step with data ms | of it: build, CoProcess ms | adaptor us per step | overhead | loop s | per step us | process s |",
+            "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    for name in ("base", "nothing", "csv", "extract", "extract_vtk", "extract_floor", "render", "vtp"):
         r = best.get((name, t))
         if not r:
             continue
         per, base_per = r["loop_s"] / r["steps"], base["loop_s"] / base["steps"]
         if name in ("base", "vtp"):
             extra = per - base_per if name == "vtp" else 0.0
-            idle = busy = "-"
+            idle = busy = split = "-"
         else:
             idle_us = 0.0 if r["idle_us"] >= 1e9 else r["idle_us"]
             busy_ms = 0.0 if r["busy_ms"] >= 1e9 else r["busy_ms"]
             extra = (idle_us * 1e-6 * r["idle_n"] + busy_ms * 1e-3 * r["busy_n"]) / r["steps"]
             idle, busy = "%.2f" % idle_us, ("%.2f" % busy_ms if r["busy_n"] else "-")
+            split = "%.2f, %.2f" % (r["build_ms"], r["script_ms"]) if r["busy_n"] else "-"
         over = "-" if name == "base" else "%+.2f %%" % (100 * extra / base_per)
-        out.append("| %s | %s | %s | %s | %s | %.3f | %.1f | %.2f |" % (
-            label[name], idle, busy, "-" if name == "base" else "%.2f" % (1e6 * extra), over,
+        out.append("| %s | %s | %s | %s | %s | %s | %.3f | %.1f | %.2f |" % (
+            label[name], idle, busy, split, "-" if name == "base" else "%.2f" % (1e6 * extra), over,
             r["loop_s"], 1e6 * per, r["process_s"]))
     out.append("")
 open(md, "w").write("\n".join(out))

@@ -12,14 +12,17 @@
 # Files: particles_SSSSSS.vtp and walls_SSSSSS.vtp (SSSSSS = solver step), particles.pvd and
 # walls.pvd (time = simulated time) that ParaView opens as time series.
 #
-# The data is written with VTK's XML writer straight from the channel, in catalyst_execute:
-# ParaView's VTP extractor (CreateExtractor("VTP", ...)) does the same through the proxy layer at
-# about three times the cost per extract (bench/catalyst), and writes parallel .pvtp files.
+# The files are VTK XML PolyData, appended raw binary (what vtkXMLPolyDataWriter writes with
+# EncodeAppendedDataOff and no compressor; any VTK reader opens them), written by write_vtp below
+# with one writev of the channel's own array memory. VTK's XML writer made the same files at 2-4x
+# the cost in situ: it flushes and seeks back to fill in each array's offset and range, about 600
+# system calls per particles file (bench/catalyst, docs/catalyst.md). ParaView's VTP extractor
+# (CreateExtractor("VTP", ...)) goes through that writer and the proxy layer, and writes parallel
+# .pvtp files.
 import os
 
 from paraview.simple import *  # noqa: F401,F403
 from paraview import catalyst
-from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
 EVERY = int(os.environ.get("GSDEM_CATALYST_EVERY", "100"))
 OUT = os.environ.get("GSDEM_CATALYST_OUTPUT",
@@ -33,10 +36,73 @@ options = catalyst.Options()
 options.GlobalTrigger = "TimeStep"
 options.GlobalTrigger.Frequency = EVERY
 
-_writer = vtkXMLPolyDataWriter()
-_writer.SetDataModeToAppended()
-_writer.EncodeAppendedDataOff()
-_writer.SetCompressorTypeToNone()  # zlib would double the cost of an extract (bench/catalyst)
+# VTK XML type names of the buffer formats VTK's arrays expose (memoryview(array).format).
+_XML_TYPE = {"d": "Float64", "f": "Float32", "q": "Int64", "l": "Int64", "i": "Int32",
+             "h": "Int16", "b": "Int8", "Q": "UInt64", "L": "UInt64", "I": "UInt32",
+             "H": "UInt16", "B": "UInt8"}
+_CELLS = ("Verts", "Lines", "Strips", "Polys")
+
+
+def write_vtp(path, data):
+    """Writes vtkPolyData DATA (points, cells, point, cell and field data) to PATH as VTK XML
+    PolyData with raw appended data: the XML first, then each array as a UInt64 byte count and its
+    bytes, taken from VTK's memory without a copy. String arrays (field data) are written inline."""
+    xml, blocks = [], []
+    offset = 0  # of the next array in the appended data
+
+    def appended(m, attributes):  # m: memoryview of a VTK array
+        nonlocal offset
+        xml.append('<DataArray type="%s"%s format="appended" offset="%d"/>\n'
+                   % (_XML_TYPE[m.format], attributes, offset))
+        blocks.append(m.nbytes.to_bytes(8, "little"))
+        blocks.append(m.cast("B") if m.nbytes else b"")
+        offset += 8 + m.nbytes
+
+    def arrays(tag, attributes):
+        xml.append("<%s>\n" % tag)
+        for i in range(attributes.GetNumberOfArrays()):
+            a = attributes.GetAbstractArray(i)
+            name = a.GetName()
+            try:
+                m = memoryview(a)
+            except ValueError:  # no buffer: a string array (VTK's ASCII form: the bytes, then 0)
+                values = " ".join(" ".join(map(str, a.GetValue(k).encode())) + " 0"
+                                  for k in range(a.GetNumberOfValues()))
+                xml.append('<Array type="String" Name="%s" NumberOfTuples="%d" format="ascii">%s'
+                           "</Array>\n" % (name, a.GetNumberOfTuples(), values))
+                continue
+            appended(m, ' Name="%s" NumberOfComponents="%d" NumberOfTuples="%d"'
+                     % (name, m.shape[1] if m.ndim == 2 else 1, m.shape[0]))
+        xml.append("</%s>\n" % tag)
+
+    cells = [(tag, getattr(data, "Get" + tag)()) for tag in _CELLS]
+    xml.append('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0" '
+               'byte_order="LittleEndian" header_type="UInt64">\n<PolyData>\n')
+    arrays("FieldData", data.GetFieldData())
+    xml.append('<Piece NumberOfPoints="%d" %s>\n' % (data.GetNumberOfPoints(), " ".join(
+        'NumberOf%s="%d"' % (tag, c.GetNumberOfCells()) for tag, c in cells)))
+    arrays("PointData", data.GetPointData())
+    arrays("CellData", data.GetCellData())
+    if data.GetPoints():
+        xml.append("<Points>\n")
+        appended(memoryview(data.GetPoints().GetData()), ' NumberOfComponents="3"')
+        xml.append("</Points>\n")
+    for tag, c in cells:
+        if c.GetNumberOfCells():
+            xml.append("<%s>\n" % tag)
+            appended(memoryview(c.GetConnectivityArray()), ' Name="connectivity"')
+            # VTK keeps n + 1 offsets from 0; the file lists each cell's end.
+            appended(memoryview(c.GetOffsetsArray())[1:], ' Name="offsets"')
+            xml.append("</%s>\n" % tag)
+    xml.append('</Piece>\n</PolyData>\n<AppendedData encoding="raw">\n_')
+    blocks.insert(0, "".join(xml).encode())
+    blocks.append(b"\n</AppendedData>\n</VTKFile>\n")
+    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+    try:
+        if os.writev(fd, blocks) != sum(len(b) for b in blocks):
+            raise OSError("short write")
+    finally:
+        os.close(fd)
 
 
 class _Collection:
@@ -79,12 +145,11 @@ def catalyst_initialize():
 def catalyst_execute(info):
     for name, source, collection in _channels:
         file = "%s_%06d.vtp" % (name, info.timestep)
-        _writer.SetFileName(os.path.join(OUT, file))
-        _writer.SetInputData(source.GetOutputDataObject(0))
-        if _writer.Write() != 1:
-            raise RuntimeError("extract_vtp: cannot write " + os.path.join(OUT, file))
+        try:
+            write_vtp(os.path.join(OUT, file), source.GetOutputDataObject(0))
+        except OSError as e:
+            raise RuntimeError("extract_vtp: cannot write %s: %s" % (os.path.join(OUT, file), e))
         collection.add(info.time, file)
-    _writer.SetInputData(None)
 
 
 def catalyst_finalize():

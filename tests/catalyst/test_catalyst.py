@@ -65,7 +65,21 @@ def read_vtk(path):
 def array(data, name):
     a = data.GetPointData().GetArray(name)
     check(a is not None, "array %s missing" % name)
+    return tuples(a)
+
+
+def tuples(a):
     return [a.GetTuple(i) for i in range(a.GetNumberOfTuples())]
+
+
+def points(data):
+    return tuples(data.GetPoints().GetData())
+
+
+def cells(data):  # every cell kind, as (kind, connectivity, offsets)
+    return [(kind, tuples(c.GetConnectivityArray()), tuples(c.GetOffsetsArray()))
+            for kind, c in (("verts", data.GetVerts()), ("lines", data.GetLines()),
+                            ("strips", data.GetStrips()), ("polys", data.GetPolys()))]
 
 
 def field(data, name):
@@ -203,17 +217,26 @@ def case_same_as_vtp(work):
         check(os.path.exists(ex), "no extract for step %d" % step)
         e = read_vtk(ex)
         check(e.GetNumberOfPoints() == d.GetNumberOfPoints(), "step %d: point counts" % step)
-        pd, pe = d.GetPoints(), e.GetPoints()
-        for i in range(d.GetNumberOfPoints()):
-            check(pd.GetPoint(i) == pe.GetPoint(i), "step %d: point %d differs" % (step, i))
+        check(points(d) == points(e), "step %d: points differ" % step)
         pda = d.GetPointData()
         for k in range(pda.GetNumberOfArrays()):
             name = pda.GetArrayName(k)
             check(array(d, name) == array(e, name), "step %d: array %s differs" % (step, name))
         for name in ("TimeValue", "plate_z_m", "plate_pressure_Pa", "void_fraction"):
             check(field(d, name) == field(e, name), "step %d: field %s differs" % (step, name))
+        check(cells(d) == cells(e), "step %d: vertex cells differ" % step)
+        # The walls too: points, polygons, the `wall` cell array and the pressures.
+        w = read_vtk(f.replace("particles", "walls"))
+        x = read_vtk(os.path.join(out, "catalyst", "walls_%06d.vtp" % step))
+        check(points(w) == points(x) and cells(w) == cells(x), "step %d: walls differ" % step)
+        check(tuples(w.GetCellData().GetArray("wall")) == tuples(x.GetCellData().GetArray("wall")),
+              "step %d: walls' cell data differ" % step)
+        for name in ("plate_z_m", "side_pressure_Pa", "bottom_pressure_Pa"):
+            check(field(w, name) == field(x, name), "step %d: walls' field %s differs" % (step, name))
+        check(x.GetFieldData().GetAbstractArray("phase").GetValue(0) ==
+              w.GetFieldData().GetAbstractArray("phase").GetValue(0), "step %d: phase differs" % step)
         compared += 1
-    print("same_as_vtp: %d steps identical (points, %d point arrays, fields)" %
+    print("same_as_vtp: %d steps identical (points, vertices, %d point arrays, fields; walls)" %
           (compared, d.GetPointData().GetNumberOfArrays()))
 
 
