@@ -57,6 +57,26 @@ void keep_requested_fields(vtkPolyData* pd, vtkCPInputDataDescription* in) {
   }
 }
 
+// A script's own shallow copy of a channel's kept data. Made once and reused while the kept data
+// is the same object and the script asks for all its fields: the copy holds the kept arrays, which
+// are updated in place (a shallow copy costs as much as building the particles channel).
+struct ChannelView {
+  vtkSmartPointer<vtkPolyData> data;
+  vtkSmartPointer<vtkPolyData> of;  // the kept data it copies (null: make it anew next time)
+
+  vtkPolyData* update(vtkPolyData* kept, vtkCPInputDataDescription* in) {
+    if (!data || of != kept || !in->GetAllFields()) {
+      data = vtkSmartPointer<vtkPolyData>::New();
+      data->ShallowCopy(kept);
+      keep_requested_fields(data, in);
+      of = in->GetAllFields() ? kept : nullptr;
+    } else {
+      data->Modified();
+    }
+    return data;
+  }
+};
+
 }  // namespace
 
 // One vtkCPProcessor per script, each with its own data description: every script decides on its
@@ -67,6 +87,7 @@ struct Pipeline {
   std::string script;
   vtkSmartPointer<vtkCPProcessor> processor;
   vtkSmartPointer<vtkCPDataDescription> description;
+  ChannelView particles, walls;
 };
 
 struct CatalystAdaptor::Impl {
@@ -204,7 +225,7 @@ void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
     ::setenv("GSDEM_RUN_DIR", dir.c_str(), 1);
     vtkPythonInterpreter::RunSimpleString(("import os; os.environ['GSDEM_RUN_DIR'] = " + py_literal(dir)).c_str());
   }
-  // Built at most once per step, on the first script that asks; each script gets a shallow copy.
+  // Built at most once per step, on the first script that asks; each script gets its own view.
   vtkSmartPointer<vtkPolyData> particles, walls;
   bool have_sample = false;
   m.last_build_s = m.last_script_s = 0;
@@ -230,19 +251,14 @@ void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
         if (!m.particles || !update_particles_polydata(m.particles, sim, s)) m.particles = particles_polydata(sim, s);
         particles = m.particles;
       }
-      auto mine = vtkSmartPointer<vtkPolyData>::New();
-      mine->ShallowCopy(particles);
-      keep_requested_fields(mine, p);
-      p->SetGrid(mine);
+      p->SetGrid(pl.particles.update(particles, p));
     }
     if (w->GetIfGridIsNecessary()) {
       if (!walls) {
         if (!m.walls || !update_walls_polydata(m.walls, sim, s)) m.walls = walls_polydata(sim, s);
         walls = m.walls;
       }
-      auto mine = vtkSmartPointer<vtkPolyData>::New();
-      mine->ShallowCopy(walls);
-      w->SetGrid(mine);
+      w->SetGrid(pl.walls.update(walls, w));
     }
     const auto t1 = m.now();
     const int ok = pl.processor->CoProcess(dd);

@@ -113,22 +113,19 @@ class _Collection:
     TAIL = b"  </Collection>\n</VTKFile>\n"
 
     def __init__(self, path):
-        self.file = open(path, "wb")
-        self.file.write(b'<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n'
-                        b"  <Collection>\n")
-        self.end = self.file.tell()  # where the next entry goes
-        self.file.write(self.TAIL)
-        self.file.flush()
+        head = (b'<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n'
+                b"  <Collection>\n")
+        self.fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+        os.write(self.fd, head + self.TAIL)
+        self.end = len(head)  # where the next entry goes
 
     def add(self, time, file):
         entry = ('    <DataSet timestep="%r" part="0" file="%s"/>\n' % (time, file)).encode()
-        self.file.seek(self.end)
-        self.file.write(entry + self.TAIL)
-        self.file.flush()
+        os.pwrite(self.fd, entry + self.TAIL, self.end)  # one system call
         self.end += len(entry)
 
     def close(self):
-        self.file.close()
+        os.close(self.fd)
 
 
 _channels = []  # (name, the producer's VTK object, its collection), set up in catalyst_initialize
