@@ -91,8 +91,14 @@ python3 - "$rows" "$here/results.md" "$here/results.json" "$commit" "$cpu" "$(np
 import json, sys
 rows_path, md, js, commit, cpu, ncpu, steps, repeats, load = sys.argv[1:]
 best = {}
+# The solver's own step at each thread count: the fastest (time loop - adaptor time) / steps of all
+# runs (the base run alone is one sample of a noisy machine; each run gives one).
+solver_step = {}
 for line in open(rows_path):
     name, t, n, loop, wall, idle_n, idle_s, busy_n, busy_s, build_ms, script_ms = line.split()
+    if name != "vtp":
+        step = (float(loop) - float(idle_s) - float(busy_s)) / int(n)
+        solver_step[int(t)] = min(solver_step.get(int(t), 1e9), step)
     key = (name, int(t))
     cur = best.get(key)
     if cur is None or float(loop) < cur["loop_s"]:
@@ -107,7 +113,8 @@ for line in open(rows_path):
         r["busy_ms"] = min(r["busy_ms"], 1e3 * float(busy_s) / int(busy_n))
         r["build_ms"] = min(r["build_ms"], float(build_ms))
         r["script_ms"] = min(r["script_ms"], float(script_ms))
-json.dump({"stretch": sorted(best.values(), key=lambda r: (r["threads"], r["case"]))}, open(js, "w"), indent=1)
+json.dump({"stretch": sorted(best.values(), key=lambda r: (r["threads"], r["case"])),
+           "solver_step_us": {str(t): 1e6 * v for t, v in solver_step.items()}}, open(js, "w"), indent=1)
 label = {
     "base": "no Catalyst",
     "nothing": "(a) Catalyst, script asks for nothing",
@@ -128,13 +135,14 @@ out = ["# Catalyst cost benchmark", "",
        "run.json), process = the whole program (adds Catalyst's start-up: Python, ParaView, first import)" % repeats,
        ""]
 for t in sorted({k[1] for k in best}):
-    base = best[("base", t)]
+    base_per = solver_step[t]
     out += ["## %d thread%s" % (t, "s" if t > 1 else ""), "",
             "In the adaptor (its own clock, fastest repeat): a step the scripts were asked about and",
             "none wanted (idle), a step with data, and the mean over all steps relative to the solver's",
-            "step. This is the reliable figure; the wall-clock columns after it carry the noise of the",
-            "shared machine (a negative overhead is noise). A step with data splits into ParaView's",
-            "RequestDataDescription (the rest), building the channels and the scripts' CoProcess.",
+            "step, %.1f us: the fastest (time loop - adaptor time) / steps of all runs at this thread" % (1e6 * base_per),
+            "count. This is the reliable figure; the wall-clock columns after it carry the noise of the",
+            "shared machine. A step with data splits into ParaView's RequestDataDescription (the",
+            "rest), building the channels and the scripts' CoProcess.",
             "",
             "| case | idle step us | step with data ms | of it: build, CoProcess ms | adaptor us per step | overhead | loop s | per step us | process s |",
             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
@@ -142,7 +150,7 @@ for t in sorted({k[1] for k in best}):
         r = best.get((name, t))
         if not r:
             continue
-        per, base_per = r["loop_s"] / r["steps"], base["loop_s"] / base["steps"]
+        per = r["loop_s"] / r["steps"]
         if name in ("base", "vtp"):
             extra = per - base_per if name == "vtp" else 0.0
             idle = busy = split = "-"
