@@ -65,7 +65,11 @@ def write_vtp(path, data):
             name = a.GetName()
             try:
                 m = memoryview(a)
+                if m.format == "B" and a.IsA("vtkBitArray"):  # (its buffer holds 8 values a byte)
+                    raise ValueError
             except ValueError:  # no buffer: a string array (VTK's ASCII form: the bytes, then 0)
+                if not a.IsA("vtkStringArray"):
+                    raise TypeError("write_vtp: cannot write %s %s" % (a.GetClassName(), name))
                 values = " ".join(" ".join(map(str, a.GetValue(k).encode())) + " 0"
                                   for k in range(a.GetNumberOfValues()))
                 xml.append('<Array type="String" Name="%s" NumberOfTuples="%d" format="ascii">%s'

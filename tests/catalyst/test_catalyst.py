@@ -2,7 +2,7 @@
 their products against the solver's own output.
 
     pvpython tests/catalyst/test_catalyst.py CASE WORKDIR
-    CASE: extract | csv | cadence | render | same_as_vtp | script_error | syntax_error | import_error |
+    CASE: extract | csv | cadence | render | same_as_vtp | write_vtp | script_error | syntax_error | import_error |
           asks_nothing | live_no_gui | fields | plugin (GSDEM_PLUGIN = GreenSand.so)
 
 Environment: GSDEM_BIN (the gsdem program), GSDEM_SOURCE_DIR (the source tree). The render case
@@ -238,6 +238,74 @@ def case_same_as_vtp(work):
         compared += 1
     print("same_as_vtp: %d steps identical (points, vertices, %d point arrays, fields; walls)" %
           (compared, d.GetPointData().GetNumberOfArrays()))
+
+
+def case_write_vtp(work):
+    """extract_vtp.py's writer on data of every kind the channels could hold: the file VTK's
+    reader reads back equals the data, and equals what vtkXMLPolyDataWriter writes."""
+    import runpy
+    from paraview.vtk.vtkCommonCore import (vtkBitArray, vtkDoubleArray, vtkFloatArray,
+                                            vtkIntArray, vtkPoints, vtkStringArray,
+                                            vtkTypeInt64Array, vtkUnsignedCharArray)
+    from paraview.vtk.vtkCommonDataModel import vtkCellArray, vtkPolyData
+    from paraview.vtk.vtkIOXML import vtkXMLPolyDataWriter
+    write_vtp = runpy.run_path(os.path.join(SCRIPTS, "extract_vtp.py"))["write_vtp"]
+
+    def filled(array, name, components, values):
+        array.SetName(name)
+        array.SetNumberOfComponents(components)
+        for v in values:
+            array.InsertNextValue(v)
+        return array
+
+    d = vtkPolyData()
+    pts = vtkPoints()  # float32 points
+    for k in range(7):
+        pts.InsertNextPoint(0.5 * k, -k, 1e-3 * k * k)
+    d.SetPoints(pts)
+    for kind, members in (("Verts", [[0], [6]]), ("Lines", [[1, 2, 3]]),
+                          ("Polys", [[0, 1, 4], [2, 3, 5, 6]])):
+        c = vtkCellArray()
+        for cell in members:
+            c.InsertNextCell(len(cell), cell)
+        getattr(d, "Set" + kind)(c)
+    pd, cd, fd = d.GetPointData(), d.GetCellData(), d.GetFieldData()
+    pd.AddArray(filled(vtkDoubleArray(), "velocity", 3, [0.1 * k for k in range(21)]))
+    pd.AddArray(filled(vtkFloatArray(), "radius", 1, [1.5 * k for k in range(7)]))
+    pd.AddArray(filled(vtkTypeInt64Array(), "id", 1, [2 ** 40 + k for k in range(7)]))
+    pd.AddArray(filled(vtkUnsignedCharArray(), "rgb", 3, range(21)))
+    cd.AddArray(filled(vtkIntArray(), "wall", 1, [-3, 0, 1, 2, 7]))
+    fd.AddArray(filled(vtkDoubleArray(), "plate_z_m", 1, [0.0842]))
+    fd.AddArray(filled(vtkStringArray(), "phase", 1, ["squeeze", "é hold"]))
+    mine, vtks = os.path.join(work, "write_vtp.vtp"), os.path.join(work, "write_vtp_vtk.vtp")
+    write_vtp(mine, d)
+    w = vtkXMLPolyDataWriter()
+    w.SetFileName(vtks)
+    w.SetInputData(d)
+    w.Write()
+    a, b = read_vtk(mine), read_vtk(vtks)
+    check(points(a) == points(d) == points(b), "points %s" % points(a))
+    check(cells(a) == cells(d) == cells(b), "cells %s" % cells(a))
+    for get in ("GetPointData", "GetCellData", "GetFieldData"):
+        x, y, z = getattr(a, get)(), getattr(d, get)(), getattr(b, get)()
+        check(x.GetNumberOfArrays() == y.GetNumberOfArrays(), "%s: %d arrays" % (get, x.GetNumberOfArrays()))
+        for k in range(y.GetNumberOfArrays()):
+            name = y.GetAbstractArray(k).GetName()
+            u, v, t = x.GetAbstractArray(name), y.GetAbstractArray(name), z.GetAbstractArray(name)
+            check(u is not None and u.GetDataType() == v.GetDataType(), "%s: type of %s" % (get, name))
+            if v.IsA("vtkStringArray"):
+                got = [u.GetValue(i) for i in range(u.GetNumberOfValues())]
+                check(got == [v.GetValue(i) for i in range(v.GetNumberOfValues())]
+                      == [t.GetValue(i) for i in range(t.GetNumberOfValues())], "%s: %s" % (name, got))
+            else:
+                check(tuples(u) == tuples(v) == tuples(t), "%s: %s %s" % (name, tuples(u), tuples(v)))
+    pd.AddArray(filled(vtkBitArray(), "flags", 1, [1, 0, 1, 1, 0, 0, 1]))
+    try:
+        write_vtp(mine, d)
+        fail("a bit array was written")
+    except TypeError as e:
+        check("vtkBitArray flags" in str(e), str(e))
+    print("write_vtp: points, 3 kinds of cells, 6 array types, strings: as VTK's writer")
 
 
 def case_script_error(work):
