@@ -109,7 +109,9 @@ struct CatalystAdaptor::Impl {
   double last_build_s = 0, last_script_s = 0, build_s = 0, script_s = 0;
   using Clock = std::chrono::steady_clock;
   Clock::time_point now() const { return timing ? Clock::now() : Clock::time_point{}; }
-  static double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+  static double seconds(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  }
 
   // Throws with Python's message if `ok` is false or Python printed an exception meanwhile (some
   // Catalyst calls report a script's exception only that way). Other text on Python's stderr

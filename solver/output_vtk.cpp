@@ -48,8 +48,8 @@ template <class T>
 Wrapped wrapped(const char* name, const std::vector<T>& v, int components) {
   return {name, vtk_type_of<T>(), const_cast<T*>(v.data()), static_cast<vtkIdType>(v.size()), components};
 }
-// All of them but `position` (the points) and `coordination` (computed for the output: a copy), in
-// the contract's order; particles_polydata makes them, update_particles_polydata re-points them.
+// All of them but `position` (the points) and `coordination` (computed for the output: a copy, put
+// after them); particles_polydata makes them, update_particles_polydata re-points them.
 std::vector<Wrapped> wrapped_point_data(const Particles& p) {
   return {wrapped("id", p.id, 1),
           wrapped("class", p.cls, 1),

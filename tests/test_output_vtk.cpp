@@ -124,7 +124,8 @@ TEST_CASE("particles data updated in place equals particles data made anew", "[o
   const auto values = [](vtkDataArray* a) {
     std::vector<double> v(a->GetNumberOfValues());
     for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
-      for (int c = 0; c < a->GetNumberOfComponents(); ++c) v[i * a->GetNumberOfComponents() + c] = a->GetComponent(i, c);
+      for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+        v[i * a->GetNumberOfComponents() + c] = a->GetComponent(i, c);
     return v;
   };
   CHECK(values(kept->GetPoints()->GetData()) == values(fresh->GetPoints()->GetData()));
@@ -135,6 +136,7 @@ TEST_CASE("particles data updated in place equals particles data made anew", "[o
     CHECK(values(a->GetArray(k)) == values(fresh->GetPointData()->GetArray(a->GetArrayName(k))));
   }
   for (const char* f : {"TimeValue", "step", "plate_z_m", "void_fraction"})
-    CHECK(kept->GetFieldData()->GetArray(f)->GetTuple1(0) == fresh->GetFieldData()->GetArray(f)->GetTuple1(0));
+    CHECK(kept->GetFieldData()->GetArray(f)->GetTuple1(0) ==
+          fresh->GetFieldData()->GetArray(f)->GetTuple1(0));
   CHECK(kept->GetFieldData()->GetArray("step")->GetTuple1(0) == 400);
 }
