@@ -163,7 +163,7 @@ CatalystAdaptor::CatalystAdaptor(const std::vector<std::string>& scripts, int as
     const int rc = vtkPythonInterpreter::RunSimpleString(
         ("compile(open(" + py_literal(abs) + ").read(), " + py_literal(abs) + ", 'exec')").c_str());
     m.check(rc == 0, "does not compile", path);
-    Pipeline p{path, vtkSmartPointer<vtkCPProcessor>::New(), vtkSmartPointer<vtkCPDataDescription>::New()};
+    Pipeline p{path, vtkSmartPointer<vtkCPProcessor>::New(), vtkSmartPointer<vtkCPDataDescription>::New(), {}, {}};
     if (!p.processor->Initialize()) throw std::runtime_error("Catalyst: vtkCPProcessor::Initialize failed");
     auto pipeline = vtkSmartPointer<vtkCPPythonScriptV2Pipeline>::New();
     m.check(pipeline->Initialize(abs.c_str()), "cannot be loaded", path);
