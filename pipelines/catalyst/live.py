@@ -10,8 +10,9 @@
 #      Point Gaussian, shader Sphere, scale array `radius` for true-size spheres.
 #
 # When no GUI is listening the script costs one failed connection attempt per update and the
-# run goes on. Not exercised against a GUI in CI (it needs an interactive ParaView); CTest only
-# checks that a run with it and no GUI completes.
+# run goes on. CTest checks both: catalyst.live attaches a pvpython client the way the GUI does
+# (paraview.live: connect, take `particles` at each update, pause, go on), catalyst.live_no_gui
+# runs with nobody listening. The GUI itself needs an interactive session.
 # Settings (environment, read when the script is loaded):
 #   GSDEM_CATALYST_LIVE_URL   host:port of the GUI (default localhost:22222)
 #   GSDEM_CATALYST_EVERY      steps between Live updates (default 100)

@@ -12,7 +12,7 @@ file(MAKE_DIRECTORY ${catalyst_work})
 set(catalyst_env "GSDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};GSDEM_BIN=$<TARGET_FILE:gsdem>")
 set(driver ${CMAKE_CURRENT_SOURCE_DIR}/test_catalyst.py)
 
-foreach(case extract csv cadence same_as_vtp write_vtp script_error syntax_error import_error asks_nothing live_no_gui fields)
+foreach(case extract csv cadence same_as_vtp write_vtp script_error syntax_error import_error asks_nothing live live_no_gui fields)
   add_test(NAME catalyst.${case} COMMAND ${GSDEM_PVPYTHON} ${driver} ${case} ${catalyst_work})
   set_tests_properties(catalyst.${case} PROPERTIES ENVIRONMENT "${catalyst_env}"
     PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 300)

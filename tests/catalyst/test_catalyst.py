@@ -3,7 +3,7 @@ their products against the solver's own output.
 
     pvpython tests/catalyst/test_catalyst.py CASE WORKDIR
     CASE: extract | csv | cadence | render | same_as_vtp | write_vtp | script_error | syntax_error | import_error |
-          asks_nothing | live_no_gui | fields | plugin (GSDEM_PLUGIN = GreenSand.so)
+          asks_nothing | live | live_no_gui | fields | plugin (GSDEM_PLUGIN = GreenSand.so)
 
 Environment: GSDEM_BIN (the gsdem program), GSDEM_SOURCE_DIR (the source tree). The render case
 needs an X server (CTest runs it under xvfb-run).
@@ -348,6 +348,74 @@ def case_live_no_gui(work):
         env={"GSDEM_CATALYST_LIVE_URL": "localhost:1", "GSDEM_CATALYST_EVERY": "500"})
     check(steps_of(out) > 1000, "the run did not complete")
     print("live_no_gui: run completed with no GUI attached")
+
+
+def case_live(work):
+    """Catalyst Live against a client: this pvpython attaches to the run the way the ParaView GUI
+    does (paraview.live), takes the `particles` channel at every Live update, pauses the run for
+    two seconds and lets it go on."""
+    import socket
+    import time
+    from paraview import live
+    from paraview.simple import FindSource
+    with socket.socket() as s:  # a free port
+        s.bind(("localhost", 0))
+        port = s.getsockname()[1]
+    updates = []  # (points, point arrays, TimeValue) of each update
+    events = []
+
+    def on_created(link, event):
+        events.append("connected")
+        live.ExtractCatalystData(link, "particles")
+
+    def on_update(link, event):
+        source = FindSource("particles")
+        if source is not None:
+            source.UpdatePipeline()
+            d = source.GetClientSideObject().GetOutputDataObject(0)
+            updates.append((d.GetNumberOfPoints(), d.GetPointData().GetNumberOfArrays(),
+                            d.GetFieldData().GetArray("TimeValue").GetValue(0)))
+
+    link = live.ConnectToCatalyst("localhost", port)
+    link.AddObserver("ConnectionCreatedEvent", on_created)
+    link.AddObserver("UpdateEvent", on_update)
+    link.AddObserver("ConnectionClosedEvent", lambda link, event: events.append("closed"))
+    out = os.path.join(work, "live_gui")
+    cmd = [GSDEM, "run", SCENE, "-o", out, "--quiet", "--threads", "1"] + SHORT + [
+        "--catalyst", os.path.join(SCRIPTS, "live.py")]
+    sim = subprocess.Popen(cmd, env=dict(os.environ, GSDEM_CATALYST_LIVE_URL="localhost:%d" % port,
+                                         GSDEM_CATALYST_EVERY="250"))
+
+    def serve(seconds, until=lambda: False):  # the client's event loop
+        end = time.time() + seconds
+        while time.time() < end and sim.poll() is None and not until():
+            live.ProcessServerNotifications()
+            time.sleep(0.01)
+
+    serve(120, lambda: len(updates) >= 2)
+    check(len(updates) >= 2, "%d Live updates before the run ended (%s)" % (len(updates), events))
+    live.PauseCatalyst(link)
+    at_pause = max(t for _, _, t in updates)
+    seen = len(updates)
+    serve(2.0)
+    check(sim.poll() is None, "the run ended while it was paused")
+    during = [t for _, _, t in updates[seen:]]
+    dt = updates[1][2] - updates[0][2]  # simulated time between two updates
+    check(all(t <= at_pause + 1.01 * dt for t in during), "time moved while paused: %s" % during)
+    live.PauseCatalyst(link, False)
+    serve(120)
+    for _ in range(20):
+        live.ProcessServerNotifications()
+    check(sim.wait(60) == 0, "gsdem exited with %d" % sim.returncode)
+    check(events[:1] == ["connected"] and "closed" in events, "events %s" % events)
+    check(all(n == N_PARTICLES and arrays == 10 for n, arrays, _ in updates), "updates %s" % updates)
+    times = sorted({t for _, _, t in updates})
+    steps = steps_of(out)
+    # one update every 250 steps from step 0 (the first may come before the client asked for data)
+    check(steps // 250 <= len(times) <= steps // 250 + 1, "%d update times, %d steps" % (len(times), steps))
+    check(times[-1] > at_pause, "no update after the pause")
+    print("live: %d updates of %d particles, %d times; paused for 2 s at t = %.6f s" %
+          (len(updates), N_PARTICLES, len(times), at_pause))
 
 
 def case_plugin(work):
