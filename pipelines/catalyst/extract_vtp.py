@@ -14,7 +14,7 @@
 #
 # The files are VTK XML PolyData, appended raw binary (what vtkXMLPolyDataWriter writes with
 # EncodeAppendedDataOff and no compressor; any VTK reader opens them), written by write_vtp below
-# with one writev of the channel's own array memory. VTK's XML writer made the same files at 2-4x
+# with one writev of the channel's own array memory. VTK's XML writer made the same files at 2-2.5x
 # the cost in situ: it flushes and seeks back to fill in each array's offset and range, about 600
 # system calls per particles file (bench/catalyst, docs/catalyst.md). ParaView's VTP extractor
 # (CreateExtractor("VTP", ...)) goes through that writer and the proxy layer, and writes parallel
@@ -104,7 +104,11 @@ def write_vtp(path, data):
     fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
     try:
         if os.writev(fd, blocks) != sum(len(b) for b in blocks):
-            raise OSError("short write")
+            raise OSError("short write (disk full?)")
+    except OSError:
+        if os.path.isfile(path):
+            os.unlink(path)  # no half-written extract is left behind
+        raise
     finally:
         os.close(fd)
 
