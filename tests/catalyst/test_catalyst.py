@@ -356,8 +356,9 @@ def case_live(work):
     two seconds and lets it go on."""
     import socket
     import time
-    from paraview import live
+    from paraview import live, servermanager
     from paraview.simple import FindSource
+    every = 50  # steps between Live updates
     with socket.socket() as s:  # a free port
         s.bind(("localhost", 0))
         port = s.getsockname()[1]
@@ -370,38 +371,44 @@ def case_live(work):
 
     def on_update(link, event):
         source = FindSource("particles")
-        if source is not None:
-            source.UpdatePipeline()
-            d = source.GetClientSideObject().GetOutputDataObject(0)
-            updates.append((d.GetNumberOfPoints(), d.GetPointData().GetNumberOfArrays(),
-                            d.GetFieldData().GetArray("TimeValue").GetValue(0)))
+        if source is None:
+            return
+        source.UpdatePipeline()
+        d = source.GetClientSideObject().GetOutputDataObject(0)
+        updates.append((d.GetNumberOfPoints(), d.GetPointData().GetNumberOfArrays(),
+                        d.GetFieldData().GetArray("TimeValue").GetValue(0)))
 
     link = live.ConnectToCatalyst("localhost", port)
     link.AddObserver("ConnectionCreatedEvent", on_created)
     link.AddObserver("UpdateEvent", on_update)
     link.AddObserver("ConnectionClosedEvent", lambda link, event: events.append("closed"))
     out = os.path.join(work, "live_gui")
+    # the short run with a squeeze ten times longer: ~130 updates, the pause lands long before the end
     cmd = [GSDEM, "run", SCENE, "-o", out, "--quiet", "--threads", "1"] + SHORT + [
-        "--catalyst", os.path.join(SCRIPTS, "live.py")]
+        "--set", "phases.1.max_time_s=0.02", "--catalyst", os.path.join(SCRIPTS, "live.py")]
     sim = subprocess.Popen(cmd, env=dict(os.environ, GSDEM_CATALYST_LIVE_URL="localhost:%d" % port,
-                                         GSDEM_CATALYST_EVERY="250"))
+                                         GSDEM_CATALYST_EVERY=str(every)))
 
-    def serve(seconds, until=lambda: False):  # the client's event loop
+    network = servermanager.vtkProcessModule.GetProcessModule().GetNetworkAccessManager()
+
+    def serve(seconds, until=lambda: False):  # the client's event loop, one event at a time
         end = time.time() + seconds
         while time.time() < end and sim.poll() is None and not until():
-            live.ProcessServerNotifications()
-            time.sleep(0.01)
+            network.ProcessEvents(10)  # (ms)
+
+    def times():
+        return sorted({t for _, _, t in updates})
 
     serve(120, lambda: len(updates) >= 2)
     check(len(updates) >= 2, "%d Live updates before the run ended (%s)" % (len(updates), events))
-    live.PauseCatalyst(link)
-    at_pause = max(t for _, _, t in updates)
-    seen = len(updates)
+    live.PauseCatalyst(link)  # the run stops at one of its next updates
+    before = times()
     serve(2.0)
-    check(sim.poll() is None, "the run ended while it was paused")
-    during = [t for _, _, t in updates[seen:]]
-    dt = updates[1][2] - updates[0][2]  # simulated time between two updates
-    check(all(t <= at_pause + 1.01 * dt for t in during), "time moved while paused: %s" % during)
+    check(sim.poll() is None, "the run ended while it was paused (%d updates, the last at t = %g s)"
+          % (len(times()), times()[-1]))
+    # (an update or two may still come: the ones under way when the pause arrived)
+    moved = [t for t in times() if t not in before]
+    check(len(moved) <= 2, "the run went on while paused: updates at %s" % moved)
     live.PauseCatalyst(link, False)
     serve(120)
     for _ in range(20):
@@ -409,13 +416,12 @@ def case_live(work):
     check(sim.wait(60) == 0, "gsdem exited with %d" % sim.returncode)
     check(events[:1] == ["connected"] and "closed" in events, "events %s" % events)
     check(all(n == N_PARTICLES and arrays == 10 for n, arrays, _ in updates), "updates %s" % updates)
-    times = sorted({t for _, _, t in updates})
     steps = steps_of(out)
-    # one update every 250 steps from step 0 (the first may come before the client asked for data)
-    check(steps // 250 <= len(times) <= steps // 250 + 1, "%d update times, %d steps" % (len(times), steps))
-    check(times[-1] > at_pause, "no update after the pause")
-    print("live: %d updates of %d particles, %d times; paused for 2 s at t = %.6f s" %
-          (len(updates), N_PARTICLES, len(times), at_pause))
+    # one update every `every` steps from step 0 (the first may come before the client asked)
+    check(steps // every <= len(times()) <= steps // every + 1,
+          "%d update times, %d steps" % (len(times()), steps))
+    print("live: %d updates of %d particles at %d times; paused for 2 s after t = %.6f s" %
+          (len(updates), N_PARTICLES, len(times()), before[-1]))
 
 
 def case_plugin(work):
