@@ -38,10 +38,16 @@ def check(cond, msg):
         fail(msg)
 
 
-def run(out, scripts, extra=(), env=None, expect_ok=True):
+def command(out, scripts, extra=()):
+    """gsdem running the short scene into OUT with the Catalyst SCRIPTS (EXTRA: more options)."""
     cmd = [GSDEM, "run", SCENE, "-o", out, "--quiet", "--threads", "1"] + SHORT + list(extra)
     for s in scripts:
         cmd += ["--catalyst", s]
+    return cmd
+
+
+def run(out, scripts, extra=(), env=None, expect_ok=True):
+    cmd = command(out, scripts, extra)
     e = dict(os.environ)
     e.update(env or {})
     p = subprocess.run(cmd, env=e, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
@@ -384,8 +390,7 @@ def case_live(work):
     link.AddObserver("ConnectionClosedEvent", lambda link, event: events.append("closed"))
     out = os.path.join(work, "live_gui")
     # the short run with a squeeze ten times longer: ~130 updates, the pause lands long before the end
-    cmd = [GSDEM, "run", SCENE, "-o", out, "--quiet", "--threads", "1"] + SHORT + [
-        "--set", "phases.1.max_time_s=0.02", "--catalyst", os.path.join(SCRIPTS, "live.py")]
+    cmd = command(out, [os.path.join(SCRIPTS, "live.py")], ["--set", "phases.1.max_time_s=0.02"])
     sim = subprocess.Popen(cmd, env=dict(os.environ, GSDEM_CATALYST_LIVE_URL="localhost:%d" % port,
                                          GSDEM_CATALYST_EVERY=str(every)))
 
