@@ -227,8 +227,9 @@ void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
     ::setenv("GSDEM_RUN_DIR", dir.c_str(), 1);
     vtkPythonInterpreter::RunSimpleString(("import os; os.environ['GSDEM_RUN_DIR'] = " + py_literal(dir)).c_str());
   }
-  // Built at most once per step, on the first script that asks; each script gets its own view.
-  vtkSmartPointer<vtkPolyData> particles, walls;
+  // The kept channels are brought up to date at most once per step, for the first script that
+  // asks; each script gets its own view of them.
+  bool particles_fresh = false, walls_fresh = false;
   bool have_sample = false;
   m.last_build_s = m.last_script_s = 0;
   Sample s;
@@ -249,18 +250,15 @@ void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
     // The particle arrays wrap solver memory that the next neighbour-list rebuild re-orders: the
     // kept data is pointed at it again on each call, and the scripts' grids released after it.
     if (p->GetIfGridIsNecessary()) {
-      if (!particles) {
-        if (!m.particles || !update_particles_polydata(m.particles, sim, s)) m.particles = particles_polydata(sim, s);
-        particles = m.particles;
-      }
-      p->SetGrid(pl.particles.update(particles, p));
+      if (!particles_fresh && (!m.particles || !update_particles_polydata(m.particles, sim, s)))
+        m.particles = particles_polydata(sim, s);
+      particles_fresh = true;
+      p->SetGrid(pl.particles.update(m.particles, p));
     }
     if (w->GetIfGridIsNecessary()) {
-      if (!walls) {
-        if (!m.walls || !update_walls_polydata(m.walls, sim, s)) m.walls = walls_polydata(sim, s);
-        walls = m.walls;
-      }
-      w->SetGrid(pl.walls.update(walls, w));
+      if (!walls_fresh && (!m.walls || !update_walls_polydata(m.walls, sim, s))) m.walls = walls_polydata(sim, s);
+      walls_fresh = true;
+      w->SetGrid(pl.walls.update(m.walls, w));
     }
     const auto t1 = m.now();
     const int ok = pl.processor->CoProcess(dd);
