@@ -23,6 +23,12 @@ namespace gsdem {
 
 constexpr int kLanes = 32;
 
+// The tangential spring's k_t / k and c_t / c of the slope in use: the material's, the same for
+// every pair (a value, not lane data: PairParams::kt_per_kn, ct_per_cn).
+struct TangentialRatios {
+  double kt_per_kn, ct_per_cn;
+};
+
 // One batch of pairs: filled lane by lane by the force loop, evaluated at once, then scattered.
 struct PairLanes {
   // In: the geometry and motion of each pair (body i minus body j), its constants, its spring.
@@ -32,11 +38,10 @@ struct PairLanes {
   double vx[kLanes], vy[kLanes], vz[kLanes];     // m/s, v_i - v_j
   double wix[kLanes], wiy[kLanes], wiz[kLanes];  // rad/s, spin of i
   double wjx[kLanes], wjy[kLanes], wjz[kLanes];  // rad/s, spin of j
-  double k_shell[kLanes], k_core[kLanes], shell_range[kLanes];
-  double damp_shell[kLanes], damp_core[kLanes];
-  double kt_shell[kLanes], kt_core[kLanes], damp_t_shell[kLanes], damp_t_core[kLanes];
+  double k_shell[kLanes], k_mixed[kLanes], k_core[kLanes], first_flat[kLanes], both_flat[kLanes];
+  double damp_shell[kLanes], damp_mixed[kLanes], damp_core[kLanes];
   double friction[kLanes], pull[kLanes], rupture_gap[kLanes], rolling_arm[kLanes];
-  // In and out: the tangential spring (m); zero again when the contact has opened.
+  // In and out: the tangential spring force (N); zero again when the contact has opened.
   double hx[kLanes], hy[kLanes], hz[kLanes];
   // Out: the force on i (j gets the opposite) and the torques on i and j.
   double fx[kLanes], fy[kLanes], fz[kLanes];
@@ -68,14 +73,13 @@ struct PairLanes {
       hz[l] = spring[2];
     }
     k_shell[l] = p.hcss.k_shell;
+    k_mixed[l] = p.hcss.k_mixed;
     k_core[l] = p.hcss.k_core;
-    shell_range[l] = p.hcss.shell_range;
+    first_flat[l] = p.hcss.first_flat_m;
+    both_flat[l] = p.hcss.both_flat_m;
     damp_shell[l] = p.damp_shell;
+    damp_mixed[l] = p.damp_mixed;
     damp_core[l] = p.damp_core;
-    kt_shell[l] = p.kt_shell;
-    kt_core[l] = p.kt_core;
-    damp_t_shell[l] = p.damp_t_shell;
-    damp_t_core[l] = p.damp_t_core;
     friction[l] = p.friction;
     pull[l] = p.cohesion.pull_N;
     rupture_gap[l] = p.cohesion.rupture_gap_m;
@@ -86,7 +90,7 @@ struct PairLanes {
 // Fills every lane's outputs and springs (all kLanes: lanes the caller did not fill compute
 // harmless numbers that it ignores; PairLanes starts with every lane at a benign open contact).
 template <unsigned Effects>
-inline void evaluate_lanes(PairLanes& b, double dt_s) {
+inline void evaluate_lanes(PairLanes& b, double dt_s, TangentialRatios tangential) {
 #pragma omp simd
   for (int l = 0; l < kLanes; ++l) {
     // The geometry: one square root and one division, for the normal and the overlap.
@@ -94,8 +98,8 @@ inline void evaluate_lanes(PairLanes& b, double dt_s) {
     const double nx = b.dx[l] * inv_dist, ny = b.dy[l] * inv_dist, nz = b.dz[l] * inv_dist;
     const double delta = b.arm_i[l] + b.arm_j[l] - b.dist2[l] * inv_dist;  // overlap (negative: a gap)
     const bool touch = delta > 0;
-    const HcssPair hcss{b.k_shell[l], b.k_core[l], b.shell_range[l]};
-    const bool core = in_core_range(hcss, delta);
+    const double first_flat = b.first_flat[l], both_flat = b.both_flat[l];
+    const double damp = by_slope(first_flat, both_flat, delta, b.damp_shell[l], b.damp_mixed[l], b.damp_core[l]);
     // Velocity of i relative to j at the contact point: v_i - v_j - (a_i w_i + a_j w_j) x n.
     const double sx = b.arm_i[l] * b.wix[l] + b.arm_j[l] * b.wjx[l];
     const double sy = b.arm_i[l] * b.wiy[l] + b.arm_j[l] * b.wjy[l];
@@ -106,8 +110,8 @@ inline void evaluate_lanes(PairLanes& b, double dt_s) {
     const double v_n = rx * nx + ry * ny + rz * nz;
 
     // HCSS (contact_hcss.hpp) and the clamped dash-pot (contact_damping.hpp).
-    double fn = hcss_force(hcss, delta);
-    if constexpr (Effects & kDamping) fn = std::max(fn - (core ? b.damp_core[l] : b.damp_shell[l]) * v_n, 0.0);
+    double fn = hcss_force(b.k_shell[l], b.k_mixed[l], b.k_core[l], first_flat, both_flat, delta);
+    if constexpr (Effects & kDamping) fn = std::max(fn - damp * v_n, 0.0);
     fn = touch ? fn : 0.0;
     // Cohesion (contact_cohesion.hpp): the full pull while touching, falling to zero at the gap.
     double pull = 0;
@@ -116,8 +120,8 @@ inline void evaluate_lanes(PairLanes& b, double dt_s) {
     double tix = 0, tiy = 0, tiz = 0, tjx = 0, tjy = 0, tjz = 0;
 
     if constexpr (Effects & kFriction) {
-      // Cundall-Strack (contact_tangential.hpp): turn the spring into the tangent plane keeping
-      // its length, stretch it by v_t dt, limit the force to mu F_n.
+      // Cundall-Strack (contact_tangential.hpp): turn the spring force into the tangent plane
+      // keeping its length, add -k_t v_t dt with the slope in use, limit the force to mu F_n.
       double hx = b.hx[l], hy = b.hy[l], hz = b.hz[l];
       const double len0_sq = hx * hx + hy * hy + hz * hz;
       const double along_n = hx * nx + hy * ny + hz * nz;
@@ -127,12 +131,13 @@ inline void evaluate_lanes(PairLanes& b, double dt_s) {
       const double u = along_n * along_n / std::max(len0_sq, 1e-300);
       const double grow = u < 1e-4 ? 1 + u * (0.5 + 0.375 * u) : (u < 1 ? 1 / std::sqrt(std::max(1 - u, 1e-300)) : 1.0);
       const double tx = rx - v_n * nx, ty = ry - v_n * ny, tz = rz - v_n * nz;
-      hx = hx * grow + tx * dt_s;
-      hy = hy * grow + ty * dt_s;
-      hz = hz * grow + tz * dt_s;
-      const double kt = core ? b.kt_core[l] : b.kt_shell[l];
-      const double ct = core ? b.damp_t_core[l] : b.damp_t_shell[l];
-      double ftx = -kt * hx - ct * tx, fty = -kt * hy - ct * ty, ftz = -kt * hz - ct * tz;
+      const double slope = by_slope(first_flat, both_flat, delta, b.k_shell[l], b.k_mixed[l], b.k_core[l]);
+      const double kt_dt = tangential.kt_per_kn * slope * dt_s;
+      const double ct = tangential.ct_per_cn * damp;
+      hx = hx * grow - kt_dt * tx;
+      hy = hy * grow - kt_dt * ty;
+      hz = hz * grow - kt_dt * tz;
+      double ftx = hx - ct * tx, fty = hy - ct * ty, ftz = hz - ct * tz;
       const double f_max = b.friction[l] * fn;
       const double f_sq = ftx * ftx + fty * fty + ftz * ftz;
       const bool slip = f_sq > f_max * f_max;
@@ -140,11 +145,10 @@ inline void evaluate_lanes(PairLanes& b, double dt_s) {
       ftx *= scale;
       fty *= scale;
       ftz *= scale;
-      // At the slider the spring is reset to the length that gives exactly mu F_n.
-      const double inv_kt = 1 / kt;
-      hx = slip ? -(ftx + ct * tx) * inv_kt : hx;
-      hy = slip ? -(fty + ct * ty) * inv_kt : hy;
-      hz = slip ? -(ftz + ct * tz) * inv_kt : hz;
+      // At the slider the spring is reset to what gives exactly mu F_n.
+      hx = slip ? ftx + ct * tx : hx;
+      hy = slip ? fty + ct * ty : hy;
+      hz = slip ? ftz + ct * tz : hz;
       b.hx[l] = touch ? hx : 0.0;
       b.hy[l] = touch ? hy : 0.0;
       b.hz[l] = touch ? hz : 0.0;

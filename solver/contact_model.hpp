@@ -43,7 +43,7 @@ struct ContactResult {
 };
 
 // Returns false (and leaves `out` untouched) when the bodies do not interact. `history` points at the
-// contact's 3-vector tangential spring (only read with kFriction; it is reset when the contact opens).
+// contact's 3-vector tangential spring force (only read with kFriction; it is reset when the contact opens).
 template <unsigned Effects>
 GSDEM_INLINE bool evaluate_contact(const PairParams& p, const ContactGeometry& g, const BodyMotion& bi,
                              const BodyMotion& bj, double dt_s, double* history, ContactResult& out) {
@@ -61,13 +61,12 @@ GSDEM_INLINE bool evaluate_contact(const PairParams& p, const ContactGeometry& g
     }
     return false;
   }
-  const bool core = in_core_range(p.hcss, g.delta);
   // Velocity of i relative to j at the contact point.
   const Vec3 v_rel = bi.v - bj.v - (g.arm_i * bi.w + g.arm_j * bj.w).cross(g.n);
   const double v_n = v_rel.dot(g.n);  // > 0: separating
 
   double fn = hcss_force(p.hcss, g.delta);
-  if constexpr (Effects & kDamping) fn = std::max(fn - (core ? p.damp_core : p.damp_shell) * v_n, 0.0);
+  if constexpr (Effects & kDamping) fn = std::max(fn - damping_at(p, g.delta) * v_n, 0.0);
   out.normal_force = fn;
   out.force_i = fn * g.n;
   if constexpr (Effects & kCohesion) out.force_i -= cohesion_pull(p.cohesion, g.delta) * g.n;
@@ -75,12 +74,12 @@ GSDEM_INLINE bool evaluate_contact(const PairParams& p, const ContactGeometry& g
   out.torque_i.setZero();
   out.torque_j.setZero();
   if constexpr (Effects & kFriction) {
-    const TangentialParams tp{core ? p.kt_core : p.kt_shell, core ? p.damp_t_core : p.damp_t_shell,
+    const TangentialParams tp{p.kt_per_kn * hcss_slope(p.hcss, g.delta), p.ct_per_cn * damping_at(p, g.delta),
                               p.friction};
-    Eigen::Map<Vec3> xi(history);
-    Vec3 xi_local = xi;
-    const Vec3 ft = tangential_force(tp, g.n, v_rel - v_n * g.n, fn, dt_s, xi_local);
-    xi = xi_local;
+    Eigen::Map<Vec3> spring(history);
+    Vec3 spring_local = spring;
+    const Vec3 ft = tangential_force(tp, g.n, v_rel - v_n * g.n, fn, dt_s, spring_local);
+    spring = spring_local;
     out.force_i += ft;
     const Vec3 n_x_ft = g.n.cross(ft);
     out.torque_i = -g.arm_i * n_x_ft;

@@ -14,19 +14,21 @@ double element_mass_kg(const ElementClass& c, double density_kg_per_m3) {
 }
 
 namespace {
-PairParams make_pair(double k_shell, double k_core, double shell_range, double m_eff, double r_eff,
+HcssBody body(const ElementClass& c) { return {c.shell_stiffness_N_per_m, c.core_stiffness_N_per_m, c.shell_m}; }
+
+// shell_range: the shells' combined thickness, which scales the cohesive bridge's rupture gap.
+PairParams make_pair(const HcssPair& hcss, double shell_range, double m_eff, double r_eff,
                      double restitution, double friction, bool cohesion, const Material& m,
                      unsigned effects) {
   PairParams p{};
-  p.hcss = {k_shell, k_core, shell_range};
+  p.hcss = hcss;
   p.m_eff_kg = m_eff;
   p.zeta = (effects & kDamping) ? zeta_from_restitution(restitution) : 0.0;
-  p.damp_shell = 2 * p.zeta * std::sqrt(m_eff * k_shell);
-  p.damp_core = 2 * p.zeta * std::sqrt(m_eff * k_core);
-  p.kt_shell = m.tangential_stiffness_ratio * k_shell;
-  p.kt_core = m.tangential_stiffness_ratio * k_core;
-  p.damp_t_shell = 2 * p.zeta * std::sqrt(m_eff * p.kt_shell);
-  p.damp_t_core = 2 * p.zeta * std::sqrt(m_eff * p.kt_core);
+  p.damp_shell = 2 * p.zeta * std::sqrt(m_eff * hcss.k_shell);
+  p.damp_mixed = 2 * p.zeta * std::sqrt(m_eff * hcss.k_mixed);
+  p.damp_core = 2 * p.zeta * std::sqrt(m_eff * hcss.k_core);
+  p.kt_per_kn = m.tangential_stiffness_ratio;
+  p.ct_per_cn = std::sqrt(m.tangential_stiffness_ratio);
   p.friction = (effects & kFriction) ? friction : 0.0;
   if ((effects & kCohesion) && cohesion) {
     p.cohesion = {m.cohesion_strength_N_per_m * r_eff, m.cohesion_rupture_ratio * shell_range};
@@ -50,13 +52,11 @@ ContactTable build_contact_table(const std::vector<ElementClass>& classes, const
       const double mb = element_mass_kg(cb, m.density_kg_per_m3);
       const double ra = ca.diameter_m / 2, rb = cb.diameter_m / 2;
       t.pair[a * classes.size() + b] =
-          make_pair(series_stiffness(ca.shell_stiffness_N_per_m, cb.shell_stiffness_N_per_m),
-                    series_stiffness(ca.core_stiffness_N_per_m, cb.core_stiffness_N_per_m),
-                    ca.shell_m + cb.shell_m, ma * mb / (ma + mb), ra * rb / (ra + rb), m.restitution,
+          make_pair(hcss_pair(body(ca), body(cb)), ca.shell_m + cb.shell_m, ma * mb / (ma + mb), ra * rb / (ra + rb), m.restitution,
                     m.friction, true, m, effects);
     }
     // A wall is rigid and flat: the particle's own stiffnesses and shell, its own mass and radius.
-    t.wall.push_back(make_pair(ca.shell_stiffness_N_per_m, ca.core_stiffness_N_per_m, ca.shell_m, ma,
+    t.wall.push_back(make_pair(hcss_wall(body(ca)), ca.shell_m, ma,
                                ca.diameter_m / 2, w.restitution, w.friction, w.cohesion, m, effects));
   }
   return t;

@@ -14,9 +14,10 @@ struct PairParams {
   HcssPair hcss;
   double m_eff_kg;
   double zeta;                       // damping ratio (0 without the 'damping' effect)
-  double damp_shell, damp_core;      // N s/m, c = 2 zeta sqrt(m_eff k) with k the current slope
-  double kt_shell, kt_core;          // N/m, tangential stiffness for each slope
-  double damp_t_shell, damp_t_core;  // N s/m
+  // N s/m, the dash-pot c = 2 zeta sqrt(m_eff k) for each of the three slopes (contact_hcss.hpp)
+  double damp_shell, damp_mixed, damp_core;
+  double kt_per_kn;                  // k_t / k of the slope in use (the material's ratio)
+  double ct_per_cn;                  // c_t / c of the slope in use: sqrt(k_t / k), the same zeta
   double friction;                   // mu
   CohesionParams cohesion;           // zero pull without the 'cohesion' effect
   double rolling_arm_m;              // mu_r R_eff
@@ -34,6 +35,11 @@ double element_mass_kg(const ElementClass& c, double density_kg_per_m3);
 
 ContactTable build_contact_table(const std::vector<ElementClass>& classes, const Material& m,
                                  const WallMaterial& w, unsigned effects);
+
+// The slopes' own values of one contact, for the dash-pot and the tangential spring.
+inline double damping_at(const PairParams& p, double delta) {
+  return hcss_by_slope(p.hcss, delta, p.damp_shell, p.damp_mixed, p.damp_core);
+}
 
 // Collision time of the stiffest contact, pi sqrt(m_eff / k_core), over all pairs and walls (s).
 double min_contact_time_s(const ContactTable& t);

@@ -42,11 +42,12 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   // Pairs in contact go through the contact law in batches of kLanes (contact_lanes.hpp: SIMD over
   // the pairs), then their forces are added to both bodies, here, one pair at a time.
   PairLanes lanes{};
+  const TangentialRatios tangential{ctx.table.pair.front().kt_per_kn, ctx.table.pair.front().ct_per_cn};
   int lane_i[kLanes], lane_j[kLanes];
   double* lane_history[kLanes];
   int used = 0;
   auto flush = [&] {
-    evaluate_lanes<Effects>(lanes, dt);
+    evaluate_lanes<Effects>(lanes, dt, tangential);
     for (int l = 0; l < used; ++l) {
       const int i = lane_i[l], j = lane_j[l];
       const double f[3] = {lanes.fx[l], lanes.fy[l], lanes.fz[l]};

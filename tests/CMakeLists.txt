@@ -8,8 +8,13 @@ target_link_libraries(gsdem_tests PRIVATE gsdem::solver Catch2::Catch2)
 # Tests run in their own folder under the build tree (they write small files).
 set(test_work_dir ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${test_work_dir})
-catch_discover_tests(gsdem_tests WORKING_DIRECTORY ${test_work_dir}
-  PROPERTIES ENVIRONMENT "GSDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};GSDEM_BIN=$<TARGET_FILE:gsdem>")
+set(test_env "GSDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};GSDEM_BIN=$<TARGET_FILE:gsdem>")
+catch_discover_tests(gsdem_tests TEST_SPEC "~[hard]" WORKING_DIRECTORY ${test_work_dir}
+  PROPERTIES ENVIRONMENT "${test_env}")
+# The hard cases (Catch tag [hard]): core-reaching impacts, unequal pairs, runs that must stay
+# stable. Part of every `ctest`; alone: `ctest --test-dir build -L hard`.
+catch_discover_tests(gsdem_tests TEST_SPEC "[hard]" TEST_PREFIX "hard: " WORKING_DIRECTORY ${test_work_dir}
+  PROPERTIES LABELS hard ENVIRONMENT "${test_env}")
 
 if(GSDEM_WITH_PLUGIN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/CMakeLists.txt)
   add_subdirectory(plugin)

@@ -34,12 +34,12 @@ void compare_on_random_contacts(const ContactTable& table, int classes) {
       const int ci = round % classes, cj = (round / classes + l) % classes;
       const PairParams& p = table.between(ci, cj);
       // Overlaps from a cohesive gap to deep in the core range; every 4th lane a fresh contact.
-      const double delta = (unit(rng) * 1.2 + 0.6) * (p.hcss.shell_range + 1e-5);
+      const double delta = (unit(rng) * 1.2 + 0.6) * (p.hcss.both_flat_m + 1e-5);
       const V n = random_vec(1).normalized();
       const double arm_i = 1.2e-3 + 2e-3 * std::abs(unit(rng)), arm_j = 1.2e-3 + 2e-3 * std::abs(unit(rng));
       const BodyMotion bi{random_vec(0.2), random_vec(300)}, bj{random_vec(0.2), random_vec(300)};
-      // A spring in (or near) the tangent plane; big ones slip.
-      V spring = l % 4 == 0 ? V(V::Zero()) : random_vec(l % 2 ? 1e-7 : 1e-3);
+      // A spring force (N) in (or near) the tangent plane; big ones slip.
+      V spring = l % 4 == 0 ? V(V::Zero()) : random_vec(l % 2 ? 1e-3 : 10);
       spring -= 0.999 * spring.dot(n) * n;
 
       // The pair as the force loop sees it: x_i - x_j, from which both find normal and overlap.
@@ -58,7 +58,7 @@ void compare_on_random_contacts(const ContactTable& table, int classes) {
 
       lanes.set(l, p, d, d.squaredNorm(), arm_i, arm_j, V(bi.v - bj.v), bi.w, bj.w, spring.data());
     }
-    evaluate_lanes<E>(lanes, dt);
+    evaluate_lanes<E>(lanes, dt, TangentialRatios{table.pair[0].kt_per_kn, table.pair[0].ct_per_cn});
     for (int l = 0; l < kLanes; ++l) {
       const Expected& e = expected[l];
       INFO("round " << round << " lane " << l);

@@ -39,8 +39,8 @@ TEST_CASE("damping adds c v_n while approaching and never pulls", "[contact]") {
   contact<E>(p, 1e-6, V(5.0, 0, 0), V::Zero(), nullptr, r);  // separating fast: clamped at zero
   CHECK(r.force_i.x() == 0);
   // Beyond the shell range the dash-pot uses the core slope.
-  contact<E>(p, p.hcss.shell_range + 1e-5, V(-0.1, 0, 0), V::Zero(), nullptr, r);
-  CHECK(r.force_i.x() == Approx(hcss_force(p.hcss, p.hcss.shell_range + 1e-5) + p.damp_core * 0.1));
+  contact<E>(p, p.hcss.both_flat_m + 1e-5, V(-0.1, 0, 0), V::Zero(), nullptr, r);
+  CHECK(r.force_i.x() == Approx(hcss_force(p.hcss, p.hcss.both_flat_m + 1e-5) + p.damp_core * 0.1));
   CHECK(p.damp_core > p.damp_shell);
 }
 
@@ -50,8 +50,9 @@ TEST_CASE("friction: tangential force, torque, history; reset when the contact o
   double hist[3] = {0, 0, 0};
   ContactResult r;
   contact<E>(s.pair(), 1e-4, V(0, 0.01, 0), V::Zero(), hist, r);
-  CHECK(hist[1] == Approx(0.01 * 1e-6));
-  CHECK(r.force_i.y() == Approx(-s.pair().kt_shell * 0.01e-6));
+  const double kt = s.pair().kt_per_kn * s.pair().hcss.k_shell;
+  CHECK(hist[1] == Approx(-kt * 0.01 * 1e-6));  // the spring's force on i, -k_t v_t dt
+  CHECK(r.force_i.y() == Approx(-kt * 0.01e-6));
   CHECK(r.torque_i.z() != 0);
   contact<E>(s.pair(), -1e-5, V::Zero(), V::Zero(), hist, r);
   CHECK(hist[1] == 0);
@@ -67,7 +68,7 @@ TEST_CASE("cohesion: pull in contact and across the rupture gap, none without it
   const PairParams& p = s.pair();
   const double R_eff = 5.07e-3 / 4;
   CHECK(p.cohesion.pull_N == Approx(100 * R_eff));
-  CHECK(p.cohesion.rupture_gap_m == Approx(0.5 * p.hcss.shell_range));
+  CHECK(p.cohesion.rupture_gap_m == Approx(0.5 * 2 * s.scene.classes[2].shell_m));
   ContactResult r;
   REQUIRE(contact<E>(p, 1e-4, V::Zero(), V::Zero(), nullptr, r));
   CHECK(r.force_i.x() == Approx(p.hcss.k_shell * 1e-4 - p.cohesion.pull_N));
@@ -100,4 +101,24 @@ TEST_CASE("incompatible or unknown effects are refused by name", "[contact]") {
   CHECK_THROWS_WITH(parse_effects({"damping"}), Catch::Contains("'hcss'"));
   CHECK_THROWS_WITH(parse_effects({"hcss", "magic"}), Catch::Contains("unknown effect 'magic'"));
   CHECK(parse_effects({"hcss", "gravity"}) == (kHcss | kGravity));
+}
+
+TEST_CASE("pressing a contact into the core range leaves its tangential force unchanged", "[contact][hard]") {
+  // Build a tangential force sliding in the shell range, then press the pair past both shells'
+  // flattening without sliding: the stored spring force carries over (the slope only changes how
+  // fast it grows later), where a spring kept as a displacement would jump by k_c / k_s = 5.
+  const Setup s("hcss, friction");
+  constexpr unsigned E = kHcss | kFriction;
+  const PairParams& p = s.pair();
+  double hist[3] = {0, 0, 0};
+  ContactResult r;
+  for (int k = 0; k < 50; ++k) contact<E>(p, 0.5 * p.hcss.first_flat_m, V(0, 0.01, 0), V::Zero(), hist, r);
+  const double ft_shell = r.force_i.y();
+  REQUIRE(ft_shell < 0);
+  REQUIRE(std::abs(ft_shell) < p.friction * hcss_force(p.hcss, 0.5 * p.hcss.first_flat_m));  // sticking
+  contact<E>(p, 1.5 * p.hcss.both_flat_m, V::Zero(), V::Zero(), hist, r);
+  CHECK(r.force_i.y() == ft_shell);
+  // And sliding on, each step adds k_t of the core slope.
+  contact<E>(p, 1.5 * p.hcss.both_flat_m, V(0, 0.01, 0), V::Zero(), hist, r);
+  CHECK(r.force_i.y() - ft_shell == Approx(-p.kt_per_kn * p.hcss.k_core * 0.01 * 1e-6));
 }

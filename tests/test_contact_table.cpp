@@ -14,13 +14,19 @@ TEST_CASE("pairs combine in series; walls use the particle's own values", "[tabl
   const PairParams& p03 = t.between(0, 3);
   CHECK(p03.hcss.k_shell == Approx(c[0].shell_stiffness_N_per_m * c[3].shell_stiffness_N_per_m /
                                    (c[0].shell_stiffness_N_per_m + c[3].shell_stiffness_N_per_m)));
-  CHECK(p03.hcss.shell_range == Approx(c[0].shell_m + c[3].shell_m));
+  // Class 3 (3.58 mm) is flat first; then its core is in series with class 0's shell.
+  CHECK(p03.hcss.k_mixed == Approx(series_stiffness(c[3].core_stiffness_N_per_m, c[0].shell_stiffness_N_per_m)));
+  CHECK(p03.hcss.first_flat_m < c[0].shell_m + c[3].shell_m);
   const double m0 = element_mass_kg(c[0], 2185), m3 = element_mass_kg(c[3], 2185);
   CHECK(p03.m_eff_kg == Approx(m0 * m3 / (m0 + m3)));
   CHECK(p03.damp_shell == Approx(2 * zeta_from_restitution(0.5) * std::sqrt(p03.m_eff_kg * p03.hcss.k_shell)));
+  CHECK(p03.damp_mixed == Approx(2 * zeta_from_restitution(0.5) * std::sqrt(p03.m_eff_kg * p03.hcss.k_mixed)));
+  CHECK(p03.kt_per_kn == Approx(2.0 / 7));
+  CHECK(p03.ct_per_cn * p03.ct_per_cn == Approx(2.0 / 7));  // c_t = 2 zeta sqrt(m k_t)
   CHECK(t.between(3, 0).hcss.k_core == p03.hcss.k_core);
   CHECK(t.wall[1].hcss.k_core == c[1].core_stiffness_N_per_m);
-  CHECK(t.wall[1].hcss.shell_range == c[1].shell_m);
+  CHECK(t.wall[1].hcss.first_flat_m == c[1].shell_m);
+  CHECK(t.wall[1].hcss.both_flat_m == c[1].shell_m);
   CHECK(t.wall[1].friction == 0.3);
   CHECK(t.wall[1].range_m == 0);  // walls take no cohesion by default
 }

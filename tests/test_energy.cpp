@@ -12,14 +12,6 @@ using namespace gsdem;
 using V = Eigen::Vector3d;
 
 namespace {
-// Elastic energy stored at overlap delta: integral of hcss_force from 0 to delta.
-double hcss_energy(const HcssPair& p, double delta) {
-  if (delta <= 0) return 0;
-  if (delta <= p.shell_range) return 0.5 * p.k_shell * delta * delta;
-  const double d = delta - p.shell_range;
-  return 0.5 * p.k_shell * p.shell_range * p.shell_range + p.k_shell * p.shell_range * d + 0.5 * p.k_core * d * d;
-}
-
 double total_energy(const Simulation& sim, double g) {
   const Particles& p = sim.particles();
   const ContactTable& t = sim.contact_table();

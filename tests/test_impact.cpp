@@ -24,15 +24,18 @@ struct Measured {
   double restitution, duration_s, max_overlap_m;
 };
 
-// Head-on impact of two class-2 elements (5.07 mm) at relative speed v_rel.
-Measured simulate_impact(double v_rel, double restitution, double dt_fraction, const std::string& scheme = "symplectic_euler") {
+// Head-on impact of an element of class ci against one of class cj (#650, Table 2; class 2 is
+// 5.07 mm) at relative speed v_rel.
+Measured simulate_impact(double v_rel, double restitution, double dt_fraction, const std::string& scheme = "symplectic_euler",
+                         int ci = 2, int cj = 2) {
   const Scene s = test::scene_from(test::base_scene("hcss, damping",
       "material: {restitution: " + std::to_string(restitution) + "}\nwalls: {restitution: 0.5}\n"
       "time_step: {integrator: " + scheme + ", fraction_of_contact_time: " + std::to_string(dt_fraction) + "}\n"));
   Particles p;
-  const double R = s.classes[2].diameter_m / 2;
-  test::place(p, s, 2, V(-R - 1e-5, 0, 0.08), V(0.5 * v_rel, 0, 0));
-  test::place(p, s, 2, V(R + 1e-5, 0, 0.08), V(-0.5 * v_rel, 0, 0));
+  const double Ri = s.classes[ci].diameter_m / 2, Rj = s.classes[cj].diameter_m / 2;
+  test::place(p, s, ci, V(-Ri - 1e-5, 0, 0.08), V(0.5 * v_rel, 0, 0));
+  test::place(p, s, cj, V(Rj + 1e-5, 0, 0.08), V(-0.5 * v_rel, 0, 0));
+  const double R = 0.5 * (Ri + Rj);
   Simulation sim(s, p);
   long contact_steps = 0;
   double max_overlap = 0;
@@ -90,22 +93,42 @@ double first_root(const std::function<double(double)>& f, double t_max) {
   return -1;
 }
 
-// The piecewise closed form: shell, then cores, then shell again, ending when the force is zero.
+// The piecewise closed form of the per-body law (contact_hcss.hpp): each of the three slopes is a
+// damped oscillator about its own equilibrium, a piece ends where the overlap crosses a slope
+// change (a piece of zero width, equal elements' middle slope, is stepped over), and the contact
+// ends where the clamped force F_el - c v_n reaches zero.
 Measured closed_form(const PairParams& p, double v0) {
-  const double m = p.m_eff_kg, t = p.hcss.shell_range, ks = p.hcss.k_shell, kc = p.hcss.k_core;
-  const Piece shell{m, p.damp_shell, ks, 0, v0};
-  const double T = 4 * M_PI / shell.omega();
-  const double t1 = first_root([&](double s) { return shell.x(s) - t; }, T);
-  const double end1 = first_root([&](double s) { return ks * shell.x(s) + p.damp_shell * shell.v(s); }, T);
-  if (t1 < 0 || (end1 > 0 && end1 < t1)) return {-shell.v(end1) / v0, end1, 0};
-  const double offset = t - ks * t / kc;  // equilibrium of the core piece
-  const Piece core{m, p.damp_core, kc, t - offset, shell.v(t1)};
-  const double Tc = 4 * M_PI / core.omega();
-  const double t2 = first_root([&](double s) { return core.x(s) - (t - offset); }, Tc);
-  const double max_overlap = offset + core.x(first_root([&](double s) { return core.v(s); }, Tc));
-  const Piece back{m, p.damp_shell, ks, t, core.v(t2)};
-  const double t3 = first_root([&](double s) { return ks * back.x(s) + p.damp_shell * back.v(s); }, T);
-  return {-back.v(t3) / v0, t1 + t2 + t3, max_overlap};
+  const double k[3] = {p.hcss.k_shell, p.hcss.k_mixed, p.hcss.k_core};
+  const double c[3] = {p.damp_shell, p.damp_mixed, p.damp_core};
+  const double lo[3] = {0, p.hcss.first_flat_m, p.hcss.both_flat_m};
+  const double hi[3] = {p.hcss.first_flat_m, p.hcss.both_flat_m, 1e300};
+  int j = 0;
+  double delta = 0, v = v0, t = 0, max_overlap = 0;
+  for (int piece = 0; piece < 16; ++piece) {
+    const double b = hcss_force(p.hcss, lo[j]) - k[j] * lo[j];  // F_el = k_j delta + b_j on this piece
+    const double eq = -b / k[j];
+    const Piece q{p.m_eff_kg, c[j], k[j], delta - eq, v};
+    const double T = 4 * M_PI / q.omega();
+    const auto overlap = [&](double s) { return q.x(s) + eq; };
+    const double t_end = first_root([&](double s) { return k[j] * overlap(s) + b + c[j] * q.v(s); }, T);
+    const double t_up = j < 2 ? first_root([&](double s) { return overlap(s) - hi[j]; }, T) : -1;
+    const double t_down = j > 0 ? first_root([&](double s) { return overlap(s) - lo[j]; }, T) : -1;
+    double t_next = 1e300;
+    for (double tt : {t_end, t_up, t_down})
+      if (tt > 0) t_next = std::min(t_next, tt);
+    REQUIRE(t_next < 1e300);
+    const double t_turn = first_root([&](double s) { return q.v(s); }, T);
+    if (t_turn > 0 && t_turn <= t_next) max_overlap = std::max(max_overlap, overlap(t_turn));
+    t += t_next;
+    v = q.v(t_next);
+    if (t_next == t_end) return {-v / v0, t, max_overlap};
+    const int dir = t_next == t_up ? 1 : -1;
+    delta = dir > 0 ? hi[j] : lo[j];
+    j += dir;
+    while (j > 0 && j < 2 && lo[j] == hi[j]) j += dir;
+  }
+  FAIL("the closed form did not end");
+  return {};
 }
 
 }  // namespace
@@ -117,7 +140,7 @@ TEST_CASE("shell-only impact: restitution and contact time of the clamped spring
     const PairParams& p = table.between(2, 2);
     const Measured got = simulate_impact(1.0, e, 0.001);
     INFO("e = " << e);
-    REQUIRE(got.max_overlap_m < p.hcss.shell_range);
+    REQUIRE(got.max_overlap_m < p.hcss.first_flat_m);
     CHECK(got.restitution == Approx(e).epsilon(0.01));
     CHECK(got.duration_s == Approx(clamped_contact_time(p.zeta, std::sqrt(p.hcss.k_shell / p.m_eff_kg))).epsilon(0.01));
   }
@@ -130,7 +153,7 @@ TEST_CASE("fast impact reaching the hard cores matches the piecewise closed form
   const double v = 20.0;
   const Measured expect = closed_form(p, v);
   const Measured got = simulate_impact(v, 0.5, 0.001);
-  REQUIRE(got.max_overlap_m > p.hcss.shell_range);  // the cores were reached
+  REQUIRE(got.max_overlap_m > p.hcss.both_flat_m);  // the cores were reached
   CHECK(got.max_overlap_m == Approx(expect.max_overlap_m).epsilon(0.01));
   CHECK(got.duration_s == Approx(expect.duration_s).epsilon(0.01));
   CHECK(got.restitution == Approx(expect.restitution).epsilon(0.01));
@@ -144,4 +167,25 @@ TEST_CASE("at the production time step (t_c / 20) the restitution error stays sm
   const Measured verlet = simulate_impact(1.0, 0.5, 0.05, "velocity_verlet");
   CHECK(euler.restitution == Approx(0.5).epsilon(0.05));
   CHECK(verlet.restitution == Approx(0.5).epsilon(0.05));
+}
+
+TEST_CASE("core-reaching impacts of equal and unequal pairs at 2, 10 and 30 m/s follow the closed form", "[impact][hard]") {
+  // 5.07 + 5.07 mm and 10.1 + 3.58 mm (#650's largest and smallest): contact time and deepest
+  // overlap within 0.5 % of the piecewise closed form of the per-body law. At 2 m/s both pairs stay
+  // in their shells; at 30 m/s both reach a core (the 5.07 mm pair both cores).
+  const Scene s = test::scene_from(test::base_scene("hcss, damping"));
+  const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+  for (const auto& [ci, cj] : {std::pair{2, 2}, std::pair{0, 3}}) {
+    const PairParams& p = table.between(ci, cj);
+    for (double v : {2.0, 10.0, 30.0}) {
+      INFO("classes " << ci << " + " << cj << " at " << v << " m/s");
+      const Measured expect = closed_form(p, v);
+      const Measured got = simulate_impact(v, 0.5, 0.0005, "symplectic_euler", ci, cj);
+      if (v == 2.0) CHECK(got.max_overlap_m < p.hcss.first_flat_m);   // shells only
+      if (v == 30.0) CHECK(got.max_overlap_m > p.hcss.first_flat_m);  // a core was reached
+      CHECK(got.max_overlap_m == Approx(expect.max_overlap_m).epsilon(0.005));
+      CHECK(got.duration_s == Approx(expect.duration_s).epsilon(0.005));
+      CHECK(got.restitution == Approx(expect.restitution).epsilon(0.01));
+    }
+  }
 }
