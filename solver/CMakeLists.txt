@@ -1,7 +1,7 @@
 # The DEM library (one file per concept) and the gsdem program.
 add_library(gsdem_solver
   psd.cpp sand_presets.cpp effects.cpp contact_damping.cpp contact_table.cpp neighbours.cpp
-  forces.cpp spatial_sort.cpp snapshot_reader.cpp integrator.cpp insertion.cpp diagnostics.cpp scene.cpp simulation.cpp
+  forces.cpp spatial_sort.cpp snapshot_reader.cpp integrator.cpp insertion.cpp diagnostics.cpp guards.cpp scene.cpp simulation.cpp
   output_vtk.cpp history_csv.cpp progress.cpp run_directory.cpp)
 add_library(gsdem::solver ALIAS gsdem_solver)
 target_include_directories(gsdem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

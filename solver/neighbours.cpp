@@ -24,7 +24,8 @@ bool NeighbourList::needs_rebuild(const Particles& p, int begin, int end) const 
   const double limit2 = 0.25 * skin_m_ * skin_m_;
   for (std::size_t k = 3 * static_cast<std::size_t>(begin); k < 3 * static_cast<std::size_t>(end); k += 3) {
     const double dx = p.pos[k] - ref_pos_[k], dy = p.pos[k + 1] - ref_pos_[k + 1], dz = p.pos[k + 2] - ref_pos_[k + 2];
-    if (dx * dx + dy * dy + dz * dz > limit2) return true;
+    // Written so that a NaN asks for a build too, where the guards see it (guards.hpp).
+    if (!(dx * dx + dy * dy + dz * dz <= limit2)) return true;
   }
   return false;
 }

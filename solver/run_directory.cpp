@@ -144,6 +144,15 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
 
 void RunDirectory::finish(const Simulation& sim, const std::string& error) {
   progress_.finish(sim);
+  if (!error.empty()) {
+    // A last snapshot of the state the run stopped in, so that it opens in ParaView beside the
+    // message; when that cannot be written either (a full disk), the message is what counts.
+    try {
+      const Sample s = sim.sample(last_.phase);
+      if (!particles_ || particles_->last_time_s() < s.time_s) on_snapshot(sim, s);
+    } catch (const std::exception&) {
+    }
+  }
   nlohmann::json j = summary(sim, error.empty() ? "finished" : "failed");
   if (!error.empty()) j["error"] = error;
   write_file_atomically((fs::path(dir_) / "run.json").string(), j.dump(2) + "\n");

@@ -396,6 +396,8 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
         p.target_pressure_Pa = r.positive("target_pressure_Pa", p.target_pressure_Pa);
       if (p.type == PhaseType::kSqueeze) p.start_gap_m = r.non_negative("start_gap_m", p.start_gap_m);
       if (p.type == PhaseType::kHold) p.servo_speed_m_per_s = r.positive("servo_speed_m_per_s", p.servo_speed_m_per_s);
+      if (p.type == PhaseType::kSqueeze || p.type == PhaseType::kHold)
+        p.pressure_filter_s = r.non_negative("pressure_filter_s", p.pressure_filter_s);
       r.check_all_used();
       if (p.type == PhaseType::kFill && k != 0) r.fail(r.key("type"), "fill must be the first phase");
       if (p.type != PhaseType::kFill && k == 0 && s.start_from.empty())
@@ -485,6 +487,7 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     if (p.type == PhaseType::kSqueeze || p.type == PhaseType::kHold) n["target_pressure_Pa"] = p.target_pressure_Pa;
     if (p.type == PhaseType::kSqueeze) n["start_gap_m"] = p.start_gap_m;
     if (p.type == PhaseType::kHold) n["servo_speed_m_per_s"] = p.servo_speed_m_per_s;
+    if (p.type == PhaseType::kSqueeze || p.type == PhaseType::kHold) n["pressure_filter_s"] = p.pressure_filter_s;
     y["phases"].push_back(n);
   }
   y["output"]["directory"] = s.output_dir;

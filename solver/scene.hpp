@@ -33,6 +33,9 @@ struct Phase {
   double start_gap_m = 0.5e-3;      // squeeze: plate starts this far above the bed
   // hold: servo gain, plate speed per relative pressure error (m/s)
   double servo_speed_m_per_s = 0.05;
+  // squeeze / hold: the plate pressure that ends the squeeze and drives the servo is low-pass
+  // filtered with this time constant, so that one step's spike (a dash-pot's kick) does not count
+  double pressure_filter_s = 2e-4;
 };
 
 // An element placed by hand (physics scenes: a two-sphere impact, a sphere on the bottom).

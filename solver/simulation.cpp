@@ -9,6 +9,7 @@
 
 #include "diagnostics.hpp"
 #include "effects.hpp"
+#include "guards.hpp"
 #include "insertion.hpp"
 #include "snapshot_reader.hpp"
 #include "spatial_sort.hpp"
@@ -71,6 +72,7 @@ Simulation::Simulation(const Scene& scene, Particles particles)
 
 void Simulation::step() {
   if (moved_beyond_skin_) {
+    check_state(particles_, scene_.flask, plate_, steps_, time_s_);
     sort_in_space();
     neighbours_.build(particles_);
   }
@@ -205,13 +207,17 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sampl
   double peak_energy_per_element = 0;
   // Sample times are absolute multiples of the cadence; a step lands within dt of them.
   const double eps = 1e-3 * dt_.dt_s;
+  // The filter's weight of each step: exact for a first-order low-pass sampled every dt (1 without
+  // a filter: the filtered pressure is the instantaneous one).
+  const double filter_weight = ph.pressure_filter_s > 0 ? -std::expm1(-dt_.dt_s / ph.pressure_filter_s) : 1.0;
   while (time_s_ - t0 < ph.max_time_s - eps) {
     if (ph.type == PhaseType::kHold) {
       // Servo: plate speed proportional to the relative pressure error, limited to the servo speed.
-      const double error = (ph.target_pressure_Pa - loads_.plate_N / area) / ph.target_pressure_Pa;
+      const double error = (ph.target_pressure_Pa - plate_pressure_filtered_Pa_) / ph.target_pressure_Pa;
       plate_.vz_m_per_s = -ph.servo_speed_m_per_s * std::clamp(4 * error, -1.0, 1.0);
     }
     step();
+    plate_pressure_filtered_Pa_ += filter_weight * ((plate_.present ? loads_.plate_N / area : 0.0) - plate_pressure_filtered_Pa_);
     obs.on_step(*this, ph.type);
     bool settled = false;
     if (time_s_ >= next_sample - eps) {
@@ -231,7 +237,7 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sampl
       ended_by = "settled";
       break;
     }
-    if (ph.type == PhaseType::kSqueeze && loads_.plate_N / area >= ph.target_pressure_Pa) {
+    if (ph.type == PhaseType::kSqueeze && plate_pressure_filtered_Pa_ >= ph.target_pressure_Pa) {
       target_reached_ = true;
       ended_by = "target pressure";
       break;

@@ -98,6 +98,9 @@ class Simulation {
   const Plate& plate() const { return plate_; }
   Plate& plate() { return plate_; }
   const WallLoads& loads() const { return loads_; }
+  // The plate pressure low-pass filtered with the phase's pressure_filter_s (Pa): what ends a
+  // squeeze and what the hold's servo holds.
+  double plate_pressure_filtered_Pa() const { return plate_pressure_filtered_Pa_; }
   const TimeStepInfo& time_step() const { return dt_; }
   double time_s() const { return time_s_; }
   long steps() const { return steps_; }
@@ -132,6 +135,7 @@ class Simulation {
   double time_s_ = 0;
   long steps_ = 0;
   bool target_reached_ = false;
+  double plate_pressure_filtered_Pa_ = 0;
   std::vector<PhaseSummary> phases_done_;
   mutable std::vector<int> coordination_;
 };

@@ -99,15 +99,15 @@ TEST_CASE("walls data updated in place equals walls data made anew", "[output]")
   };
   auto kept = walls_polydata(sim, sim.sample(PhaseType::kFill));
   sim.plate().present = true;  // the plate came: the shape changed, it must be made anew
-  sim.plate().z_m = 0.1;
+  sim.plate().z_m = 0.17;  // at the top: no element is above it (the guards would stop the run)
   CHECK_FALSE(update_walls_polydata(kept, sim, sim.sample(PhaseType::kSqueeze)));
   kept = walls_polydata(sim, sim.sample(PhaseType::kSqueeze));
   for (int k = 0; k < 20; ++k) sim.step();
-  sim.plate().z_m = 0.09;  // it moved
+  sim.plate().z_m = 0.169;  // it moved
   const Sample now = sim.sample(PhaseType::kSqueeze);
   REQUIRE(update_walls_polydata(kept, sim, now));
   same(kept, walls_polydata(sim, now));
-  CHECK(kept->GetPoint(2 * 72)[2] == Approx(0.09).epsilon(1e-6));  // points are floats
+  CHECK(kept->GetPoint(2 * 72)[2] == Approx(0.169).epsilon(1e-6));  // points are floats
 }
 
 TEST_CASE("particles data updated in place equals particles data made anew", "[output]") {
