@@ -89,7 +89,4 @@ inline double hcss_slope(const HcssPair& p, double delta) {
   return hcss_by_slope(p, delta, p.k_shell, p.k_mixed, p.k_core);
 }
 
-// Has a core been reached (at least one shell flat)?
-inline bool in_core_range(const HcssPair& p, double delta) { return delta > p.first_flat_m; }
-
 }  // namespace gsdem

@@ -107,6 +107,5 @@ TEST_CASE("energy is the integral of the force; slope and dash-pot pick the rang
   CHECK(hcss_by_slope(p, 0.5 * p.first_flat_m, 1, 2, 3) == 1);
   CHECK(hcss_by_slope(p, 0.5 * (p.first_flat_m + p.both_flat_m), 1, 2, 3) == 2);
   CHECK(hcss_by_slope(p, 1.5 * p.both_flat_m, 1, 2, 3) == 3);
-  CHECK_FALSE(in_core_range(p, 0.9 * p.first_flat_m));
-  CHECK(in_core_range(p, 1.1 * p.first_flat_m));
+  CHECK(hcss_slope(p, 1.1 * p.first_flat_m) == p.k_mixed);
 }
