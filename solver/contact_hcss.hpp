@@ -39,9 +39,10 @@ inline HcssPair hcss_pair(const HcssBody& i, const HcssBody& j) {
     const double k_core = series_stiffness(i.k_core, j.k_core);
     return {series_stiffness(i.k_shell, j.k_shell), k_core, k_core, i.shell_m + j.shell_m, i.shell_m + j.shell_m};
   }
-  const HcssBody& a = flat_i_N < flat_j_N ? i : j;  // flat first, at force F_a = k_s,a t_a
-  const HcssBody& b = flat_i_N < flat_j_N ? j : i;  // flat at F_b = k_s,b t_b
-  const double F_a = a.k_shell * a.shell_m, F_b = b.k_shell * b.shell_m;
+  const bool i_first = flat_i_N < flat_j_N;
+  const HcssBody& a = i_first ? i : j;  // flat first, at force F_a = k_s,a t_a
+  const HcssBody& b = i_first ? j : i;  // flat at F_b = k_s,b t_b
+  const double F_a = std::min(flat_i_N, flat_j_N), F_b = std::max(flat_i_N, flat_j_N);
   // delta(F_a) = t_a + F_a / k_s,b; delta(F_b) = t_a + (F_b - F_a) / k_c,a + t_b.
   return {series_stiffness(a.k_shell, b.k_shell), series_stiffness(a.k_core, b.k_shell),
           series_stiffness(a.k_core, b.k_core), a.shell_m + F_a / b.k_shell,

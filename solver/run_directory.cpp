@@ -86,6 +86,10 @@ void RunDirectory::on_phase_end(const Simulation& sim, const Sample& s) {
   if (s.phase == PhaseType::kFill) void_after_fill_ = s.void_fraction;
   // Every phase's end state is on disk (the settled fill, the packing at the target pressure):
   // later runs start from it (insertion.from), the plugin's layers refer to it.
+  snapshot_unless_written(sim, s);
+}
+
+void RunDirectory::snapshot_unless_written(const Simulation& sim, const Sample& s) {
   const bool written = particles_ ? particles_->last_time_s() >= s.time_s : !walls_ || walls_->last_time_s() >= s.time_s;
   if (!written) on_snapshot(sim, s);
 }
@@ -148,8 +152,7 @@ void RunDirectory::finish(const Simulation& sim, const std::string& error) {
     // A last snapshot of the state the run stopped in, so that it opens in ParaView beside the
     // message; when that cannot be written either (a full disk), the message is what counts.
     try {
-      const Sample s = sim.sample(last_.phase);
-      if (!particles_ || particles_->last_time_s() < s.time_s) on_snapshot(sim, s);
+      snapshot_unless_written(sim, sim.sample(last_.phase));
     } catch (const std::exception&) {
     }
   }

@@ -29,6 +29,8 @@ class RunDirectory : public RunObserver {
 
  private:
   nlohmann::json summary(const Simulation& sim, const std::string& status) const;
+  // A snapshot of sample s, unless one of that time is on disk already.
+  void snapshot_unless_written(const Simulation& sim, const Sample& s);
   std::string dir_;
   HistoryCsv history_;
   std::unique_ptr<PvdSeries> particles_, walls_;

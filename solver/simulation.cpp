@@ -161,7 +161,7 @@ Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
   const double area = disc_area_m2(scene_.flask);
   const double height = plate_.present ? plate_.z_m : bed_top_m(particles_);
   s.plate_z_m = height;
-  s.plate_pressure_Pa = plate_.present ? loads_.plate_N / area : 0.0;
+  s.plate_pressure_Pa = plate_pressure_Pa();
   s.side_pressure_Pa = loads_.side_N / (2 * M_PI * scene_.flask.radius_m * height);
   s.bottom_pressure_Pa = loads_.bottom_N / area;
   s.void_fraction = void_fraction(particles_, scene_.flask, height);
@@ -171,6 +171,10 @@ Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
     s.mean_coordination = particles_.size() ? 2.0 * s.contacts / particles_.size() : 0.0;
   }
   return s;
+}
+
+double Simulation::plate_pressure_Pa() const {
+  return plate_.present ? loads_.plate_N / disc_area_m2(scene_.flask) : 0.0;
 }
 
 void Simulation::run(RunObserver& obs) {
@@ -187,7 +191,6 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sampl
   const double t0 = time_s_;
   const long step0 = steps_;
   const auto wall0 = std::chrono::steady_clock::now();
-  const double area = disc_area_m2(scene_.flask);
   const double n = static_cast<double>(std::max<std::size_t>(1, particles_.size()));
   switch (ph.type) {
     case PhaseType::kFill: plate_.present = false; break;
@@ -217,7 +220,7 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sampl
       plate_.vz_m_per_s = -ph.servo_speed_m_per_s * std::clamp(4 * error, -1.0, 1.0);
     }
     step();
-    plate_pressure_filtered_Pa_ += filter_weight * ((plate_.present ? loads_.plate_N / area : 0.0) - plate_pressure_filtered_Pa_);
+    plate_pressure_filtered_Pa_ += filter_weight * (plate_pressure_Pa() - plate_pressure_filtered_Pa_);
     obs.on_step(*this, ph.type);
     bool settled = false;
     if (time_s_ >= next_sample - eps) {

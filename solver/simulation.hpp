@@ -98,9 +98,6 @@ class Simulation {
   const Plate& plate() const { return plate_; }
   Plate& plate() { return plate_; }
   const WallLoads& loads() const { return loads_; }
-  // The plate pressure low-pass filtered with the phase's pressure_filter_s (Pa): what ends a
-  // squeeze and what the hold's servo holds.
-  double plate_pressure_filtered_Pa() const { return plate_pressure_filtered_Pa_; }
   const TimeStepInfo& time_step() const { return dt_; }
   double time_s() const { return time_s_; }
   long steps() const { return steps_; }
@@ -116,6 +113,7 @@ class Simulation {
 
  private:
   void advance(bool integrate);  // one step's forces (and integration), in one parallel region
+  double plate_pressure_Pa() const;  // the instantaneous plate pressure, 0 without the plate
   void sort_in_space();  // re-order the particles by cell, before each neighbour list build
   void run_phase(const Phase& ph, RunObserver& obs, double& next_sample, double& next_snapshot);
 
@@ -135,6 +133,8 @@ class Simulation {
   double time_s_ = 0;
   long steps_ = 0;
   bool target_reached_ = false;
+  // The plate pressure low-pass filtered with the phase's pressure_filter_s (Pa): what ends a
+  // squeeze and what the hold's servo holds.
   double plate_pressure_filtered_Pa_ = 0;
   std::vector<PhaseSummary> phases_done_;
   mutable std::vector<int> coordination_;
