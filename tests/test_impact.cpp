@@ -189,3 +189,23 @@ TEST_CASE("core-reaching impacts of equal and unequal pairs at 2, 10 and 30 m/s 
     }
   }
 }
+
+TEST_CASE("restitution of core-reaching impacts: the table of docs/physics.md", "[impact][hard]") {
+  // The closed form of the per-body law (which the simulation follows, above): shell-only impacts
+  // give the input e exactly; those that reach a core come out lower.
+  struct Row {
+    double e_in;
+    int ci, cj;
+    double at_2, at_10, at_30;
+  };
+  for (const Row& r : {Row{0.5, 2, 2, 0.500, 0.500, 0.422}, Row{0.5, 0, 3, 0.500, 0.500, 0.473},
+                       Row{0.8, 2, 2, 0.800, 0.800, 0.771}, Row{0.8, 0, 3, 0.800, 0.795, 0.786}}) {
+    const Scene s = test::scene_from(test::base_scene("hcss, damping", "material: {restitution: " + std::to_string(r.e_in) + "}\n"));
+    const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+    const PairParams& p = table.between(r.ci, r.cj);
+    INFO("e = " << r.e_in << ", classes " << r.ci << " + " << r.cj);
+    CHECK(closed_form(p, 2.0).restitution == Approx(r.at_2).margin(0.0015));
+    CHECK(closed_form(p, 10.0).restitution == Approx(r.at_10).margin(0.0015));
+    CHECK(closed_form(p, 30.0).restitution == Approx(r.at_30).margin(0.0015));
+  }
+}
