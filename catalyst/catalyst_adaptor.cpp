@@ -20,7 +20,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "output_vtk.hpp"
+#include "output/output_vtk.hpp"
 
 namespace gsdem {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "simulation.hpp"
+#include "step/simulation.hpp"
 
 namespace gsdem {
 

@@ -1,8 +1,16 @@
-# The DEM library (one file per concept) and the gsdem program.
+# The DEM library (one file per concept, a folder per stage of the data's path) and the gsdem program:
+#   scene/    what a run is: the scene file, sands and their size distribution, the effects
+#   contact/  the contact pieces (normal law, damping, friction, rolling, cohesion), the per-pair
+#             table and the SIMD lanes
+#   step/     one time step: particles, neighbours, forces, integrator, walls, guards, simulation
+#   output/   what a run leaves: VTP series, history.csv, the run directory, reading snapshots back
 add_library(gsdem_solver
-  psd.cpp sand_presets.cpp effects.cpp contact_damping.cpp contact_table.cpp neighbours.cpp
-  forces.cpp spatial_sort.cpp snapshot_reader.cpp integrator.cpp insertion.cpp diagnostics.cpp guards.cpp scene.cpp simulation.cpp
-  output_vtk.cpp history_csv.cpp progress.cpp run_directory.cpp)
+  scene/psd.cpp scene/sand_presets.cpp scene/effects.cpp scene/scene.cpp
+  contact/contact_damping.cpp contact/contact_table.cpp
+  step/neighbours.cpp step/spatial_sort.cpp step/insertion.cpp step/forces.cpp step/integrator.cpp
+  step/diagnostics.cpp step/guards.cpp step/simulation.cpp
+  output/output_vtk.cpp output/history_csv.cpp output/progress.cpp output/run_directory.cpp
+  output/snapshot_reader.cpp)
 add_library(gsdem::solver ALIAS gsdem_solver)
 target_include_directories(gsdem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gsdem_solver PRIVATE GSDEM_VERSION="${PROJECT_VERSION}")

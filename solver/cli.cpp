@@ -12,14 +12,14 @@
 #include <memory>
 #include <sstream>
 
-#include "contact_table.hpp"
-#include "effects.hpp"
-#include "psd.hpp"
-#include "run_directory.hpp"
-#include "sand_presets.hpp"
-#include "scene.hpp"
-#include "simulation.hpp"
-#include "snapshot_reader.hpp"
+#include "contact/contact_table.hpp"
+#include "scene/effects.hpp"
+#include "scene/psd.hpp"
+#include "output/run_directory.hpp"
+#include "scene/sand_presets.hpp"
+#include "scene/scene.hpp"
+#include "step/simulation.hpp"
+#include "output/snapshot_reader.hpp"
 #ifdef GSDEM_HAVE_CATALYST
 #include "catalyst_adaptor.hpp"
 #endif

@@ -1,9 +1,15 @@
 find_package(Catch2 REQUIRED)
 include(Catch)
 
-# One test file per solver source file (tests/test_<concept>.cpp), plus whole-run physics tests.
-file(GLOB solver_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# One test file per solver source file, in the folder that mirrors solver/
+# (tests/contact/test_contact_hcss.cpp for solver/contact/contact_hcss.hpp), plus whole-run physics
+# tests (contact/test_impact.cpp, step/test_energy.cpp).
+set(solver_test_dirs scene contact step output)
+list(TRANSFORM solver_test_dirs APPEND /test_*.cpp OUTPUT_VARIABLE solver_test_globs)
+list(TRANSFORM solver_test_globs PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+file(GLOB solver_tests CONFIGURE_DEPENDS ${solver_test_globs})
 add_executable(gsdem_tests catch_main.cpp ${solver_tests})
+target_include_directories(gsdem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gsdem_tests PRIVATE gsdem::solver Catch2::Catch2)
 # Tests run in their own folder under the build tree (they write small files).
 set(test_work_dir ${CMAKE_CURRENT_BINARY_DIR}/work)

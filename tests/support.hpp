@@ -2,9 +2,9 @@
 #pragma once
 #include <string>
 
-#include "contact_table.hpp"
-#include "particles.hpp"
-#include "scene.hpp"
+#include "contact/contact_table.hpp"
+#include "step/particles.hpp"
+#include "scene/scene.hpp"
 
 namespace gsdem::test {
 

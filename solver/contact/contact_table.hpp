@@ -1,0 +1,49 @@
+// Contact constants per pair of element classes and per class against a wall, derived once from
+// the element table and the material. The kernel indexes it by class; it is small and stays in cache.
+#pragma once
+#include <vector>
+
+#include "contact/contact_cohesion.hpp"
+#include "contact/contact_hcss.hpp"
+#include "scene/material.hpp"
+#include "scene/psd.hpp"
+
+namespace gsdem {
+
+struct PairParams {
+  HcssPair hcss;
+  double m_eff_kg;
+  double zeta;                       // damping ratio (0 without the 'damping' effect)
+  // N s/m, the dash-pot c = 2 zeta sqrt(m_eff k) for each of the three slopes (contact_hcss.hpp)
+  double damp_shell, damp_mixed, damp_core;
+  double kt_per_kn;                  // k_t / k of the slope in use (the material's ratio)
+  double ct_per_cn;                  // c_t / c of the slope in use: sqrt(k_t / k), the same zeta
+  double friction;                   // mu
+  CohesionParams cohesion;           // zero pull without the 'cohesion' effect
+  double rolling_arm_m;              // mu_r R_eff
+  double range_m;                    // largest gap at which a force acts (the rupture gap or 0)
+};
+
+struct ContactTable {
+  int classes = 0;
+  std::vector<PairParams> pair;  // [a * classes + b]
+  std::vector<PairParams> wall;  // [a]
+  const PairParams& between(int a, int b) const { return pair[a * classes + b]; }
+};
+
+double element_mass_kg(const ElementClass& c, double density_kg_per_m3);
+
+ContactTable build_contact_table(const std::vector<ElementClass>& classes, const Material& m,
+                                 const WallMaterial& w, unsigned effects);
+
+// The slopes' own values of one contact, for the dash-pot and the tangential spring.
+inline double damping_at(const PairParams& p, double delta) {
+  return hcss_by_slope(p.hcss, delta, p.damp_shell, p.damp_mixed, p.damp_core);
+}
+
+// Collision time of the stiffest contact, pi sqrt(m_eff / k_core), over all pairs and walls (s).
+double min_contact_time_s(const ContactTable& t);
+// Stability limit of explicit integration for that contact: (2 / omega)(sqrt(1 + zeta^2) - zeta).
+double critical_time_step_s(const ContactTable& t);
+
+}  // namespace gsdem

@@ -1,0 +1,286 @@
+#include "output/output_vtk.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "step/simulation.hpp"
+
+namespace gsdem {
+
+namespace fs = std::filesystem;
+
+namespace {
+template <class T> constexpr int vtk_type_of();
+template <> constexpr int vtk_type_of<double>() { return VTK_DOUBLE; }
+template <> constexpr int vtk_type_of<int>() { return VTK_INT; }
+template <> constexpr int vtk_type_of<std::int64_t>() { return VTK_TYPE_INT64; }
+
+// A per-particle array of the contract that VTK reads straight from the solver's storage.
+struct Wrapped {
+  const char* name;
+  int vtk_type;
+  void* data;
+  vtkIdType values;
+  int components;
+};
+template <class T>
+Wrapped wrapped(const char* name, const std::vector<T>& v, int components) {
+  return {name, vtk_type_of<T>(), const_cast<T*>(v.data()), static_cast<vtkIdType>(v.size()), components};
+}
+// All of them but `position` (the points) and `coordination` (computed for the output: a copy, put
+// after them); particles_polydata makes them, update_particles_polydata re-points them.
+std::vector<Wrapped> wrapped_point_data(const Particles& p) {
+  return {wrapped("id", p.id, 1),
+          wrapped("class", p.cls, 1),
+          wrapped("radius", p.radius, 1),
+          wrapped("core_radius", p.core_radius, 1),
+          wrapped("velocity", p.vel, 3),
+          wrapped("angular_velocity", p.omega, 3),
+          wrapped("force", p.force, 3),
+          wrapped("layer", p.layer, 1),
+          wrapped("initial_position", p.initial_pos, 3)};
+}
+
+// save = 1: VTK must not free solver memory.
+void point_to(vtkDataArray* a, const Wrapped& w) { a->SetVoidArray(w.data, w.values, 1); }
+
+vtkSmartPointer<vtkDataArray> make_wrapped(const Wrapped& w) {
+  vtkSmartPointer<vtkDataArray> a;
+  a.TakeReference(vtkDataArray::CreateDataArray(w.vtk_type));
+  a->SetName(w.name);
+  a->SetNumberOfComponents(w.components);
+  point_to(a, w);
+  return a;
+}
+
+bool repoint(vtkDataArray* a, const Wrapped& w) {
+  if (!a || a->GetDataType() != w.vtk_type || a->GetNumberOfComponents() != w.components) return false;
+  point_to(a, w);
+  return true;
+}
+
+void copy_coordination(vtkIntArray* a, const std::vector<int>& c) {
+  a->SetNumberOfValues(static_cast<vtkIdType>(c.size()));
+  std::copy(c.begin(), c.end(), a->GetPointer(0));
+}
+
+void add_field(vtkFieldData* fd, const char* name, double value) {
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+
+// The sample's one-value field arrays: both channels carry these (and the phase), the walls also
+// the side and bottom pressures. One list each, for the writers and for update_walls_polydata.
+using Fields = std::vector<std::pair<const char*, double>>;
+Fields sample_fields(const Sample& s) {
+  return {{"TimeValue", s.time_s},
+          {"step", static_cast<double>(s.step)},
+          {"plate_z_m", s.plate_z_m},
+          {"plate_pressure_Pa", s.plate_pressure_Pa},
+          {"void_fraction", s.void_fraction}};
+}
+Fields wall_pressure_fields(const Sample& s) {
+  return {{"side_pressure_Pa", s.side_pressure_Pa}, {"bottom_pressure_Pa", s.bottom_pressure_Pa}};
+}
+
+void add_sample_fields(vtkPolyData* pd, const Sample& s) {
+  vtkFieldData* fd = pd->GetFieldData();
+  for (const auto& [name, value] : sample_fields(s)) add_field(fd, name, value);
+  auto phase = vtkSmartPointer<vtkStringArray>::New();
+  phase->SetName("phase");
+  phase->InsertNextValue(phase_name(s.phase));
+  fd->AddArray(phase);
+}
+}  // namespace
+
+vtkSmartPointer<vtkPolyData> particles_polydata(const Simulation& sim, const Sample& s) {
+  const Particles& p = sim.particles();
+  const vtkIdType n = static_cast<vtkIdType>(p.size());
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(make_wrapped(wrapped("position", p.pos, 3)));
+  pd->SetPoints(points);
+  // One vertex cell per element: connectivity 0..n-1, offsets 0..n.
+  auto offsets = vtkSmartPointer<vtkTypeInt64Array>::New();
+  auto conn = vtkSmartPointer<vtkTypeInt64Array>::New();
+  offsets->SetNumberOfValues(n + 1);
+  conn->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i <= n; ++i) offsets->SetValue(i, i);
+  for (vtkIdType i = 0; i < n; ++i) conn->SetValue(i, i);
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  verts->SetData(offsets, conn);
+  pd->SetVerts(verts);
+
+  vtkPointData* d = pd->GetPointData();
+  for (const Wrapped& w : wrapped_point_data(p)) d->AddArray(make_wrapped(w));
+  auto coord = vtkSmartPointer<vtkIntArray>::New();
+  coord->SetName("coordination");
+  copy_coordination(coord, sim.coordination());
+  d->AddArray(coord);
+  d->SetActiveScalars("layer");
+  add_sample_fields(pd, s);
+  return pd;
+}
+
+namespace {
+constexpr int kWallSegments = 72;  // points per ring: bottom, top of the cylinder, plate
+
+// Sets a one-value field array made by add_field / add_sample_fields; false if it is not there.
+bool set_field(vtkFieldData* fd, const char* name, double value) {
+  auto* a = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(name));
+  if (!a || a->GetNumberOfTuples() != 1) return false;
+  a->SetValue(0, value);
+  a->Modified();
+  return true;
+}
+
+// Sets the one-value field arrays made by add_sample_fields (and `more`); false if one is not there.
+bool update_sample_fields(vtkFieldData* fd, const Sample& s, const Fields& more = {}) {
+  auto* phase = vtkStringArray::SafeDownCast(fd->GetAbstractArray("phase"));
+  if (!phase || phase->GetNumberOfValues() != 1) return false;
+  for (const Fields& fields : {sample_fields(s), more})
+    for (const auto& [name, value] : fields)
+      if (!set_field(fd, name, value)) return false;
+  phase->SetValue(0, phase_name(s.phase));
+  phase->Modified();
+  return true;
+}
+}  // namespace
+
+bool update_particles_polydata(vtkPolyData* pd, const Simulation& sim, const Sample& s) {
+  const Particles& p = sim.particles();
+  const vtkIdType n = static_cast<vtkIdType>(p.size());
+  vtkPoints* points = pd->GetPoints();
+  vtkPointData* d = pd->GetPointData();
+  if (!points || points->GetNumberOfPoints() != n || pd->GetNumberOfVerts() != n) return false;
+  if (!repoint(points->GetData(), wrapped("position", p.pos, 3))) return false;
+  for (const Wrapped& w : wrapped_point_data(p))
+    if (!repoint(d->GetArray(w.name), w)) return false;
+  auto* coord = vtkIntArray::SafeDownCast(d->GetArray("coordination"));
+  if (!coord || !update_sample_fields(pd->GetFieldData(), s)) return false;
+  copy_coordination(coord, sim.coordination());
+  coord->Modified();
+  points->Modified();
+  pd->Modified();
+  return true;
+}
+
+bool update_walls_polydata(vtkPolyData* pd, const Simulation& sim, const Sample& s) {
+  const bool plate = sim.plate().present;
+  vtkPoints* points = pd->GetPoints();
+  if (!points || points->GetNumberOfPoints() != (plate ? 3 : 2) * kWallSegments) return false;
+  if (!update_sample_fields(pd->GetFieldData(), s, wall_pressure_fields(s))) return false;
+  if (plate) {
+    for (int k = 0; k < kWallSegments; ++k) {
+      double x[3];
+      points->GetPoint(2 * kWallSegments + k, x);
+      x[2] = sim.plate().z_m;
+      points->SetPoint(2 * kWallSegments + k, x);
+    }
+    points->Modified();
+  }
+  pd->Modified();
+  return true;
+}
+
+vtkSmartPointer<vtkPolyData> walls_polydata(const Simulation& sim, const Sample& s) {
+  const Flask& f = sim.scene().flask;
+  const int segments = kWallSegments;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  auto wall = vtkSmartPointer<vtkIntArray>::New();
+  wall->SetName("wall");
+  auto ring = [&](double z) {
+    const vtkIdType first = points->GetNumberOfPoints();
+    for (int k = 0; k < segments; ++k) {
+      const double a = 2 * M_PI * k / segments;
+      points->InsertNextPoint(f.radius_m * std::cos(a), f.radius_m * std::sin(a), z);
+    }
+    return first;
+  };
+  auto disc = [&](vtkIdType first, int id) {
+    polys->InsertNextCell(segments);
+    for (int k = 0; k < segments; ++k) polys->InsertCellPoint(first + k);
+    wall->InsertNextValue(id);
+  };
+  const vtkIdType bottom = ring(0.0), top = ring(f.height_m);
+  disc(bottom, 0);
+  for (int k = 0; k < segments; ++k) {
+    const vtkIdType q[4] = {bottom + k, bottom + (k + 1) % segments, top + (k + 1) % segments, top + k};
+    polys->InsertNextCell(4, q);
+    wall->InsertNextValue(1);
+  }
+  if (sim.plate().present) disc(ring(sim.plate().z_m), 2);
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetPolys(polys);
+  pd->GetCellData()->AddArray(wall);
+  add_sample_fields(pd, s);
+  for (const auto& [name, value] : wall_pressure_fields(s)) add_field(pd->GetFieldData(), name, value);
+  return pd;
+}
+
+void write_file_atomically(const std::string& path, const std::string& contents) {
+  const fs::path target(path);
+  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp");
+  {
+    std::ofstream out(tmp);
+    out << contents;
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, target);
+}
+
+PvdSeries::PvdSeries(std::string dir, std::string name) : dir_(std::move(dir)), name_(std::move(name)) {
+  fs::create_directories(fs::path(dir_) / name_);
+}
+
+void PvdSeries::write(vtkPolyData* data, double time_s) {
+  std::ostringstream file;
+  file << name_ << "/" << name_ << "_" << std::setw(6) << std::setfill('0') << entries_.size() << ".vtp";
+  auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  writer->SetFileName((fs::path(dir_) / file.str()).c_str());
+  writer->SetInputData(data);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1) throw std::runtime_error("cannot write " + (fs::path(dir_) / file.str()).string());
+  entries_.emplace_back(time_s, file.str());
+  write_collection();
+}
+
+void PvdSeries::write_collection() const {
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\"?>\n"
+    << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";
+  x << std::setprecision(12);
+  for (const auto& [t, file] : entries_)
+    x << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
+  x << "  </Collection>\n</VTKFile>\n";
+  write_file_atomically((fs::path(dir_) / (name_ + ".pvd")).string(), x.str());
+}
+
+}  // namespace gsdem

@@ -1,0 +1,164 @@
+#include "output/run_directory.hpp"
+
+#include <omp.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "contact/contact_table.hpp"
+#include "scene/effects.hpp"
+
+#ifndef GSDEM_VERSION
+#define GSDEM_VERSION "unknown"
+#endif
+
+namespace gsdem {
+
+namespace fs = std::filesystem;
+
+nlohmann::json yaml_to_json(const YAML::Node& node) {
+  if (node.IsMap()) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& kv : node) j[kv.first.as<std::string>()] = yaml_to_json(kv.second);
+    return j;
+  }
+  if (node.IsSequence()) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& v : node) j.push_back(yaml_to_json(v));
+    return j;
+  }
+  if (!node.IsScalar()) return nullptr;
+  const std::string& s = node.Scalar();
+  if (s == "true") return true;
+  if (s == "false") return false;
+  try {
+    size_t used = 0;
+    const double v = std::stod(s, &used);
+    if (used == s.size()) {
+      if (s.find_first_of(".eE") == std::string::npos) return static_cast<long long>(v);
+      return v;
+    }
+  } catch (...) {
+  }
+  return s;
+}
+
+nlohmann::json element_table_json(const std::vector<ElementClass>& classes) {
+  nlohmann::json t = nlohmann::json::array();
+  for (size_t k = 0; k < classes.size(); ++k) {
+    const auto& c = classes[k];
+    t.push_back({{"class", k},
+                 {"count", c.count},
+                 {"diameter_m", c.diameter_m},
+                 {"core_diameter_m", c.core_diameter_m},
+                 {"shell_m", c.shell_m},
+                 {"core_stiffness_N_per_m", c.core_stiffness_N_per_m},
+                 {"shell_stiffness_N_per_m", c.shell_stiffness_N_per_m},
+                 {"sieve_mm", c.sieve_mm}});
+  }
+  return t;
+}
+
+RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool quiet)
+    : dir_((fs::create_directories(dir), dir)), history_((fs::path(dir) / "history.csv").string()), progress_(quiet) {
+  const Scene& s = sim.scene();
+  YAML::Emitter e;
+  e << s.resolved_yaml;
+  write_file_atomically((fs::path(dir_) / "scene.yaml").string(), std::string("# resolved scene, defaults included\n") + e.c_str() + "\n");
+  if (s.write_particles) particles_ = std::make_unique<PvdSeries>(dir_, "particles");
+  if (s.write_walls) walls_ = std::make_unique<PvdSeries>(dir_, "walls");
+  write_file_atomically((fs::path(dir_) / "run.json").string(), summary(sim, "running").dump(2) + "\n");
+}
+
+void RunDirectory::on_sample(const Simulation& sim, const Sample& s) {
+  history_.write(s);
+  last_ = s;
+  progress_.update(sim, s);
+}
+
+void RunDirectory::on_snapshot(const Simulation& sim, const Sample& s) {
+  if (particles_) particles_->write(particles_polydata(sim, s), s.time_s);
+  if (walls_) walls_->write(walls_polydata(sim, s), s.time_s);
+}
+
+void RunDirectory::on_phase_end(const Simulation& sim, const Sample& s) {
+  last_ = s;
+  if (s.phase == PhaseType::kFill) void_after_fill_ = s.void_fraction;
+  // Every phase's end state is on disk (the settled fill, the packing at the target pressure):
+  // later runs start from it (insertion.from), the plugin's layers refer to it.
+  snapshot_unless_written(sim, s);
+}
+
+void RunDirectory::snapshot_unless_written(const Simulation& sim, const Sample& s) {
+  const bool written = particles_ ? particles_->last_time_s() >= s.time_s : !walls_ || walls_->last_time_s() >= s.time_s;
+  if (!written) on_snapshot(sim, s);
+}
+
+nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& status) const {
+  const Scene& s = sim.scene();
+  const double wall = progress_.elapsed_s();
+  nlohmann::json j;
+  j["version"] = GSDEM_VERSION;
+  j["status"] = status;
+  j["scene_file"] = s.source;
+  j["scene"] = yaml_to_json(s.resolved_yaml);
+  j["effects"] = effect_names(s.effects);
+  j["elements"] = element_table_json(s.classes);
+  j["element_count"] = sim.particles().size();
+  j["flask"] = {{"radius_m", s.flask.radius_m}, {"height_m", s.flask.height_m}};
+  j["dt_s"] = sim.time_step().dt_s;
+  j["contact_time_s"] = sim.time_step().contact_time_s;
+  j["critical_dt_s"] = sim.time_step().critical_s;
+  j["integrator"] = scheme_name(s.scheme);
+  j["threads"] = omp_get_max_threads();
+  j["steps"] = sim.steps();
+  j["simulated_time_s"] = sim.time_s();
+  j["wall_time_s"] = wall;
+  j["particle_steps_per_s"] = wall > 0 ? sim.particles().size() * static_cast<double>(sim.steps()) / wall : 0.0;
+  j["neighbour_list_builds"] = sim.neighbours().builds();
+  // List entries per particle (a half list: each pair once), against the contacts: the share of
+  // the force loop spent on pairs within the skin that do not touch.
+  j["neighbour_pairs_per_particle"] = sim.particles().size() ? double(sim.neighbours().size()) / sim.particles().size() : 0.0;
+  nlohmann::json phases = nlohmann::json::array();
+  for (const auto& p : sim.phases_done())
+    phases.push_back({{"type", phase_name(p.type)},
+                      {"start_s", p.start_s},
+                      {"end_s", p.end_s},
+                      {"ended_by", p.ended_by},
+                      {"steps", p.steps},
+                      {"wall_s", p.wall_s},
+                      {"particle_steps_per_s", p.wall_s > 0 ? sim.particles().size() * static_cast<double>(p.steps) / p.wall_s : 0.0}});
+  j["phases"] = phases;
+  j["target_pressure_reached"] = sim.target_reached();
+  j["final"] = {{"time_s", last_.time_s},
+                {"phase", phase_name(last_.phase)},
+                {"plate_z_m", last_.plate_z_m},
+                {"plate_pressure_Pa", last_.plate_pressure_Pa},
+                {"side_pressure_Pa", last_.side_pressure_Pa},
+                {"bottom_pressure_Pa", last_.bottom_pressure_Pa},
+                {"void_fraction", last_.void_fraction},
+                {"mean_coordination", last_.mean_coordination}};
+  if (void_after_fill_ >= 0) j["void_fraction_after_fill"] = void_after_fill_;
+  nlohmann::json outputs = {{"history", "history.csv"}, {"scene", "scene.yaml"}};
+  if (particles_) outputs["particles"] = "particles.pvd";
+  if (walls_) outputs["walls"] = "walls.pvd";
+  j["outputs"] = outputs;
+  return j;
+}
+
+void RunDirectory::finish(const Simulation& sim, const std::string& error) {
+  progress_.finish(sim);
+  if (!error.empty()) {
+    // A last snapshot of the state the run stopped in, so that it opens in ParaView beside the
+    // message; when that cannot be written either (a full disk), the message is what counts.
+    try {
+      snapshot_unless_written(sim, sim.sample(last_.phase));
+    } catch (const std::exception&) {
+    }
+  }
+  nlohmann::json j = summary(sim, error.empty() ? "finished" : "failed");
+  if (!error.empty()) j["error"] = error;
+  write_file_atomically((fs::path(dir_) / "run.json").string(), j.dump(2) + "\n");
+}
+
+}  // namespace gsdem

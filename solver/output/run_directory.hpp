@@ -1,0 +1,42 @@
+// The run directory of the output contract: scene.yaml (the resolved scene), particles.pvd,
+// walls.pvd, history.csv and run.json, written as the run goes. run.json is written when the run
+// starts (status "running") and rewritten at the end ("finished" or "failed" with the error).
+#pragma once
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "output/history_csv.hpp"
+#include "output/output_vtk.hpp"
+#include "output/progress.hpp"
+#include "step/simulation.hpp"
+
+namespace gsdem {
+
+nlohmann::json yaml_to_json(const YAML::Node& node);
+nlohmann::json element_table_json(const std::vector<ElementClass>& classes);
+
+class RunDirectory : public RunObserver {
+ public:
+  RunDirectory(const std::string& dir, const Simulation& sim, bool quiet);
+  void on_sample(const Simulation& sim, const Sample& s) override;
+  void on_snapshot(const Simulation& sim, const Sample& s) override;
+  void on_phase_end(const Simulation& sim, const Sample& s) override;
+  // Writes the final run.json; `error` empty for a finished run.
+  void finish(const Simulation& sim, const std::string& error = "");
+  const std::string& dir() const { return dir_; }
+
+ private:
+  nlohmann::json summary(const Simulation& sim, const std::string& status) const;
+  // A snapshot of sample s, unless one of that time is on disk already.
+  void snapshot_unless_written(const Simulation& sim, const Sample& s);
+  std::string dir_;
+  HistoryCsv history_;
+  std::unique_ptr<PvdSeries> particles_, walls_;
+  Progress progress_;
+  Sample last_{};
+  double void_after_fill_ = -1;
+};
+
+}  // namespace gsdem

@@ -1,0 +1,150 @@
+#include "scene/psd.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+namespace gsdem {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) cells.push_back(trim(cell));
+  return cells;
+}
+}  // namespace
+
+std::vector<ElementClass> identify_elements(const std::vector<SieveClass>& sieve, int element_count,
+                                            double solid_volume_m3, const ElementLaw& law) {
+  if (sieve.empty()) throw std::invalid_argument("sieve analysis: no classes");
+  if (element_count < 1) throw std::invalid_argument("elements: must be at least 1");
+  if (!(solid_volume_m3 > 0)) throw std::invalid_argument("solid volume: must be positive");
+  if (!(law.core_ratio > 0 && law.core_ratio <= 1))
+    throw std::invalid_argument("core_ratio: must be in (0, 1]");
+  for (const auto& c : sieve) {
+    if (!(c.sieve_mm > 0))
+      throw std::invalid_argument("sieve_mm: must be positive, got " + std::to_string(c.sieve_mm));
+    if (!(c.mass_percent >= 0))
+      throw std::invalid_argument("mass_percent: must not be negative, got " +
+                                  std::to_string(c.mass_percent));
+  }
+
+  // eq. 6: the element number fractions equal the sand's, which go as mass% / d^3.
+  std::vector<double> weight(sieve.size());
+  for (size_t i = 0; i < sieve.size(); ++i) weight[i] = sieve[i].mass_percent / std::pow(sieve[i].sieve_mm, 3);
+  const double weight_sum = std::accumulate(weight.begin(), weight.end(), 0.0);
+  if (!(weight_sum > 0)) throw std::invalid_argument("sieve analysis: all mass percentages are zero");
+
+  // Largest-remainder rounding: the counts sum to N exactly.
+  std::vector<double> exact(sieve.size());
+  std::vector<int> count(sieve.size());
+  int assigned = 0;
+  for (size_t i = 0; i < sieve.size(); ++i) {
+    exact[i] = element_count * weight[i] / weight_sum;
+    count[i] = static_cast<int>(std::floor(exact[i]));
+    assigned += count[i];
+  }
+  std::vector<size_t> order(sieve.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return exact[a] - count[a] > exact[b] - count[b];
+  });
+  for (int k = 0; k < element_count - assigned; ++k) ++count[order[k]];
+
+  // eq. 4-5: one scale s for every class, so that the element volume equals the solid volume.
+  double sieve_volume_mm3 = 0;
+  for (size_t i = 0; i < sieve.size(); ++i) sieve_volume_mm3 += count[i] * kPi / 6 * std::pow(sieve[i].sieve_mm, 3);
+  const double scale_m_per_mm = std::cbrt(solid_volume_m3 / sieve_volume_mm3);
+
+  std::vector<ElementClass> classes;
+  for (size_t i = 0; i < sieve.size(); ++i) {
+    if (count[i] == 0) continue;
+    ElementClass c;
+    c.count = count[i];
+    c.sieve_mm = sieve[i].sieve_mm;
+    c.diameter_m = scale_m_per_mm * sieve[i].sieve_mm;
+    c.core_diameter_m = law.core_ratio * c.diameter_m;
+    c.shell_m = (c.diameter_m - c.core_diameter_m) / 2;
+    c.core_stiffness_N_per_m = law.core_stiffness_coeff * std::sqrt(c.diameter_m);
+    c.shell_stiffness_N_per_m = law.shell_to_core_stiffness * c.core_stiffness_N_per_m;
+    classes.push_back(c);
+  }
+  return classes;
+}
+
+double total_volume_m3(const std::vector<ElementClass>& classes) {
+  double v = 0;
+  for (const auto& c : classes) v += c.count * kPi / 6 * std::pow(c.diameter_m, 3);
+  return v;
+}
+
+int total_count(const std::vector<ElementClass>& classes) {
+  int n = 0;
+  for (const auto& c : classes) n += c.count;
+  return n;
+}
+
+std::vector<SieveClass> read_sieve_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("sieve file '" + path + "': cannot open");
+  std::string line;
+  int line_no = 0;
+  int col_sieve = -1, col_mass = -1;
+  std::vector<SieveClass> sieve;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim(line).empty() || trim(line)[0] == '#') continue;
+    const auto cells = split_csv(line);
+    if (col_sieve < 0) {
+      for (size_t k = 0; k < cells.size(); ++k) {
+        if (cells[k] == "sieve_mm") col_sieve = static_cast<int>(k);
+        if (cells[k] == "mass_percent") col_mass = static_cast<int>(k);
+      }
+      if (col_sieve < 0 || col_mass < 0)
+        throw std::invalid_argument("sieve file '" + path + "' line " + std::to_string(line_no) +
+                                    ": header must name columns sieve_mm and mass_percent");
+      continue;
+    }
+    const size_t need = static_cast<size_t>(std::max(col_sieve, col_mass));
+    if (cells.size() <= need)
+      throw std::invalid_argument("sieve file '" + path + "' line " + std::to_string(line_no) +
+                                  ": expected " + std::to_string(need + 1) + " columns");
+    SieveClass c;
+    try {
+      size_t used = 0;
+      c.sieve_mm = std::stod(cells[col_sieve], &used);
+      if (used != cells[col_sieve].size()) throw std::invalid_argument("");
+      c.mass_percent = std::stod(cells[col_mass], &used);
+      if (used != cells[col_mass].size()) throw std::invalid_argument("");
+    } catch (const std::exception&) {
+      throw std::invalid_argument("sieve file '" + path + "' line " + std::to_string(line_no) +
+                                  ": not a number in sieve_mm or mass_percent");
+    }
+    if (!(c.sieve_mm > 0))
+      throw std::invalid_argument("sieve file '" + path + "' line " + std::to_string(line_no) +
+                                  ": sieve_mm must be positive");
+    if (!(c.mass_percent >= 0))
+      throw std::invalid_argument("sieve file '" + path + "' line " + std::to_string(line_no) +
+                                  ": mass_percent must not be negative");
+    sieve.push_back(c);
+  }
+  if (col_sieve < 0) throw std::invalid_argument("sieve file '" + path + "': empty");
+  if (sieve.empty()) throw std::invalid_argument("sieve file '" + path + "': no data rows");
+  std::sort(sieve.begin(), sieve.end(), [](const SieveClass& a, const SieveClass& b) { return a.sieve_mm > b.sieve_mm; });
+  return sieve;
+}
+
+}  // namespace gsdem

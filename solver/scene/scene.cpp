@@ -1,0 +1,505 @@
+#include "scene/scene.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "scene/effects.hpp"
+#include "scene/sand_presets.hpp"
+
+namespace gsdem {
+
+const char* phase_name(PhaseType t) {
+  switch (t) {
+    case PhaseType::kFill: return "fill";
+    case PhaseType::kSqueeze: return "squeeze";
+    case PhaseType::kHold: return "hold";
+    case PhaseType::kRelease: return "release";
+  }
+  return "?";
+}
+
+namespace {
+
+// Reads one YAML map, remembering which keys were used, so an unknown key (a typo) is an error that
+// names it instead of a setting silently ignored.
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, std::string path, const std::string& source)
+      : node_(node), path_(std::move(path)), source_(source) {
+    if (node_ && !node_.IsNull() && !node_.IsMap()) fail(path_.empty() ? "scene" : path_, "must be a mapping");
+  }
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    std::ostringstream m;
+    m << "scene '" << source_ << "'";
+    const YAML::Node n = node_ && node_[leaf(key)] ? node_[leaf(key)] : node_;
+    if (n && n.Mark().line >= 0) m << " line " << n.Mark().line + 1;
+    m << ": " << key << ": " << what;
+    throw SceneError(m.str());
+  }
+
+  std::string key(const std::string& name) const { return path_.empty() ? name : path_ + "." + name; }
+  bool has(const std::string& name) const { return node_ && node_[name]; }
+
+  template <class T>
+  T get(const std::string& name, T fallback) {
+    used_.insert(name);
+    if (!has(name)) return fallback;
+    try {
+      return node_[name].as<T>();
+    } catch (const YAML::Exception&) {
+      fail(key(name), std::string("expected ") + type_name<T>() + ", got '" + scalar(name) + "'");
+    }
+  }
+
+  double positive(const std::string& name, double fallback) {
+    const double v = get<double>(name, fallback);
+    if (!(v > 0) || !std::isfinite(v)) fail(key(name), "must be positive, got " + num(v));
+    return v;
+  }
+  double non_negative(const std::string& name, double fallback) {
+    const double v = get<double>(name, fallback);
+    if (!(v >= 0) || !std::isfinite(v)) fail(key(name), "must not be negative, got " + num(v));
+    return v;
+  }
+
+  YAML::Node child(const std::string& name) {
+    used_.insert(name);
+    return has(name) ? node_[name] : YAML::Node();
+  }
+
+  void check_all_used() const {
+    if (!node_) return;
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!used_.count(k)) {
+        std::string known;
+        for (const auto& u : used_) known += (known.empty() ? "" : ", ") + u;
+        fail(key(k), "unknown key (known here: " + known + ")");
+      }
+    }
+  }
+
+  static std::string num(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  }
+
+ private:
+  static std::string leaf(const std::string& key) {
+    const auto p = key.rfind('.');
+    return p == std::string::npos ? key : key.substr(p + 1);
+  }
+  std::string scalar(const std::string& name) const {
+    const YAML::Node n = node_[name];
+    if (n.IsScalar()) return n.Scalar();
+    return n.IsSequence() ? "a list" : "a mapping";
+  }
+  template <class T>
+  static const char* type_name() {
+    if constexpr (std::is_same_v<T, double>) return "a number";
+    if constexpr (std::is_same_v<T, int> || std::is_same_v<T, unsigned>) return "an integer";
+    if constexpr (std::is_same_v<T, bool>) return "true or false";
+    return "a string";
+  }
+
+  YAML::Node node_;
+  std::string path_;
+  const std::string& source_;
+  std::set<std::string> used_;
+};
+
+PhaseType parse_phase_type(MapReader& r, const std::string& type) {
+  if (type == "fill") return PhaseType::kFill;
+  if (type == "squeeze") return PhaseType::kSqueeze;
+  if (type == "hold") return PhaseType::kHold;
+  if (type == "release") return PhaseType::kRelease;
+  r.fail(r.key("type"), "unknown phase '" + type + "' (known: fill, squeeze, hold, release)");
+}
+
+void resolve_classes(Scene& s, MapReader& sand) {
+  ElementLaw law;
+  double solid_volume = 0;
+  std::vector<SieveClass> sieve;
+  if (!s.sieve_file.empty()) {
+    try {
+      sieve = read_sieve_csv(s.sieve_file);
+    } catch (const std::invalid_argument& e) {
+      sand.fail(sand.key("sieve_file"), e.what());
+    }
+    if (!s.solid_volume_m3) sand.fail(sand.key("solid_volume_m3"), "required with sieve_file (the solid to conserve, eq. 4)");
+    solid_volume = *s.solid_volume_m3;
+    s.sand = "custom";
+  } else {
+    try {
+      const SandPreset& p = sand_preset(s.sand);
+      sieve = p.sieve;
+      law = p.law;
+      solid_volume = s.solid_volume_m3.value_or(p.solid_volume_m3);
+    } catch (const std::invalid_argument& e) {
+      sand.fail(sand.key("preset"), e.what());
+    }
+  }
+  // Optional overrides of the preset's element law (needed for a sieve file's sand).
+  if (sand.has("core_ratio")) {
+    law.core_ratio = sand.positive("core_ratio", 1);
+    if (law.core_ratio > 1) sand.fail("sand.core_ratio", "must be at most 1 (the core is inside the element)");
+  }
+  if (sand.has("core_stiffness_coeff")) law.core_stiffness_coeff = sand.positive("core_stiffness_coeff", 1);
+  if (sand.has("shell_to_core_stiffness")) law.shell_to_core_stiffness = sand.positive("shell_to_core_stiffness", 1);
+  s.law = law;
+  std::optional<std::vector<ElementClass>> paper;
+  if (s.sand != "custom") paper = paper_table(s.sand, s.elements);
+  if (s.table == "paper" && !paper)
+    sand.fail(sand.key("table"), "the paper prints no table for sand " + s.sand + " with " +
+                                     std::to_string(s.elements) + " elements (it has 650/942, 650/3181, "
+                                     "silica/1017, M650/961, M950/2998)");
+  if (s.table == "auto") s.table = paper ? "paper" : "identified";
+  if (s.table == "paper") {
+    s.classes = *paper;
+  } else {
+    try {
+      s.classes = identify_elements(sieve, s.elements, solid_volume, law);
+    } catch (const std::invalid_argument& e) {
+      sand.fail(sand.key("elements"), e.what());
+    }
+  }
+}
+
+}  // namespace
+
+void apply_override(YAML::Node& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SceneError("--set '" + assignment + "': expected key=value");
+  const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  YAML::Node value_node;
+  try {
+    value_node = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw SceneError("--set " + key + ": value '" + value + "' is not valid YAML");
+  }
+  // Walk with fresh handles: assigning to a yaml-cpp handle would rebind, not descend.
+  std::vector<YAML::Node> chain{root};
+  for (size_t k = 0; k + 1 < parts.size(); ++k) {
+    YAML::Node cur = chain.back();
+    if (cur.IsSequence()) {
+      size_t idx = 0;
+      try {
+        idx = std::stoul(parts[k]);
+      } catch (...) {
+        throw SceneError("--set " + key + ": '" + parts[k] + "' must be a list index");
+      }
+      if (idx >= cur.size()) throw SceneError("--set " + key + ": index " + parts[k] + " is past the end of the list");
+      chain.push_back(cur[idx]);
+    } else {
+      chain.push_back(cur[parts[k]]);
+    }
+  }
+  YAML::Node parent = chain.back();
+  if (parent.IsSequence()) {
+    size_t idx = 0;
+    try {
+      idx = std::stoul(parts.back());
+    } catch (...) {
+      throw SceneError("--set " + key + ": '" + parts.back() + "' must be a list index");
+    }
+    if (idx >= parent.size()) throw SceneError("--set " + key + ": index past the end of the list");
+    parent[idx] = value_node;
+  } else {
+    parent[parts.back()] = value_node;
+  }
+}
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw SceneError("scene '" + path + "': cannot open file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::ParserException& e) {
+    throw SceneError("scene '" + path + "' line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (!root || root.IsNull()) throw SceneError("scene '" + path + "': empty file");
+  for (const auto& o : overrides) apply_override(root, o);
+  return parse_scene(root, path);
+}
+
+Scene parse_scene(const YAML::Node& root, const std::string& source) {
+  Scene s;
+  s.source = source;
+  MapReader top(root, "", s.source);
+  s.name = top.get<std::string>("name", "gsdem");
+  s.seed = top.get<unsigned>("seed", 1);
+
+  {
+    MapReader r(top.child("sand"), "sand", s.source);
+    if (r.has("preset") && r.has("sieve_file")) r.fail("sand.sieve_file", "give either preset or sieve_file, not both");
+    s.sieve_file = r.get<std::string>("sieve_file", "");
+    // A relative sieve file is found beside the scene file.
+    if (!s.sieve_file.empty() && std::filesystem::path(s.sieve_file).is_relative())
+      s.sieve_file = (std::filesystem::path(source).parent_path() / s.sieve_file).string();
+    s.sand = r.get<std::string>("preset", s.sieve_file.empty() ? "650" : "custom");
+    s.elements = r.get<int>("elements", 942);
+    if (s.elements < 1) r.fail("sand.elements", "must be at least 1, got " + std::to_string(s.elements));
+    s.table = r.get<std::string>("table", "auto");
+    if (s.table != "auto" && s.table != "paper" && s.table != "identified")
+      r.fail("sand.table", "must be auto, paper or identified, got '" + s.table + "'");
+    if (r.has("solid_volume_m3")) s.solid_volume_m3 = r.positive("solid_volume_m3", 1);
+    if (r.has("mass_kg") || r.has("density_kg_per_m3")) {
+      if (s.solid_volume_m3) r.fail("sand.mass_kg", "give either solid_volume_m3 or mass_kg with density_kg_per_m3");
+      s.solid_volume_m3 = r.positive("mass_kg", 1) / r.positive("density_kg_per_m3", 1);
+    }
+    resolve_classes(s, r);
+    r.check_all_used();
+  }
+  const double default_density = s.sand == "custom" ? 2185 : sand_preset(s.sand).density_kg_per_m3;
+  {
+    MapReader r(top.child("material"), "material", s.source);
+    Material& m = s.material;
+    m.density_kg_per_m3 = r.positive("density_kg_per_m3", default_density);
+    m.restitution = r.get<double>("restitution", m.restitution);
+    m.friction = r.non_negative("friction", m.friction);
+    m.tangential_stiffness_ratio = r.positive("tangential_stiffness_ratio", m.tangential_stiffness_ratio);
+    m.rolling_friction = r.non_negative("rolling_friction", m.rolling_friction);
+    m.cohesion_strength_N_per_m = r.non_negative("cohesion_strength_N_per_m", m.cohesion_strength_N_per_m);
+    m.cohesion_rupture_ratio = r.positive("cohesion_rupture_ratio", m.cohesion_rupture_ratio);
+    m.drag_coefficient = r.non_negative("drag_coefficient", m.drag_coefficient);
+    m.air_density_kg_per_m3 = r.non_negative("air_density_kg_per_m3", m.air_density_kg_per_m3);
+    r.check_all_used();
+  }
+  {
+    MapReader r(top.child("walls"), "walls", s.source);
+    s.wall_material.restitution = r.get<double>("restitution", s.wall_material.restitution);
+    s.wall_material.friction = r.non_negative("friction", s.wall_material.friction);
+    s.wall_material.cohesion = r.get<bool>("cohesion", s.wall_material.cohesion);
+    r.check_all_used();
+  }
+  {
+    const YAML::Node e = top.child("effects");
+    if (!e || e.IsNull()) top.fail("effects", "required: list the effects to simulate, e.g. [hcss, damping, friction, cohesion, gravity]");
+    if (!e.IsSequence()) top.fail("effects", "must be a list of names");
+    for (const auto& n : e) s.effect_list.push_back(n.as<std::string>());
+    try {
+      s.effects = parse_effects(s.effect_list);
+    } catch (const std::invalid_argument& ex) {
+      top.fail("effects", ex.what());
+    }
+    const auto check_restitution = [&](double e_in, const std::string& key) {
+      if ((s.effects & kDamping) && !(e_in > 0.1354 && e_in <= 1))
+        top.fail(key, "must be in (0.1354, 1] (a clamped dash-pot cannot go lower), got " + MapReader::num(e_in));
+    };
+    check_restitution(s.material.restitution, "material.restitution");
+    check_restitution(s.wall_material.restitution, "walls.restitution");
+    if ((s.effects & kCohesion) && s.material.cohesion_strength_N_per_m <= 0)
+      top.fail("material.cohesion_strength_N_per_m", "must be positive when 'cohesion' is an effect");
+  }
+  s.gravity_m_per_s2 = top.non_negative("gravity_m_per_s2", s.gravity_m_per_s2);
+  {
+    MapReader r(top.child("flask"), "flask", s.source);
+    s.flask.radius_m = r.positive("radius_m", s.flask.radius_m);
+    s.flask.height_m = r.positive("height_m", s.flask.height_m);
+    r.check_all_used();
+    double d_max = 0;
+    for (const auto& c : s.classes) d_max = std::max(d_max, c.diameter_m);
+    if (d_max >= 2 * s.flask.radius_m)
+      r.fail("flask.radius_m", "the largest element (" + MapReader::num(d_max) + " m) does not fit in the flask");
+  }
+  {
+    MapReader r(top.child("insertion"), "insertion", s.source);
+    s.insertion_height_m = r.positive("height_m", s.flask.height_m);
+    s.start_from = r.get<std::string>("from", "");
+    if (!s.start_from.empty()) {
+      // Like a sieve file, a relative path is found beside the scene file.
+      if (std::filesystem::path(s.start_from).is_relative())
+        s.start_from = (std::filesystem::path(source).parent_path() / s.start_from).string();
+      if (!std::filesystem::exists(s.start_from))
+        r.fail("insertion.from", "no such file or run directory: " + s.start_from);
+      if (r.has("particles")) r.fail("insertion.from", "give either from or particles, not both");
+    }
+    const YAML::Node list = r.child("particles");
+    if (list && !list.IsNull()) {
+      if (!list.IsSequence()) r.fail("insertion.particles", "must be a list of {class, position, velocity}");
+      for (size_t k = 0; k < list.size(); ++k) {
+        MapReader e(list[k], "insertion.particles." + std::to_string(k), s.source);
+        PlacedElement pe;
+        pe.element_class = e.get<int>("class", 0);
+        if (pe.element_class < 0 || pe.element_class >= static_cast<int>(s.classes.size()))
+          e.fail(e.key("class"), "must name a row of the element table, 0.." + std::to_string(s.classes.size() - 1));
+        const auto vec3 = [&](const char* key, double* out, bool required) {
+          const YAML::Node v = e.child(key);
+          if (!v || v.IsNull()) {
+            if (required) e.fail(e.key(key), "required: [x, y, z] in m");
+            return;
+          }
+          if (!v.IsSequence() || v.size() != 3) e.fail(e.key(key), "must be a list of three numbers");
+          try {
+            for (int c = 0; c < 3; ++c) out[c] = v[c].as<double>();
+          } catch (const YAML::Exception&) {
+            e.fail(e.key(key), "must be a list of three numbers");
+          }
+        };
+        vec3("position", pe.position_m, true);
+        vec3("velocity", pe.velocity_m_per_s, false);
+        e.check_all_used();
+        const double r_e = s.classes[pe.element_class].diameter_m / 2;
+        if (std::hypot(pe.position_m[0], pe.position_m[1]) > s.flask.radius_m - r_e || pe.position_m[2] < r_e)
+          e.fail(e.key("position"), "the element is not inside the flask");
+        s.placed.push_back(pe);
+      }
+    }
+    r.check_all_used();
+  }
+  {
+    MapReader r(top.child("time_step"), "time_step", s.source);
+    s.scheme = Scheme::kSymplecticEuler;
+    const std::string scheme = r.get<std::string>("integrator", "symplectic_euler");
+    try {
+      s.scheme = parse_scheme(scheme);
+    } catch (const std::invalid_argument& e) {
+      r.fail("time_step.integrator", e.what());
+    }
+    if (r.has("dt_s")) s.dt_s = r.positive("dt_s", 1);
+    s.dt_fraction = r.positive("fraction_of_contact_time", s.dt_fraction);
+    if (r.has("dt_s") && r.has("fraction_of_contact_time"))
+      r.fail("time_step.dt_s", "give either dt_s or fraction_of_contact_time");
+    r.check_all_used();
+  }
+  {
+    MapReader r(top.child("neighbours"), "neighbours", s.source);
+    s.skin_m = r.positive("skin_m", s.skin_m);
+    r.check_all_used();
+  }
+  {
+    const YAML::Node ph = top.child("phases");
+    if (!ph || ph.IsNull() || !ph.IsSequence() || ph.size() == 0) top.fail("phases", "required: a list of phases (fill, squeeze, hold, release)");
+    for (size_t k = 0; k < ph.size(); ++k) {
+      MapReader r(ph[k], "phases." + std::to_string(k), s.source);
+      Phase p;
+      if (!r.has("type")) r.fail(r.key("type"), "required (fill, squeeze, hold or release)");
+      p.type = parse_phase_type(r, r.get<std::string>("type", ""));
+      p.max_time_s = r.positive("max_time_s", p.type == PhaseType::kFill ? 0.6 : p.type == PhaseType::kSqueeze ? 2.0 : 0.05);
+      if (p.type == PhaseType::kFill) {
+        p.min_time_s = r.non_negative("min_time_s", 0.2);
+        p.kinetic_energy_per_element_J = r.positive("kinetic_energy_per_element_J", p.kinetic_energy_per_element_J);
+      }
+      if (p.type == PhaseType::kSqueeze || p.type == PhaseType::kRelease)
+        p.speed_m_per_s = r.positive("speed_m_per_s", p.speed_m_per_s);
+      if (p.type == PhaseType::kSqueeze || p.type == PhaseType::kHold)
+        p.target_pressure_Pa = r.positive("target_pressure_Pa", p.target_pressure_Pa);
+      if (p.type == PhaseType::kSqueeze) p.start_gap_m = r.non_negative("start_gap_m", p.start_gap_m);
+      if (p.type == PhaseType::kHold) p.servo_speed_m_per_s = r.positive("servo_speed_m_per_s", p.servo_speed_m_per_s);
+      if (p.type == PhaseType::kSqueeze || p.type == PhaseType::kHold)
+        p.pressure_filter_s = r.non_negative("pressure_filter_s", p.pressure_filter_s);
+      r.check_all_used();
+      if (p.type == PhaseType::kFill && k != 0) r.fail(r.key("type"), "fill must be the first phase");
+      if (p.type != PhaseType::kFill && k == 0 && s.start_from.empty())
+        r.fail(r.key("type"), "the first phase must be a fill (or start from a saved packing: insertion.from)");
+      if (p.type == PhaseType::kHold && s.phases.back().type != PhaseType::kSqueeze && s.phases.back().type != PhaseType::kHold)
+        r.fail(r.key("type"), "hold must follow a squeeze");
+      if (p.type == PhaseType::kRelease && s.phases.back().type == PhaseType::kFill)
+        r.fail(r.key("type"), "release must follow a squeeze or hold");
+      s.phases.push_back(p);
+    }
+  }
+  {
+    MapReader r(top.child("output"), "output", s.source);
+    s.output_dir = r.get<std::string>("directory", "out/" + s.name);
+    s.output_every_s = r.positive("every_s", s.output_every_s);
+    s.history_every_s = r.positive("history_every_s", s.history_every_s);
+    s.write_particles = r.get<bool>("particles", s.write_particles);
+    s.write_walls = r.get<bool>("walls", s.write_walls);
+    s.layers = r.get<int>("layers", s.layers);
+    if (s.layers < 1) r.fail("output.layers", "must be at least 1");
+    s.catalyst_every_steps = r.get<int>("catalyst_every_steps", s.catalyst_every_steps);
+    if (s.catalyst_every_steps < 1) r.fail("output.catalyst_every_steps", "must be at least 1 (ask the Catalyst scripts every N steps)");
+    const YAML::Node scripts = r.child("catalyst");
+    if (scripts && !scripts.IsNull()) {
+      if (!scripts.IsSequence()) r.fail("output.catalyst", "must be a list of Catalyst script paths");
+      for (const auto& n : scripts) {
+        std::filesystem::path script = n.as<std::string>();
+        // A relative script is found beside the scene file.
+        if (script.is_relative()) script = std::filesystem::path(source).parent_path() / script;
+        s.catalyst_scripts.push_back(script.string());
+      }
+    }
+    r.check_all_used();
+  }
+  top.check_all_used();
+
+  // The fully resolved scene, defaults included.
+  YAML::Node y;
+  y["name"] = s.name;
+  y["seed"] = s.seed;
+  y["sand"]["preset"] = s.sand;
+  if (!s.sieve_file.empty()) y["sand"]["sieve_file"] = s.sieve_file;
+  y["sand"]["elements"] = s.elements;
+  y["sand"]["table"] = s.table;
+  y["sand"]["core_ratio"] = s.law.core_ratio;
+  y["sand"]["core_stiffness_coeff"] = s.law.core_stiffness_coeff;
+  y["sand"]["shell_to_core_stiffness"] = s.law.shell_to_core_stiffness;
+  const Material& m = s.material;
+  y["material"]["density_kg_per_m3"] = m.density_kg_per_m3;
+  y["material"]["restitution"] = m.restitution;
+  y["material"]["friction"] = m.friction;
+  y["material"]["tangential_stiffness_ratio"] = m.tangential_stiffness_ratio;
+  y["material"]["rolling_friction"] = m.rolling_friction;
+  y["material"]["cohesion_strength_N_per_m"] = m.cohesion_strength_N_per_m;
+  y["material"]["cohesion_rupture_ratio"] = m.cohesion_rupture_ratio;
+  y["material"]["drag_coefficient"] = m.drag_coefficient;
+  y["material"]["air_density_kg_per_m3"] = m.air_density_kg_per_m3;
+  y["walls"]["restitution"] = s.wall_material.restitution;
+  y["walls"]["friction"] = s.wall_material.friction;
+  y["walls"]["cohesion"] = s.wall_material.cohesion;
+  for (const auto& e : effect_names(s.effects)) y["effects"].push_back(e);
+  y["gravity_m_per_s2"] = s.gravity_m_per_s2;
+  y["flask"]["radius_m"] = s.flask.radius_m;
+  y["flask"]["height_m"] = s.flask.height_m;
+  y["insertion"]["height_m"] = s.insertion_height_m;
+  if (!s.start_from.empty()) y["insertion"]["from"] = s.start_from;
+  for (const auto& pe : s.placed) {
+    YAML::Node n;
+    n["class"] = pe.element_class;
+    for (int c = 0; c < 3; ++c) n["position"].push_back(pe.position_m[c]);
+    for (int c = 0; c < 3; ++c) n["velocity"].push_back(pe.velocity_m_per_s[c]);
+    y["insertion"]["particles"].push_back(n);
+  }
+  y["time_step"]["integrator"] = scheme_name(s.scheme);
+  if (s.dt_s) y["time_step"]["dt_s"] = *s.dt_s;
+  else y["time_step"]["fraction_of_contact_time"] = s.dt_fraction;
+  y["neighbours"]["skin_m"] = s.skin_m;
+  for (const auto& p : s.phases) {
+    YAML::Node n;
+    n["type"] = phase_name(p.type);
+    n["max_time_s"] = p.max_time_s;
+    if (p.type == PhaseType::kFill) {
+      n["min_time_s"] = p.min_time_s;
+      n["kinetic_energy_per_element_J"] = p.kinetic_energy_per_element_J;
+    }
+    if (p.type == PhaseType::kSqueeze || p.type == PhaseType::kRelease) n["speed_m_per_s"] = p.speed_m_per_s;
+    if (p.type == PhaseType::kSqueeze || p.type == PhaseType::kHold) n["target_pressure_Pa"] = p.target_pressure_Pa;
+    if (p.type == PhaseType::kSqueeze) n["start_gap_m"] = p.start_gap_m;
+    if (p.type == PhaseType::kHold) n["servo_speed_m_per_s"] = p.servo_speed_m_per_s;
+    if (p.type == PhaseType::kSqueeze || p.type == PhaseType::kHold) n["pressure_filter_s"] = p.pressure_filter_s;
+    y["phases"].push_back(n);
+  }
+  y["output"]["directory"] = s.output_dir;
+  y["output"]["every_s"] = s.output_every_s;
+  y["output"]["history_every_s"] = s.history_every_s;
+  y["output"]["particles"] = s.write_particles;
+  y["output"]["walls"] = s.write_walls;
+  y["output"]["layers"] = s.layers;
+  for (const auto& c : s.catalyst_scripts) y["output"]["catalyst"].push_back(c);
+  y["output"]["catalyst_every_steps"] = s.catalyst_every_steps;
+  s.resolved_yaml = y;
+  return s;
+}
+
+}  // namespace gsdem

@@ -1,0 +1,99 @@
+// The scene file (YAML): what to simulate. Parsed once, validated with messages that name the key,
+// and resolved (element table, contact table, time step) before the run starts.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "step/integrator.hpp"
+#include "scene/material.hpp"
+#include "scene/psd.hpp"
+#include "step/walls.hpp"
+
+namespace gsdem {
+
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class PhaseType { kFill, kSqueeze, kHold, kRelease };
+const char* phase_name(PhaseType t);
+
+struct Phase {
+  PhaseType type = PhaseType::kFill;
+  double max_time_s = 1.0;          // every phase ends at the latest after this long
+  // fill: settled once, after min_time_s, the kinetic energy per element is below this
+  double min_time_s = 0.0;
+  double kinetic_energy_per_element_J = 1e-7;
+  // squeeze / release: plate speed (down / up); squeeze ends at the target pressure
+  double speed_m_per_s = 0.05;
+  double target_pressure_Pa = 0.98e6;
+  double start_gap_m = 0.5e-3;      // squeeze: plate starts this far above the bed
+  // hold: servo gain, plate speed per relative pressure error (m/s)
+  double servo_speed_m_per_s = 0.05;
+  // squeeze / hold: the plate pressure that ends the squeeze and drives the servo is low-pass
+  // filtered with this time constant, so that one step's spike (a dash-pot's kick) does not count
+  double pressure_filter_s = 2e-4;
+};
+
+// An element placed by hand (physics scenes: a two-sphere impact, a sphere on the bottom).
+struct PlacedElement {
+  int element_class = 0;
+  double position_m[3] = {0, 0, 0};
+  double velocity_m_per_s[3] = {0, 0, 0};
+};
+
+struct Scene {
+  std::string source;  // the file it came from
+  std::string name;
+  // sand
+  std::string sand;                    // preset name, or "custom" with a sieve file
+  std::string sieve_file;
+  int elements = 942;
+  std::string table = "auto";          // auto | paper | identified
+  std::optional<double> solid_volume_m3;
+  ElementLaw law;                      // resolved: the preset's, with any overrides
+  std::vector<ElementClass> classes;   // resolved
+  // physics
+  Material material;
+  WallMaterial wall_material;
+  unsigned effects = 0;
+  std::vector<std::string> effect_list;
+  double gravity_m_per_s2 = 9.81;
+  Flask flask;
+  double insertion_height_m = 0.17;    // elements are inserted between the bottom and this height
+  std::vector<PlacedElement> placed;   // if given, these instead of the random insertion
+  std::string start_from;              // or the packing of a saved snapshot (snapshot_reader.hpp)
+  unsigned seed = 1;
+  // time stepping
+  Scheme scheme = Scheme::kSymplecticEuler;
+  std::optional<double> dt_s;          // absolute, or
+  double dt_fraction = 0.05;           // of the shortest contact time (t_c / 20)
+  double skin_m = 0.5e-3;
+  std::vector<Phase> phases;
+  // output
+  std::string output_dir = "out";
+  double output_every_s = 0.01;
+  double history_every_s = 1e-3;
+  bool write_particles = true;
+  bool write_walls = true;
+  int layers = 5;
+  std::vector<std::string> catalyst_scripts;  // ParaView Catalyst (V2) scripts run in situ
+  // The scripts are asked whether they want a step on every N-th step only: asking costs 8 us
+  // per script at every step, 3 % of a dense 2-thread step (docs/catalyst.md, bench/catalyst).
+  // Script frequencies that are multiples of N (the pipelines' are 100 and 1000) are served
+  // exactly; 1 asks at every step.
+  int catalyst_every_steps = 10;
+
+  YAML::Node resolved_yaml;  // the fully resolved scene, defaults included, echoed into the run
+};
+
+// Applies `key=value` overrides (dotted keys, list indices as numbers: `phases.1.target_pressure_Pa`).
+void apply_override(YAML::Node& root, const std::string& assignment);
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+Scene parse_scene(const YAML::Node& root, const std::string& source);
+
+}  // namespace gsdem

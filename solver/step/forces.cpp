@@ -1,0 +1,244 @@
+#include "step/forces.hpp"
+
+#include <algorithm>
+#include <array>
+#include <iterator>
+#include <cmath>
+#include <utility>
+
+#include "contact/contact_lanes.hpp"
+#include "contact/contact_model.hpp"
+#include "scene/effects.hpp"
+
+namespace gsdem {
+
+namespace {
+
+template <unsigned Effects>
+GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
+  Particles& P = ctx.particles;
+  NeighbourList& L = ctx.neighbours;
+  const ContactTable& T = ctx.table;
+  const double dt = ctx.dt_s;
+  const int begin = share.begin, end = share.end;
+  double* F = P.force.data();
+  double* M = P.torque.data();
+  std::fill(F + 3 * begin, F + 3 * end, 0.0);
+  std::fill(M + 3 * begin, M + 3 * end, 0.0);
+  if (share.spill_end > end) {
+    std::fill(share.spill_force.begin() + 3 * end, share.spill_force.begin() + 3 * share.spill_end, 0.0);
+    std::fill(share.spill_torque.begin() + 3 * end, share.spill_torque.begin() + 3 * share.spill_end, 0.0);
+  }
+  int spill_end = end;
+  double* SF = share.spill_force.data();
+  double* SM = share.spill_torque.data();
+
+  double plate_N = 0, side_N = 0, bottom_N = 0;
+  const BodyMotion still{Vec3::Zero(), Vec3::Zero()};
+  const BodyMotion plate_motion{Vec3(0, 0, ctx.plate.vz_m_per_s), Vec3::Zero()};
+  const bool plate_present = ctx.plate.present;
+  // Drag: F = -1/2 rho_air C_d A |v| v (paper eq. 1's f_d).
+  const double drag_factor = 0.5 * ctx.material.air_density_kg_per_m3 * ctx.material.drag_coefficient * M_PI;
+  // Pairs in contact go through the contact law in batches of kLanes (contact_lanes.hpp: SIMD over
+  // the pairs), then their forces are added to both bodies, here, one pair at a time.
+  PairLanes lanes{};
+  const TangentialRatios tangential{ctx.table.pair.front().kt_per_kn, ctx.table.pair.front().ct_per_cn};
+  int lane_i[kLanes], lane_j[kLanes];
+  double* lane_history[kLanes];
+  int used = 0;
+  auto flush = [&] {
+    evaluate_lanes<Effects>(lanes, dt, tangential);
+    for (int l = 0; l < used; ++l) {
+      const int i = lane_i[l], j = lane_j[l];
+      const double f[3] = {lanes.fx[l], lanes.fy[l], lanes.fz[l]};
+      const double ti[3] = {lanes.tix[l], lanes.tiy[l], lanes.tiz[l]};
+      const double tj[3] = {lanes.tjx[l], lanes.tjy[l], lanes.tjz[l]};
+      double* Fj = F + 3 * j;
+      double* Mj = M + 3 * j;
+      if (j >= end) {
+        Fj = SF + 3 * j;
+        Mj = SM + 3 * j;
+        spill_end = std::max(spill_end, j + 1);
+      }
+      for (int a = 0; a < 3; ++a) {
+        F[3 * i + a] += f[a];
+        M[3 * i + a] += ti[a];
+        Fj[a] -= f[a];
+        Mj[a] += tj[a];
+      }
+      if constexpr (Effects & kFriction) {
+        lane_history[l][0] = lanes.hx[l];
+        lane_history[l][1] = lanes.hy[l];
+        lane_history[l][2] = lanes.hz[l];
+      }
+    }
+    used = 0;
+  };
+  for (int i = begin; i < end; ++i) {
+    const Vec3 xi = P.x(i);
+    const double Ri = P.radius[i];
+    const int ci = P.cls[i];
+    const BodyMotion bi{P.v(i), P.w(i)};
+    Vec3 fi = Vec3::Zero(), mi = Vec3::Zero();
+
+    for (int k = L.begin(i); k < L.end(i); ++k) {
+      const int j = L.partner(k);
+      const PairParams& pp = T.between(ci, P.cls[j]);
+      const Vec3 d = xi - P.x(j);
+      const double reach = Ri + P.radius[j] + ((Effects & kCohesion) ? pp.range_m : 0.0);
+      const double dist2 = d.squaredNorm();
+      if (dist2 >= reach * reach) {  // within the skin, not (or no longer) interacting
+        if constexpr (Effects & kFriction) {
+          double* h = L.history(k);
+          h[0] = h[1] = h[2] = 0;
+        }
+        continue;
+      }
+      // The pair takes a lane of the batch (the lanes find its normal and overlap).
+      const int l = used;
+      double* spring = (Effects & kFriction) ? L.history(k) : nullptr;
+      lanes.set(l, pp, d, dist2, Ri, P.radius[j], bi.v - P.v(j), bi.w, P.w(j), spring);
+      lane_history[l] = spring;
+      lane_i[l] = i;
+      lane_j[l] = j;
+      if (++used == kLanes) flush();
+    }
+
+    // Walls: the class's wall row of the table, body j is the wall. Each returns its load, what the
+    // particle pushes on the wall: the reaction to the force it receives, along the wall's normal.
+    // Most particles touch no wall: the gap test comes first, without the contact's set-up.
+    const PairParams& pw = T.wall[ci];
+    double* wh = (Effects & kFriction) ? &ctx.wall_history[3 * kWallCount * static_cast<std::size_t>(i)] : nullptr;
+    auto no_wall_contact = [&](int w) {
+      if constexpr (Effects & kFriction) wh[3 * w] = wh[3 * w + 1] = wh[3 * w + 2] = 0;
+      return 0.0;
+    };
+    auto wall = [&](const ContactGeometry& g, const BodyMotion& wm, int w) -> double {
+      if (g.delta <= -pw.range_m) return no_wall_contact(w);
+      ContactResult r;
+      if (!evaluate_contact<Effects>(pw, g, bi, wm, dt, wh ? wh + 3 * w : nullptr, r)) return 0.0;
+      fi += r.force_i;
+      mi += r.torque_i;
+      return r.force_i.dot(g.n);
+    };
+    bottom_N += wall(bottom_contact(xi, Ri), still, kBottomWall);
+    const double free_radius = ctx.flask.radius_m - Ri - pw.range_m;  // a centre inside it is off the cylinder
+    side_N += free_radius > 0 && xi.x() * xi.x() + xi.y() * xi.y() < free_radius * free_radius
+                  ? no_wall_contact(kCylinderWall)
+                  : wall(cylinder_contact(xi, Ri, ctx.flask), still, kCylinderWall);
+    if (plate_present) plate_N += wall(plate_contact(xi, Ri, ctx.plate), plate_motion, kPlateWall);
+    if constexpr (Effects & kDrag) {
+      const Vec3 v = P.v(i);
+      fi -= (drag_factor * Ri * Ri * v.norm()) * v;
+    }
+
+    for (int a = 0; a < 3; ++a) {
+      F[3 * i + a] += fi[a];
+      M[3 * i + a] += mi[a];
+    }
+  }
+  if (used > 0) flush();
+  share.spill_end = spill_end;
+  share.loads = {plate_N, side_N, bottom_N};
+}
+
+// The effects that shape the kernel, one bit each of a compact index 0..31.
+constexpr unsigned kKernelEffects[] = {kDamping, kFriction, kCohesion, kRolling, kDrag};
+constexpr std::size_t kKernelCount = std::size_t{1} << std::size(kKernelEffects);
+
+constexpr unsigned effects_of(std::size_t index) {
+  unsigned e = 0;
+  for (std::size_t k = 0; k < std::size(kKernelEffects); ++k)
+    if (index >> k & 1u) e |= kKernelEffects[k];
+  return e;
+}
+
+constexpr std::size_t index_of(unsigned effects) {
+  std::size_t index = 0;
+  for (std::size_t k = 0; k < std::size(kKernelEffects); ++k)
+    if (effects & kKernelEffects[k]) index |= std::size_t{1} << k;
+  return index;
+}
+
+// One instance per subset, generated from the bit pattern: no list of combinations to keep.
+template <std::size_t... I>
+constexpr std::array<ForceKernel, sizeof...(I)> make_kernels(std::index_sequence<I...>) {
+  return {{&compute_forces<effects_of(I)>...}};
+}
+const auto kKernels = make_kernels(std::make_index_sequence<kKernelCount>{});
+
+}  // namespace
+
+ForceKernel select_force_kernel(unsigned effects) { return kKernels[index_of(effects)]; }
+
+namespace {
+// Whether two elements overlap (the output contract's `coordination` counts these pairs).
+bool touching(const Particles& p, int i, int j) {
+  const double reach = p.radius[i] + p.radius[j];
+  return (p.x(i) - p.x(j)).squaredNorm() < reach * reach;
+}
+}  // namespace
+
+void split_by_cost(const Particles& p, const NeighbourList& list, int threads, std::vector<ThreadShare>& shares) {
+  const int n = static_cast<int>(p.size());
+  shares.resize(threads);
+  std::vector<double> cost_of(n);
+  for (int i = 0; i < n; ++i) {
+    int touches = 0;
+    for (int k = list.begin(i); k < list.end(i); ++k) touches += touching(p, i, list.partner(k));
+    cost_of[i] = 1 + (list.end(i) - list.begin(i)) + touches;
+  }
+  double total = 0;
+  for (double c : cost_of) total += c;
+  int i = 0;
+  double cost = 0;  // of particles [0, i)
+  int reached = 0;  // one past the highest partner of particles [0, i) (partners are sorted)
+  for (int t = 0; t < threads; ++t) {
+    ThreadShare& s = shares[t];
+    s.begin = i;
+    const double target = total * (t + 1) / threads;
+    for (; i < n && t < threads - 1; ++i) {  // the last share takes the rest
+      const double c = cost_of[i];
+      if (cost + 0.5 * c >= target) break;  // i goes to the share whose target it is nearer
+      cost += c;
+    }
+    if (t == threads - 1) i = n;
+    s.end = i;
+    s.shared_end = std::clamp(reached, s.begin, s.end);
+    for (int k = s.begin; k < s.end; ++k)
+      if (list.end(k) > list.begin(k)) reached = std::max(reached, list.partner(list.end(k) - 1) + 1);
+    s.spill_force.assign(3 * static_cast<std::size_t>(n), 0.0);
+    s.spill_torque.assign(3 * static_cast<std::size_t>(n), 0.0);
+    s.spill_end = s.end;
+  }
+}
+
+void gather_spills(Particles& p, std::vector<ThreadShare>& shares, int t) {
+  ThreadShare& own = shares[t];
+  for (int s = 0; s < t; ++s) {
+    const ThreadShare& other = shares[s];
+    const int hi = std::min(other.spill_end, own.end);
+    for (int k = 3 * own.begin; k < 3 * hi; ++k) {
+      p.force[k] += other.spill_force[k];
+      p.torque[k] += other.spill_torque[k];
+    }
+  }
+}
+
+long count_contacts(const Particles& p, const NeighbourList& list, std::vector<int>& coordination) {
+  const int n = static_cast<int>(p.size());
+  coordination.assign(n, 0);
+  long pairs = 0;
+  for (int i = 0; i < n; ++i)
+    for (int k = list.begin(i); k < list.end(i); ++k) {
+      const int j = list.partner(k);
+      if (touching(p, i, j)) {
+        ++coordination[i];
+        ++coordination[j];
+        ++pairs;
+      }
+    }
+  return pairs;
+}
+
+}  // namespace gsdem

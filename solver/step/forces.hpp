@@ -1,0 +1,63 @@
+// The force loop: particle-particle contacts from the neighbour list, particle-wall contacts, and
+// per-particle body forces other than gravity (drag). One loop body, instantiated for each set of
+// effects; select_force_kernel picks the instance once, when the run starts.
+#pragma once
+#include <vector>
+
+#include "contact/contact_table.hpp"
+#include "step/neighbours.hpp"
+#include "step/particles.hpp"
+#include "step/walls.hpp"
+
+namespace gsdem {
+
+struct ForceContext {
+  Particles& particles;
+  NeighbourList& neighbours;
+  const ContactTable& table;
+  const Flask& flask;
+  const Plate& plate;
+  const Material& material;
+  std::vector<double>& wall_history;  // 3 doubles x kWallCount per particle with friction, else empty
+  double dt_s;
+};
+
+// One thread's share of a step: a contiguous range of particles (a slab of the flask, as the
+// particles are sorted in space). The thread writes the forces of its own particles directly; a
+// pair whose partner j lies beyond the range (j > i always, the list is a half list) puts j's share
+// into the spill buffer, which is added to j after a barrier (Simulation::advance has the thread
+// before j's share do it, with j's integration: the spills are in its cache). So only the slab
+// boundaries cross between cores, and each particle's sum is in a fixed order: reproducible for a
+// thread count, different across thread counts only by round-off.
+struct ThreadShare {
+  int begin = 0, end = 0;
+  std::vector<double> spill_force, spill_torque;  // 3N, used from `end` up to spill_end
+  int spill_end = 0;
+  // [begin, shared_end) are the particles of this share that earlier shares' pairs reach (they
+  // get spills, and are read by those threads): the rest, [shared_end, end), no other thread
+  // touches in a step, so they can be integrated as soon as this thread's forces are done.
+  int shared_end = 0;
+  WallLoads loads;
+};
+
+using ForceKernel = void (*)(ForceContext&, ThreadShare&);
+
+// Splits the particles into `threads` contiguous shares of about equal work: a particle costs 1
+// (walls, integration), 1 per list entry and 1 more per entry that touches (the contact law). The
+// bottom of a bed under a plate has more contacts per element than its top, so equal counts would
+// leave one thread waiting at every step. Depends on the state only, not on timings: a run is the
+// same for the same thread count. Clears the spill buffers and sets each share's shared_end.
+void split_by_cost(const Particles& p, const NeighbourList& list, int threads, std::vector<ThreadShare>& shares);
+
+// Adds the spills of the shares before `t` into share t's particles (call after a barrier; they
+// reach only share t's band, [begin, shared_end)).
+void gather_spills(Particles& p, std::vector<ThreadShare>& shares, int t);
+
+// Only the bits of kContactEffects | kDrag matter; the others are ignored.
+ForceKernel select_force_kernel(unsigned effects);
+
+// Contacts with overlap > 0 per particle, particle-particle only (the output contract's
+// `coordination`); returns the number of such pairs.
+long count_contacts(const Particles& p, const NeighbourList& list, std::vector<int>& coordination);
+
+}  // namespace gsdem

@@ -1,0 +1,171 @@
+#include "step/neighbours.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace gsdem {
+
+NeighbourList::NeighbourList(double skin_m, double extra_range_m, int history_doubles)
+    : skin_m_(skin_m), extra_range_m_(extra_range_m), history_doubles_(history_doubles) {}
+
+bool NeighbourList::update(const Particles& p) {
+  if (!needs_rebuild(p)) return false;
+  build(p);
+  return true;
+}
+
+bool NeighbourList::needs_rebuild(const Particles& p) const {
+  return needs_rebuild(p, 0, static_cast<int>(p.size()));
+}
+
+bool NeighbourList::needs_rebuild(const Particles& p, int begin, int end) const {
+  if (ref_pos_.size() != p.pos.size()) return true;
+  const double limit2 = 0.25 * skin_m_ * skin_m_;
+  for (std::size_t k = 3 * static_cast<std::size_t>(begin); k < 3 * static_cast<std::size_t>(end); k += 3) {
+    const double dx = p.pos[k] - ref_pos_[k], dy = p.pos[k + 1] - ref_pos_[k + 1], dz = p.pos[k + 2] - ref_pos_[k + 2];
+    // Written so that a NaN asks for a build too, where the guards see it (guards.hpp).
+    if (!(dx * dx + dy * dy + dz * dz <= limit2)) return true;
+  }
+  return false;
+}
+
+void NeighbourList::renumber(const std::vector<int>& new_of_old) {
+  const int n = static_cast<int>(start_.size()) - 1;
+  if (n <= 0) return;
+  struct Entry {
+    int a, b, k;
+    bool flipped;
+  };
+  std::vector<Entry> e;
+  e.reserve(partner_.size());
+  for (int i = 0; i < n; ++i)
+    for (int k = start_[i]; k < start_[i + 1]; ++k) {
+      const int a = new_of_old[i], b = new_of_old[partner_[k]];
+      e.push_back(a < b ? Entry{a, b, k, false} : Entry{b, a, k, true});
+    }
+  std::sort(e.begin(), e.end(), [](const Entry& x, const Entry& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+  new_start_.assign(n + 1, 0);
+  new_partner_.resize(e.size());
+  new_history_.resize(e.size() * history_doubles_);
+  for (std::size_t q = 0; q < e.size(); ++q) {
+    ++new_start_[e[q].a + 1];
+    new_partner_[q] = e[q].b;
+    // The history is i's displacement relative to j: swapping the roles flips its sign.
+    const double sign = e[q].flipped ? -1.0 : 1.0;
+    for (int h = 0; h < history_doubles_; ++h)
+      new_history_[q * history_doubles_ + h] = sign * history_[static_cast<std::size_t>(e[q].k) * history_doubles_ + h];
+  }
+  std::partial_sum(new_start_.begin(), new_start_.end(), new_start_.begin());
+  start_.swap(new_start_);
+  partner_.swap(new_partner_);
+  history_.swap(new_history_);
+  std::vector<double> ref(ref_pos_.size());
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) ref[3 * new_of_old[i] + c] = ref_pos_[3 * i + c];
+  ref_pos_.swap(ref);
+}
+
+void NeighbourList::build(const Particles& p) {
+  const int n = static_cast<int>(p.size());
+  ++builds_;
+  new_start_.assign(n + 1, 0);
+  new_partner_.clear();
+  new_history_.clear();
+  if (n == 0) {
+    start_.swap(new_start_);
+    partner_.clear();
+    history_.clear();
+    ref_pos_ = p.pos;
+    return;
+  }
+
+  // Cell grid over the bounding box, cells as large as the longest pair cutoff.
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  double r_max = 0;
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p.pos[3 * i + k]);
+      hi[k] = std::max(hi[k], p.pos[3 * i + k]);
+    }
+    r_max = std::max(r_max, p.radius[i]);
+  }
+  const double cell = 2 * r_max + extra_range_m_ + skin_m_;
+  int dims[3];
+  for (int k = 0; k < 3; ++k) dims[k] = std::max(1, std::min(1024, static_cast<int>((hi[k] - lo[k]) / cell) + 1));
+  const int cells = dims[0] * dims[1] * dims[2];
+  auto cell_coord = [&](int i, int k) {
+    return std::min(dims[k] - 1, static_cast<int>((p.pos[3 * i + k] - lo[k]) / cell));
+  };
+  cell_of_.resize(n);
+  cell_start_.assign(cells + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    cell_of_[i] = (cell_coord(i, 2) * dims[1] + cell_coord(i, 1)) * dims[0] + cell_coord(i, 0);
+    ++cell_start_[cell_of_[i] + 1];
+  }
+  std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
+  order_.resize(n);
+  {
+    std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (int i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = i;
+  }
+
+  const double skin_range = extra_range_m_ + skin_m_;
+  for (int i = 0; i < n; ++i) {
+    const int row_begin = static_cast<int>(new_partner_.size());
+    const int cx = cell_coord(i, 0), cy = cell_coord(i, 1), cz = cell_coord(i, 2);
+    for (int z = std::max(0, cz - 1); z <= std::min(dims[2] - 1, cz + 1); ++z)
+      for (int y = std::max(0, cy - 1); y <= std::min(dims[1] - 1, cy + 1); ++y)
+        for (int x = std::max(0, cx - 1); x <= std::min(dims[0] - 1, cx + 1); ++x) {
+          const int c = (z * dims[1] + y) * dims[0] + x;
+          for (int s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
+            const int j = order_[s];
+            if (j <= i) continue;
+            const double dx = p.pos[3 * j] - p.pos[3 * i], dy = p.pos[3 * j + 1] - p.pos[3 * i + 1],
+                         dz = p.pos[3 * j + 2] - p.pos[3 * i + 2];
+            const double cut = p.radius[i] + p.radius[j] + skin_range;
+            if (dx * dx + dy * dy + dz * dz < cut * cut) new_partner_.push_back(j);
+          }
+        }
+    std::sort(new_partner_.begin() + row_begin, new_partner_.end());
+    new_start_[i + 1] = static_cast<int>(new_partner_.size());
+  }
+
+  // Carry the tangential history over: both rows are sorted by partner, so merge them.
+  if (history_doubles_ > 0) {
+    new_history_.assign(new_partner_.size() * history_doubles_, 0.0);
+    const bool have_old = static_cast<int>(start_.size()) == n + 1;
+    for (int i = 0; have_old && i < n; ++i) {
+      int a = start_[i], b = new_start_[i];
+      while (a < start_[i + 1] && b < new_start_[i + 1]) {
+        if (partner_[a] < new_partner_[b]) {
+          ++a;
+        } else if (partner_[a] > new_partner_[b]) {
+          ++b;
+        } else {
+          std::copy_n(&history_[static_cast<std::size_t>(a) * history_doubles_], history_doubles_,
+                      &new_history_[static_cast<std::size_t>(b) * history_doubles_]);
+          ++a;
+          ++b;
+        }
+      }
+    }
+  }
+  start_.swap(new_start_);
+  partner_.swap(new_partner_);
+  history_.swap(new_history_);
+  ref_pos_ = p.pos;
+}
+
+std::vector<std::pair<int, int>> brute_force_pairs(const Particles& p, double extra_range_m) {
+  std::vector<std::pair<int, int>> pairs;
+  const int n = static_cast<int>(p.size());
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const double d = (p.x(j) - p.x(i)).norm();
+      if (d < p.radius[i] + p.radius[j] + extra_range_m) pairs.emplace_back(i, j);
+    }
+  return pairs;
+}
+
+}  // namespace gsdem

@@ -1,0 +1,54 @@
+// Neighbour search: a cell grid builds a half Verlet list (each pair once, j > i, partners sorted),
+// with a skin so the list stays valid until some particle has moved more than skin / 2.
+// Per-contact tangential history lives beside the list entries and is carried over, by particle
+// index, when the list is rebuilt (only when the scene has friction: otherwise it has no storage).
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "step/particles.hpp"
+
+namespace gsdem {
+
+class NeighbourList {
+ public:
+  // extra_range_m: the largest gap at which a pair force acts (cohesion's rupture gap, or 0).
+  // history_doubles: per-pair history size (3 with friction, 0 without).
+  NeighbourList(double skin_m, double extra_range_m, int history_doubles);
+
+  // True once some particle has moved more than skin / 2 since the last build.
+  bool needs_rebuild(const Particles& p) const;
+  bool needs_rebuild(const Particles& p, int begin, int end) const;  // for particles [begin, end)
+  // Rebuilds if needed; returns true if it did.
+  bool update(const Particles& p);
+  void build(const Particles& p);
+  // The particles were re-ordered (new index = new_of_old[old index]): renumber the list and its
+  // history, so the next build() still finds each contact's history.
+  void renumber(const std::vector<int>& new_of_old);
+
+  std::size_t size() const { return partner_.size(); }
+  int begin(std::size_t i) const { return start_[i]; }
+  int end(std::size_t i) const { return start_[i + 1]; }
+  int partner(int k) const { return partner_[k]; }
+  double* history(int k) { return history_.data() + static_cast<std::size_t>(k) * history_doubles_; }
+  int builds() const { return builds_; }
+  double skin_m() const { return skin_m_; }
+
+ private:
+  double skin_m_, extra_range_m_;
+  int history_doubles_;
+  int builds_ = 0;
+  std::vector<int> start_, partner_;
+  std::vector<double> history_;
+  std::vector<double> ref_pos_;
+  // scratch, kept to avoid re-allocating on every build
+  std::vector<int> cell_start_, cell_of_, order_;
+  std::vector<int> new_start_, new_partner_;
+  std::vector<double> new_history_;
+};
+
+// Brute-force O(N^2) list of interacting pairs (i < j, gap below extra_range_m): the reference the
+// tests compare the cell grid against.
+std::vector<std::pair<int, int>> brute_force_pairs(const Particles& p, double extra_range_m);
+
+}  // namespace gsdem

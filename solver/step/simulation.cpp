@@ -1,0 +1,256 @@
+#include "step/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include <omp.h>
+
+#include "step/diagnostics.hpp"
+#include "scene/effects.hpp"
+#include "step/guards.hpp"
+#include "step/insertion.hpp"
+#include "output/snapshot_reader.hpp"
+#include "step/spatial_sort.hpp"
+
+namespace gsdem {
+
+TimeStepInfo resolve_time_step(const Scene& s, const ContactTable& t) {
+  TimeStepInfo info{};
+  info.contact_time_s = min_contact_time_s(t);
+  info.critical_s = critical_time_step_s(t);
+  info.dt_s = s.dt_s ? *s.dt_s : s.dt_fraction * info.contact_time_s;
+  if (info.dt_s >= info.critical_s) {
+    std::ostringstream m;
+    m << "scene '" << s.source << "': time_step: dt = " << info.dt_s << " s is above the stability limit "
+      << info.critical_s << " s of the stiffest contact (contact time " << info.contact_time_s
+      << " s); use at most " << info.critical_s << " s, or fraction_of_contact_time below "
+      << info.critical_s / info.contact_time_s;
+    throw SceneError(m.str());
+  }
+  return info;
+}
+
+namespace {
+double pair_range(const ContactTable& t) {
+  double r = 0;
+  for (const auto& p : t.pair) r = std::max(r, p.range_m);
+  return r;
+}
+}  // namespace
+
+Simulation::Simulation(const Scene& scene) : Simulation(scene, [&] {
+  Particles p;
+  if (!scene.start_from.empty()) return read_start_packing(scene);
+  if (scene.placed.empty()) {
+    insert_random(p, scene.classes, scene.material.density_kg_per_m3, scene.flask, scene.insertion_height_m, scene.seed);
+  }
+  for (const PlacedElement& e : scene.placed) {
+    const ElementClass& c = scene.classes[e.element_class];
+    p.add(static_cast<std::int64_t>(p.size()), e.element_class, c.diameter_m / 2, c.core_diameter_m / 2,
+          element_mass_kg(c, scene.material.density_kg_per_m3), Eigen::Vector3d(e.position_m));
+    p.v(p.size() - 1) = Eigen::Vector3d(e.velocity_m_per_s);
+  }
+  return p;
+}()) {}
+
+Simulation::Simulation(const Scene& scene, Particles particles)
+    : scene_(scene),
+      particles_(std::move(particles)),
+      table_(build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects)),
+      dt_(resolve_time_step(scene, table_)),
+      neighbours_(scene.skin_m, pair_range(table_), (scene.effects & kFriction) ? 3 : 0),
+      kernel_(select_force_kernel(scene.effects)),
+      integrator_(scene.scheme, Eigen::Vector3d(0, 0, (scene.effects & kGravity) ? -scene.gravity_m_per_s2 : 0.0)) {
+  if (scene.effects & kFriction) wall_history_.assign(3 * kWallCount * particles_.size(), 0.0);
+  sort_in_space();
+  neighbours_.build(particles_);
+  // Forces at t = 0, which velocity Verlet's first half kick uses.
+  advance(false);
+}
+
+void Simulation::step() {
+  if (moved_beyond_skin_) {
+    check_state(particles_, scene_.flask, plate_, steps_, time_s_);
+    sort_in_space();
+    neighbours_.build(particles_);
+  }
+  if (plate_.present) plate_.z_m += plate_.vz_m_per_s * dt_.dt_s;
+  advance(true);
+  time_s_ += dt_.dt_s;
+  ++steps_;
+}
+
+void Simulation::advance(bool integrate) {
+  const int n = static_cast<int>(particles_.size());
+  // A thread's share must be worth the per-step meeting: at least kMinShare particles each.
+  constexpr int kMinShare = 128;
+  const int threads = std::max(1, std::min(omp_get_max_threads(), n / kMinShare));
+  // Re-split after each neighbour list build (the particles were re-sorted and the work moved).
+  if (static_cast<int>(shares_.size()) != threads || shares_.back().end != n || shares_build_ != neighbours_.builds()) {
+    split_by_cost(particles_, neighbours_, threads, shares_);
+    shares_build_ = neighbours_.builds();
+  }
+  const double dt = dt_.dt_s;
+  ForceContext ctx{particles_, neighbours_, table_, scene_.flask, plate_, scene_.material, wall_history_, dt};
+  std::vector<char> moved(threads, 0);
+  // The whole step in one parallel region: each thread integrates and computes its own share;
+  // the only synchronisation is the barrier before the spills are gathered (and, for velocity
+  // Verlet, one after the drift). The particles no other thread touches are integrated before
+  // that barrier, so a thread with the lighter share does its work there instead of waiting;
+  // after it, each thread gathers and integrates the next share's band.
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    ThreadShare& share = shares_[t];
+    if (integrate) integrator_.before_forces(particles_, dt, share.begin, share.end);
+    if (integrate && integrator_.moves_before_forces()) {
+#pragma omp barrier
+    }
+    kernel_(ctx, share);
+    if (integrate) integrator_.after_forces(particles_, dt, share.shared_end, share.end);
+#pragma omp barrier
+    // The band of the next share (the particles this share's pairs reach) is finished by this
+    // thread: the spills it adds are its own, still in this core's cache, and the next thread,
+    // which would otherwise gather them from here, is free. (The first share has no band.)
+    bool moved_here = false;
+    if (t + 1 < threads) {
+      const ThreadShare& next = shares_[t + 1];
+      gather_spills(particles_, shares_, t + 1);
+      if (integrate) {
+        integrator_.after_forces(particles_, dt, next.begin, next.shared_end);
+        moved_here = neighbours_.needs_rebuild(particles_, next.begin, next.shared_end);
+      }
+    }
+    if (integrate) moved[t] = moved_here || neighbours_.needs_rebuild(particles_, share.shared_end, share.end);
+  }
+  loads_ = WallLoads{};
+  for (const ThreadShare& s : shares_) {
+    loads_.plate_N += s.loads.plate_N;
+    loads_.side_N += s.loads.side_N;
+    loads_.bottom_N += s.loads.bottom_N;
+  }
+  moved_beyond_skin_ = false;
+  for (char m : moved) moved_beyond_skin_ = moved_beyond_skin_ || m;
+}
+
+void Simulation::sort_in_space() {
+  double r_max = 0;
+  for (double r : particles_.radius) r_max = std::max(r_max, r);
+  // Cells of half the largest pair reach: thinner z layers, so the band of particles that a
+  // thread's slab shares with the one below it (ThreadShare::shared_end) is thinner too.
+  const std::vector<int> old_of_new = spatial_order(particles_, (2 * r_max + scene_.skin_m) / 2);
+  std::vector<int> new_of_old(old_of_new.size());
+  for (std::size_t k = 0; k < old_of_new.size(); ++k) new_of_old[old_of_new[k]] = static_cast<int>(k);
+  particles_.permute(old_of_new);
+  if (!wall_history_.empty()) Particles::permute_array(old_of_new, 3 * kWallCount, wall_history_);
+  neighbours_.renumber(new_of_old);
+}
+
+const std::vector<int>& Simulation::coordination() const {
+  count_contacts(particles_, neighbours_, coordination_);
+  return coordination_;
+}
+
+Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
+  Sample s;
+  s.time_s = time_s_;
+  s.step = steps_;
+  s.phase = phase;
+  const double area = disc_area_m2(scene_.flask);
+  const double height = plate_.present ? plate_.z_m : bed_top_m(particles_);
+  s.plate_z_m = height;
+  s.plate_pressure_Pa = plate_pressure_Pa();
+  s.side_pressure_Pa = loads_.side_N / (2 * M_PI * scene_.flask.radius_m * height);
+  s.bottom_pressure_Pa = loads_.bottom_N / area;
+  s.void_fraction = void_fraction(particles_, scene_.flask, height);
+  s.kinetic_energy_J = kinetic_energy_J(particles_);
+  if (with_contacts) {
+    s.contacts = count_contacts(particles_, neighbours_, coordination_);
+    s.mean_coordination = particles_.size() ? 2.0 * s.contacts / particles_.size() : 0.0;
+  }
+  return s;
+}
+
+double Simulation::plate_pressure_Pa() const {
+  return plate_.present ? loads_.plate_N / disc_area_m2(scene_.flask) : 0.0;
+}
+
+void Simulation::run(RunObserver& obs) {
+  double next_sample = 0, next_snapshot = 0;
+  const PhaseType first = scene_.phases.empty() ? PhaseType::kFill : scene_.phases.front().type;
+  obs.on_sample(*this, sample(first));
+  obs.on_snapshot(*this, sample(first));
+  next_sample += scene_.history_every_s;
+  next_snapshot += scene_.output_every_s;
+  for (const Phase& ph : scene_.phases) run_phase(ph, obs, next_sample, next_snapshot);
+}
+
+void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sample, double& next_snapshot) {
+  const double t0 = time_s_;
+  const long step0 = steps_;
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double n = static_cast<double>(std::max<std::size_t>(1, particles_.size()));
+  switch (ph.type) {
+    case PhaseType::kFill: plate_.present = false; break;
+    case PhaseType::kSqueeze:
+      if (!plate_.present) {
+        plate_.present = true;
+        plate_.z_m = std::min(bed_top_m(particles_) + ph.start_gap_m, scene_.flask.height_m);
+      }
+      plate_.vz_m_per_s = -ph.speed_m_per_s;
+      break;
+    case PhaseType::kHold: break;
+    case PhaseType::kRelease: plate_.vz_m_per_s = ph.speed_m_per_s; break;
+  }
+  std::string ended_by = "max_time_s";
+  // A fill has settled when the kinetic energy, having risen in the fall, is down again below the
+  // threshold (elements inserted at rest start below it, which is not "settled").
+  double peak_energy_per_element = 0;
+  // Sample times are absolute multiples of the cadence; a step lands within dt of them.
+  const double eps = 1e-3 * dt_.dt_s;
+  // The filter's weight of each step: exact for a first-order low-pass sampled every dt (1 without
+  // a filter: the filtered pressure is the instantaneous one).
+  const double filter_weight = ph.pressure_filter_s > 0 ? -std::expm1(-dt_.dt_s / ph.pressure_filter_s) : 1.0;
+  while (time_s_ - t0 < ph.max_time_s - eps) {
+    if (ph.type == PhaseType::kHold) {
+      // Servo: plate speed proportional to the relative pressure error, limited to the servo speed.
+      const double error = (ph.target_pressure_Pa - plate_pressure_filtered_Pa_) / ph.target_pressure_Pa;
+      plate_.vz_m_per_s = -ph.servo_speed_m_per_s * std::clamp(4 * error, -1.0, 1.0);
+    }
+    step();
+    plate_pressure_filtered_Pa_ += filter_weight * (plate_pressure_Pa() - plate_pressure_filtered_Pa_);
+    obs.on_step(*this, ph.type);
+    bool settled = false;
+    if (time_s_ >= next_sample - eps) {
+      const Sample s = sample(ph.type);
+      obs.on_sample(*this, s);
+      next_sample += scene_.history_every_s;
+      peak_energy_per_element = std::max(peak_energy_per_element, s.kinetic_energy_J / n);
+      settled = ph.type == PhaseType::kFill && time_s_ - t0 >= ph.min_time_s &&
+                s.kinetic_energy_J / n < ph.kinetic_energy_per_element_J &&
+                peak_energy_per_element > ph.kinetic_energy_per_element_J;
+    }
+    if (time_s_ >= next_snapshot - eps) {
+      obs.on_snapshot(*this, sample(ph.type));
+      next_snapshot += scene_.output_every_s;
+    }
+    if (settled) {
+      ended_by = "settled";
+      break;
+    }
+    if (ph.type == PhaseType::kSqueeze && plate_pressure_filtered_Pa_ >= ph.target_pressure_Pa) {
+      target_reached_ = true;
+      ended_by = "target pressure";
+      break;
+    }
+  }
+  if (ph.type == PhaseType::kFill) assign_layers(particles_, scene_.layers);
+  if (ph.type == PhaseType::kSqueeze || ph.type == PhaseType::kRelease) plate_.vz_m_per_s = 0;
+  phases_done_.push_back({ph.type, t0, time_s_, ended_by, steps_ - step0,
+                          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()});
+  obs.on_phase_end(*this, sample(ph.type));
+}
+
+}  // namespace gsdem

@@ -1,0 +1,143 @@
+// A run: the resolved scene, the particle state, and the time loop through the scene's phases.
+// The loop knows the phases and the plate, not which physics exist: the force kernel was chosen
+// for the scene's effects when the run was set up. Output goes through an observer, outside the
+// hot loop, at the scene's cadences.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "contact/contact_table.hpp"
+#include "step/forces.hpp"
+#include "step/integrator.hpp"
+#include "step/neighbours.hpp"
+#include "step/particles.hpp"
+#include "scene/scene.hpp"
+#include "step/walls.hpp"
+
+namespace gsdem {
+
+struct Sample {
+  double time_s = 0;
+  long step = 0;
+  PhaseType phase = PhaseType::kFill;
+  double plate_z_m = 0;  // plate height, or the bed height before the squeeze
+  double plate_pressure_Pa = 0, side_pressure_Pa = 0, bottom_pressure_Pa = 0;
+  double void_fraction = 0;
+  double kinetic_energy_J = 0;
+  long contacts = 0;
+  double mean_coordination = 0;
+};
+
+class Simulation;
+
+// What watches a run: output writers, the progress line, in-situ processing (Catalyst).
+// The hooks run between steps, outside the force loop. An exception from a hook stops the run.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void on_step(const Simulation&, PhaseType) {}          // after every step (keep it cheap)
+  virtual void on_sample(const Simulation&, const Sample&) {}    // every history_every_s
+  virtual void on_snapshot(const Simulation&, const Sample&) {}  // every output every_s
+  virtual void on_phase_end(const Simulation&, const Sample&) {}
+};
+
+// Several observers as one, called in the order added.
+class ObserverList : public RunObserver {
+ public:
+  void add(RunObserver& o) { list_.push_back(&o); }
+  void on_step(const Simulation& s, PhaseType p) override {
+    for (auto* o : list_) o->on_step(s, p);
+  }
+  void on_sample(const Simulation& s, const Sample& x) override {
+    for (auto* o : list_) o->on_sample(s, x);
+  }
+  void on_snapshot(const Simulation& s, const Sample& x) override {
+    for (auto* o : list_) o->on_snapshot(s, x);
+  }
+  void on_phase_end(const Simulation& s, const Sample& x) override {
+    for (auto* o : list_) o->on_phase_end(s, x);
+  }
+
+ private:
+  std::vector<RunObserver*> list_;
+};
+
+struct PhaseSummary {
+  PhaseType type;
+  double start_s, end_s;
+  std::string ended_by;  // e.g. "target pressure", "settled", "max_time_s"
+  long steps = 0;
+  double wall_s = 0;     // wall-clock time of the phase, for per-phase throughput (bench/)
+};
+
+struct TimeStepInfo {
+  double contact_time_s;     // shortest contact time, pi sqrt(m_eff / k_core)
+  double critical_s;         // stability limit
+  double dt_s;
+};
+
+// Derives the time step from the scene (absolute, or a fraction of the contact time) and refuses
+// one above the stability limit (SceneError naming time_step).
+TimeStepInfo resolve_time_step(const Scene& s, const ContactTable& t);
+
+class Simulation {
+ public:
+  // Inserts the scene's elements at random (insertion.hpp).
+  explicit Simulation(const Scene& scene);
+  // Starts from the given particles instead (tests, restarts).
+  Simulation(const Scene& scene, Particles particles);
+
+  void run(RunObserver& observer);
+  void step();  // one time step at the current plate motion
+
+  const Scene& scene() const { return scene_; }
+  const Particles& particles() const { return particles_; }
+  Particles& particles() { return particles_; }
+  const NeighbourList& neighbours() const { return neighbours_; }
+  const ContactTable& contact_table() const { return table_; }
+  const Plate& plate() const { return plate_; }
+  Plate& plate() { return plate_; }
+  const WallLoads& loads() const { return loads_; }
+  const TimeStepInfo& time_step() const { return dt_; }
+  double time_s() const { return time_s_; }
+  long steps() const { return steps_; }
+  const std::vector<PhaseSummary>& phases_done() const { return phases_done_; }
+  bool target_reached() const { return target_reached_; }
+  // Particle-particle contacts with overlap > 0, per particle (for `coordination`).
+  const std::vector<int>& coordination() const;
+
+  // The sample of the current state. Counting the contacts is the one part that walks the
+  // neighbour list; with_contacts = false leaves contacts and mean_coordination at 0 (Catalyst's
+  // field data does not carry them).
+  Sample sample(PhaseType phase, bool with_contacts = true) const;
+
+ private:
+  void advance(bool integrate);  // one step's forces (and integration), in one parallel region
+  double plate_pressure_Pa() const;  // the instantaneous plate pressure, 0 without the plate
+  void sort_in_space();  // re-order the particles by cell, before each neighbour list build
+  void run_phase(const Phase& ph, RunObserver& obs, double& next_sample, double& next_snapshot);
+
+  Scene scene_;
+  Particles particles_;
+  ContactTable table_;
+  TimeStepInfo dt_;
+  NeighbourList neighbours_;
+  ForceKernel kernel_;
+  Integrator integrator_;
+  Plate plate_;
+  WallLoads loads_;
+  std::vector<double> wall_history_;
+  std::vector<ThreadShare> shares_;
+  int shares_build_ = -1;  // the neighbour list build the shares were split for
+  bool moved_beyond_skin_ = false;
+  double time_s_ = 0;
+  long steps_ = 0;
+  bool target_reached_ = false;
+  // The plate pressure low-pass filtered with the phase's pressure_filter_s (Pa): what ends a
+  // squeeze and what the hold's servo holds.
+  double plate_pressure_filtered_Pa_ = 0;
+  std::vector<PhaseSummary> phases_done_;
+  mutable std::vector<int> coordination_;
+};
+
+}  // namespace gsdem

@@ -1,0 +1,96 @@
+// The batched contact law gives, lane by lane, what evaluate_contact gives for the same pair: on
+// random contacts in the shell and core ranges, cohesive gaps, springs that stick, slip, turn,
+// are new or are reset, for each set of effects that shapes the law.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "contact/contact_lanes.hpp"
+#include "contact/contact_model.hpp"
+#include "support.hpp"
+
+using namespace gsdem;
+using V = Eigen::Vector3d;
+
+namespace {
+
+double rel_diff(const V& a, const V& b) { return (a - b).norm() / std::max(1e-12, std::max(a.norm(), b.norm())); }
+
+template <unsigned E>
+void compare_on_random_contacts(const ContactTable& table, int classes) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  auto random_vec = [&](double scale) -> V { return V(unit(rng), unit(rng), unit(rng)) * scale; };
+  const double dt = 2e-6;
+  int touching = 0, gaps = 0, slipping = 0;
+  for (int round = 0; round < 200; ++round) {
+    PairLanes lanes{};
+    struct Expected {
+      bool interacts;
+      ContactResult r;
+      V spring;
+    } expected[kLanes];
+    for (int l = 0; l < kLanes; ++l) {
+      const int ci = round % classes, cj = (round / classes + l) % classes;
+      const PairParams& p = table.between(ci, cj);
+      // Overlaps from a cohesive gap to deep in the core range; every 4th lane a fresh contact.
+      const double delta = (unit(rng) * 1.2 + 0.6) * (p.hcss.both_flat_m + 1e-5);
+      const V n = random_vec(1).normalized();
+      const double arm_i = 1.2e-3 + 2e-3 * std::abs(unit(rng)), arm_j = 1.2e-3 + 2e-3 * std::abs(unit(rng));
+      const BodyMotion bi{random_vec(0.2), random_vec(300)}, bj{random_vec(0.2), random_vec(300)};
+      // A spring force (N) in (or near) the tangent plane; big ones slip.
+      V spring = l % 4 == 0 ? V(V::Zero()) : random_vec(l % 2 ? 1e-3 : 10);
+      spring -= 0.999 * spring.dot(n) * n;
+
+      // The pair as the force loop sees it: x_i - x_j, from which both find normal and overlap.
+      const V d = (arm_i + arm_j - delta) * n;
+      const double inv_dist = 1 / std::sqrt(d.squaredNorm());
+      const ContactGeometry g{d * inv_dist, arm_i + arm_j - d.squaredNorm() * inv_dist, arm_i, arm_j};
+      Expected& e = expected[l];
+      e.spring = spring;
+      e.interacts = evaluate_contact<E>(p, g, bi, bj, dt, (E & kFriction) ? e.spring.data() : nullptr, e.r);
+      if (!e.interacts) e.r = ContactResult{};
+      touching += delta > 0;
+      gaps += delta <= 0 && e.interacts;
+      slipping += (E & kFriction) && delta > 0 &&
+                  (e.r.force_i - e.r.normal_force * n + cohesion_pull(p.cohesion, delta) * n).norm() >=
+                      0.999999 * p.friction * e.r.normal_force;
+
+      lanes.set(l, p, d, d.squaredNorm(), arm_i, arm_j, V(bi.v - bj.v), bi.w, bj.w, spring.data());
+    }
+    evaluate_lanes<E>(lanes, dt, TangentialRatios{table.pair[0].kt_per_kn, table.pair[0].ct_per_cn});
+    for (int l = 0; l < kLanes; ++l) {
+      const Expected& e = expected[l];
+      INFO("round " << round << " lane " << l);
+      CHECK(rel_diff(V(lanes.fx[l], lanes.fy[l], lanes.fz[l]), e.r.force_i) < 1e-12);
+      CHECK(rel_diff(V(lanes.tix[l], lanes.tiy[l], lanes.tiz[l]), e.r.torque_i) < 1e-12);
+      CHECK(rel_diff(V(lanes.tjx[l], lanes.tjy[l], lanes.tjz[l]), e.r.torque_j) < 1e-12);
+      if constexpr ((E & kFriction) != 0) CHECK(rel_diff(V(lanes.hx[l], lanes.hy[l], lanes.hz[l]), e.spring) < 1e-12);
+    }
+  }
+  // The random contacts covered what they are meant to.
+  CHECK(touching > 600);
+  if constexpr ((E & kCohesion) != 0) CHECK(gaps > 100);
+  if constexpr ((E & kFriction) != 0) CHECK(slipping > 100);
+}
+
+using Setup = test::ContactSetup;
+
+}  // namespace
+
+TEST_CASE("lanes = evaluate_contact: the main job's law (HCSS, dash-pot, friction, cohesion)", "[contact]") {
+  const Setup s("hcss, damping, friction, cohesion");
+  compare_on_random_contacts<kHcss | kDamping | kFriction | kCohesion>(s.table, s.table.classes);
+}
+
+TEST_CASE("lanes = evaluate_contact: with rolling resistance", "[contact]") {
+  const Setup s("hcss, damping, friction, cohesion, rolling");
+  compare_on_random_contacts<kHcss | kDamping | kFriction | kCohesion | kRolling>(s.table, s.table.classes);
+}
+
+TEST_CASE("lanes = evaluate_contact: elastic only, and without damping", "[contact]") {
+  const Setup a("hcss");
+  compare_on_random_contacts<kHcss>(a.table, a.table.classes);
+  const Setup b("hcss, friction");
+  compare_on_random_contacts<kHcss | kFriction>(b.table, b.table.classes);
+}

@@ -1,0 +1,211 @@
+// Two-sphere normal impacts through the real force loop and integrator, against closed forms:
+// a shell-only impact is a linear spring-dashpot with the clamp (contact_damping.hpp); a fast one
+// reaches the hard cores and is solved piecewise, each piece a damped oscillator in closed form.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <functional>
+
+#include "contact/contact_damping.hpp"
+#include "step/simulation.hpp"
+#include "support.hpp"
+
+using namespace gsdem;
+using V = Eigen::Vector3d;
+
+namespace {
+
+std::size_t index_of(const Particles& p, std::int64_t id) {
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.id[i] == id) return i;
+  throw std::runtime_error("id not found");
+}
+
+struct Measured {
+  double restitution, duration_s, max_overlap_m;
+};
+
+// Head-on impact of an element of class ci against one of class cj (#650, Table 2; class 2 is
+// 5.07 mm) at relative speed v_rel.
+Measured simulate_impact(double v_rel, double restitution, double dt_fraction, const std::string& scheme = "symplectic_euler",
+                         int ci = 2, int cj = 2) {
+  const Scene s = test::scene_from(test::base_scene("hcss, damping",
+      "material: {restitution: " + std::to_string(restitution) + "}\nwalls: {restitution: 0.5}\n"
+      "time_step: {integrator: " + scheme + ", fraction_of_contact_time: " + std::to_string(dt_fraction) + "}\n"));
+  Particles p;
+  const double Ri = s.classes[ci].diameter_m / 2, Rj = s.classes[cj].diameter_m / 2;
+  test::place(p, s, ci, V(-Ri - 1e-5, 0, 0.08), V(0.5 * v_rel, 0, 0));
+  test::place(p, s, cj, V(Rj + 1e-5, 0, 0.08), V(-0.5 * v_rel, 0, 0));
+  const double R = 0.5 * (Ri + Rj);
+  Simulation sim(s, p);
+  long contact_steps = 0;
+  double max_overlap = 0;
+  bool started = false;
+  for (int k = 0; k < 2000000; ++k) {
+    sim.step();
+    const Particles& q = sim.particles();
+    const std::size_t a = index_of(q, 0), b = index_of(q, 1);
+    max_overlap = std::max(max_overlap, 2 * R - (q.x(b) - q.x(a)).norm());
+    const bool touching = q.force[3 * a] != 0;
+    if (touching) {
+      started = true;
+      ++contact_steps;
+    } else if (started) {
+      const double v_after = q.v(b).x() - q.v(a).x();
+      return {v_after / v_rel, contact_steps * sim.time_step().dt_s, max_overlap};
+    }
+  }
+  FAIL("the contact never ended");
+  return {};
+}
+
+// One linear piece: m x'' + c x' + k x = 0 with x(0) = x0, x'(0) = v0 (under-damped).
+struct Piece {
+  double m, c, k, x0, v0;
+  double beta() const { return c / (2 * m); }
+  double omega() const { return std::sqrt(k / m - beta() * beta()); }
+  double x(double t) const {
+    const double B = (v0 + beta() * x0) / omega();
+    return std::exp(-beta() * t) * (x0 * std::cos(omega() * t) + B * std::sin(omega() * t));
+  }
+  double v(double t) const {
+    const double B = (v0 + beta() * x0) / omega();
+    return std::exp(-beta() * t) * (v0 * std::cos(omega() * t) + (-beta() * B - omega() * x0) * std::sin(omega() * t));
+  }
+};
+
+// First t in (0, t_max] where f changes sign from its start, refined by bisection (or -1).
+double first_root(const std::function<double(double)>& f, double t_max) {
+  const int n = 20000;
+  double a = 0, fa = f(1e-15 * t_max);
+  for (int k = 1; k <= n; ++k) {
+    double b = t_max * k / n;
+    const double fb = f(b);
+    if ((fa > 0) != (fb > 0)) {
+      for (int it = 0; it < 100; ++it) {
+        const double mid = 0.5 * (a + b);
+        ((f(mid) > 0) == (fa > 0) ? a : b) = mid;
+      }
+      return 0.5 * (a + b);
+    }
+    a = b;
+    fa = fb;
+  }
+  return -1;
+}
+
+// The piecewise closed form of the per-body law (contact_hcss.hpp): each of the three slopes is a
+// damped oscillator about its own equilibrium, a piece ends where the overlap crosses a slope
+// change (a piece of zero width, equal elements' middle slope, is stepped over), and the contact
+// ends where the clamped force F_el - c v_n reaches zero.
+Measured closed_form(const PairParams& p, double v0) {
+  const double k[3] = {p.hcss.k_shell, p.hcss.k_mixed, p.hcss.k_core};
+  const double c[3] = {p.damp_shell, p.damp_mixed, p.damp_core};
+  const double lo[3] = {0, p.hcss.first_flat_m, p.hcss.both_flat_m};
+  const double hi[3] = {p.hcss.first_flat_m, p.hcss.both_flat_m, 1e300};
+  int j = 0;
+  double delta = 0, v = v0, t = 0, max_overlap = 0;
+  for (int piece = 0; piece < 16; ++piece) {
+    const double b = hcss_force(p.hcss, lo[j]) - k[j] * lo[j];  // F_el = k_j delta + b_j on this piece
+    const double eq = -b / k[j];
+    const Piece q{p.m_eff_kg, c[j], k[j], delta - eq, v};
+    const double T = 4 * M_PI / q.omega();
+    const auto overlap = [&](double s) { return q.x(s) + eq; };
+    const double t_end = first_root([&](double s) { return k[j] * overlap(s) + b + c[j] * q.v(s); }, T);
+    const double t_up = j < 2 ? first_root([&](double s) { return overlap(s) - hi[j]; }, T) : -1;
+    const double t_down = j > 0 ? first_root([&](double s) { return overlap(s) - lo[j]; }, T) : -1;
+    double t_next = 1e300;
+    for (double tt : {t_end, t_up, t_down})
+      if (tt > 0) t_next = std::min(t_next, tt);
+    REQUIRE(t_next < 1e300);
+    const double t_turn = first_root([&](double s) { return q.v(s); }, T);
+    if (t_turn > 0 && t_turn <= t_next) max_overlap = std::max(max_overlap, overlap(t_turn));
+    t += t_next;
+    v = q.v(t_next);
+    if (t_next == t_end) return {-v / v0, t, max_overlap};
+    const int dir = t_next == t_up ? 1 : -1;
+    delta = dir > 0 ? hi[j] : lo[j];
+    j += dir;
+    while (j > 0 && j < 2 && lo[j] == hi[j]) j += dir;
+  }
+  FAIL("the closed form did not end");
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("shell-only impact: restitution and contact time of the clamped spring-dashpot", "[impact]") {
+  for (double e : {0.3, 0.5, 0.8}) {
+    const Scene s = test::scene_from(test::base_scene("hcss, damping", "material: {restitution: " + std::to_string(e) + "}\n"));
+    const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+    const PairParams& p = table.between(2, 2);
+    const Measured got = simulate_impact(1.0, e, 0.001);
+    INFO("e = " << e);
+    REQUIRE(got.max_overlap_m < p.hcss.first_flat_m);
+    CHECK(got.restitution == Approx(e).epsilon(0.01));
+    CHECK(got.duration_s == Approx(clamped_contact_time(p.zeta, std::sqrt(p.hcss.k_shell / p.m_eff_kg))).epsilon(0.01));
+  }
+}
+
+TEST_CASE("fast impact reaching the hard cores matches the piecewise closed form", "[impact]") {
+  const Scene s = test::scene_from(test::base_scene("hcss, damping"));
+  const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+  const PairParams& p = table.between(2, 2);
+  const double v = 20.0;
+  const Measured expect = closed_form(p, v);
+  const Measured got = simulate_impact(v, 0.5, 0.001);
+  REQUIRE(got.max_overlap_m > p.hcss.both_flat_m);  // the cores were reached
+  CHECK(got.max_overlap_m == Approx(expect.max_overlap_m).epsilon(0.01));
+  CHECK(got.duration_s == Approx(expect.duration_s).epsilon(0.01));
+  CHECK(got.restitution == Approx(expect.restitution).epsilon(0.01));
+  // The stiff cores shorten the contact compared with a shell-only one.
+  CHECK(expect.duration_s < clamped_contact_time(p.zeta, std::sqrt(p.hcss.k_shell / p.m_eff_kg)));
+}
+
+TEST_CASE("at the production time step (t_c / 20) the restitution error stays small", "[impact]") {
+  // Not a closed-form check: it records what the default costs in accuracy (bench/ has the curve).
+  const Measured euler = simulate_impact(1.0, 0.5, 0.05);
+  const Measured verlet = simulate_impact(1.0, 0.5, 0.05, "velocity_verlet");
+  CHECK(euler.restitution == Approx(0.5).epsilon(0.05));
+  CHECK(verlet.restitution == Approx(0.5).epsilon(0.05));
+}
+
+TEST_CASE("core-reaching impacts of equal and unequal pairs at 2, 10 and 30 m/s follow the closed form", "[impact][hard]") {
+  // 5.07 + 5.07 mm and 10.1 + 3.58 mm (#650's largest and smallest): contact time and deepest
+  // overlap within 0.5 % of the piecewise closed form of the per-body law. At 2 m/s both pairs stay
+  // in their shells; at 30 m/s both reach a core (the 5.07 mm pair both cores).
+  const Scene s = test::scene_from(test::base_scene("hcss, damping"));
+  const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+  for (const auto& [ci, cj] : {std::pair{2, 2}, std::pair{0, 3}}) {
+    const PairParams& p = table.between(ci, cj);
+    for (double v : {2.0, 10.0, 30.0}) {
+      INFO("classes " << ci << " + " << cj << " at " << v << " m/s");
+      const Measured expect = closed_form(p, v);
+      const Measured got = simulate_impact(v, 0.5, 0.0005, "symplectic_euler", ci, cj);
+      if (v == 2.0) CHECK(got.max_overlap_m < p.hcss.first_flat_m);   // shells only
+      if (v == 30.0) CHECK(got.max_overlap_m > p.hcss.first_flat_m);  // a core was reached
+      CHECK(got.max_overlap_m == Approx(expect.max_overlap_m).epsilon(0.005));
+      CHECK(got.duration_s == Approx(expect.duration_s).epsilon(0.005));
+      CHECK(got.restitution == Approx(expect.restitution).epsilon(0.01));
+    }
+  }
+}
+
+TEST_CASE("restitution of core-reaching impacts: the table of docs/physics.md", "[impact][hard]") {
+  // The closed form of the per-body law (which the simulation follows, above): shell-only impacts
+  // give the input e exactly; those that reach a core come out lower.
+  struct Row {
+    double e_in;
+    int ci, cj;
+    double at_2, at_10, at_30;
+  };
+  for (const Row& r : {Row{0.5, 2, 2, 0.500, 0.500, 0.422}, Row{0.5, 0, 3, 0.500, 0.500, 0.473},
+                       Row{0.8, 2, 2, 0.800, 0.800, 0.771}, Row{0.8, 0, 3, 0.800, 0.795, 0.786}}) {
+    const Scene s = test::scene_from(test::base_scene("hcss, damping", "material: {restitution: " + std::to_string(r.e_in) + "}\n"));
+    const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+    const PairParams& p = table.between(r.ci, r.cj);
+    INFO("e = " << r.e_in << ", classes " << r.ci << " + " << r.cj);
+    CHECK(closed_form(p, 2.0).restitution == Approx(r.at_2).margin(0.0015));
+    CHECK(closed_form(p, 10.0).restitution == Approx(r.at_10).margin(0.0015));
+    CHECK(closed_form(p, 30.0).restitution == Approx(r.at_30).margin(0.0015));
+  }
+}

@@ -1,0 +1,142 @@
+// The output contract (DESIGN.md) read back through VTK, history.csv and run.json included.
+#include <catch2/catch.hpp>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "output/run_directory.hpp"
+#include "support.hpp"
+
+using namespace gsdem;
+namespace fs = std::filesystem;
+
+TEST_CASE("a run directory holds the contract's files with the contract's arrays", "[output]") {
+  Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, gravity",
+      "phases: [{type: fill, min_time_s: 0.004, max_time_s: 0.004}, {type: squeeze, max_time_s: 0.002}]\n"
+      "output: {every_s: 0.002, history_every_s: 0.001}\n"));
+  const std::string dir = "test_output_run";
+  fs::remove_all(dir);
+  Simulation sim(s);
+  {
+    RunDirectory out(dir, sim, true);
+    sim.run(out);
+    out.finish(sim);
+  }
+  for (const char* f : {"particles.pvd", "walls.pvd", "history.csv", "run.json", "scene.yaml"}) CHECK(fs::exists(fs::path(dir) / f));
+  CHECK(fs::exists(fs::path(dir) / "particles" / "particles_000003.vtp"));  // t = 0, 2, 4, 6 ms
+
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName((fs::path(dir) / "particles" / "particles_000003.vtp").c_str());
+  reader->Update();
+  vtkPolyData* pd = reader->GetOutput();
+  REQUIRE(pd->GetNumberOfPoints() == 942);
+  CHECK(pd->GetNumberOfVerts() == 942);
+  struct A {
+    const char* name;
+    int components;
+    int type;
+  };
+  for (const A a : {A{"id", 1, VTK_LONG_LONG}, A{"class", 1, VTK_INT}, A{"radius", 1, VTK_DOUBLE}, A{"core_radius", 1, VTK_DOUBLE},
+                    A{"velocity", 3, VTK_DOUBLE}, A{"angular_velocity", 3, VTK_DOUBLE}, A{"force", 3, VTK_DOUBLE},
+                    A{"coordination", 1, VTK_INT}, A{"layer", 1, VTK_INT}, A{"initial_position", 3, VTK_DOUBLE}}) {
+    INFO(a.name);
+    vtkDataArray* arr = pd->GetPointData()->GetArray(a.name);
+    REQUIRE(arr);
+    CHECK(arr->GetNumberOfComponents() == a.components);
+    CHECK((arr->GetDataType() == a.type || (a.type == VTK_LONG_LONG && arr->GetDataType() == VTK_LONG)));
+  }
+  // Ids are a permutation of 0..N-1; layers were assigned at the end of the fill: 5 equal counts.
+  vtkDataArray* ids = pd->GetPointData()->GetArray("id");
+  std::vector<int> seen(942, 0), per_layer(5, 0);
+  for (vtkIdType i = 0; i < 942; ++i) ++seen.at(static_cast<int>(ids->GetTuple1(i)));
+  CHECK(std::count(seen.begin(), seen.end(), 1) == 942);
+  vtkDataArray* layer = pd->GetPointData()->GetArray("layer");
+  for (vtkIdType i = 0; i < 942; ++i) ++per_layer.at(static_cast<int>(layer->GetTuple1(i)));
+  for (int c : per_layer) CHECK(std::abs(c - 942 / 5) <= 1);
+  CHECK(pd->GetFieldData()->GetArray("TimeValue")->GetTuple1(0) == Approx(0.006).margin(1e-5));
+
+  std::ifstream pvd(fs::path(dir) / "particles.pvd");
+  const std::string text((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+  CHECK(text.find("file=\"particles/particles_000003.vtp\"") != std::string::npos);
+  CHECK(text.find("timestep=\"0.006") != std::string::npos);
+
+  std::ifstream h(fs::path(dir) / "history.csv");
+  std::string header, row;
+  std::getline(h, header);
+  CHECK(header == "time_s,phase,plate_z_m,plate_pressure_Pa,side_pressure_Pa,bottom_pressure_Pa,void_fraction,"
+                  "kinetic_energy_J,contacts,mean_coordination");
+  int rows = 0;
+  while (std::getline(h, row)) ++rows;
+  CHECK(rows == 7);  // t = 0 .. 6 ms every 1 ms
+
+  std::ifstream js(fs::path(dir) / "run.json");
+  const nlohmann::json j = nlohmann::json::parse(js);
+  CHECK(j["status"] == "finished");
+  CHECK(j["element_count"] == 942);
+  CHECK(j["steps"].get<long>() == sim.steps());
+  CHECK(j["dt_s"].get<double>() == sim.time_step().dt_s);
+  CHECK(j["elements"].size() == 4);
+  CHECK(j["scene"]["material"]["friction"] == 0.5);
+  CHECK(j["outputs"]["particles"] == "particles.pvd");
+  CHECK(j["phases"][1]["type"] == "squeeze");
+}
+
+TEST_CASE("walls data updated in place equals walls data made anew", "[output]") {
+  Scene s = test::scene_from(test::base_scene("hcss, gravity", "phases: [{type: fill, max_time_s: 0.001}]\n"));
+  Simulation sim(s);
+  const auto same = [](vtkPolyData* a, vtkPolyData* b) {
+    REQUIRE(a->GetNumberOfPoints() == b->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+      for (int c = 0; c < 3; ++c) CHECK(a->GetPoint(i)[c] == b->GetPoint(i)[c]);
+    for (const char* f : {"TimeValue", "step", "plate_z_m", "plate_pressure_Pa", "void_fraction", "side_pressure_Pa", "bottom_pressure_Pa"})
+      CHECK(vtkDataArray::SafeDownCast(a->GetFieldData()->GetAbstractArray(f))->GetTuple1(0) ==
+            vtkDataArray::SafeDownCast(b->GetFieldData()->GetAbstractArray(f))->GetTuple1(0));
+  };
+  auto kept = walls_polydata(sim, sim.sample(PhaseType::kFill));
+  sim.plate().present = true;  // the plate came: the shape changed, it must be made anew
+  sim.plate().z_m = 0.17;  // at the top: no element is above it (the guards would stop the run)
+  CHECK_FALSE(update_walls_polydata(kept, sim, sim.sample(PhaseType::kSqueeze)));
+  kept = walls_polydata(sim, sim.sample(PhaseType::kSqueeze));
+  for (int k = 0; k < 20; ++k) sim.step();
+  sim.plate().z_m = 0.169;  // it moved
+  const Sample now = sim.sample(PhaseType::kSqueeze);
+  REQUIRE(update_walls_polydata(kept, sim, now));
+  same(kept, walls_polydata(sim, now));
+  CHECK(kept->GetPoint(2 * 72)[2] == Approx(0.169).epsilon(1e-6));  // points are floats
+}
+
+TEST_CASE("particles data updated in place equals particles data made anew", "[output]") {
+  Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, gravity",
+                                              "phases: [{type: fill, max_time_s: 0.004}]\n"));
+  Simulation sim(s);
+  auto kept = particles_polydata(sim, sim.sample(PhaseType::kFill));
+  const void* storage = sim.particles().vel.data();
+  for (int k = 0; k < 400; ++k) sim.step();  // falling: neighbour lists rebuilt, storage re-ordered
+  REQUIRE(sim.particles().vel.data() != storage);  // (what the kept arrays must follow)
+  const Sample now = sim.sample(PhaseType::kFill);
+  REQUIRE(update_particles_polydata(kept, sim, now));
+  auto fresh = particles_polydata(sim, now);
+  const auto values = [](vtkDataArray* a) {
+    std::vector<double> v(a->GetNumberOfValues());
+    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+      for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+        v[i * a->GetNumberOfComponents() + c] = a->GetComponent(i, c);
+    return v;
+  };
+  CHECK(values(kept->GetPoints()->GetData()) == values(fresh->GetPoints()->GetData()));
+  vtkPointData* a = kept->GetPointData();
+  REQUIRE(a->GetNumberOfArrays() == fresh->GetPointData()->GetNumberOfArrays());
+  for (int k = 0; k < a->GetNumberOfArrays(); ++k) {
+    INFO(a->GetArrayName(k));
+    CHECK(values(a->GetArray(k)) == values(fresh->GetPointData()->GetArray(a->GetArrayName(k))));
+  }
+  for (const char* f : {"TimeValue", "step", "plate_z_m", "void_fraction"})
+    CHECK(kept->GetFieldData()->GetArray(f)->GetTuple1(0) ==
+          fresh->GetFieldData()->GetArray(f)->GetTuple1(0));
+  CHECK(kept->GetFieldData()->GetArray("step")->GetTuple1(0) == 400);
+}

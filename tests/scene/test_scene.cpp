@@ -1,0 +1,49 @@
+// The scene file: defaults, overrides, the resolved echo. (Malformed scenes: fixtures/bad_scenes,
+// run through the gsdem program by check_bad_scene.sh.)
+#include <catch2/catch.hpp>
+
+#include "scene/effects.hpp"
+#include "support.hpp"
+
+using namespace gsdem;
+
+TEST_CASE("defaults: the paper's flask, #650 Table 2, t_c / 20", "[scene]") {
+  const Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, gravity"));
+  CHECK(s.flask.radius_m == 0.025);
+  CHECK(s.flask.height_m == 0.170);
+  CHECK(s.table == "paper");
+  CHECK(total_count(s.classes) == 942);
+  CHECK(s.dt_fraction == 0.05);
+  CHECK(s.material.density_kg_per_m3 == 2185);
+  CHECK(s.effects == (kHcss | kDamping | kFriction | kCohesion | kGravity));
+}
+
+TEST_CASE("overrides (--set) change any key, lists by index, and is validated like the file", "[scene]") {
+  YAML::Node root = YAML::Load(test::base_scene("hcss, damping",
+                                               "phases: [{type: fill}, {type: squeeze, target_pressure_Pa: 5.0e5}]\n"));
+  apply_override(root, "seed=3");
+  apply_override(root, "material.restitution=0.7");
+  apply_override(root, "phases.1.target_pressure_Pa=2e5");
+  apply_override(root, "sand.elements=500");
+  const Scene s = parse_scene(root, "test");
+  CHECK(s.seed == 3);
+  CHECK(s.material.restitution == 0.7);
+  CHECK(s.phases[1].target_pressure_Pa == 2e5);
+  CHECK(s.table == "identified");  // the paper has no 500-element table
+  CHECK(total_count(s.classes) == 500);
+  apply_override(root, "material.restitution=7");
+  CHECK_THROWS_WITH(parse_scene(root, "test"), Catch::Contains("material.restitution"));
+  CHECK_THROWS_WITH(apply_override(root, "phases.9.speed_m_per_s=1"), Catch::Contains("past the end"));
+  CHECK_THROWS_WITH(apply_override(root, "novalue"), Catch::Contains("key=value"));
+}
+
+TEST_CASE("the resolved scene echoes every default and parses back to the same scene", "[scene]") {
+  const Scene s = test::scene_from(test::base_scene("hcss, damping, friction"));
+  const Scene again = parse_scene(s.resolved_yaml, "echo");
+  CHECK(again.material.friction == s.material.friction);
+  CHECK(again.effects == s.effects);
+  CHECK(again.phases.size() == s.phases.size());
+  CHECK(again.phases[0].kinetic_energy_per_element_J == s.phases[0].kinetic_energy_per_element_J);
+  CHECK(s.resolved_yaml["time_step"]["fraction_of_contact_time"].as<double>() == 0.05);
+  CHECK(s.resolved_yaml["walls"]["friction"].as<double>() == 0.3);
+}

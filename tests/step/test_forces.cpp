@@ -1,0 +1,66 @@
+// The kernel selection and the contact count.
+#include <catch2/catch.hpp>
+
+#include "step/forces.hpp"
+#include "support.hpp"
+
+using namespace gsdem;
+
+TEST_CASE("each set of effects gets its own compiled kernel; others are ignored", "[forces]") {
+  CHECK(select_force_kernel(kHcss) != select_force_kernel(kHcss | kFriction));
+  CHECK(select_force_kernel(kHcss | kFriction) != select_force_kernel(kHcss | kFriction | kCohesion));
+  CHECK(select_force_kernel(kHcss) == select_force_kernel(kHcss | kGravity));  // gravity is not a contact effect
+}
+
+TEST_CASE("coordination counts touching pairs only", "[forces]") {
+  const Scene s = test::scene_from(test::base_scene("hcss"));
+  Particles p;
+  const double R = s.classes[2].diameter_m / 2;
+  test::place(p, s, 2, Eigen::Vector3d(0, 0, 0.05));
+  test::place(p, s, 2, Eigen::Vector3d(2 * R - 1e-5, 0, 0.05));  // touching
+  test::place(p, s, 2, Eigen::Vector3d(0, 2 * R + 1e-4, 0.05));  // within the skin, not touching
+  NeighbourList l(0.5e-3, 0, 0);
+  l.build(p);
+  std::vector<int> c;
+  CHECK(count_contacts(p, l, c) == 1);
+  CHECK(c == std::vector<int>{1, 1, 0});
+  CHECK(l.size() == 2);  // pairs 0-1 and 0-2; 1 and 2 are too far apart
+}
+
+TEST_CASE("threads get contiguous shares of equal work, counted in list entries and contacts", "[forces]") {
+  // A column of 400 elements, far apart in the bottom half and overlapping in the top half: the
+  // top particles own a touching pair each (cost 1 + 1 entry + 1 contact = 3, the bottom ones 1),
+  // so equal work is not equal counts.
+  const Scene s = test::scene_from(test::base_scene("hcss"));
+  Particles p;
+  const double R = s.classes[3].diameter_m / 2;
+  for (int k = 0; k < 400; ++k) {
+    const double z = k < 200 ? 0.01 + k * 4 * R : 0.01 + 200 * 4 * R + (k - 200) * 1.5 * R;
+    test::place(p, s, 3, Eigen::Vector3d(0, 0, z));
+  }
+  NeighbourList l(0.5e-3, 0, 0);
+  l.build(p);
+  std::vector<ThreadShare> shares;
+  for (int threads : {1, 2, 3}) {
+    split_by_cost(p, l, threads, shares);
+    REQUIRE(static_cast<int>(shares.size()) == threads);
+    CHECK(shares.front().begin == 0);
+    CHECK(shares.back().end == 400);
+    const double total = 200 + 3 * 199 + 1;  // the last particle owns no pair
+    for (int t = 0; t < threads; ++t) {
+      if (t > 0) CHECK(shares[t].begin == shares[t - 1].end);
+      double cost = 0;
+      for (int i = shares[t].begin; i < shares[t].end; ++i) cost += i < 200 || i == 399 ? 1 : 3;
+      CHECK(std::abs(cost - total / threads) <= 3);  // within one particle's cost
+      CHECK(shares[t].spill_end == shares[t].end);
+      // No pair of an earlier share reaches beyond shared_end: those particles are this share's alone.
+      for (int i = 0; i < shares[t].begin; ++i)
+        for (int k = l.begin(i); k < l.end(i); ++k) CHECK(l.partner(k) < std::max(shares[t].shared_end, shares[t].begin));
+      CHECK(shares[t].shared_end >= shares[t].begin);
+      CHECK(shares[t].shared_end <= shares[t].end);
+      CHECK(shares[t].spill_force.size() == 3 * 400);
+    }
+  }
+  split_by_cost(p, l, 2, shares);
+  CHECK(shares[0].end > 200);  // the loose bottom half is cheaper than the packed top half
+}

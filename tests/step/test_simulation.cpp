@@ -1,0 +1,98 @@
+// Whole runs: a coarse squeeze behaves as the paper's, stays finite and inside the flask; a switched
+// off effect has no storage; thread count changes results only by round-off.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <omp.h>
+
+#include "step/simulation.hpp"
+#include "support.hpp"
+
+using namespace gsdem;
+
+namespace {
+std::string example(const std::string& name) {
+  const char* src = std::getenv("GSDEM_SOURCE_DIR");
+  return std::string(src ? src : "..") + "/examples/" + name;
+}
+
+struct Recorder : RunObserver {
+  std::vector<Sample> samples;
+  void on_sample(const Simulation&, const Sample& s) override { samples.push_back(s); }
+};
+
+void require_inside_and_finite(const Simulation& sim) {
+  const Particles& p = sim.particles();
+  const double R = sim.scene().flask.radius_m;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      REQUIRE(std::isfinite(p.pos[3 * i + k]));
+      REQUIRE(std::isfinite(p.vel[3 * i + k]));
+    }
+    // Elements may overlap a wall by their deformation, never by their radius.
+    REQUIRE(std::hypot(p.x(i).x(), p.x(i).y()) < R - 0.5 * p.radius[i]);
+    REQUIRE(p.x(i).z() > 0.5 * p.radius[i]);
+    if (sim.plate().present) REQUIRE(p.x(i).z() < sim.plate().z_m - 0.5 * p.radius[i]);
+  }
+}
+}  // namespace
+
+TEST_CASE("a coarse squeeze: pressure rises to the target, void fraction falls, all stays put", "[run]") {
+  const Scene s = load_scene(example("tiny-squeeze.yaml"));
+  Simulation sim(s);
+  Recorder rec;
+  sim.run(rec);
+  require_inside_and_finite(sim);
+  REQUIRE(sim.target_reached());
+  REQUIRE(sim.phases_done().size() == 3);
+  CHECK(sim.phases_done()[1].ended_by == "target pressure");
+
+  double void_after_fill = -1, running_max = 0, first_squeeze_void = -1, last_squeeze_void = -1;
+  const double target = s.phases[1].target_pressure_Pa;
+  for (const Sample& x : rec.samples) {
+    REQUIRE(std::isfinite(x.plate_pressure_Pa));
+    REQUIRE(std::isfinite(x.void_fraction));
+    if (x.phase == PhaseType::kFill) void_after_fill = x.void_fraction;
+    if (x.phase != PhaseType::kSqueeze) continue;
+    if (first_squeeze_void < 0) first_squeeze_void = x.void_fraction;
+    last_squeeze_void = x.void_fraction;
+    // Monotone rise, up to the rattle of single contacts (5% of the target).
+    CHECK(x.plate_pressure_Pa >= running_max - 0.05 * target);
+    running_max = std::max(running_max, x.plate_pressure_Pa);
+  }
+  CHECK(void_after_fill > 0.5);  // a loose, cohesive fill (0.6 for the calibrated main job)
+  CHECK(last_squeeze_void < first_squeeze_void - 0.15);
+  const Sample end = sim.sample(PhaseType::kHold);
+  CHECK(end.plate_pressure_Pa == Approx(target).epsilon(0.15));  // the servo holds it
+  CHECK(end.mean_coordination > 4);
+}
+
+TEST_CASE("a switched-off effect has no storage", "[run]") {
+  const Scene with = test::scene_from(test::base_scene("hcss, damping, friction, gravity"));
+  const Scene without = test::scene_from(test::base_scene("hcss, damping, gravity"));
+  const Simulation a(with), b(without);
+  CHECK(a.neighbours().size() > 0);
+  CHECK(a.contact_table().pair[0].friction == 0.5);
+  CHECK(b.contact_table().pair[0].friction == 0);
+  CHECK(b.contact_table().pair[0].range_m == 0);  // no cohesion: no reach beyond contact
+}
+
+TEST_CASE("thread count changes the trajectory only by round-off", "[run]") {
+  const Scene s = load_scene(example("tiny-squeeze.yaml"));
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    Simulation sim(s);
+    for (int k = 0; k < 3000; ++k) sim.step();
+    return sim.particles();
+  };
+  const int saved = omp_get_max_threads();
+  const Particles one = run(1), two = run(2);
+  omp_set_num_threads(saved);
+  REQUIRE(one.size() == two.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    REQUIRE(one.id[i] == two.id[i]);
+    worst = std::max(worst, (one.x(i) - two.x(i)).norm());
+  }
+  CHECK(worst < 1e-12);
+}

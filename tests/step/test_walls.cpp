@@ -1,0 +1,51 @@
+// Walls: a resting sphere carries m g; the cylinder pushes back along the radius; the plate
+// presses down and its load is what the servo and the history read.
+#include <catch2/catch.hpp>
+
+#include "step/simulation.hpp"
+#include "support.hpp"
+
+using namespace gsdem;
+using V = Eigen::Vector3d;
+
+TEST_CASE("a sphere resting on the bottom carries m g", "[walls]") {
+  const Scene s = test::scene_from(test::base_scene("hcss, damping, gravity"));
+  Particles p;
+  test::place(p, s, 1, V(0.003, -0.002, s.classes[1].diameter_m / 2 + 1e-4));
+  Simulation sim(s, p);
+  for (int k = 0; k < 40000; ++k) sim.step();  // ~0.1 s: settled
+  const double mg = sim.particles().mass[0] * s.gravity_m_per_s2;
+  CHECK(sim.loads().bottom_N == Approx(mg).epsilon(1e-6));
+  CHECK(sim.particles().v(0).norm() < 1e-6);
+  // Its overlap is the shell's static deflection m g / k_s.
+  const double k_s = s.classes[1].shell_stiffness_N_per_m;
+  CHECK(s.classes[1].diameter_m / 2 - sim.particles().x(0).z() == Approx(mg / k_s).epsilon(1e-4));
+  CHECK(sim.sample(PhaseType::kFill).bottom_pressure_Pa == Approx(mg / (M_PI * 0.025 * 0.025)).epsilon(1e-6));
+}
+
+TEST_CASE("a sphere pushed against the cylinder is pushed back along the radius", "[walls]") {
+  const Scene s = test::scene_from(test::base_scene("hcss"));
+  const double R = s.classes[2].diameter_m / 2, overlap = 5e-5;
+  const double rho = 0.025 - R + overlap;
+  const V dir = V(3, 4, 0).normalized();
+  Particles p;
+  test::place(p, s, 2, rho * dir + V(0, 0, 0.05));
+  Simulation sim(s, p);
+  const V f(sim.particles().force.data());
+  CHECK(f.normalized().dot(-dir) == Approx(1.0).epsilon(1e-12));
+  CHECK(f.norm() == Approx(s.classes[2].shell_stiffness_N_per_m * overlap).epsilon(1e-9));
+  CHECK(sim.loads().side_N == Approx(f.norm()).epsilon(1e-12));
+}
+
+TEST_CASE("the plate presses down on a sphere under it; its load is the reaction", "[walls]") {
+  const Scene s = test::scene_from(test::base_scene("hcss"));
+  const double R = s.classes[2].diameter_m / 2;
+  Particles p;
+  test::place(p, s, 2, V(0, 0, 0.05));
+  Simulation sim(s, p);
+  sim.plate().present = true;
+  sim.plate().z_m = 0.05 + R - 1e-4;
+  sim.step();
+  CHECK(sim.loads().plate_N == Approx(s.classes[2].shell_stiffness_N_per_m * 1e-4).epsilon(1e-6));
+  CHECK(sim.particles().force[2] == Approx(-sim.loads().plate_N));
+}
