@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numeric>
 #include <sstream>
@@ -98,6 +99,12 @@ int total_count(const std::vector<ElementClass>& classes) {
 }
 
 std::vector<SieveClass> read_sieve_csv(const std::string& path) {
+  // A sieve analysis is a few lines: anything else (a device, a huge file) is refused before reading.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw std::invalid_argument("sieve file '" + path + "': " + (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"));
+  if (std::filesystem::file_size(path, ec) > (1u << 20))
+    throw std::invalid_argument("sieve file '" + path + "': larger than 1 MB, not a sieve analysis");
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("sieve file '" + path + "': cannot open");
   std::string line;

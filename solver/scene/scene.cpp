@@ -29,30 +29,48 @@ class MapReader {
  public:
   MapReader(const YAML::Node& node, std::string path, const std::string& source)
       : node_(node), path_(std::move(path)), source_(source) {
-    if (node_ && !node_.IsNull() && !node_.IsMap()) fail(path_.empty() ? "scene" : path_, "must be a mapping");
+    if (node_ && !node_.IsNull() && !node_.IsMap()) {
+      const std::string what = node_.IsScalar() ? "'" + node_.Scalar() + "'" : "a list";
+      fail(path_.empty() ? "scene" : path_, "must be a mapping of keys to values, got " + what);
+    }
+    // yaml-cpp keeps both entries of a repeated key and returns the first: a second setting would
+    // be silently ignored.
+    std::set<std::string> seen;
+    if (node_ && node_.IsMap())
+      for (const auto& kv : node_)
+        if (!seen.insert(kv.first.Scalar()).second)
+          fail_at(kv.first, key(kv.first.Scalar()), "given twice (first on line " +
+                                                         std::to_string(node_[kv.first.Scalar()].Mark().line + 1) + ")");
   }
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    const YAML::Node n = node_ && node_.IsMap() && node_[leaf(key)] ? node_[leaf(key)] : node_;
+    fail_at(n, key, what);
+  }
+  [[noreturn]] void fail_at(const YAML::Node& n, const std::string& key, const std::string& what) const {
     std::ostringstream m;
     m << "scene '" << source_ << "'";
-    const YAML::Node n = node_ && node_[leaf(key)] ? node_[leaf(key)] : node_;
     if (n && n.Mark().line >= 0) m << " line " << n.Mark().line + 1;
     m << ": " << key << ": " << what;
     throw SceneError(m.str());
   }
 
   std::string key(const std::string& name) const { return path_.empty() ? name : path_ + "." + name; }
-  bool has(const std::string& name) const { return node_ && node_[name]; }
+  bool has(const std::string& name) const { return node_ && node_.IsMap() && node_[name]; }
 
   template <class T>
   T get(const std::string& name, T fallback) {
     used_.insert(name);
     if (!has(name)) return fallback;
+    T v{};
     try {
-      return node_[name].as<T>();
+      v = node_[name].as<T>();
     } catch (const YAML::Exception&) {
       fail(key(name), std::string("expected ") + type_name<T>() + ", got '" + scalar(name) + "'");
     }
+    if constexpr (std::is_same_v<T, double>)
+      if (!std::isfinite(v)) fail(key(name), "must be a finite number, got '" + scalar(name) + "'");
+    return v;
   }
 
   double positive(const std::string& name, double fallback) {
@@ -152,6 +170,15 @@ void resolve_classes(Scene& s, MapReader& sand) {
   if (sand.has("core_stiffness_coeff")) law.core_stiffness_coeff = sand.positive("core_stiffness_coeff", 1);
   if (sand.has("shell_to_core_stiffness")) law.shell_to_core_stiffness = sand.positive("shell_to_core_stiffness", 1);
   s.law = law;
+  const auto check_classes = [&] {
+    for (const ElementClass& c : s.classes)
+      if (!(std::isfinite(c.core_stiffness_N_per_m) && std::isfinite(c.shell_stiffness_N_per_m) &&
+            c.shell_stiffness_N_per_m > 0 && c.diameter_m > 0))
+        sand.fail(sand.key(sand.has("shell_to_core_stiffness") ? "shell_to_core_stiffness" : "core_stiffness_coeff"),
+                  "gives an element of diameter " + MapReader::num(c.diameter_m) + " m a core stiffness of " +
+                      MapReader::num(c.core_stiffness_N_per_m) + " and a shell stiffness of " +
+                      MapReader::num(c.shell_stiffness_N_per_m) + " N/m: not finite and positive");
+  };
   std::optional<std::vector<ElementClass>> paper;
   if (s.sand != "custom") paper = paper_table(s.sand, s.elements);
   if (s.table == "paper" && !paper)
@@ -160,6 +187,11 @@ void resolve_classes(Scene& s, MapReader& sand) {
                                      "silica/1017, M650/961, M950/2998)");
   if (s.table == "auto") s.table = paper ? "paper" : "identified";
   if (s.table == "paper") {
+    for (const char* k : {"core_ratio", "core_stiffness_coeff", "shell_to_core_stiffness"})
+      if (sand.has(k))
+        sand.fail(sand.key(k), "the paper's table for sand " + s.sand + " with " + std::to_string(s.elements) +
+                                   " elements has its own element law; set sand.table: identified to derive the "
+                                   "elements with this one (eq. 4-6)");
     s.classes = *paper;
   } else {
     try {
@@ -168,6 +200,7 @@ void resolve_classes(Scene& s, MapReader& sand) {
       sand.fail(sand.key("elements"), e.what());
     }
   }
+  check_classes();
 }
 
 }  // namespace
@@ -249,6 +282,9 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     s.sand = r.get<std::string>("preset", s.sieve_file.empty() ? "650" : "custom");
     s.elements = r.get<int>("elements", 942);
     if (s.elements < 1) r.fail("sand.elements", "must be at least 1, got " + std::to_string(s.elements));
+    if (s.elements > kMaxElements)
+      r.fail("sand.elements", std::to_string(s.elements) + " elements is more than one machine holds (at most " +
+                                  std::to_string(kMaxElements) + ", about 1 KB of memory each)");
     s.table = r.get<std::string>("table", "auto");
     if (s.table != "auto" && s.table != "paper" && s.table != "identified")
       r.fail("sand.table", "must be auto, paper or identified, got '" + s.table + "'");
@@ -271,6 +307,10 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     m.rolling_friction = r.non_negative("rolling_friction", m.rolling_friction);
     m.cohesion_strength_N_per_m = r.non_negative("cohesion_strength_N_per_m", m.cohesion_strength_N_per_m);
     m.cohesion_rupture_ratio = r.positive("cohesion_rupture_ratio", m.cohesion_rupture_ratio);
+    // A bridge that reaches across many shells would make every element every other's neighbour.
+    if (m.cohesion_rupture_ratio > 10)
+      r.fail("material.cohesion_rupture_ratio", "must be at most 10 (the rupture gap in shell thicknesses), got " +
+                                                    MapReader::num(m.cohesion_rupture_ratio));
     m.drag_coefficient = r.non_negative("drag_coefficient", m.drag_coefficient);
     m.air_density_kg_per_m3 = r.non_negative("air_density_kg_per_m3", m.air_density_kg_per_m3);
     r.check_all_used();
@@ -302,13 +342,13 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
       top.fail("material.cohesion_strength_N_per_m", "must be positive when 'cohesion' is an effect");
   }
   s.gravity_m_per_s2 = top.non_negative("gravity_m_per_s2", s.gravity_m_per_s2);
+  double d_max = 0;
+  for (const auto& c : s.classes) d_max = std::max(d_max, c.diameter_m);
   {
     MapReader r(top.child("flask"), "flask", s.source);
     s.flask.radius_m = r.positive("radius_m", s.flask.radius_m);
     s.flask.height_m = r.positive("height_m", s.flask.height_m);
     r.check_all_used();
-    double d_max = 0;
-    for (const auto& c : s.classes) d_max = std::max(d_max, c.diameter_m);
     if (d_max >= 2 * s.flask.radius_m)
       r.fail("flask.radius_m", "the largest element (" + MapReader::num(d_max) + " m) does not fit in the flask");
   }
@@ -345,6 +385,8 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
           } catch (const YAML::Exception&) {
             e.fail(e.key(key), "must be a list of three numbers");
           }
+          for (int c = 0; c < 3; ++c)
+            if (!std::isfinite(out[c])) e.fail(e.key(key), "must be a list of three finite numbers");
         };
         vec3("position", pe.position_m, true);
         vec3("velocity", pe.velocity_m_per_s, false);
@@ -375,6 +417,10 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
   {
     MapReader r(top.child("neighbours"), "neighbours", s.source);
     s.skin_m = r.positive("skin_m", s.skin_m);
+    // A larger skin lists pairs far apart: the list grows as skin^3 and nothing gets more exact.
+    if (s.skin_m > d_max)
+      r.fail("neighbours.skin_m", "must be at most the largest element's diameter (" + MapReader::num(d_max) +
+                                      " m), got " + MapReader::num(s.skin_m));
     r.check_all_used();
   }
   {
@@ -427,6 +473,7 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
         std::filesystem::path script = n.as<std::string>();
         // A relative script is found beside the scene file.
         if (script.is_relative()) script = std::filesystem::path(source).parent_path() / script;
+        if (!std::filesystem::is_regular_file(script)) r.fail("output.catalyst", "no such Catalyst script: " + script.string());
         s.catalyst_scripts.push_back(script.string());
       }
     }

@@ -14,6 +14,13 @@
 
 namespace gsdem {
 
+// What one run may ask for. Beyond these a scene holds a typo (a time step or output interval
+// many orders too small), not a run: check refuses it with the figure and the bound.
+constexpr int kMaxElements = 100'000'000;
+constexpr double kMaxSteps = 1e9;
+constexpr double kMaxSnapshots = 1e5;
+constexpr double kMaxHistoryRows = 1e8;
+
 struct SceneError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };

@@ -29,6 +29,27 @@ TimeStepInfo resolve_time_step(const Scene& s, const ContactTable& t) {
       << info.critical_s / info.contact_time_s;
     throw SceneError(m.str());
   }
+  const auto num = [](double v) {
+    std::ostringstream m;
+    m << v;
+    return m.str();
+  };
+  if (!(info.dt_s > 0))
+    throw SceneError("scene '" + s.source + "': time_step: dt = " + num(info.dt_s) + " s (contact time " +
+                     num(info.contact_time_s) + " s): must be positive");
+  double max_time_s = 0;
+  for (const Phase& p : s.phases) max_time_s += p.max_time_s;
+  const auto bound = [&](double count, double limit, const std::string& key, const std::string& what) {
+    if (!(count <= limit)) {
+      std::ostringstream m;
+      m << "scene '" << s.source << "': " << key << ": " << max_time_s << " s of phases (their max_time_s) make "
+        << count << " " << what << ", more than the " << limit << " a run may have";
+      throw SceneError(m.str());
+    }
+  };
+  bound(max_time_s / info.dt_s, kMaxSteps, "time_step", "time steps of " + num(info.dt_s) + " s");
+  bound(max_time_s / s.output_every_s, kMaxSnapshots, "output.every_s", "snapshots");
+  bound(max_time_s / s.history_every_s, kMaxHistoryRows, "output.history_every_s", "history rows");
   return info;
 }
 
@@ -64,6 +85,8 @@ Simulation::Simulation(const Scene& scene, Particles particles)
       kernel_(select_force_kernel(scene.effects)),
       integrator_(scene.scheme, Eigen::Vector3d(0, 0, (scene.effects & kGravity) ? -scene.gravity_m_per_s2 : 0.0)) {
   if (scene.effects & kFriction) wall_history_.assign(3 * kWallCount * particles_.size(), 0.0);
+  // A start packing read from a file is checked like the state of a running step.
+  check_state(particles_, scene_.flask, plate_, 0, 0.0);
   sort_in_space();
   neighbours_.build(particles_);
   // Forces at t = 0, which velocity Verlet's first half kick uses.

@@ -77,7 +77,8 @@ struct TimeStepInfo {
 };
 
 // Derives the time step from the scene (absolute, or a fraction of the contact time) and refuses
-// one above the stability limit (SceneError naming time_step).
+// one above the stability limit, and a run of more steps, snapshots or history rows than the bounds
+// of scene.hpp (SceneError naming the key).
 TimeStepInfo resolve_time_step(const Scene& s, const ContactTable& t);
 
 class Simulation {
