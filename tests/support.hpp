@@ -1,5 +1,6 @@
 // Helpers shared by the tests: scenes from YAML text, and hand-placed particles.
 #pragma once
+#include <cstdlib>
 #include <string>
 
 #include "contact/contact_table.hpp"
@@ -7,6 +8,12 @@
 #include "scene/scene.hpp"
 
 namespace gsdem::test {
+
+// A file under examples/ of the source tree (ctest sets GSDEM_SOURCE_DIR).
+inline std::string example(const std::string& name) {
+  const char* src = std::getenv("GSDEM_SOURCE_DIR");
+  return std::string(src ? src : "..") + "/examples/" + name;
+}
 
 // A scene from YAML text (missing keys take their defaults).
 inline Scene scene_from(const std::string& yaml) { return parse_scene(YAML::Load(yaml), "test scene"); }

@@ -6,9 +6,10 @@
 
 namespace gsdem {
 
-const char* HistoryCsv::header() {
-  return "time_s,phase,plate_z_m,plate_pressure_Pa,side_pressure_Pa,bottom_pressure_Pa,void_fraction,"
-         "kinetic_energy_J,contacts,mean_coordination";
+std::string HistoryCsv::header() {
+  std::string h = "time_s,phase";
+  for (const auto& [name, value] : sample_quantities(Sample{})) h += std::string(",") + name;
+  return h;
 }
 
 HistoryCsv::HistoryCsv(const std::string& path) : out_(path), path_(path) {
@@ -18,9 +19,9 @@ HistoryCsv::HistoryCsv(const std::string& path) : out_(path), path_(path) {
 }
 
 void HistoryCsv::write(const Sample& s) {
-  out_ << s.time_s << ',' << phase_name(s.phase) << ',' << s.plate_z_m << ',' << s.plate_pressure_Pa << ','
-       << s.side_pressure_Pa << ',' << s.bottom_pressure_Pa << ',' << s.void_fraction << ','
-       << s.kinetic_energy_J << ',' << s.contacts << ',' << s.mean_coordination << '\n';
+  out_ << s.time_s << ',' << phase_name(s.phase);
+  for (const auto& [name, value] : sample_quantities(s)) out_ << ',' << value;
+  out_ << '\n';
   out_.flush();
   if (!out_) throw std::runtime_error("cannot write " + path_);
 }

@@ -12,7 +12,7 @@ class HistoryCsv {
  public:
   explicit HistoryCsv(const std::string& path);
   void write(const Sample& s);
-  static const char* header();
+  static std::string header();  // time_s, phase, then sample_quantities' names
 
  private:
   std::ofstream out_;

@@ -92,18 +92,13 @@ void add_field(vtkFieldData* fd, const char* name, double value) {
   fd->AddArray(a);
 }
 
-// The sample's one-value field arrays: both channels carry these (and the phase), the walls also
-// the side and bottom pressures. One list each, for the writers and for update_walls_polydata.
+// The sample's one-value field arrays, from the list history.csv's columns come from (and the
+// phase): both channels carry them, for the writers and for the update_*_polydata of Catalyst.
 using Fields = std::vector<std::pair<const char*, double>>;
 Fields sample_fields(const Sample& s) {
-  return {{"TimeValue", s.time_s},
-          {"step", static_cast<double>(s.step)},
-          {"plate_z_m", s.plate_z_m},
-          {"plate_pressure_Pa", s.plate_pressure_Pa},
-          {"void_fraction", s.void_fraction}};
-}
-Fields wall_pressure_fields(const Sample& s) {
-  return {{"side_pressure_Pa", s.side_pressure_Pa}, {"bottom_pressure_Pa", s.bottom_pressure_Pa}};
+  Fields f{{"TimeValue", s.time_s}, {"step", static_cast<double>(s.step)}};
+  for (const auto& q : sample_quantities(s)) f.push_back(q);
+  return f;
 }
 
 void add_sample_fields(vtkPolyData* pd, const Sample& s) {
@@ -157,13 +152,12 @@ bool set_field(vtkFieldData* fd, const char* name, double value) {
   return true;
 }
 
-// Sets the one-value field arrays made by add_sample_fields (and `more`); false if one is not there.
-bool update_sample_fields(vtkFieldData* fd, const Sample& s, const Fields& more = {}) {
+// Sets the one-value field arrays made by add_sample_fields; false if one is not there.
+bool update_sample_fields(vtkFieldData* fd, const Sample& s) {
   auto* phase = vtkStringArray::SafeDownCast(fd->GetAbstractArray("phase"));
   if (!phase || phase->GetNumberOfValues() != 1) return false;
-  for (const Fields& fields : {sample_fields(s), more})
-    for (const auto& [name, value] : fields)
-      if (!set_field(fd, name, value)) return false;
+  for (const auto& [name, value] : sample_fields(s))
+    if (!set_field(fd, name, value)) return false;
   phase->SetValue(0, phase_name(s.phase));
   phase->Modified();
   return true;
@@ -192,7 +186,7 @@ bool update_walls_polydata(vtkPolyData* pd, const Simulation& sim, const Sample&
   const bool plate = sim.plate().present;
   vtkPoints* points = pd->GetPoints();
   if (!points || points->GetNumberOfPoints() != (plate ? 3 : 2) * kWallSegments) return false;
-  if (!update_sample_fields(pd->GetFieldData(), s, wall_pressure_fields(s))) return false;
+  if (!update_sample_fields(pd->GetFieldData(), s)) return false;
   if (plate) {
     for (int k = 0; k < kWallSegments; ++k) {
       double x[3];
@@ -239,7 +233,6 @@ vtkSmartPointer<vtkPolyData> walls_polydata(const Simulation& sim, const Sample&
   pd->SetPolys(polys);
   pd->GetCellData()->AddArray(wall);
   add_sample_fields(pd, s);
-  for (const auto& [name, value] : wall_pressure_fields(s)) add_field(pd->GetFieldData(), name, value);
   return pd;
 }
 

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -73,6 +74,7 @@ RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool q
 void RunDirectory::on_sample(const Simulation& sim, const Sample& s) {
   history_.write(s);
   last_ = s;
+  print_new_warnings(sim);
   progress_.update(sim, s);
 }
 
@@ -130,14 +132,9 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
                       {"particle_steps_per_s", p.wall_s > 0 ? sim.particles().size() * static_cast<double>(p.steps) / p.wall_s : 0.0}});
   j["phases"] = phases;
   j["target_pressure_reached"] = sim.target_reached();
-  j["final"] = {{"time_s", last_.time_s},
-                {"phase", phase_name(last_.phase)},
-                {"plate_z_m", last_.plate_z_m},
-                {"plate_pressure_Pa", last_.plate_pressure_Pa},
-                {"side_pressure_Pa", last_.side_pressure_Pa},
-                {"bottom_pressure_Pa", last_.bottom_pressure_Pa},
-                {"void_fraction", last_.void_fraction},
-                {"mean_coordination", last_.mean_coordination}};
+  j["final"] = {{"time_s", last_.time_s}, {"phase", phase_name(last_.phase)}};
+  for (const auto& [name, value] : sample_quantities(last_)) j["final"][name] = value;
+  if (!sim.warnings().empty()) j["warnings"] = sim.warnings();
   if (void_after_fill_ >= 0) j["void_fraction_after_fill"] = void_after_fill_;
   nlohmann::json outputs = {{"history", "history.csv"}, {"scene", "scene.yaml"}};
   if (particles_) outputs["particles"] = "particles.pvd";
@@ -146,8 +143,14 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
   return j;
 }
 
+void RunDirectory::print_new_warnings(const Simulation& sim) {
+  for (; warnings_printed_ < sim.warnings().size(); ++warnings_printed_)
+    std::fprintf(stderr, "\ngsdem: warning: %s\n", sim.warnings()[warnings_printed_].c_str());
+}
+
 void RunDirectory::finish(const Simulation& sim, const std::string& error) {
   progress_.finish(sim);
+  print_new_warnings(sim);
   if (!error.empty()) {
     // A last snapshot of the state the run stopped in, so that it opens in ParaView beside the
     // message; when that cannot be written either (a full disk), the message is what counts.

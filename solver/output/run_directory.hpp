@@ -31,12 +31,14 @@ class RunDirectory : public RunObserver {
   nlohmann::json summary(const Simulation& sim, const std::string& status) const;
   // A snapshot of sample s, unless one of that time is on disk already.
   void snapshot_unless_written(const Simulation& sim, const Sample& s);
+  void print_new_warnings(const Simulation& sim);  // on stderr, even when quiet: they are rare
   std::string dir_;
   HistoryCsv history_;
   std::unique_ptr<PvdSeries> particles_, walls_;
   Progress progress_;
   Sample last_{};
   double void_after_fill_ = -1;
+  std::size_t warnings_printed_ = 0;
 };
 
 }  // namespace gsdem

@@ -415,6 +415,17 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     r.check_all_used();
   }
   {
+    MapReader r(top.child("guards"), "guards", s.source);
+    GuardLimits& g = s.guards;
+    g.max_shell_per_step = r.positive("max_shell_per_step", g.max_shell_per_step);
+    g.max_core_interpenetration = r.positive("max_core_interpenetration", g.max_core_interpenetration);
+    const std::string policy = r.get<std::string>("on_core_interpenetration", "stop");
+    if (policy != "stop" && policy != "warn")
+      r.fail("guards.on_core_interpenetration", "must be stop or warn, got '" + policy + "'");
+    g.stop_on_core_interpenetration = policy == "stop";
+    r.check_all_used();
+  }
+  {
     MapReader r(top.child("neighbours"), "neighbours", s.source);
     s.skin_m = r.positive("skin_m", s.skin_m);
     // A larger skin lists pairs far apart: the list grows as skin^3 and nothing gets more exact.
@@ -489,9 +500,11 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
   if (!s.sieve_file.empty()) y["sand"]["sieve_file"] = s.sieve_file;
   y["sand"]["elements"] = s.elements;
   y["sand"]["table"] = s.table;
-  y["sand"]["core_ratio"] = s.law.core_ratio;
-  y["sand"]["core_stiffness_coeff"] = s.law.core_stiffness_coeff;
-  y["sand"]["shell_to_core_stiffness"] = s.law.shell_to_core_stiffness;
+  if (s.table == "identified") {  // a paper table has its own element law
+    y["sand"]["core_ratio"] = s.law.core_ratio;
+    y["sand"]["core_stiffness_coeff"] = s.law.core_stiffness_coeff;
+    y["sand"]["shell_to_core_stiffness"] = s.law.shell_to_core_stiffness;
+  }
   const Material& m = s.material;
   y["material"]["density_kg_per_m3"] = m.density_kg_per_m3;
   y["material"]["restitution"] = m.restitution;
@@ -522,6 +535,9 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
   if (s.dt_s) y["time_step"]["dt_s"] = *s.dt_s;
   else y["time_step"]["fraction_of_contact_time"] = s.dt_fraction;
   y["neighbours"]["skin_m"] = s.skin_m;
+  y["guards"]["max_shell_per_step"] = s.guards.max_shell_per_step;
+  y["guards"]["max_core_interpenetration"] = s.guards.max_core_interpenetration;
+  y["guards"]["on_core_interpenetration"] = s.guards.stop_on_core_interpenetration ? "stop" : "warn";
   for (const auto& p : s.phases) {
     YAML::Node n;
     n["type"] = phase_name(p.type);

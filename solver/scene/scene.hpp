@@ -52,6 +52,17 @@ struct PlacedElement {
   double velocity_m_per_s[3] = {0, 0, 0};
 };
 
+// When the run-time guards stop a run (step/guards.hpp); the scene's `guards` section.
+struct GuardLimits {
+  // An element may move at most this fraction of the thinnest shell in one step: faster, and the
+  // time step no longer resolves its contacts.
+  double max_shell_per_step = 0.5;
+  // Cores may overlap by at most this fraction of the smaller core radius. The paper's cores are
+  // stiff, not rigid: at 0.98 MPa #650 reaches 0.15 and silica 0.27 (docs/physics.md, Guards).
+  double max_core_interpenetration = 0.5;
+  bool stop_on_core_interpenetration = true;  // false: warn once (stderr, run.json) and run on
+};
+
 struct Scene {
   std::string source;  // the file it came from
   std::string name;
@@ -79,6 +90,7 @@ struct Scene {
   std::optional<double> dt_s;          // absolute, or
   double dt_fraction = 0.05;           // of the shortest contact time (t_c / 20)
   double skin_m = 0.5e-3;
+  GuardLimits guards;
   std::vector<Phase> phases;
   // output
   std::string output_dir = "out";

@@ -225,20 +225,28 @@ void gather_spills(Particles& p, std::vector<ThreadShare>& shares, int t) {
   }
 }
 
-long count_contacts(const Particles& p, const NeighbourList& list, std::vector<int>& coordination) {
+ContactStats contact_stats(const Particles& p, const NeighbourList& list, std::vector<int>& coordination) {
   const int n = static_cast<int>(p.size());
   coordination.assign(n, 0);
-  long pairs = 0;
+  ContactStats s;
   for (int i = 0; i < n; ++i)
     for (int k = list.begin(i); k < list.end(i); ++k) {
       const int j = list.partner(k);
-      if (touching(p, i, j)) {
-        ++coordination[i];
-        ++coordination[j];
-        ++pairs;
+      if (!touching(p, i, j)) continue;
+      ++coordination[i];
+      ++coordination[j];
+      ++s.contacts;
+      const double d = (p.x(i) - p.x(j)).norm();
+      const double shells = (p.radius[i] - p.core_radius[i]) + (p.radius[j] - p.core_radius[j]);
+      if (shells > 0) s.max_overlap_over_shell = std::max(s.max_overlap_over_shell, (p.radius[i] + p.radius[j] - d) / shells);
+      const double core = (p.core_radius[i] + p.core_radius[j] - d) / std::min(p.core_radius[i], p.core_radius[j]);
+      if (core > s.max_core_interpenetration) {
+        s.max_core_interpenetration = core;
+        s.core_i = i;
+        s.core_j = j;
       }
     }
-  return pairs;
+  return s;
 }
 
 }  // namespace gsdem

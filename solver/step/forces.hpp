@@ -56,8 +56,16 @@ void gather_spills(Particles& p, std::vector<ThreadShare>& shares, int t);
 // Only the bits of kContactEffects | kDrag matter; the others are ignored.
 ForceKernel select_force_kernel(unsigned effects);
 
-// Contacts with overlap > 0 per particle, particle-particle only (the output contract's
-// `coordination`); returns the number of such pairs.
-long count_contacts(const Particles& p, const NeighbourList& list, std::vector<int>& coordination);
+// What the particle-particle contacts look like now (history.csv, the guards).
+struct ContactStats {
+  long contacts = 0;                      // pairs with overlap > 0
+  double max_overlap_over_shell = 0;      // max delta / (t_i + t_j): 1 where both shells are flat
+  double max_core_interpenetration = 0;   // max (r_c,i + r_c,j - d) / min(r_c,i, r_c,j), 0 if none
+  int core_i = -1, core_j = -1;           // the pair of that maximum (storage indices)
+};
+
+// Walks the neighbour list once: the contacts with overlap > 0 per particle (the output contract's
+// `coordination`) and the deepest overlaps.
+ContactStats contact_stats(const Particles& p, const NeighbourList& list, std::vector<int>& coordination);
 
 }  // namespace gsdem

@@ -86,7 +86,8 @@ Simulation::Simulation(const Scene& scene, Particles particles)
       integrator_(scene.scheme, Eigen::Vector3d(0, 0, (scene.effects & kGravity) ? -scene.gravity_m_per_s2 : 0.0)) {
   if (scene.effects & kFriction) wall_history_.assign(3 * kWallCount * particles_.size(), 0.0);
   // A start packing read from a file is checked like the state of a running step.
-  check_state(particles_, scene_.flask, plate_, 0, 0.0);
+  max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);
+  check_state(particles_, scene_.flask, plate_, 0, 0.0, dt_.dt_s, max_travel_m_);
   sort_in_space();
   neighbours_.build(particles_);
   // Forces at t = 0, which velocity Verlet's first half kick uses.
@@ -95,7 +96,7 @@ Simulation::Simulation(const Scene& scene, Particles particles)
 
 void Simulation::step() {
   if (moved_beyond_skin_) {
-    check_state(particles_, scene_.flask, plate_, steps_, time_s_);
+    check_state(particles_, scene_.flask, plate_, steps_, time_s_, dt_.dt_s, max_travel_m_);
     sort_in_space();
     neighbours_.build(particles_);
   }
@@ -172,8 +173,22 @@ void Simulation::sort_in_space() {
 }
 
 const std::vector<int>& Simulation::coordination() const {
-  count_contacts(particles_, neighbours_, coordination_);
+  contact_stats(particles_, neighbours_, coordination_);
   return coordination_;
+}
+
+std::vector<std::pair<const char*, double>> sample_quantities(const Sample& s) {
+  return {{"plate_z_m", s.plate_z_m},
+          {"plate_pressure_Pa", s.plate_pressure_Pa},
+          {"side_pressure_Pa", s.side_pressure_Pa},
+          {"bottom_pressure_Pa", s.bottom_pressure_Pa},
+          {"void_fraction", s.void_fraction},
+          {"kinetic_energy_J", s.kinetic_energy_J},
+          {"contacts", static_cast<double>(s.contacts)},
+          {"mean_coordination", s.mean_coordination},
+          {"max_overlap_over_shell", s.max_overlap_over_shell},
+          {"max_core_interpenetration", s.max_core_interpenetration},
+          {"max_speed_m_per_s", s.max_speed_m_per_s}};
 }
 
 Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
@@ -189,11 +204,29 @@ Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
   s.bottom_pressure_Pa = loads_.bottom_N / area;
   s.void_fraction = void_fraction(particles_, scene_.flask, height);
   s.kinetic_energy_J = kinetic_energy_J(particles_);
+  double speed2 = 0;
+  for (std::size_t k = 0; k < particles_.vel.size(); k += 3)
+    speed2 = std::max(speed2, particles_.vel[k] * particles_.vel[k] + particles_.vel[k + 1] * particles_.vel[k + 1] +
+                                  particles_.vel[k + 2] * particles_.vel[k + 2]);
+  s.max_speed_m_per_s = std::sqrt(speed2);
   if (with_contacts) {
-    s.contacts = count_contacts(particles_, neighbours_, coordination_);
+    contact_stats_ = contact_stats(particles_, neighbours_, coordination_);
+    s.contacts = contact_stats_.contacts;
     s.mean_coordination = particles_.size() ? 2.0 * s.contacts / particles_.size() : 0.0;
+    s.max_overlap_over_shell = contact_stats_.max_overlap_over_shell;
+    s.max_core_interpenetration = contact_stats_.max_core_interpenetration;
   }
   return s;
+}
+
+void Simulation::check_contacts(const Sample& s) {
+  const GuardLimits& g = scene_.guards;
+  if (!(s.max_core_interpenetration > g.max_core_interpenetration)) return;
+  const std::string m = core_interpenetration_message(particles_, contact_stats_.core_i, contact_stats_.core_j,
+                                                      s.max_core_interpenetration, g.max_core_interpenetration, s.step, s.time_s);
+  if (g.stop_on_core_interpenetration) throw StateError(m);
+  // Warned once: the first time says where it started; the history's column shows the rest.
+  if (warnings_.empty()) warnings_.push_back(m);
 }
 
 double Simulation::plate_pressure_Pa() const {
@@ -249,6 +282,7 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sampl
     if (time_s_ >= next_sample - eps) {
       const Sample s = sample(ph.type);
       obs.on_sample(*this, s);
+      check_contacts(s);
       next_sample += scene_.history_every_s;
       peak_energy_per_element = std::max(peak_energy_per_element, s.kinetic_energy_J / n);
       settled = ph.type == PhaseType::kFill && time_s_ - t0 >= ph.min_time_s &&

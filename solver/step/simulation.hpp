@@ -26,7 +26,14 @@ struct Sample {
   double kinetic_energy_J = 0;
   long contacts = 0;
   double mean_coordination = 0;
+  double max_overlap_over_shell = 0;     // deepest pair overlap over its two shells (1: cores touch)
+  double max_core_interpenetration = 0;  // deepest core overlap over the smaller core radius
+  double max_speed_m_per_s = 0;
 };
+
+// The sample's quantities by name, in history.csv's order (after time_s and phase): the one list
+// history.csv's columns, run.json's final block and the VTP field data are made from.
+std::vector<std::pair<const char*, double>> sample_quantities(const Sample& s);
 
 class Simulation;
 
@@ -108,15 +115,18 @@ class Simulation {
   const std::vector<int>& coordination() const;
 
   // The sample of the current state. Counting the contacts is the one part that walks the
-  // neighbour list; with_contacts = false leaves contacts and mean_coordination at 0 (Catalyst's
-  // field data does not carry them).
+  // neighbour list; with_contacts = false leaves the contact quantities at 0 (Catalyst's field data
+  // does not carry them).
   Sample sample(PhaseType phase, bool with_contacts = true) const;
+  // What the guards noticed and let the run go on with (guards.on_core_interpenetration: warn).
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   void advance(bool integrate);  // one step's forces (and integration), in one parallel region
   double plate_pressure_Pa() const;  // the instantaneous plate pressure, 0 without the plate
   void sort_in_space();  // re-order the particles by cell, before each neighbour list build
   void run_phase(const Phase& ph, RunObserver& obs, double& next_sample, double& next_snapshot);
+  void check_contacts(const Sample& s);  // the core interpenetration guard, at each history sample
 
   Scene scene_;
   Particles particles_;
@@ -131,6 +141,7 @@ class Simulation {
   std::vector<ThreadShare> shares_;
   int shares_build_ = -1;  // the neighbour list build the shares were split for
   bool moved_beyond_skin_ = false;
+  double max_travel_m_ = 0;  // per step, before the speed guard stops the run (guards.hpp)
   double time_s_ = 0;
   long steps_ = 0;
   bool target_reached_ = false;
@@ -139,6 +150,8 @@ class Simulation {
   double plate_pressure_filtered_Pa_ = 0;
   std::vector<PhaseSummary> phases_done_;
   mutable std::vector<int> coordination_;
+  mutable ContactStats contact_stats_;  // of the last sample with contacts
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace gsdem

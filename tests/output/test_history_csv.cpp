@@ -15,11 +15,16 @@ TEST_CASE("one row per sample under the contract's header, flushed at once", "[h
   s.phase = PhaseType::kSqueeze;
   s.plate_pressure_Pa = 9.8e5;
   s.contacts = 12;
+  s.max_core_interpenetration = 0.05;
+  s.max_speed_m_per_s = 1.5;
   h.write(s);
   std::ifstream in(path);  // readable while the writer is still open
   std::string header, row;
   std::getline(in, header);
   std::getline(in, row);
-  CHECK(header == HistoryCsv::header());
-  CHECK(row == "0.25,squeeze,0,980000,0,0,0,0,12,0");
+  // The output contract's columns, in its order, then the guards' quantities.
+  CHECK(header ==
+        "time_s,phase,plate_z_m,plate_pressure_Pa,side_pressure_Pa,bottom_pressure_Pa,void_fraction,"
+        "kinetic_energy_J,contacts,mean_coordination,max_overlap_over_shell,max_core_interpenetration,max_speed_m_per_s");
+  CHECK(row == "0.25,squeeze,0,980000,0,0,0,0,12,0,0,0.05,1.5");
 }

@@ -107,6 +107,6 @@ TEST_CASE("a sieve CSV is read by column name; errors name the line", "[psd]") {
     f << "opening,mass\n0.3,2.9\n";
   }
   CHECK_THROWS_WITH(read_sieve_csv(path), Catch::Contains("sieve_mm and mass_percent"));
-  CHECK_THROWS_WITH(read_sieve_csv("does_not_exist.csv"), Catch::Contains("cannot open"));
+  CHECK_THROWS_WITH(read_sieve_csv("does_not_exist.csv"), Catch::Contains("no such file"));
   std::remove(path.c_str());
 }

@@ -12,7 +12,7 @@ TEST_CASE("each set of effects gets its own compiled kernel; others are ignored"
   CHECK(select_force_kernel(kHcss) == select_force_kernel(kHcss | kGravity));  // gravity is not a contact effect
 }
 
-TEST_CASE("coordination counts touching pairs only", "[forces]") {
+TEST_CASE("contact_stats counts touching pairs only and measures the deepest overlaps", "[forces]") {
   const Scene s = test::scene_from(test::base_scene("hcss"));
   Particles p;
   const double R = s.classes[2].diameter_m / 2;
@@ -22,8 +22,14 @@ TEST_CASE("coordination counts touching pairs only", "[forces]") {
   NeighbourList l(0.5e-3, 0, 0);
   l.build(p);
   std::vector<int> c;
-  CHECK(count_contacts(p, l, c) == 1);
+  const ContactStats st = contact_stats(p, l, c);
+  CHECK(st.contacts == 1);
   CHECK(c == std::vector<int>{1, 1, 0});
+  // The touching pair overlaps by 1e-5 m of its two shells (R - r_c = 0.285 mm each: the geometry,
+  // not the table's rounded shell column); the cores do not touch.
+  const double shell = (s.classes[2].diameter_m - s.classes[2].core_diameter_m) / 2;
+  CHECK(st.max_overlap_over_shell == Approx(1e-5 / (2 * shell)).epsilon(1e-6));
+  CHECK(st.max_core_interpenetration == 0);
   CHECK(l.size() == 2);  // pairs 0-1 and 0-2; 1 and 2 are too far apart
 }
 
@@ -63,4 +69,25 @@ TEST_CASE("threads get contiguous shares of equal work, counted in list entries 
   }
   split_by_cost(p, l, 2, shares);
   CHECK(shares[0].end > 200);  // the loose bottom half is cheaper than the packed top half
+}
+
+TEST_CASE("contact_stats finds the pair whose cores overlap most", "[forces]") {
+  const Scene s = test::scene_from(test::base_scene("hcss"));
+  Particles p;
+  const ElementClass& big = s.classes[0];
+  const ElementClass& small = s.classes[3];
+  // Cores overlapping by 0.1 of the small core's radius: d = r_c,big + r_c,small - 0.1 r_c,small.
+  const double rc_b = big.core_diameter_m / 2, rc_s = small.core_diameter_m / 2;
+  test::place(p, s, 0, Eigen::Vector3d(0, 0, 0.05));
+  test::place(p, s, 3, Eigen::Vector3d(rc_b + 0.9 * rc_s, 0, 0.05));
+  test::place(p, s, 3, Eigen::Vector3d(0, -(big.diameter_m / 2 + small.diameter_m / 2 - 1e-5), 0.05));
+  NeighbourList l(0.5e-3, 0, 0);
+  l.build(p);
+  std::vector<int> c;
+  const ContactStats st = contact_stats(p, l, c);
+  CHECK(st.contacts == 2);
+  CHECK(st.max_core_interpenetration == Approx(0.1).epsilon(1e-9));
+  CHECK(((st.core_i == 0 && st.core_j == 1) || (st.core_i == 1 && st.core_j == 0)));
+  const double shells = (big.diameter_m - big.core_diameter_m) / 2 + (small.diameter_m - small.core_diameter_m) / 2;
+  CHECK(st.max_overlap_over_shell == Approx((shells + 0.1 * rc_s) / shells).epsilon(1e-9));
 }

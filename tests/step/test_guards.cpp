@@ -2,6 +2,7 @@
 // NaNs or escaped elements run on.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -23,8 +24,8 @@ Particles two_elements(const Scene& s, const V& a, const V& b) {
 
 // Steps until the guards stop the run (or 1000 steps pass); returns the message, or "".
 std::string run_until_stopped(const Scene& s, Particles p) {
-  Simulation sim(s, std::move(p));
   try {
+    Simulation sim(s, std::move(p));
     for (int k = 0; k < 1000; ++k) sim.step();
   } catch (const StateError& e) {
     return e.what();
@@ -38,24 +39,54 @@ TEST_CASE("check_state names the element and what is wrong with it", "[guards]")
   const Flask f = s.flask;
   Plate plate;
   Particles p = two_elements(s, V(0, 0, 0.01), V(0.01, 0, 0.01));
-  CHECK_NOTHROW(check_state(p, f, plate, 0, 0));
+  const double dt = 1e-6, travel = 1e-4;  // 100 m/s at most
+  CHECK_NOTHROW(check_state(p, f, plate, 0, 0, dt, travel));
   p.pos[3 * 1 + 2] = std::numeric_limits<double>::quiet_NaN();
-  CHECK_THROWS_WITH(check_state(p, f, plate, 42, 1e-3), Contains("step 42") && Contains("element 1") && Contains("position is not finite"));
+  CHECK_THROWS_WITH(check_state(p, f, plate, 42, 1e-3, dt, travel), Contains("step 42") && Contains("element 1") && Contains("position is not finite"));
   p.pos[3 * 1 + 2] = 0.01;
   p.vel[0] = std::numeric_limits<double>::infinity();
-  CHECK_THROWS_WITH(check_state(p, f, plate, 0, 0), Contains("element 0") && Contains("velocity is not finite"));
+  CHECK_THROWS_WITH(check_state(p, f, plate, 0, 0, dt, travel), Contains("element 0") && Contains("velocity is not finite"));
   p.vel[0] = 0;
   p.pos[2] = -0.01;
-  CHECK_THROWS_WITH(check_state(p, f, plate, 0, 0), Contains("below the bottom"));
+  CHECK_THROWS_WITH(check_state(p, f, plate, 0, 0, dt, travel), Contains("below the bottom"));
   p.pos[2] = 0.01;
   p.pos[3] = f.radius_m + 0.01;
-  CHECK_THROWS_WITH(check_state(p, f, plate, 0, 0), Contains("side wall"));
+  CHECK_THROWS_WITH(check_state(p, f, plate, 0, 0, dt, travel), Contains("side wall"));
   p.pos[3] = 0.01;
   plate.present = true;
   plate.z_m = 0.005;
-  CHECK_THROWS_WITH(check_state(p, f, plate, 0, 0), Contains("above the squeeze plate"));
+  CHECK_THROWS_WITH(check_state(p, f, plate, 0, 0, dt, travel), Contains("above the squeeze plate"));
   plate.z_m = 0.02;
-  CHECK_NOTHROW(check_state(p, f, plate, 0, 0));
+  CHECK_NOTHROW(check_state(p, f, plate, 0, 0, dt, travel));
+  p.vel[4] = 99;
+  CHECK_NOTHROW(check_state(p, f, plate, 0, 0, dt, travel));
+  p.vel[4] = -101;
+  CHECK_THROWS_WITH(check_state(p, f, plate, 0, 0, dt, travel),
+                    Contains("element 1") && Contains("moves 0.000101 m per step") && Contains("cannot resolve"));
+}
+
+TEST_CASE("the speed limit is the stated fraction of the thinnest shell per step", "[guards]") {
+  const Scene s = test::scene_from(test::base_scene("hcss"));
+  Particles p;
+  test::place(p, s, 0, V(0, 0, 0.01));
+  test::place(p, s, 3, V(0.01, 0, 0.01));
+  const double thinnest = s.classes[3].shell_m;
+  CHECK(max_travel_per_step_m(p, s.guards) == Approx(0.5 * thinnest).epsilon(1e-12));
+  GuardLimits strict;
+  strict.max_shell_per_step = 0.1;
+  CHECK(max_travel_per_step_m(p, strict) == Approx(0.1 * thinnest).epsilon(1e-12));
+}
+
+TEST_CASE("an element shot faster than the time step resolves stops the run by name", "[guards][hard]") {
+  // #650's thinnest shell is 0.2 mm: the limit is 0.1 mm per step (58 m/s at this scene's dt).
+  const Scene s = test::scene_from(test::base_scene("hcss, damping"));
+  Particles slow = two_elements(s, V(0, 0, 0.01), V(0.01, 0, 0.01)), fast = slow;
+  const Simulation probe(s, slow);
+  const double v_limit = max_travel_per_step_m(probe.particles(), s.guards) / probe.time_step().dt_s;
+  slow.vel[3] = -0.9 * v_limit;
+  fast.vel[3] = -1.1 * v_limit;
+  CHECK(run_until_stopped(s, slow).empty());
+  CHECK_THAT(run_until_stopped(s, fast), Contains("element 1") && Contains("cannot resolve"));
 }
 
 TEST_CASE("coincident centres stop the run with a message, never a NaN state run on", "[guards][hard]") {
@@ -73,4 +104,43 @@ TEST_CASE("gravity of 1e20 m/s^2 throws the elements through the bottom: stopped
 TEST_CASE("a sound run is not stopped", "[guards]") {
   const Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, gravity"));
   CHECK(run_until_stopped(s, two_elements(s, V(0, 0, 0.003), V(0.006, 0, 0.003))).empty());
+}
+
+TEST_CASE("cores pressed through each other stop the run, or warn once and run on, as the scene says", "[guards][hard]") {
+  // tiny-squeeze's cores overlap by 0.05 of the smaller core radius at about 0.3 MPa (0.15 at the
+  // 0.98 MPa it reaches): a limit of 0.05 must stop it there.
+  struct Rows : RunObserver {
+    double deepest = 0, last_pressure_Pa = 0;
+    void on_sample(const Simulation&, const Sample& s) override {
+      deepest = std::max(deepest, s.max_core_interpenetration);
+      last_pressure_Pa = s.plate_pressure_Pa;
+    }
+  };
+  const std::string tight = "guards.max_core_interpenetration=0.05";
+  {
+    Simulation sim(load_scene(test::example("tiny-squeeze.yaml"), {tight}));
+    Rows rows;
+    CHECK_THROWS_WITH(sim.run(rows), Contains("cores pass through each other") && Contains("0.05"));
+    CHECK(rows.deepest > 0.05);
+    CHECK(rows.deepest < 0.06);  // stopped at the first sample past the limit
+    CHECK(rows.last_pressure_Pa < 0.98e6);
+  }
+  {
+    Simulation sim(load_scene(test::example("tiny-squeeze.yaml"), {tight, "guards.on_core_interpenetration=warn"}));
+    Rows rows;
+    sim.run(rows);
+    CHECK(sim.target_reached());
+    REQUIRE(sim.warnings().size() == 1);
+    CHECK_THAT(sim.warnings()[0], Contains("cores pass through each other"));
+    CHECK(rows.deepest > 0.1);
+  }
+  {
+    // The default limit holds tiny-squeeze to 0.98 MPa.
+    Simulation sim(load_scene(test::example("tiny-squeeze.yaml")));
+    Rows rows;
+    sim.run(rows);
+    CHECK(sim.target_reached());
+    CHECK(sim.warnings().empty());
+    CHECK(rows.deepest < sim.scene().guards.max_core_interpenetration);
+  }
 }

@@ -11,11 +11,6 @@
 using namespace gsdem;
 
 namespace {
-std::string example(const std::string& name) {
-  const char* src = std::getenv("GSDEM_SOURCE_DIR");
-  return std::string(src ? src : "..") + "/examples/" + name;
-}
-
 struct Recorder : RunObserver {
   std::vector<Sample> samples;
   void on_sample(const Simulation&, const Sample& s) override { samples.push_back(s); }
@@ -38,7 +33,7 @@ void require_inside_and_finite(const Simulation& sim) {
 }  // namespace
 
 TEST_CASE("a coarse squeeze: pressure rises to the target, void fraction falls, all stays put", "[run]") {
-  const Scene s = load_scene(example("tiny-squeeze.yaml"));
+  const Scene s = load_scene(test::example("tiny-squeeze.yaml"));
   Simulation sim(s);
   Recorder rec;
   sim.run(rec);
@@ -78,7 +73,7 @@ TEST_CASE("a switched-off effect has no storage", "[run]") {
 }
 
 TEST_CASE("thread count changes the trajectory only by round-off", "[run]") {
-  const Scene s = load_scene(example("tiny-squeeze.yaml"));
+  const Scene s = load_scene(test::example("tiny-squeeze.yaml"));
   auto run = [&](int threads) {
     omp_set_num_threads(threads);
     Simulation sim(s);
