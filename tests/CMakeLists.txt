@@ -47,3 +47,13 @@ set_tests_properties(cli.check_main_job PROPERTIES PASS_REGULAR_EXPRESSION "cont
 if(TARGET gsdem_catalyst AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/catalyst/CMakeLists.txt)
   add_subdirectory(catalyst)
 endif()
+
+# Mutated scenes (a seeded generator, tests/fuzz/fuzz_scenes.py): `check` refuses each with a
+# message naming the key or line, or a short run of it ends finished or failed, never a crash, a
+# hang or a NaN. A few minutes; alone: `ctest --test-dir build -L fuzz`.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME fuzz.scenes COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_scenes.py
+           $<TARGET_FILE:gsdem> --count 500 --seed 1 --keep ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
+  set_tests_properties(fuzz.scenes PROPERTIES LABELS fuzz TIMEOUT 1800)
+endif()

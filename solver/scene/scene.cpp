@@ -92,7 +92,7 @@ class MapReader {
   void check_all_used() const {
     if (!node_) return;
     for (const auto& kv : node_) {
-      const std::string k = kv.first.as<std::string>();
+      const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "(a key that is not a name)";
       if (!used_.count(k)) {
         std::string known;
         for (const auto& u : used_) known += (known.empty() ? "" : ", ") + u;
@@ -326,7 +326,10 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     const YAML::Node e = top.child("effects");
     if (!e || e.IsNull()) top.fail("effects", "required: list the effects to simulate, e.g. [hcss, damping, friction, cohesion, gravity]");
     if (!e.IsSequence()) top.fail("effects", "must be a list of names");
-    for (const auto& n : e) s.effect_list.push_back(n.as<std::string>());
+    for (const auto& n : e) {
+      if (!n.IsScalar()) top.fail("effects", "must be a list of names");
+      s.effect_list.push_back(n.Scalar());
+    }
     try {
       s.effects = parse_effects(s.effect_list);
     } catch (const std::invalid_argument& ex) {
@@ -355,6 +358,9 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
   {
     MapReader r(top.child("insertion"), "insertion", s.source);
     s.insertion_height_m = r.positive("height_m", s.flask.height_m);
+    if (s.insertion_height_m > s.flask.height_m)
+      r.fail("insertion.height_m", "must be at most the flask's height (" + MapReader::num(s.flask.height_m) +
+                                       " m): the elements are inserted inside the flask");
     s.start_from = r.get<std::string>("from", "");
     if (!s.start_from.empty()) {
       // Like a sieve file, a relative path is found beside the scene file.
@@ -392,7 +398,8 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
         vec3("velocity", pe.velocity_m_per_s, false);
         e.check_all_used();
         const double r_e = s.classes[pe.element_class].diameter_m / 2;
-        if (std::hypot(pe.position_m[0], pe.position_m[1]) > s.flask.radius_m - r_e || pe.position_m[2] < r_e)
+        if (std::hypot(pe.position_m[0], pe.position_m[1]) > s.flask.radius_m - r_e || pe.position_m[2] < r_e ||
+            pe.position_m[2] > s.flask.height_m - r_e)
           e.fail(e.key("position"), "the element is not inside the flask");
         s.placed.push_back(pe);
       }
@@ -481,7 +488,8 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     if (scripts && !scripts.IsNull()) {
       if (!scripts.IsSequence()) r.fail("output.catalyst", "must be a list of Catalyst script paths");
       for (const auto& n : scripts) {
-        std::filesystem::path script = n.as<std::string>();
+        if (!n.IsScalar()) r.fail("output.catalyst", "must be a list of Catalyst script paths");
+        std::filesystem::path script = n.Scalar();
         // A relative script is found beside the scene file.
         if (script.is_relative()) script = std::filesystem::path(source).parent_path() / script;
         if (!std::filesystem::is_regular_file(script)) r.fail("output.catalyst", "no such Catalyst script: " + script.string());

@@ -33,6 +33,7 @@ void check_state(const Particles& p, const Flask& flask, const Plate& plate, lon
     if (x[2] < -R) fail(p, i, step, time_s, "it is below the bottom (z < -R)");
     if (std::hypot(x[0], x[1]) > flask.radius_m + R) fail(p, i, step, time_s, "it is outside the flask's side wall");
     if (plate.present && x[2] > plate.z_m + R) fail(p, i, step, time_s, "it is above the squeeze plate");
+    if (x[2] > flask.height_m + R) fail(p, i, step, time_s, "it has left the flask over its top");
     const double speed2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
     if (speed2 > max_speed2) {
       std::ostringstream m;

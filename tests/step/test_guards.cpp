@@ -58,6 +58,10 @@ TEST_CASE("check_state names the element and what is wrong with it", "[guards]")
   CHECK_THROWS_WITH(check_state(p, f, plate, 0, 0, dt, travel), Contains("above the squeeze plate"));
   plate.z_m = 0.02;
   CHECK_NOTHROW(check_state(p, f, plate, 0, 0, dt, travel));
+  plate.present = false;
+  p.pos[5] = f.height_m + 0.01;
+  CHECK_THROWS_WITH(check_state(p, f, plate, 0, 0, dt, travel), Contains("element 1") && Contains("over its top"));
+  p.pos[5] = 0.01;
   p.vel[4] = 99;
   CHECK_NOTHROW(check_state(p, f, plate, 0, 0, dt, travel));
   p.vel[4] = -101;
