@@ -94,9 +94,18 @@ void print_check(const Scene& s) {
     const Particles p = read_start_packing(s);
     std::printf("starts from the packing in %s: %zu elements\n", snapshot_file(s.start_from).c_str(), p.size());
   }
-  std::printf("time step: %.4e s (%s) = contact time %.4e s x %.4g; stability limit %.4e s; integrator %s\n",
+  std::printf("time step: %.4e s (%s) = contact time %.4e s x %.4g; stable limit %.4e s (%.3g of it); integrator %s\n",
               dt.dt_s, s.dt_s ? "given" : "fraction of the contact time", dt.contact_time_s,
-              dt.dt_s / dt.contact_time_s, dt.critical_s, scheme_name(s.scheme).c_str());
+              dt.dt_s / dt.contact_time_s, dt.stable_limit_s, dt.stable_limit_s / dt.contact_time_s,
+              scheme_name(s.scheme).c_str());
+  std::printf("dt over each class pair's contact time, shell slope / core slope:");
+  const std::vector<PairContactTime> pairs = pair_contact_times(t);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const PairContactTime& c = pairs[k];
+    const std::string pair = std::to_string(c.a) + "-" + (c.b < 0 ? std::string("wall") : std::to_string(c.b));
+    std::printf("%s %s %.3g/%.3g", k ? "," : "", pair.c_str(), dt.dt_s / c.shell_s, dt.dt_s / c.core_s);
+  }
+  std::printf("\n");
   double max_time = 0;
   std::printf("phases:");
   for (const auto& p : s.phases) {

@@ -83,4 +83,15 @@ double critical_time_step_s(const ContactTable& t) {
   });
 }
 
+std::vector<PairContactTime> pair_contact_times(const ContactTable& t) {
+  const auto times = [](int a, int b, const PairParams& p) {
+    return PairContactTime{a, b, M_PI * std::sqrt(p.m_eff_kg / p.hcss.k_shell), M_PI * std::sqrt(p.m_eff_kg / p.hcss.k_core)};
+  };
+  std::vector<PairContactTime> out;
+  for (int a = 0; a < t.classes; ++a)
+    for (int b = a; b < t.classes; ++b) out.push_back(times(a, b, t.between(a, b)));
+  for (int a = 0; a < t.classes; ++a) out.push_back(times(a, -1, t.wall[a]));
+  return out;
+}
+
 }  // namespace gsdem

@@ -46,4 +46,12 @@ double min_contact_time_s(const ContactTable& t);
 // Stability limit of explicit integration for that contact: (2 / omega)(sqrt(1 + zeta^2) - zeta).
 double critical_time_step_s(const ContactTable& t);
 
+// The contact times of one class pair (or a class against a wall, b = -1): pi sqrt(m_eff / k) on
+// the shell slope and on the core slope.
+struct PairContactTime {
+  int a, b;
+  double shell_s, core_s;
+};
+std::vector<PairContactTime> pair_contact_times(const ContactTable& t);
+
 }  // namespace gsdem

@@ -111,6 +111,16 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
   j["dt_s"] = sim.time_step().dt_s;
   j["contact_time_s"] = sim.time_step().contact_time_s;
   j["critical_dt_s"] = sim.time_step().critical_s;
+  j["stable_dt_s"] = sim.time_step().stable_limit_s;
+  // dt against each class pair's own contact times: how finely each kind of contact is resolved.
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const PairContactTime& c : pair_contact_times(sim.contact_table()))
+    pairs.push_back({{"classes", c.b < 0 ? nlohmann::json{c.a, "wall"} : nlohmann::json{c.a, c.b}},
+                     {"shell_contact_time_s", c.shell_s},
+                     {"core_contact_time_s", c.core_s},
+                     {"dt_over_shell_contact_time", sim.time_step().dt_s / c.shell_s},
+                     {"dt_over_core_contact_time", sim.time_step().dt_s / c.core_s}});
+  j["pair_contact_times"] = pairs;
   j["integrator"] = scheme_name(s.scheme);
   j["threads"] = omp_get_max_threads();
   j["steps"] = sim.steps();

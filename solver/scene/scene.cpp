@@ -417,6 +417,10 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     }
     if (r.has("dt_s")) s.dt_s = r.positive("dt_s", 1);
     s.dt_fraction = r.positive("fraction_of_contact_time", s.dt_fraction);
+    const std::string limit = r.get<std::string>("limit", "dense_beds");
+    if (limit != "dense_beds" && limit != "single_contact")
+      r.fail("time_step.limit", "must be dense_beds or single_contact, got '" + limit + "'");
+    s.dt_limit_single_contact = limit == "single_contact";
     if (r.has("dt_s") && r.has("fraction_of_contact_time"))
       r.fail("time_step.dt_s", "give either dt_s or fraction_of_contact_time");
     r.check_all_used();
@@ -540,6 +544,7 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     y["insertion"]["particles"].push_back(n);
   }
   y["time_step"]["integrator"] = scheme_name(s.scheme);
+  y["time_step"]["limit"] = s.dt_limit_single_contact ? "single_contact" : "dense_beds";
   if (s.dt_s) y["time_step"]["dt_s"] = *s.dt_s;
   else y["time_step"]["fraction_of_contact_time"] = s.dt_fraction;
   y["neighbours"]["skin_m"] = s.skin_m;

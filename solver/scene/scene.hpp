@@ -89,6 +89,9 @@ struct Scene {
   Scheme scheme = Scheme::kSymplecticEuler;
   std::optional<double> dt_s;          // absolute, or
   double dt_fraction = 0.05;           // of the shortest contact time (t_c / 20)
+  // The largest dt allowed: "dense_beds" (kStableFractionOfContactTime, measured) or
+  // "single_contact" (one contact's limit: for measuring the dense beds' limit again).
+  bool dt_limit_single_contact = false;
   double skin_m = 0.5e-3;
   GuardLimits guards;
   std::vector<Phase> phases;

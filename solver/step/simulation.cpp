@@ -20,13 +20,22 @@ TimeStepInfo resolve_time_step(const Scene& s, const ContactTable& t) {
   TimeStepInfo info{};
   info.contact_time_s = min_contact_time_s(t);
   info.critical_s = critical_time_step_s(t);
+  info.stable_limit_s = s.dt_limit_single_contact
+                            ? info.critical_s
+                            : std::min(info.critical_s, kStableFractionOfContactTime * info.contact_time_s);
   info.dt_s = s.dt_s ? *s.dt_s : s.dt_fraction * info.contact_time_s;
-  if (info.dt_s >= info.critical_s) {
+  if (info.dt_s > info.stable_limit_s) {
     std::ostringstream m;
-    m << "scene '" << s.source << "': time_step: dt = " << info.dt_s << " s is above the stability limit "
-      << info.critical_s << " s of the stiffest contact (contact time " << info.contact_time_s
-      << " s); use at most " << info.critical_s << " s, or fraction_of_contact_time below "
-      << info.critical_s / info.contact_time_s;
+    m << "scene '" << s.source << "': time_step: dt = " << info.dt_s << " s is " << info.dt_s / info.contact_time_s
+      << " of the shortest contact time " << info.contact_time_s << " s, above the stable limit "
+      << info.stable_limit_s / info.contact_time_s << " (" << info.stable_limit_s << " s)";
+    if (s.dt_limit_single_contact)
+      m << " of a single contact";
+    else
+      m << ": dense beds under load gain energy beyond it (a single contact's limit, "
+        << info.critical_s / info.contact_time_s << ", applies with time_step.limit: single_contact)";
+    m << "; use at most fraction_of_contact_time: " << info.stable_limit_s / info.contact_time_s
+      << " or dt_s: " << info.stable_limit_s;
     throw SceneError(m.str());
   }
   const auto num = [](double v) {

@@ -77,9 +77,15 @@ struct PhaseSummary {
   double wall_s = 0;     // wall-clock time of the phase, for per-phase throughput (bench/)
 };
 
+// The largest stable time step on the hardest beds, as a fraction of the shortest contact time:
+// dense #650 and silica beds held at 0.98 MPa run stable at 0.25 t_c and gain energy from 0.27 t_c
+// (bench/stability_limit.md), well below a single contact's limit of about 0.49 t_c.
+constexpr double kStableFractionOfContactTime = 0.25;
+
 struct TimeStepInfo {
   double contact_time_s;     // shortest contact time, pi sqrt(m_eff / k_core)
-  double critical_s;         // stability limit
+  double critical_s;         // a single contact's stability limit, (2 / omega)(sqrt(1 + zeta^2) - zeta)
+  double stable_limit_s;     // what a run may use: the smaller of critical_s and the dense beds' limit
   double dt_s;
 };
 

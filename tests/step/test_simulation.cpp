@@ -91,3 +91,36 @@ TEST_CASE("thread count changes the trajectory only by round-off", "[run]") {
   }
   CHECK(worst < 1e-12);
 }
+
+TEST_CASE("dt at the measured stable limit runs a dense squeeze stably; above it is refused", "[run][hard]") {
+  // bench/stability_limit.md: #650 and silica squeezed to 0.98 MPa and held are stable at 0.25 t_c
+  // and gain energy from 0.27 t_c. The coarse squeeze at the limit: reaches the target, the kinetic
+  // energy after the fill stays at the level of the default step's run, the cores stay cores.
+  const auto squeeze = [](double fraction) {
+    Simulation sim(load_scene(test::example("tiny-squeeze.yaml"),
+                              {"time_step.fraction_of_contact_time=" + std::to_string(fraction)}));
+    struct Peak : RunObserver {
+      double energy_J = 0, core = 0;
+      void on_sample(const Simulation&, const Sample& s) override {
+        if (s.phase != PhaseType::kFill) energy_J = std::max(energy_J, s.kinetic_energy_J);
+        core = std::max(core, s.max_core_interpenetration);
+      }
+    } peak;
+    sim.run(peak);
+    require_inside_and_finite(sim);
+    CHECK(sim.target_reached());
+    return peak;
+  };
+  const auto at_default = squeeze(0.05), at_limit = squeeze(kStableFractionOfContactTime);
+  CHECK(at_limit.energy_J < 3 * at_default.energy_J);
+  CHECK(at_limit.core < 1.5 * at_default.core);
+
+  const Scene s = load_scene(test::example("tiny-squeeze.yaml"));
+  const ContactTable t = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+  Scene above = s;
+  above.dt_fraction = 1.01 * kStableFractionOfContactTime;
+  CHECK_THROWS_WITH(resolve_time_step(above, t), Catch::Contains("time_step") && Catch::Contains("above the stable limit 0.25"));
+  Scene at = s;
+  at.dt_fraction = kStableFractionOfContactTime;
+  CHECK(resolve_time_step(at, t).dt_s == Approx(0.25 * min_contact_time_s(t)).epsilon(1e-12));
+}
