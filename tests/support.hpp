@@ -1,11 +1,14 @@
 // Helpers shared by the tests: scenes from YAML text, and hand-placed particles.
 #pragma once
+#include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
 #include "contact/contact_table.hpp"
 #include "step/particles.hpp"
 #include "scene/scene.hpp"
+#include "step/simulation.hpp"
 
 namespace gsdem::test {
 
@@ -49,4 +52,20 @@ struct ContactSetup {
   const PairParams& pair() const { return table.between(2, 2); }  // two class-2 (5.07 mm) elements
 };
 
+// Every element finite, inside the flask and under the plate (pressed into a wall by no more than
+// `into_wall` of its radius).
+inline void require_inside_and_finite(const Simulation& sim, double into_wall = 0.5) {
+  const Particles& p = sim.particles();
+  const double R = sim.scene().flask.radius_m;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      REQUIRE(std::isfinite(p.pos[3 * i + k]));
+      REQUIRE(std::isfinite(p.vel[3 * i + k]));
+    }
+    // Elements may overlap a wall by their deformation, never by their radius.
+    REQUIRE(std::hypot(p.x(i).x(), p.x(i).y()) < R - (1 - into_wall) * p.radius[i]);
+    REQUIRE(p.x(i).z() > (1 - into_wall) * p.radius[i]);
+    if (sim.plate().present) REQUIRE(p.x(i).z() < sim.plate().z_m - (1 - into_wall) * p.radius[i]);
+  }
+}
 }  // namespace gsdem::test

@@ -503,6 +503,20 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     r.check_all_used();
   }
   top.check_all_used();
+  // Elements placed by hand with their cores inside each other would fly apart at the first step
+  // (or stop the run at the core guard): refused here, naming both.
+  for (std::size_t a = 0; a < s.placed.size(); ++a)
+    for (std::size_t b = a + 1; b < s.placed.size(); ++b) {
+      const PlacedElement &pa = s.placed[a], &pb = s.placed[b];
+      const double rc_a = s.classes[pa.element_class].core_diameter_m / 2, rc_b = s.classes[pb.element_class].core_diameter_m / 2;
+      const double d = std::hypot(pa.position_m[0] - pb.position_m[0], pa.position_m[1] - pb.position_m[1],
+                                  pa.position_m[2] - pb.position_m[2]);
+      const double overlap = (rc_a + rc_b - d) / std::min(rc_a, rc_b);
+      if (overlap > s.guards.max_core_interpenetration)
+        top.fail("insertion", "particles " + std::to_string(a) + " and " + std::to_string(b) + ": their cores overlap by " +
+                                  MapReader::num(overlap) + " of the smaller core radius, more than guards.max_core_interpenetration (" +
+                                  MapReader::num(s.guards.max_core_interpenetration) + ")");
+    }
 
   // The fully resolved scene, defaults included.
   YAML::Node y;

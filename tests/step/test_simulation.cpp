@@ -16,20 +16,6 @@ struct Recorder : RunObserver {
   void on_sample(const Simulation&, const Sample& s) override { samples.push_back(s); }
 };
 
-void require_inside_and_finite(const Simulation& sim) {
-  const Particles& p = sim.particles();
-  const double R = sim.scene().flask.radius_m;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    for (int k = 0; k < 3; ++k) {
-      REQUIRE(std::isfinite(p.pos[3 * i + k]));
-      REQUIRE(std::isfinite(p.vel[3 * i + k]));
-    }
-    // Elements may overlap a wall by their deformation, never by their radius.
-    REQUIRE(std::hypot(p.x(i).x(), p.x(i).y()) < R - 0.5 * p.radius[i]);
-    REQUIRE(p.x(i).z() > 0.5 * p.radius[i]);
-    if (sim.plate().present) REQUIRE(p.x(i).z() < sim.plate().z_m - 0.5 * p.radius[i]);
-  }
-}
 }  // namespace
 
 TEST_CASE("a coarse squeeze: pressure rises to the target, void fraction falls, all stays put", "[run]") {
@@ -37,7 +23,7 @@ TEST_CASE("a coarse squeeze: pressure rises to the target, void fraction falls, 
   Simulation sim(s);
   Recorder rec;
   sim.run(rec);
-  require_inside_and_finite(sim);
+  test::require_inside_and_finite(sim);
   REQUIRE(sim.target_reached());
   REQUIRE(sim.phases_done().size() == 3);
   CHECK(sim.phases_done()[1].ended_by == "target pressure");
@@ -107,7 +93,7 @@ TEST_CASE("dt at the measured stable limit runs a dense squeeze stably; above it
       }
     } peak;
     sim.run(peak);
-    require_inside_and_finite(sim);
+    test::require_inside_and_finite(sim);
     CHECK(sim.target_reached());
     return peak;
   };
