@@ -179,7 +179,13 @@ int cmd_run(const std::string& scene_path, const std::string& out_dir, int threa
   try {
     sim.run(observers);
   } catch (const std::exception& e) {
-    out.finish(sim, e.what());
+    // The run's own failure is the message; one in closing the outputs (a full disk) only adds to it.
+    try {
+      out.finish(sim, e.what());
+    } catch (const std::exception& also) {
+      std::fprintf(stderr, "gsdem: error: %s\n", e.what());
+      throw std::runtime_error(std::string("the outputs could not be closed either: ") + also.what());
+    }
     throw;
   }
   out.finish(sim);

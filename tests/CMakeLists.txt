@@ -57,3 +57,8 @@ if(Python3_Interpreter_FOUND)
            $<TARGET_FILE:gsdem> --count 500 --seed 1 --keep ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
   set_tests_properties(fuzz.scenes PROPERTIES LABELS fuzz TIMEOUT 1800)
 endif()
+
+# A disk that fills up during a run (a 600 KB tmpfs; skipped where it cannot be mounted).
+add_test(NAME output.full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output/full_disk.sh $<TARGET_FILE:gsdem>
+         ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml)
+set_tests_properties(output.full_disk PROPERTIES SKIP_RETURN_CODE 77)

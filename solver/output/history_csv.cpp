@@ -1,5 +1,9 @@
 #include "output/history_csv.hpp"
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
 #include <stdexcept>
 
 #include "step/simulation.hpp"
@@ -13,17 +17,29 @@ std::string HistoryCsv::header() {
 }
 
 HistoryCsv::HistoryCsv(const std::string& path) : out_(path), path_(path) {
-  if (!out_) throw std::runtime_error("cannot write " + path);
-  out_ << header() << '\n';
+  if (!out_) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
   out_.precision(10);
+  write_row(header());
 }
 
 void HistoryCsv::write(const Sample& s) {
-  out_ << s.time_s << ',' << phase_name(s.phase);
-  for (const auto& [name, value] : sample_quantities(s)) out_ << ',' << value;
-  out_ << '\n';
+  std::ostringstream row;
+  row.precision(10);
+  row << s.time_s << ',' << phase_name(s.phase);
+  for (const auto& [name, value] : sample_quantities(s)) row << ',' << value;
+  write_row(row.str());
+}
+
+void HistoryCsv::write_row(const std::string& row) {
+  out_ << row << '\n';
   out_.flush();
-  if (!out_) throw std::runtime_error("cannot write " + path_);
+  if (!out_) {
+    const std::string why = std::strerror(errno);
+    std::error_code ignored;
+    std::filesystem::resize_file(path_, whole_bytes_, ignored);
+    throw std::runtime_error("cannot write " + path_ + ": " + why);
+  }
+  whole_bytes_ += row.size() + 1;
 }
 
 }  // namespace gsdem

@@ -1,6 +1,8 @@
 // history.csv of the output contract: one row per sample, flushed as written, so a run that stops
-// early keeps every row up to that point.
+// early keeps every row up to that point; a row the disk had no room for is cut off again, so the
+// file never ends in half a row.
 #pragma once
+#include <cstdint>
 #include <fstream>
 #include <string>
 
@@ -15,8 +17,10 @@ class HistoryCsv {
   static std::string header();  // time_s, phase, then sample_quantities' names
 
  private:
+  void write_row(const std::string& row);
   std::ofstream out_;
   std::string path_;
+  std::uintmax_t whole_bytes_ = 0;  // the file's size after the last whole row
 };
 
 }  // namespace gsdem

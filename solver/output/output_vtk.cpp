@@ -3,6 +3,10 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <cerrno>
+#include <cstring>
+
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
@@ -13,9 +17,11 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -239,10 +245,14 @@ vtkSmartPointer<vtkPolyData> walls_polydata(const Simulation& sim, const Sample&
 void write_file_atomically(const std::string& path, const std::string& contents) {
   const fs::path target(path);
   const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp");
-  {
-    std::ofstream out(tmp);
-    out << contents;
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  out << contents;
+  out.close();  // a full disk often shows only here, when the last buffer is written
+  if (!out) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw std::runtime_error("cannot write " + target.string() + ": " + std::strerror(errno) +
+                             " (the previous version is kept)");
   }
   fs::rename(tmp, target);
 }
@@ -260,7 +270,15 @@ void PvdSeries::write(vtkPolyData* data, double time_s) {
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
   writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw std::runtime_error("cannot write " + (fs::path(dir_) / file.str()).string());
+  // Write() returns 1 on a full disk too: the error code tells. A half-written file is removed, so
+  // the .pvd (not rewritten) lists only whole ones.
+  const fs::path path = fs::path(dir_) / file.str();
+  if (writer->Write() != 1 || writer->GetErrorCode() != vtkErrorCode::NoError) {
+    const std::string why = vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode());
+    std::error_code ignored;
+    fs::remove(path, ignored);
+    throw std::runtime_error("cannot write " + path.string() + ": " + why);
+  }
   entries_.emplace_back(time_s, file.str());
   write_collection();
 }

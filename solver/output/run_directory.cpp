@@ -1,8 +1,13 @@
 #include "output/run_directory.hpp"
 
+#include <fcntl.h>
 #include <omp.h>
+#include <sys/file.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -60,9 +65,39 @@ nlohmann::json element_table_json(const std::vector<ElementClass>& classes) {
   return t;
 }
 
+namespace {
+// What the last run.json needs on a full disk: it is written through a new file (about 20 KB).
+constexpr std::size_t kReserveBytes = 256 * 1024;
+fs::path reserve_path(const std::string& dir) { return fs::path(dir) / ".gsdem.reserve"; }
+}  // namespace
+
+DirectoryLock::DirectoryLock(const std::string& dir) {
+  fs::create_directories(dir);
+  const std::string path = (fs::path(dir) / ".gsdem.lock").string();
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error("cannot open " + path + ": " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    char pid[32] = {};
+    const ssize_t n = ::pread(fd_, pid, sizeof pid - 1, 0);
+    ::close(fd_);
+    throw std::runtime_error("run directory " + dir + " is in use by another gsdem run" +
+                             (n > 0 ? " (pid " + std::string(pid, static_cast<std::size_t>(n)) + ")" : std::string()) +
+                             "; give this run another -o");
+  }
+  const std::string me = std::to_string(::getpid());
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, me.data(), me.size(), 0) < 0) {
+    // The pid is only for the message above; the lock holds without it.
+  }
+}
+
+DirectoryLock::~DirectoryLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
 RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool quiet)
-    : dir_((fs::create_directories(dir), dir)), history_((fs::path(dir) / "history.csv").string()), progress_(quiet) {
+    : dir_(dir), lock_(dir), history_((fs::path(dir) / "history.csv").string()), progress_(quiet) {
   const Scene& s = sim.scene();
+  write_file_atomically(reserve_path(dir_).string(), std::string(kReserveBytes, '\0'));
   YAML::Emitter e;
   e << s.resolved_yaml;
   write_file_atomically((fs::path(dir_) / "scene.yaml").string(), std::string("# resolved scene, defaults included\n") + e.c_str() + "\n");
@@ -171,6 +206,8 @@ void RunDirectory::finish(const Simulation& sim, const std::string& error) {
   }
   nlohmann::json j = summary(sim, error.empty() ? "finished" : "failed");
   if (!error.empty()) j["error"] = error;
+  std::error_code ignored;
+  fs::remove(reserve_path(dir_), ignored);  // the room for this last write, on a full disk
   write_file_atomically((fs::path(dir_) / "run.json").string(), j.dump(2) + "\n");
 }
 

@@ -1,6 +1,7 @@
 // The run directory of the output contract: scene.yaml (the resolved scene), particles.pvd,
 // walls.pvd, history.csv and run.json, written as the run goes. run.json is written when the run
-// starts (status "running") and rewritten at the end ("finished" or "failed" with the error).
+// starts (status "running") and rewritten at the end ("finished" or "failed" with the error). So
+// that the last rewrite succeeds on a full disk, the run keeps a small reserve file until then.
 #pragma once
 #include <memory>
 #include <string>
@@ -16,6 +17,20 @@ namespace gsdem {
 
 nlohmann::json yaml_to_json(const YAML::Node& node);
 nlohmann::json element_table_json(const std::vector<ElementClass>& classes);
+
+// Holds DIR/.gsdem.lock (an flock) while a run writes DIR, so a second run into the same directory
+// is refused instead of both corrupting each other's files. Creates DIR. Released at destruction or
+// when the process ends, however it ends.
+class DirectoryLock {
+ public:
+  explicit DirectoryLock(const std::string& dir);
+  ~DirectoryLock();
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
 
 class RunDirectory : public RunObserver {
  public:
@@ -33,6 +48,7 @@ class RunDirectory : public RunObserver {
   void snapshot_unless_written(const Simulation& sim, const Sample& s);
   void print_new_warnings(const Simulation& sim);  // on stderr, even when quiet: they are rare
   std::string dir_;
+  DirectoryLock lock_;  // before any file of the directory is opened
   HistoryCsv history_;
   std::unique_ptr<PvdSeries> particles_, walls_;
   Progress progress_;

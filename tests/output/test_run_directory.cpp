@@ -31,3 +31,34 @@ TEST_CASE("a failed run says so in run.json, with the error", "[run_directory]")
   CHECK(j["error"] == "something broke");
   CHECK(j["elements"].size() == 4);
 }
+
+TEST_CASE("a run directory is locked while a run writes it: a second run into it is refused", "[run_directory]") {
+  const Scene s = test::scene_from(test::base_scene("hcss"));
+  Simulation sim(s);
+  const std::string dir = "test_run_directory_locked";
+  std::filesystem::remove_all(dir);
+  {
+    RunDirectory first(dir, sim, true);
+    // The second would truncate the first's history.csv: refused before it opens a file.
+    CHECK_THROWS_WITH(RunDirectory(dir, sim, true), Catch::Contains("is in use by another gsdem run") &&
+                                                        Catch::Contains("another -o"));
+    first.finish(sim);
+    std::ifstream in(std::filesystem::path(dir) / "history.csv");
+    std::string header;
+    CHECK(std::getline(in, header));
+    CHECK(header.rfind("time_s,phase", 0) == 0);
+  }
+  // Released with the run: the directory can be written again.
+  CHECK_NOTHROW(RunDirectory(dir, sim, true));
+}
+
+TEST_CASE("the reserve that lets the last run.json be written on a full disk is gone at the end", "[run_directory]") {
+  const Scene s = test::scene_from(test::base_scene("hcss"));
+  Simulation sim(s);
+  const std::string dir = "test_run_directory_reserve";
+  std::filesystem::remove_all(dir);
+  RunDirectory out(dir, sim, true);
+  CHECK(std::filesystem::file_size(std::filesystem::path(dir) / ".gsdem.reserve") == 256 * 1024);
+  out.finish(sim);
+  CHECK_FALSE(std::filesystem::exists(std::filesystem::path(dir) / ".gsdem.reserve"));
+}
