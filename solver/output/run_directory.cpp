@@ -159,6 +159,7 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
   j["integrator"] = scheme_name(s.scheme);
   j["threads"] = omp_get_max_threads();
   j["steps"] = sim.steps();
+  j["guards_wall_s"] = sim.guards_wall_s();
   j["simulated_time_s"] = sim.time_s();
   j["wall_time_s"] = wall;
   j["particle_steps_per_s"] = wall > 0 ? sim.particles().size() * static_cast<double>(sim.steps()) / wall : 0.0;

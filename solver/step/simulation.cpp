@@ -105,7 +105,9 @@ Simulation::Simulation(const Scene& scene, Particles particles)
 
 void Simulation::step() {
   if (moved_beyond_skin_) {
+    const auto t0 = std::chrono::steady_clock::now();
     check_state(particles_, scene_.flask, plate_, steps_, time_s_, dt_.dt_s, max_travel_m_);
+    guards_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     sort_in_space();
     neighbours_.build(particles_);
   }
@@ -229,6 +231,8 @@ Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
 }
 
 void Simulation::check_contacts(const Sample& s) {
+  // Its data come with the sample (contact_stats, the walk that counts the contacts for
+  // history.csv): the guard itself is this comparison.
   const GuardLimits& g = scene_.guards;
   if (!(s.max_core_interpenetration > g.max_core_interpenetration)) return;
   const std::string m = core_interpenetration_message(particles_, contact_stats_.core_i, contact_stats_.core_j,

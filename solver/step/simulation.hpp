@@ -126,6 +126,9 @@ class Simulation {
   Sample sample(PhaseType phase, bool with_contacts = true) const;
   // What the guards noticed and let the run go on with (guards.on_core_interpenetration: warn).
   const std::vector<std::string>& warnings() const { return warnings_; }
+  // Wall-clock time spent in the guards so far (check_state at the neighbour builds, the core
+  // guard at the samples): what they cost, for bench/guards_cost.sh.
+  double guards_wall_s() const { return guards_wall_s_; }
 
  private:
   void advance(bool integrate);  // one step's forces (and integration), in one parallel region
@@ -158,6 +161,7 @@ class Simulation {
   mutable std::vector<int> coordination_;
   mutable ContactStats contact_stats_;  // of the last sample with contacts
   std::vector<std::string> warnings_;
+  double guards_wall_s_ = 0;
 };
 
 }  // namespace gsdem
