@@ -49,3 +49,32 @@ TEST_CASE("the plate presses down on a sphere under it; its load is the reaction
   CHECK(sim.loads().plate_N == Approx(s.classes[2].shell_stiffness_N_per_m * 1e-4).epsilon(1e-6));
   CHECK(sim.particles().force[2] == Approx(-sim.loads().plate_N));
 }
+
+TEST_CASE("a sphere sliding on the bottom carries mu F_n until it rolls at 5/7 of its speed", "[walls][hard]") {
+  // Classical mechanics of a sphere launched without spin on a floor with Coulomb friction mu:
+  // while it slides, friction mu m g decelerates it (v = v0 - mu g t) and spins it up; it rolls
+  // from t = 2 v0 / (7 mu g) on, at v = 5/7 v0 with omega R = v (no rolling resistance here).
+  const Scene s = test::scene_from(test::base_scene("hcss, damping, friction, gravity"));
+  const double mu = s.wall_material.friction, g = s.gravity_m_per_s2, v0 = 0.5;
+  Particles p;
+  const double R = s.classes[1].diameter_m / 2;
+  test::place(p, s, 1, V(-0.015, 0, R - 1e-5));
+  Simulation sim(s, p);
+  for (int k = 0; k < 40000; ++k) sim.step();  // settled on the bottom
+  sim.particles().v(0) = V(v0, 0, 0);
+  const double t0 = sim.time_s(), t_roll = 2 * v0 / (7 * mu * g);
+  bool checked_sliding = false;
+  while (sim.time_s() - t0 < 1.6 * t_roll) {
+    sim.step();
+    const double t = sim.time_s() - t0;
+    if (!checked_sliding && t >= 0.5 * t_roll) {
+      // Sliding: the deceleration is mu g (the spring's start-up transient is a few microseconds).
+      CHECK(sim.particles().v(0).x() == Approx(v0 - mu * g * t).epsilon(2e-3));
+      CHECK(sim.particles().w(0).y() * R == Approx(2.5 * mu * g * t).epsilon(5e-3));
+      checked_sliding = true;
+    }
+  }
+  CHECK(checked_sliding);
+  CHECK(sim.particles().v(0).x() == Approx(5.0 / 7.0 * v0).epsilon(5e-3));
+  CHECK(sim.particles().w(0).y() * R == Approx(sim.particles().v(0).x()).epsilon(5e-3));
+}
