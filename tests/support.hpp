@@ -12,11 +12,13 @@
 
 namespace gsdem::test {
 
-// A file under examples/ of the source tree (ctest sets GSDEM_SOURCE_DIR).
-inline std::string example(const std::string& name) {
+// A file of the source tree, by its path there (ctest sets GSDEM_SOURCE_DIR).
+inline std::string source_file(const std::string& path) {
   const char* src = std::getenv("GSDEM_SOURCE_DIR");
-  return std::string(src ? src : "..") + "/examples/" + name;
+  return std::string(src ? src : "..") + "/" + path;
 }
+// A file under examples/.
+inline std::string example(const std::string& name) { return source_file("examples/" + name); }
 
 // A scene from YAML text (missing keys take their defaults).
 inline Scene scene_from(const std::string& yaml) { return parse_scene(YAML::Load(yaml), "test scene"); }

@@ -18,7 +18,6 @@ std::string HistoryCsv::header() {
 
 HistoryCsv::HistoryCsv(const std::string& path) : out_(path), path_(path) {
   if (!out_) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-  out_.precision(10);
   write_row(header());
 }
 

@@ -75,12 +75,12 @@ class MapReader {
 
   double positive(const std::string& name, double fallback) {
     const double v = get<double>(name, fallback);
-    if (!(v > 0) || !std::isfinite(v)) fail(key(name), "must be positive, got " + num(v));
+    if (!(v > 0)) fail(key(name), "must be positive, got " + num(v));
     return v;
   }
   double non_negative(const std::string& name, double fallback) {
     const double v = get<double>(name, fallback);
-    if (!(v >= 0) || !std::isfinite(v)) fail(key(name), "must not be negative, got " + num(v));
+    if (!(v >= 0)) fail(key(name), "must not be negative, got " + num(v));
     return v;
   }
 
@@ -170,15 +170,6 @@ void resolve_classes(Scene& s, MapReader& sand) {
   if (sand.has("core_stiffness_coeff")) law.core_stiffness_coeff = sand.positive("core_stiffness_coeff", 1);
   if (sand.has("shell_to_core_stiffness")) law.shell_to_core_stiffness = sand.positive("shell_to_core_stiffness", 1);
   s.law = law;
-  const auto check_classes = [&] {
-    for (const ElementClass& c : s.classes)
-      if (!(std::isfinite(c.core_stiffness_N_per_m) && std::isfinite(c.shell_stiffness_N_per_m) &&
-            c.shell_stiffness_N_per_m > 0 && c.diameter_m > 0))
-        sand.fail(sand.key(sand.has("shell_to_core_stiffness") ? "shell_to_core_stiffness" : "core_stiffness_coeff"),
-                  "gives an element of diameter " + MapReader::num(c.diameter_m) + " m a core stiffness of " +
-                      MapReader::num(c.core_stiffness_N_per_m) + " and a shell stiffness of " +
-                      MapReader::num(c.shell_stiffness_N_per_m) + " N/m: not finite and positive");
-  };
   std::optional<std::vector<ElementClass>> paper;
   if (s.sand != "custom") paper = paper_table(s.sand, s.elements);
   if (s.table == "paper" && !paper)
@@ -200,7 +191,14 @@ void resolve_classes(Scene& s, MapReader& sand) {
       sand.fail(sand.key("elements"), e.what());
     }
   }
-  check_classes();
+  // Finite inputs can still overflow in the derived stiffnesses (shell_to_core_stiffness: 1e308).
+  for (const ElementClass& c : s.classes)
+    if (!(std::isfinite(c.core_stiffness_N_per_m) && std::isfinite(c.shell_stiffness_N_per_m) &&
+          c.shell_stiffness_N_per_m > 0 && c.diameter_m > 0))
+      sand.fail(sand.key(sand.has("shell_to_core_stiffness") ? "shell_to_core_stiffness" : "core_stiffness_coeff"),
+                "gives an element of diameter " + MapReader::num(c.diameter_m) + " m a core stiffness of " +
+                    MapReader::num(c.core_stiffness_N_per_m) + " and a shell stiffness of " +
+                    MapReader::num(c.shell_stiffness_N_per_m) + " N/m: not finite and positive");
 }
 
 }  // namespace

@@ -232,13 +232,14 @@ ContactStats contact_stats(const Particles& p, const NeighbourList& list, std::v
   for (int i = 0; i < n; ++i)
     for (int k = list.begin(i); k < list.end(i); ++k) {
       const int j = list.partner(k);
-      if (!touching(p, i, j)) continue;
+      const double reach = p.radius[i] + p.radius[j], d2 = (p.x(i) - p.x(j)).squaredNorm();
+      if (!(d2 < reach * reach)) continue;  // touching(), with the distance kept for the overlaps
       ++coordination[i];
       ++coordination[j];
       ++s.contacts;
-      const double d = (p.x(i) - p.x(j)).norm();
+      const double d = std::sqrt(d2);
       const double shells = (p.radius[i] - p.core_radius[i]) + (p.radius[j] - p.core_radius[j]);
-      if (shells > 0) s.max_overlap_over_shell = std::max(s.max_overlap_over_shell, (p.radius[i] + p.radius[j] - d) / shells);
+      if (shells > 0) s.max_overlap_over_shell = std::max(s.max_overlap_over_shell, (reach - d) / shells);
       const double core = (p.core_radius[i] + p.core_radius[j] - d) / std::min(p.core_radius[i], p.core_radius[j]);
       if (core > s.max_core_interpenetration) {
         s.max_core_interpenetration = core;

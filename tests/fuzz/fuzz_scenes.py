@@ -119,22 +119,8 @@ def mutate_text(rng, text):
 
 
 def dump(doc):
-    def scalar(v):
-        if isinstance(v, float) and math.isnan(v):
-            return ".nan"
-        if isinstance(v, float) and math.isinf(v):
-            return ".inf" if v > 0 else "-.inf"
-        return None
-
-    def fix(node):  # yaml.safe_dump writes nan as .nan already; keep it explicit and portable
-        if isinstance(node, dict):
-            return {k: fix(v) for k, v in node.items()}
-        if isinstance(node, list):
-            return [fix(v) for v in node]
-        s = scalar(node)
-        return yaml.safe_load(s) if s else node
-
-    return yaml.safe_dump(fix(doc), default_flow_style=None, sort_keys=False)
+    # PyYAML writes nan and inf as .nan and .inf, which gsdem reads as YAML's own.
+    return yaml.safe_dump(doc, default_flow_style=None, sort_keys=False)
 
 
 def names_in(text):

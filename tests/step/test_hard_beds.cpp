@@ -79,11 +79,8 @@ struct HardRun {
   }
 };
 
-const std::string ten_to_one_scene() {
-  // 9 elements of 20 mm among 291 of 2 mm (tests/fixtures/sands/ten_to_one.csv).
-  const char* src = std::getenv("GSDEM_SOURCE_DIR");
-  return std::string(src ? src : "..") + "/tests/fixtures/ten_to_one.yaml";
-}
+// 9 elements of 20 mm among 291 of 2 mm (tests/fixtures/sands/ten_to_one.csv).
+std::string ten_to_one_scene() { return test::source_file("tests/fixtures/ten_to_one.yaml"); }
 
 }  // namespace
 
