@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# What the run-time guards cost: the main job (examples/squeeze-650.yaml) on 1 and 2 threads, the
+# What the run-time guards cost: the squeeze of #650 (examples/squeeze-650.yaml) on 1 and 2 threads, the
 # guards' own wall time (run.json guards_wall_s: check_state at every neighbour list build, the core
 # guard at every history sample) against the whole run's. Writes bench/guards_cost.md.
 #
@@ -14,7 +14,7 @@ result=bench/guards_cost.md
   echo "# What the guards cost"
   echo
   echo "\`bench/guards_cost.sh\`, $(date -u +%Y-%m-%d), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown),"
-  echo "$(nproc) cores ($(lscpu | sed -n 's/^Model name: *//p')). The main job, examples/squeeze-650.yaml"
+  echo "$(nproc) cores ($(lscpu | sed -n 's/^Model name: *//p')). The paper's squeeze of #650, examples/squeeze-650.yaml"
   echo "(942 elements), run through. The guards are always on; their share of the run is measured"
   echo "inside it (run.json \`guards_wall_s\`), so the machine's noise does not enter the ratio."
   echo

@@ -119,7 +119,7 @@ for n in (942, 3181):
     for t in (1, 2):
         g, l = best('gsdem', n, t), best('LAMMPS', n, t)
         L.append(f"- {n} elements, {t} thread(s)/rank(s): {g['particle_steps_per_s'] * g['contacts_per_particle'] / (l['particle_steps_per_s'] * l['contacts_per_particle']):.2f}")
-L += ["", f"Whole main job (examples/squeeze-650.yaml: fill + squeeze to 0.98 MPa + hold), 2 threads: "
+L += ["", f"Whole squeeze of #650 (examples/squeeze-650.yaml: fill + squeeze to 0.98 MPa + hold), 2 threads: "
       f"{float(main_wall):.1f} s wall, {float(main_rate)/1e6:.2f} Mparticle-steps/s overall (load {float(main_load):.1f}).", ""]
 open(out, "w").write("\n".join(L))
 print("\n".join(L))
