@@ -114,9 +114,10 @@ void print_check(const Scene& s) {
   }
   const double steps = max_time / dt.dt_s;
   const int n = total_count(s.classes);
-  // Per element: ~25 doubles of state, ~12 neighbour entries (index + 3 doubles of history with
-  // friction), force/torque buffers per thread.
-  const double bytes = n * (25.0 * 8 + 12 * (4 + ((s.effects & kFriction) ? 24 : 0)) + omp_get_max_threads() * 48.0);
+  // Per element: ~25 doubles of state, ~12 neighbour entries (an index and the contact history),
+  // the walls' contact history, force/torque buffers per thread.
+  const double history_bytes = 8.0 * contact_history_doubles(s.effects);
+  const double bytes = n * (25.0 * 8 + 12 * (4 + history_bytes) + kWallCount * history_bytes + omp_get_max_threads() * 48.0);
   std::printf("\nat most %.3g s simulated, %.3g steps, %.3g particle-steps; memory about %.1f MB\n", max_time, steps,
               steps * n, bytes / 1e6);
   std::printf("output: %s every %.3g s, history every %.3g s\n", s.output_dir.c_str(), s.output_every_s, s.history_every_s);

@@ -4,6 +4,8 @@
 #include <array>
 #include <iterator>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "contact/contact_lanes.hpp"
@@ -85,7 +87,7 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
       const int j = L.partner(k);
       const PairParams& pp = T.between(ci, P.cls[j]);
       const Vec3 d = xi - P.x(j);
-      const double reach = Ri + P.radius[j] + ((Effects & kCohesion) ? pp.range_m : 0.0);
+      const double reach = Ri + P.radius[j] + ((Effects & kAcrossGapEffects) ? pp.range_m : 0.0);
       const double dist2 = d.squaredNorm();
       if (dist2 >= reach * reach) {  // within the skin, not (or no longer) interacting
         if constexpr (Effects & kFriction) {
@@ -108,15 +110,16 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
     // particle pushes on the wall: the reaction to the force it receives, along the wall's normal.
     // Most particles touch no wall: the gap test comes first, without the contact's set-up.
     const PairParams& pw = T.wall[ci];
-    double* wh = (Effects & kFriction) ? &ctx.wall_history[3 * kWallCount * static_cast<std::size_t>(i)] : nullptr;
+    constexpr int kHistory = contact_history_doubles(Effects);
+    double* wh = kHistory ? &ctx.wall_history[kHistory * kWallCount * static_cast<std::size_t>(i)] : nullptr;
     auto no_wall_contact = [&](int w) {
-      if constexpr (Effects & kFriction) wh[3 * w] = wh[3 * w + 1] = wh[3 * w + 2] = 0;
+      for (int k = 0; k < kHistory; ++k) wh[kHistory * w + k] = 0;
       return 0.0;
     };
     auto wall = [&](const ContactGeometry& g, const BodyMotion& wm, int w) -> double {
       if (g.delta <= -pw.range_m) return no_wall_contact(w);
       ContactResult r;
-      if (!evaluate_contact<Effects>(pw, g, bi, wm, dt, wh ? wh + 3 * w : nullptr, r)) return 0.0;
+      if (!evaluate_contact<Effects>(pw, g, bi, wm, dt, wh ? wh + kHistory * w : nullptr, r)) return 0.0;
       fi += r.force_i;
       mi += r.torque_i;
       return r.force_i.dot(g.n);
@@ -142,34 +145,54 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   share.loads = {plate_N, side_N, bottom_N};
 }
 
-// The effects that shape the kernel, one bit each of a compact index 0..31.
-constexpr unsigned kKernelEffects[] = {kDamping, kFriction, kCohesion, kRolling, kDrag};
-constexpr std::size_t kKernelCount = std::size_t{1} << std::size(kKernelEffects);
+// The effects that shape the kernel (effects.hpp), one bit each of a compact index.
+constexpr int kKernelBits = [] {
+  int n = 0;
+  for (unsigned bit = 1; bit; bit <<= 1) n += (kForceKernelEffects & bit) != 0;
+  return n;
+}();
+constexpr std::size_t kKernelCount = std::size_t{1} << kKernelBits;
+
+// The k-th effect of kForceKernelEffects, counting from the lowest bit.
+constexpr unsigned kernel_effect(int k) {
+  for (unsigned bit = 1; bit; bit <<= 1)
+    if ((kForceKernelEffects & bit) && k-- == 0) return bit;
+  return 0;
+}
 
 constexpr unsigned effects_of(std::size_t index) {
-  unsigned e = 0;
-  for (std::size_t k = 0; k < std::size(kKernelEffects); ++k)
-    if (index >> k & 1u) e |= kKernelEffects[k];
+  unsigned e = kHcss;
+  for (int k = 0; k < kKernelBits; ++k)
+    if (index >> k & 1u) e |= kernel_effect(k);
   return e;
 }
 
 constexpr std::size_t index_of(unsigned effects) {
   std::size_t index = 0;
-  for (std::size_t k = 0; k < std::size(kKernelEffects); ++k)
-    if (effects & kKernelEffects[k]) index |= std::size_t{1} << k;
+  for (int k = 0; k < kKernelBits; ++k)
+    if (effects & kernel_effect(k)) index |= std::size_t{1} << k;
   return index;
 }
 
-// One instance per subset, generated from the bit pattern: no list of combinations to keep.
+// One instance per runnable subset, generated from the bit pattern: no list of combinations to
+// keep, and none compiled that the scene reader refuses (rolling without friction).
+template <std::size_t I>
+constexpr ForceKernel kernel_or_null() {
+  if constexpr (runnable(effects_of(I))) return &compute_forces<effects_of(I)>;
+  else return nullptr;
+}
 template <std::size_t... I>
 constexpr std::array<ForceKernel, sizeof...(I)> make_kernels(std::index_sequence<I...>) {
-  return {{&compute_forces<effects_of(I)>...}};
+  return {{kernel_or_null<I>()...}};
 }
 const auto kKernels = make_kernels(std::make_index_sequence<kKernelCount>{});
 
 }  // namespace
 
-ForceKernel select_force_kernel(unsigned effects) { return kKernels[index_of(effects)]; }
+ForceKernel select_force_kernel(unsigned effects) {
+  if (!runnable(effects | kHcss)) throw std::invalid_argument("no force kernel for effects " + std::to_string(effects));
+  return kKernels[index_of(effects)];
+}
 
 namespace {
 // Whether two elements overlap (the output contract's `coordination` counts these pairs).

@@ -53,7 +53,7 @@ void split_by_cost(const Particles& p, const NeighbourList& list, int threads, s
 // reach only share t's band, [begin, shared_end)).
 void gather_spills(Particles& p, std::vector<ThreadShare>& shares, int t);
 
-// Only the bits of kContactEffects | kDrag matter; the others are ignored.
+// Only the bits of kForceKernelEffects matter (effects.hpp); throws for a set that is not runnable.
 ForceKernel select_force_kernel(unsigned effects);
 
 // What the particle-particle contacts look like now (history.csv, the guards).

@@ -90,10 +90,10 @@ Simulation::Simulation(const Scene& scene, Particles particles)
       particles_(std::move(particles)),
       table_(build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects)),
       dt_(resolve_time_step(scene, table_)),
-      neighbours_(scene.skin_m, pair_range(table_), (scene.effects & kFriction) ? 3 : 0),
+      neighbours_(scene.skin_m, pair_range(table_), contact_history_doubles(scene.effects)),
       kernel_(select_force_kernel(scene.effects)),
       integrator_(scene.scheme, Eigen::Vector3d(0, 0, (scene.effects & kGravity) ? -scene.gravity_m_per_s2 : 0.0)) {
-  if (scene.effects & kFriction) wall_history_.assign(3 * kWallCount * particles_.size(), 0.0);
+  wall_history_.assign(contact_history_doubles(scene.effects) * kWallCount * particles_.size(), 0.0);
   // A start packing read from a file is checked like the state of a running step.
   max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);
   check_state(particles_, scene_.flask, plate_, 0, 0.0, dt_.dt_s, max_travel_m_);
