@@ -5,9 +5,10 @@
 // over the lanes: the inputs and outputs are structure-of-arrays, every decision is a per-lane
 // select instead of a branch (the contact is open or closed, the spring sticks or slips), and
 // the 3-vectors in the loop are plain doubles (Eigen's vectors as lane-local values block the
-// vectorizer; docs/performance.md). The HCSS force and the cohesive pull are the scalar pieces
-// themselves; the tangential spring and the rolling torque, written on Eigen vectors there, are
-// spelled out per component here. The walls keep evaluate_contact, one contact at a time.
+// vectorizer; docs/performance.md). Each piece of the law is the one function the walls use too
+// (hcss_force, cohesion_pull, tangential_step, rolling_torque, on plain doubles); what is written
+// here is the geometry, the batch and the open/closed selects. The walls keep evaluate_contact,
+// one contact at a time.
 // tests/test_contact_lanes.cpp checks each lane against evaluate_contact on random contacts.
 #pragma once
 #include <Eigen/Core>
@@ -16,7 +17,9 @@
 
 #include "contact/contact_cohesion.hpp"
 #include "contact/contact_hcss.hpp"
+#include "contact/contact_rolling.hpp"
 #include "contact/contact_table.hpp"
+#include "contact/contact_tangential.hpp"
 #include "scene/effects.hpp"
 
 namespace gsdem {
@@ -120,35 +123,12 @@ inline void evaluate_lanes(PairLanes& b, double dt_s, TangentialRatios tangentia
     double tix = 0, tiy = 0, tiz = 0, tjx = 0, tjy = 0, tjz = 0;
 
     if constexpr (Effects & kFriction) {
-      // Cundall-Strack (contact_tangential.hpp): turn the spring force into the tangent plane
-      // keeping its length, add -k_t v_t dt with the slope in use, limit the force to mu F_n.
-      double hx = b.hx[l], hy = b.hy[l], hz = b.hz[l];
-      const double len0_sq = hx * hx + hy * hy + hz * hz;
-      const double along_n = hx * nx + hy * ny + hz * nz;
-      hx -= along_n * nx;
-      hy -= along_n * ny;
-      hz -= along_n * nz;
-      const double u = along_n * along_n / std::max(len0_sq, 1e-300);
-      const double grow = u < 1e-4 ? 1 + u * (0.5 + 0.375 * u) : (u < 1 ? 1 / std::sqrt(std::max(1 - u, 1e-300)) : 1.0);
+      // Cundall-Strack (contact_tangential.hpp), k_t of the slope in use.
+      double hx = b.hx[l], hy = b.hy[l], hz = b.hz[l], ftx, fty, ftz;
       const double tx = rx - v_n * nx, ty = ry - v_n * ny, tz = rz - v_n * nz;
       const double slope = by_slope(first_flat, both_flat, delta, b.k_shell[l], b.k_mixed[l], b.k_core[l]);
-      const double kt_dt = tangential.kt_per_kn * slope * dt_s;
-      const double ct = tangential.ct_per_cn * damp;
-      hx = hx * grow - kt_dt * tx;
-      hy = hy * grow - kt_dt * ty;
-      hz = hz * grow - kt_dt * tz;
-      double ftx = hx - ct * tx, fty = hy - ct * ty, ftz = hz - ct * tz;
-      const double f_max = b.friction[l] * fn;
-      const double f_sq = ftx * ftx + fty * fty + ftz * ftz;
-      const bool slip = f_sq > f_max * f_max;
-      const double scale = slip ? f_max / std::sqrt(std::max(f_sq, 1e-300)) : 1.0;
-      ftx *= scale;
-      fty *= scale;
-      ftz *= scale;
-      // At the slider the spring is reset to what gives exactly mu F_n.
-      hx = slip ? ftx + ct * tx : hx;
-      hy = slip ? fty + ct * ty : hy;
-      hz = slip ? ftz + ct * tz : hz;
+      tangential_step(nx, ny, nz, tx, ty, tz, tangential.kt_per_kn * slope * dt_s, tangential.ct_per_cn * damp,
+                      b.friction[l] * fn, hx, hy, hz, ftx, fty, ftz);
       b.hx[l] = touch ? hx : 0.0;
       b.hy[l] = touch ? hy : 0.0;
       b.hz[l] = touch ? hz : 0.0;
@@ -168,16 +148,15 @@ inline void evaluate_lanes(PairLanes& b, double dt_s, TangentialRatios tangentia
       tjz = -b.arm_j[l] * mz;
     }
     if constexpr (Effects & kRolling) {
-      // Rolling resistance (contact_rolling.hpp), left out below a tiny relative spin.
-      const double wx = b.wix[l] - b.wjx[l], wy = b.wiy[l] - b.wjy[l], wz = b.wiz[l] - b.wjz[l];
-      const double w = std::sqrt(wx * wx + wy * wy + wz * wz);
-      const double c = w < 1e-9 ? 0.0 : -b.rolling_arm[l] * fn / std::max(w, 1e-9);
-      tix += c * wx;
-      tiy += c * wy;
-      tiz += c * wz;
-      tjx -= c * wx;
-      tjy -= c * wy;
-      tjz -= c * wz;
+      // Rolling resistance (contact_rolling.hpp).
+      double mx, my, mz;
+      rolling_torque(b.rolling_arm[l], fn, b.wix[l] - b.wjx[l], b.wiy[l] - b.wjy[l], b.wiz[l] - b.wjz[l], mx, my, mz);
+      tix += mx;
+      tiy += my;
+      tiz += mz;
+      tjx -= mx;
+      tjy -= my;
+      tjz -= mz;
     }
     b.fx[l] = fx;
     b.fy[l] = fy;

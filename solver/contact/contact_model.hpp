@@ -5,7 +5,8 @@
 // resistance. `if constexpr` removes every piece not in Effects, with its branch and its history.
 // It serves the particle-wall contacts (body j is the wall: its lever arm and spin are zero, its
 // velocity the wall's); the particle-particle contacts go through the same law in batches of SIMD
-// lanes (contact_lanes.hpp), which tests/test_contact_lanes.cpp checks against this function.
+// lanes (contact_lanes.hpp) with the same pieces, which tests/contact/test_contact_lanes.cpp checks against
+// this function.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>

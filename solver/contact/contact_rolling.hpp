@@ -2,17 +2,30 @@
 // in Ai et al., Powder Technology 206 (2011) 269): M_r = -mu_r R_eff F_n w_r / |w_r|.
 #pragma once
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+#include "contact/inline.hpp"
 
 namespace gsdem {
 
-// Torque on body i (N m) from the relative rolling velocity w_r = w_i - w_j (rad/s).
-// Below a tiny |w_r| the direction is undefined and the torque is left out, which keeps a resting
-// contact from chattering.
-inline Eigen::Vector3d rolling_torque(double mu_r_times_radius_m, double normal_force,
-                                      const Eigen::Vector3d& w_r) {
-  const double w = w_r.norm();
-  if (w < 1e-9) return Eigen::Vector3d::Zero();
-  return (-mu_r_times_radius_m * normal_force / w) * w_r;
+// Torque m on body i (N m) from the relative rolling velocity w_r = w_i - w_j (rad/s), on plain
+// doubles for the SIMD lanes and the wall contacts alike. Below a tiny |w_r| the direction is
+// undefined and the torque is left out, which keeps a resting contact from chattering.
+GSDEM_INLINE void rolling_torque(double mu_r_times_radius_m, double normal_force, double wx, double wy, double wz,
+                                 double& mx, double& my, double& mz) {
+  const double w = std::sqrt(wx * wx + wy * wy + wz * wz);
+  const double c = w < 1e-9 ? 0.0 : -mu_r_times_radius_m * normal_force / std::max(w, 1e-9);
+  mx = c * wx;
+  my = c * wy;
+  mz = c * wz;
+}
+
+GSDEM_INLINE Eigen::Vector3d rolling_torque(double mu_r_times_radius_m, double normal_force,
+                                            const Eigen::Vector3d& w_r) {
+  Eigen::Vector3d m;
+  rolling_torque(mu_r_times_radius_m, normal_force, w_r.x(), w_r.y(), w_r.z(), m.x(), m.y(), m.z());
+  return m;
 }
 
 }  // namespace gsdem

@@ -6,6 +6,7 @@
 // a spring stored as a displacement and multiplied by the current k_t would jump by k_c / k_s.
 #pragma once
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 
 #include "contact/inline.hpp"
@@ -18,33 +19,57 @@ struct TangentialParams {
   double friction;   // mu, |F_t| <= mu F_n
 };
 
-// Updates the spring force f_s (N on body i, 3-vector of contact history) with the tangential
-// relative velocity v_t (m/s, already in the tangent plane) and returns the tangential force on body
-// i (N): f_s - c_t v_t, at most mu F_n. The history is first turned into the current tangent plane
-// (keeping its length), so a rolling contact does not build a normal component. At the slider limit
-// the spring is reset to what gives exactly mu F_n, so unloading starts from the slip force.
+// One step of the spring, on plain doubles so that the SIMD lanes (contact_lanes.hpp) and the
+// wall contacts (contact_model.hpp) run this same code: every decision is a select, no branch.
+// In: the unit normal n (from j to i), the tangential relative velocity t (m/s, in the tangent
+// plane), k_t dt (N/m s), c_t (N s/m) and mu F_n (N). In and out: the spring force h (N on body i).
+// Out: the tangential force f on body i (N): h - c_t t, at most mu F_n.
+// The spring is first turned into the current tangent plane keeping its length, so a rolling
+// contact does not build a normal component. At the slider limit the spring is set to the slip
+// force itself (the dash-pot's part is not stored in it): a sliding contact then carries exactly
+// mu F_n also where the normal slope, and with it c_t, changes, and unloading starts from the slip
+// force. (Storing f + c_t t instead, as LAMMPS's gran/hooke/history does with its fixed c_t, makes
+// F_t drop by the change of c_t times the sliding speed when a core contact unloads to the shell
+// slope: 5 % of the tangential impulse of a 30 m/s glancing impact on the bottom.)
+GSDEM_INLINE void tangential_step(double nx, double ny, double nz, double tx, double ty, double tz, double kt_dt,
+                                  double ct, double f_max, double& hx, double& hy, double& hz, double& fx,
+                                  double& fy, double& fz) {
+  const double len0_sq = hx * hx + hy * hy + hz * hz;
+  const double along_n = hx * nx + hy * ny + hz * nz;
+  hx -= along_n * nx;
+  hy -= along_n * ny;
+  hz -= along_n * nz;
+  // Back to the old length: sqrt(len0^2 / len1^2) = (1 - u)^(-1/2), u = along_n^2 / len0^2. In one
+  // step the normal turns by ~ |v_t| dt / R (~1e-4 rad), so u ~ 1e-8 and the series 1 + u/2 + 3u^2/8
+  // is exact to round-off without the square root on the kernel's critical path. A new contact
+  // (h = 0) has u = 0.
+  const double u = along_n * along_n / std::max(len0_sq, 1e-300);
+  const double grow = u < 1e-4 ? 1 + u * (0.5 + 0.375 * u) : (u < 1 ? 1 / std::sqrt(std::max(1 - u, 1e-300)) : 1.0);
+  hx = hx * grow - kt_dt * tx;
+  hy = hy * grow - kt_dt * ty;
+  hz = hz * grow - kt_dt * tz;
+  fx = hx - ct * tx;
+  fy = hy - ct * ty;
+  fz = hz - ct * tz;
+  const double f_sq = fx * fx + fy * fy + fz * fz;
+  const bool slip = f_sq > f_max * f_max;
+  const double scale = slip ? f_max / std::sqrt(std::max(f_sq, 1e-300)) : 1.0;
+  fx *= scale;
+  fy *= scale;
+  fz *= scale;
+  hx = slip ? fx : hx;
+  hy = slip ? fy : hy;
+  hz = slip ? fz : hz;
+}
+
+// The same step on Eigen vectors: updates the spring force f_s (N on body i, the contact's history)
+// with the tangential relative velocity v_t and returns the tangential force on body i (N).
 GSDEM_INLINE Eigen::Vector3d tangential_force(const TangentialParams& p, const Eigen::Vector3d& n,
-                                        const Eigen::Vector3d& v_t, double normal_force, double dt,
-                                        Eigen::Vector3d& f_s) {
-  const double len0_sq = f_s.squaredNorm();
-  if (len0_sq > 0) {  // a new contact has no spring to turn
-    const double along_n = f_s.dot(n);
-    f_s -= along_n * n;
-    // Back to the old length: sqrt(len0^2 / len1^2) = (1 - u)^(-1/2), u = along_n^2 / len0^2. In one
-    // step the normal turns by ~ |v_t| dt / R (~1e-4 rad), so u ~ 1e-8 and the series 1 + u/2 + 3u^2/8
-    // is exact to round-off without the square root on the kernel's critical path.
-    const double u = along_n * along_n / len0_sq;
-    if (u < 1e-4) f_s *= 1 + u * (0.5 + 0.375 * u);
-    else if (u < 1) f_s *= 1 / std::sqrt(1 - u);
-  }
-  f_s -= p.stiffness * dt * v_t;
-  Eigen::Vector3d f = f_s - p.damping * v_t;
-  const double f_max = p.friction * normal_force;
-  const double f_sq = f.squaredNorm();
-  if (f_sq > f_max * f_max) {
-    f *= f_max / std::sqrt(f_sq);
-    f_s = f + p.damping * v_t;
-  }
+                                              const Eigen::Vector3d& v_t, double normal_force, double dt,
+                                              Eigen::Vector3d& f_s) {
+  Eigen::Vector3d f;
+  tangential_step(n.x(), n.y(), n.z(), v_t.x(), v_t.y(), v_t.z(), p.stiffness * dt, p.damping,
+                  p.friction * normal_force, f_s.x(), f_s.y(), f_s.z(), f.x(), f.y(), f.z());
   return f;
 }
 

@@ -40,6 +40,19 @@ TEST_CASE("the slider caps |F_t| at mu F_n and resets the spring", "[tangential]
   CHECK(f_s.x() == Approx(-5.0));  // exactly the slip force, nothing stored beyond it
 }
 
+TEST_CASE("a sliding contact carries mu F_n through a drop of the dash-pot (a core contact unloading)", "[tangential]") {
+  // Sliding at 10 m/s with c_t = 2 N s/m, then c_t falls to 0.5 (the core slope back to the
+  // shell's): the force stays at mu F_n = 5 N, it does not drop by 1.5 x 10 N.
+  V f_s = V::Zero();
+  const V n(0, 0, 1), v_t(10, 0, 0);
+  for (int k = 0; k < 10; ++k) tangential_force({1000, 2.0, 0.5}, n, v_t, 10, 1e-6, f_s);
+  CHECK(f_s.x() == Approx(-5.0));  // the slip force, without the dash-pot's share
+  const V after = tangential_force({200, 0.5, 0.5}, n, v_t, 10, 1e-6, f_s);
+  CHECK(after.x() == Approx(-5.0));
+  // Stopped, it unloads from the slip force.
+  CHECK(tangential_force({200, 0.5, 0.5}, n, V::Zero(), 10, 1e-6, f_s).x() == Approx(-5.0));
+}
+
 TEST_CASE("history turns into the new tangent plane keeping its length", "[tangential]") {
   const TangentialParams p{1000, 0, 10};
   V f_s(1e-1, 0, 1e-1);  // has a normal part for n = z
