@@ -3,7 +3,9 @@
 // reaches the hard cores and is solved piecewise, each piece a damped oscillator in closed form.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <algorithm>
 #include <functional>
+#include <vector>
 
 #include "contact/contact_damping.hpp"
 #include "step/simulation.hpp"
@@ -24,18 +26,20 @@ struct Measured {
   double restitution, duration_s, max_overlap_m;
 };
 
-// Head-on impact of an element of class ci against one of class cj (#650, Table 2; class 2 is
-// 5.07 mm) at relative speed v_rel.
-Measured simulate_impact(double v_rel, double restitution, double dt_fraction, const std::string& scheme = "symplectic_euler",
-                         int ci = 2, int cj = 2) {
-  const Scene s = test::scene_from(test::base_scene("hcss, damping",
+// A scene of impacts: the sand's classes, the elastic law and dash-pot only (no gravity, no
+// cohesion), at dt = dt_fraction of the shortest contact time.
+Scene impact_scene(double restitution, double dt_fraction, const std::string& scheme = "symplectic_euler") {
+  return test::scene_from(test::base_scene("hcss, damping",
       "material: {restitution: " + std::to_string(restitution) + "}\nwalls: {restitution: 0.5}\n"
       "time_step: {integrator: " + scheme + ", fraction_of_contact_time: " + std::to_string(dt_fraction) + "}\n"));
+}
+
+// Head-on impact of an element of class ci against one of class cj of scene s at relative speed v_rel.
+Measured simulate_impact(const Scene& s, double v_rel, int ci, int cj) {
   Particles p;
   const double Ri = s.classes[ci].diameter_m / 2, Rj = s.classes[cj].diameter_m / 2;
   test::place(p, s, ci, V(-Ri - 1e-5, 0, 0.08), V(0.5 * v_rel, 0, 0));
   test::place(p, s, cj, V(Rj + 1e-5, 0, 0.08), V(-0.5 * v_rel, 0, 0));
-  const double R = 0.5 * (Ri + Rj);
   Simulation sim(s, p);
   long contact_steps = 0;
   double max_overlap = 0;
@@ -44,7 +48,7 @@ Measured simulate_impact(double v_rel, double restitution, double dt_fraction, c
     sim.step();
     const Particles& q = sim.particles();
     const std::size_t a = index_of(q, 0), b = index_of(q, 1);
-    max_overlap = std::max(max_overlap, 2 * R - (q.x(b) - q.x(a)).norm());
+    max_overlap = std::max(max_overlap, Ri + Rj - (q.x(b) - q.x(a)).norm());
     const bool touching = q.force[3 * a] != 0;
     if (touching) {
       started = true;
@@ -56,6 +60,12 @@ Measured simulate_impact(double v_rel, double restitution, double dt_fraction, c
   }
   FAIL("the contact never ended");
   return {};
+}
+
+// The same for #650 (Table 2; class 2 is 5.07 mm).
+Measured simulate_impact(double v_rel, double restitution, double dt_fraction, const std::string& scheme = "symplectic_euler",
+                         int ci = 2, int cj = 2) {
+  return simulate_impact(impact_scene(restitution, dt_fraction, scheme), v_rel, ci, cj);
 }
 
 // One linear piece: m x'' + c x' + k x = 0 with x(0) = x0, x'(0) = v0 (under-damped).
@@ -173,14 +183,14 @@ TEST_CASE("core-reaching impacts of equal and unequal pairs at 2, 10 and 30 m/s 
   // 5.07 + 5.07 mm and 10.1 + 3.58 mm (#650's largest and smallest): contact time and deepest
   // overlap within 0.5 % of the piecewise closed form of the per-body law. At 2 m/s both pairs stay
   // in their shells; at 30 m/s both reach a core (the 5.07 mm pair both cores).
-  const Scene s = test::scene_from(test::base_scene("hcss, damping"));
+  const Scene s = impact_scene(0.5, 0.0005);
   const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
   for (const auto& [ci, cj] : {std::pair{2, 2}, std::pair{0, 3}}) {
     const PairParams& p = table.between(ci, cj);
     for (double v : {2.0, 10.0, 30.0}) {
       INFO("classes " << ci << " + " << cj << " at " << v << " m/s");
       const Measured expect = closed_form(p, v);
-      const Measured got = simulate_impact(v, 0.5, 0.0005, "symplectic_euler", ci, cj);
+      const Measured got = simulate_impact(s, v, ci, cj);
       if (v == 2.0) CHECK(got.max_overlap_m < p.hcss.first_flat_m);   // shells only
       if (v == 30.0) CHECK(got.max_overlap_m > p.hcss.first_flat_m);  // a core was reached
       CHECK(got.max_overlap_m == Approx(expect.max_overlap_m).epsilon(0.005));
@@ -208,4 +218,93 @@ TEST_CASE("restitution of core-reaching impacts: the table of docs/physics.md", 
     CHECK(closed_form(p, 10.0).restitution == Approx(r.at_10).margin(0.0015));
     CHECK(closed_form(p, 30.0).restitution == Approx(r.at_30).margin(0.0015));
   }
+}
+
+TEST_CASE("a 10:1 pair (20 and 2 mm) at 2, 10 and 30 m/s follows the closed form", "[impact][hard]") {
+  // The hardest size ratio of the hard beds (tests/fixtures/ten_to_one.yaml): the small element's
+  // shell goes flat long before the large one's, so the law's middle slope (one shell flat) carries
+  // most of a fast impact. Contact time and deepest overlap within 0.5 % of the closed form.
+  const Scene s = load_scene(test::source_file("tests/fixtures/ten_to_one.yaml"),
+                             {"effects=[hcss, damping]", "time_step.fraction_of_contact_time=0.0005",
+                              "time_step.integrator=symplectic_euler", "phases=[{type: fill, max_time_s: 0.01}]"});
+  const auto by_size = [&](int a, int b) { return s.classes[a].diameter_m < s.classes[b].diameter_m; };
+  std::vector<int> order(s.classes.size());
+  for (std::size_t c = 0; c < order.size(); ++c) order[c] = static_cast<int>(c);
+  std::sort(order.begin(), order.end(), by_size);
+  const int small = order.front(), large = order.back();
+  REQUIRE(s.classes[large].diameter_m / s.classes[small].diameter_m == Approx(10).epsilon(0.05));
+  const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+  const PairParams& p = table.between(large, small);
+  REQUIRE(p.hcss.first_flat_m < p.hcss.both_flat_m);  // three slopes
+  for (double v : {2.0, 10.0, 30.0}) {
+    INFO(v << " m/s");
+    const Measured expect = closed_form(p, v);
+    const Measured got = simulate_impact(s, v, large, small);
+    if (v == 30.0) CHECK(got.max_overlap_m > p.hcss.first_flat_m);  // the small element's shell went flat
+    CHECK(got.max_overlap_m == Approx(expect.max_overlap_m).epsilon(0.005));
+    CHECK(got.duration_s == Approx(expect.duration_s).epsilon(0.005));
+    CHECK(got.restitution == Approx(expect.restitution).epsilon(0.01));
+  }
+}
+
+namespace {
+struct WallImpact {
+  Measured normal;           // restitution, contact time and deepest overlap of the normal motion
+  double v_t_after, spin_R;  // m/s: the sliding speed after, and omega R (about the y axis)
+};
+
+// An element of class c hits the bottom at normal speed v_n while moving along x at v_t.
+WallImpact simulate_wall_impact(const Scene& s, int c, double v_n, double v_t) {
+  Particles p;
+  const double R = s.classes[c].diameter_m / 2;
+  test::place(p, s, c, V(0, 0, R + 1e-5), V(v_t, 0, -v_n));
+  Simulation sim(s, p);
+  long contact_steps = 0;
+  double max_overlap = 0;
+  bool started = false;
+  for (int k = 0; k < 2000000; ++k) {
+    sim.step();
+    const Particles& q = sim.particles();
+    max_overlap = std::max(max_overlap, R - q.x(0).z());
+    if (q.force[2] != 0) {
+      started = true;
+      ++contact_steps;
+    } else if (started) {
+      return {{q.v(0).z() / v_n, contact_steps * sim.time_step().dt_s, max_overlap}, q.v(0).x(), q.w(0).y() * R};
+    }
+  }
+  FAIL("the contact never ended");
+  return {};
+}
+}  // namespace
+
+TEST_CASE("oblique impacts on the bottom at 2, 10 and 30 m/s: the normal closed form and Coulomb's impulse", "[impact][hard]") {
+  // The wall's normal stays fixed, so the normal motion is the closed form of the element alone
+  // against a rigid wall whatever the tangential force does (contact time and deepest overlap within
+  // 0.5 %), at 45 degrees and at a glancing angle. At the glancing angle (v_t = 3 v_n > 7/2 mu (1 + e)
+  // v_n) the contact slides throughout, so the tangential impulse is mu times the normal one:
+  // v_t drops by mu (v_n,in + v_n,out) and omega R grows by 5/2 of that (a solid sphere).
+  const Scene s = test::scene_from(test::base_scene("hcss, damping, friction",
+      "walls: {restitution: 0.5, friction: 0.3}\n"
+      "time_step: {integrator: symplectic_euler, fraction_of_contact_time: 0.0005}\n"));
+  const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+  const int c = 0;  // #650's largest element, 10.1 mm
+  const PairParams& w = table.wall[c];
+  const double mu = s.wall_material.friction;
+  for (double speed : {2.0, 10.0, 30.0})
+    for (double tangent_over_normal : {1.0, 3.0}) {
+      const double v_n = speed / std::hypot(1.0, tangent_over_normal), v_t = tangent_over_normal * v_n;
+      INFO(speed << " m/s, v_t / v_n = " << tangent_over_normal);
+      const Measured expect = closed_form(w, v_n);
+      const WallImpact got = simulate_wall_impact(s, c, v_n, v_t);
+      if (speed == 30.0) CHECK(got.normal.max_overlap_m > w.hcss.first_flat_m);  // the core was reached
+      CHECK(got.normal.max_overlap_m == Approx(expect.max_overlap_m).epsilon(0.005));
+      CHECK(got.normal.duration_s == Approx(expect.duration_s).epsilon(0.005));
+      CHECK(got.normal.restitution == Approx(expect.restitution).epsilon(0.01));
+      if (tangent_over_normal == 3.0) {
+        const double dv_t = mu * v_n * (1 + got.normal.restitution);
+        CHECK(v_t - got.v_t_after == Approx(dv_t).epsilon(0.005));
+        CHECK(got.spin_R == Approx(2.5 * dv_t).epsilon(0.005));
+      }
+    }
 }
