@@ -8,15 +8,24 @@
 namespace gsdem {
 
 namespace {
+// "element 12 (class 3, core radius 0.0012 m) at (x, y, z) m": how every guard names an element.
+std::ostream& element(std::ostream& m, const Particles& p, std::size_t k, bool with_core = false) {
+  m << "element " << p.id[k] << " (class " << p.cls[k];
+  if (with_core) m << ", core radius " << p.core_radius[k] << " m";
+  return m << ") at (" << p.pos[3 * k] << ", " << p.pos[3 * k + 1] << ", " << p.pos[3 * k + 2] << ") m";
+}
+
 [[noreturn]] void fail(const Particles& p, std::size_t i, long step, double time_s, const std::string& what) {
   std::ostringstream m;
   m.precision(6);
-  m << "the run became unphysical at step " << step << ", t = " << time_s << " s: element " << p.id[i] << " (class "
-    << p.cls[i] << ") at (" << p.pos[3 * i] << ", " << p.pos[3 * i + 1] << ", " << p.pos[3 * i + 2]
-    << ") m, velocity (" << p.vel[3 * i] << ", " << p.vel[3 * i + 1] << ", " << p.vel[3 * i + 2] << ") m/s: " << what
+  m << "the run became unphysical at step " << step << ", t = " << time_s << " s: ";
+  element(m, p, i) << ", velocity (" << p.vel[3 * i] << ", " << p.vel[3 * i + 1] << ", " << p.vel[3 * i + 2] << ") m/s: " << what
     << ". A time step too large for the stiffest contact, two elements placed at one point, or input values far outside their physical range lead here";
   throw StateError(m.str());
 }
+constexpr const char* kCoreAdvice =
+    "The cores' stiffness cannot carry this load: a lower plate pressure or stiffer cores (sand.core_stiffness_coeff, "
+    "with table: identified); guards.on_core_interpenetration: warn runs on";
 }  // namespace
 
 void check_state(const Particles& p, const Flask& flask, const Plate& plate, long step, double time_s, double dt_s,
@@ -57,17 +66,38 @@ std::string core_interpenetration_message(const Particles& p, int i, int j, doub
                                           long step, double time_s) {
   std::ostringstream m;
   m.precision(6);
-  const auto element = [&](int k) {
-    m << "element " << p.id[k] << " (class " << p.cls[k] << ", core radius " << p.core_radius[k] << " m) at ("
-      << p.pos[3 * k] << ", " << p.pos[3 * k + 1] << ", " << p.pos[3 * k + 2] << ") m";
-  };
   m << "cores pass through each other at step " << step << ", t = " << time_s << " s: ";
-  element(i);
-  m << " and ";
-  element(j);
-  m << " overlap by " << interpenetration << " of the smaller core radius, more than guards.max_core_interpenetration = "
-    << limit << ". The cores' stiffness cannot carry this load: a lower plate pressure or stiffer cores "
-    "(sand.core_stiffness_coeff, with table: identified); guards.on_core_interpenetration: warn runs on";
+  element(m, p, i, true) << " and ";
+  element(m, p, j, true) << " overlap by " << interpenetration
+                         << " of the smaller core radius, more than guards.max_core_interpenetration = " << limit
+                         << ". " << kCoreAdvice;
+  return m.str();
+}
+
+WallCoreDepth deepest_core_in_wall(const Particles& p, const Flask& flask, const Plate& plate) {
+  WallCoreDepth d;
+  const auto consider = [&](std::size_t i, const ContactGeometry& g, Wall w) {
+    // The centre is radius - delta from the wall; its core is inside by core_radius - that.
+    const double depth = (p.core_radius[i] - (p.radius[i] - g.delta)) / p.core_radius[i];
+    if (depth > d.depth) d = {depth, static_cast<int>(i), w};
+  };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!(p.core_radius[i] > 0)) continue;
+    const Eigen::Vector3d x = p.x(i);
+    consider(i, bottom_contact(x, p.radius[i]), kBottomWall);
+    consider(i, cylinder_contact(x, p.radius[i], flask), kCylinderWall);
+    if (plate.present) consider(i, plate_contact(x, p.radius[i], plate), kPlateWall);
+  }
+  return d;
+}
+
+std::string core_in_wall_message(const Particles& p, const WallCoreDepth& d, double limit, long step, double time_s) {
+  static const char* const kWallNames[kWallCount] = {"the bottom", "the flask's side wall", "the squeeze plate"};
+  std::ostringstream m;
+  m.precision(6);
+  m << "a core passes into a wall at step " << step << ", t = " << time_s << " s: the core of ";
+  element(m, p, d.element, true) << " is " << d.depth << " of its radius inside " << kWallNames[d.wall]
+                                 << ", more than guards.max_core_interpenetration = " << limit << ". " << kCoreAdvice;
   return m.str();
 }
 

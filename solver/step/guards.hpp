@@ -1,8 +1,8 @@
 // Checks that stop a run gone wrong instead of letting it run on silently: a position or velocity
 // that is not finite (a NaN or Inf from a force), an element that has left the flask (through the
 // bottom, through the side, above the plate), a speed the time step cannot resolve, cores that
-// pass through each other (checked at each history sample, where the contacts are counted). The time loop calls check_state at every neighbour
-// list build: an element's displacement is compared with the skin every step (neighbours.cpp),
+// pass through each other or through a wall (checked at each history sample, where the contacts
+// are counted). The time loop calls check_state at every neighbour list build: an element's displacement is compared with the skin every step (neighbours.cpp),
 // and a NaN or an element on its way out triggers a build, so the scan costs no extra pass.
 #pragma once
 #include <stdexcept>
@@ -33,5 +33,16 @@ double max_travel_per_step_m(const Particles& p, const GuardLimits& limits);
 // The message for two elements whose cores overlap by `interpenetration` of the smaller core radius.
 std::string core_interpenetration_message(const Particles& p, int i, int j, double interpenetration, double limit,
                                           long step, double time_s);
+
+// The element whose core reaches deepest into a wall (bottom, side, plate).
+struct WallCoreDepth {
+  double depth = 0;  // (r_c - distance from the centre to the wall) / r_c, 0 if no core reaches one
+  int element = -1;  // storage index
+  Wall wall = kBottomWall;
+};
+WallCoreDepth deepest_core_in_wall(const Particles& p, const Flask& flask, const Plate& plate);
+
+// The message for a core `d.depth` of its radius inside a wall.
+std::string core_in_wall_message(const Particles& p, const WallCoreDepth& d, double limit, long step, double time_s);
 
 }  // namespace gsdem

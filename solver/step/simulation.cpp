@@ -199,7 +199,8 @@ std::vector<std::pair<const char*, double>> sample_quantities(const Sample& s) {
           {"mean_coordination", s.mean_coordination},
           {"max_overlap_over_shell", s.max_overlap_over_shell},
           {"max_core_interpenetration", s.max_core_interpenetration},
-          {"max_speed_m_per_s", s.max_speed_m_per_s}};
+          {"max_speed_m_per_s", s.max_speed_m_per_s},
+          {"max_core_in_wall", s.max_core_in_wall}};
 }
 
 Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
@@ -226,6 +227,8 @@ Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
     s.mean_coordination = particles_.size() ? 2.0 * s.contacts / particles_.size() : 0.0;
     s.max_overlap_over_shell = contact_stats_.max_overlap_over_shell;
     s.max_core_interpenetration = contact_stats_.max_core_interpenetration;
+    wall_core_ = deepest_core_in_wall(particles_, scene_.flask, plate_);
+    s.max_core_in_wall = wall_core_.depth;
   }
   return s;
 }
@@ -234,9 +237,14 @@ void Simulation::check_contacts(const Sample& s) {
   // Its data come with the sample (contact_stats, the walk that counts the contacts for
   // history.csv): the guard itself is this comparison.
   const GuardLimits& g = scene_.guards;
-  if (!(s.max_core_interpenetration > g.max_core_interpenetration)) return;
-  const std::string m = core_interpenetration_message(particles_, contact_stats_.core_i, contact_stats_.core_j,
-                                                      s.max_core_interpenetration, g.max_core_interpenetration, s.step, s.time_s);
+  std::string m;
+  if (s.max_core_interpenetration > g.max_core_interpenetration)
+    m = core_interpenetration_message(particles_, contact_stats_.core_i, contact_stats_.core_j,
+                                      s.max_core_interpenetration, g.max_core_interpenetration, s.step, s.time_s);
+  else if (s.max_core_in_wall > g.max_core_interpenetration)
+    m = core_in_wall_message(particles_, wall_core_, g.max_core_interpenetration, s.step, s.time_s);
+  else
+    return;
   if (g.stop_on_core_interpenetration) throw StateError(m);
   // Warned once: the first time says where it started; the history's column shows the rest.
   if (warnings_.empty()) warnings_.push_back(m);
@@ -249,8 +257,10 @@ double Simulation::plate_pressure_Pa() const {
 void Simulation::run(RunObserver& obs) {
   double next_sample = 0, next_snapshot = 0;
   const PhaseType first = scene_.phases.empty() ? PhaseType::kFill : scene_.phases.front().type;
-  obs.on_sample(*this, sample(first));
-  obs.on_snapshot(*this, sample(first));
+  const Sample start = sample(first);
+  obs.on_sample(*this, start);
+  check_contacts(start);
+  obs.on_snapshot(*this, start);
   next_sample += scene_.history_every_s;
   next_snapshot += scene_.output_every_s;
   for (const Phase& ph : scene_.phases) run_phase(ph, obs, next_sample, next_snapshot);

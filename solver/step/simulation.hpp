@@ -8,6 +8,7 @@
 
 #include "contact/contact_table.hpp"
 #include "step/forces.hpp"
+#include "step/guards.hpp"
 #include "step/integrator.hpp"
 #include "step/neighbours.hpp"
 #include "step/particles.hpp"
@@ -28,6 +29,7 @@ struct Sample {
   double mean_coordination = 0;
   double max_overlap_over_shell = 0;     // deepest pair overlap over its two shells (1: cores touch)
   double max_core_interpenetration = 0;  // deepest core overlap over the smaller core radius
+  double max_core_in_wall = 0;           // deepest core inside a wall, over its core radius
   double max_speed_m_per_s = 0;
 };
 
@@ -160,6 +162,7 @@ class Simulation {
   std::vector<PhaseSummary> phases_done_;
   mutable std::vector<int> coordination_;
   mutable ContactStats contact_stats_;  // of the last sample with contacts
+  mutable WallCoreDepth wall_core_;     // of the same sample
   std::vector<std::string> warnings_;
   double guards_wall_s_ = 0;
 };

@@ -148,3 +148,60 @@ TEST_CASE("cores pressed through each other stop the run, or warn once and run o
     CHECK(rows.deepest < sim.scene().guards.max_core_interpenetration);
   }
 }
+
+TEST_CASE("a core pressed into a wall: measured against each wall, and stopped or warned like two cores", "[guards]") {
+  const Scene s = test::scene_from(test::base_scene("hcss, damping"));
+  const double R = s.classes[2].diameter_m / 2, rc = s.classes[2].core_diameter_m / 2;
+  Plate plate;
+  {
+    // Each wall in turn: the centre 0.5 rc from the bottom, 0.3 rc from the side, 0.9 rc from the plate.
+    Particles p;
+    test::place(p, s, 2, V(0, 0, 0.5 * rc));
+    test::place(p, s, 2, V(s.flask.radius_m - 0.3 * rc, 0, 0.05));
+    test::place(p, s, 2, V(0, 0, 0.1));
+    plate.present = true;
+    plate.z_m = 0.1 + 0.9 * rc;
+    WallCoreDepth d = deepest_core_in_wall(p, s.flask, plate);
+    CHECK(d.depth == Approx(0.7));
+    CHECK(d.element == 1);
+    CHECK(d.wall == kCylinderWall);
+    p.pos[3 * 1] = 0;  // off the side: the bottom's 0.5 is the deepest
+    d = deepest_core_in_wall(p, s.flask, plate);
+    CHECK(d.depth == Approx(0.5));
+    CHECK(d.wall == kBottomWall);
+    plate.z_m = 0.1 + 0.2 * rc;
+    d = deepest_core_in_wall(p, s.flask, plate);
+    CHECK(d.depth == Approx(0.8));
+    CHECK(d.wall == kPlateWall);
+    // A shell pressed flat against a wall, the core just touching it: 0.
+    p.pos[2] = rc;
+    plate.present = false;
+    CHECK(deepest_core_in_wall(p, s.flask, plate).depth == Approx(0).margin(1e-12));
+    REQUIRE(R > rc);
+  }
+  struct Rows : RunObserver {
+    double deepest = 0;
+    void on_sample(const Simulation&, const Sample& s) override { deepest = std::max(deepest, s.max_core_in_wall); }
+  };
+  for (const char* policy : {"stop", "warn"}) {
+    // An element placed with its core 0.7 of its radius inside the bottom (the bottom throws it out
+    // at some 50 m/s: 0.5 ms of it).
+    const Scene deep = test::scene_from(test::base_scene(
+        "hcss, damping", std::string("guards: {on_core_interpenetration: ") + policy +
+                             "}\nphases: [{type: fill, max_time_s: 0.0005}]\n"));
+    Particles p;
+    test::place(p, deep, 2, V(0, 0, 0.3 * rc));
+    Simulation sim(deep, p);
+    Rows rows;
+    INFO(policy);
+    if (std::string(policy) == "stop") {
+      CHECK_THROWS_WITH(sim.run(rows), Contains("a core passes into a wall") && Contains("the bottom") &&
+                                           Contains("element 0") && Contains("0.7 of its radius"));
+    } else {
+      sim.run(rows);
+      REQUIRE(sim.warnings().size() == 1);
+      CHECK_THAT(sim.warnings()[0], Contains("the bottom"));
+    }
+    CHECK(rows.deepest == Approx(0.7));
+  }
+}

@@ -87,8 +87,8 @@ std::string ten_to_one_scene() { return test::source_file("tests/fixtures/ten_to
 TEST_CASE("a 10:1 bed squeezes to 0.98 MPa, or its crushed small cores stop it by name", "[hard][beds]") {
   // A 2 mm element caught between a 20 mm one and the bottom carries the large one's share of the
   // plate load, some 300 N at 0.98 MPa, on a core of k_c = 1.6e5 N/m: where the fill puts one there,
-  // its core ends up about half inside the large one's and the core guard stops the run, naming
-  // both; where it does not, the bed reaches 0.98 MPa. Which of the two happens depends on the
+  // its core ends up about half inside the large one's (or the bottom) and the core guard stops the
+  // run, naming the small element; where it does not, the bed reaches 0.98 MPa. Which of the two happens depends on the
   // trajectory (seen both ways with different round-off): either is a clean end.
   {
     Simulation sim(load_scene(ten_to_one_scene()));
@@ -98,7 +98,8 @@ TEST_CASE("a 10:1 bed squeezes to 0.98 MPa, or its crushed small cores stop it b
       CHECK(sim.target_reached());
       CHECK(watch.last().max_core_interpenetration < sim.scene().guards.max_core_interpenetration);
     } catch (const StateError& e) {
-      CHECK_THAT(e.what(), Contains("cores pass through each other") && Contains("class 1") && Contains("class 0"));
+      CHECK_THAT(e.what(), (Contains("cores pass through each other") && Contains("class 1") && Contains("class 0")) ||
+                               (Contains("a core passes into a wall") && Contains("class 1")));
     }
     test::require_inside_and_finite(sim, 1.0);
     CHECK(watch.worst_energy_ratio < 1);
