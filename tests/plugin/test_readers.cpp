@@ -5,13 +5,17 @@
 #include <vtkGreenSandRunReader.h>
 #include <vtkLIGGGHTSDumpReader.h>
 
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
+#include <vtkLogger.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtkStringOutputWindow.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkXMLPolyDataWriter.h>
@@ -20,6 +24,10 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <random>
+#include <sstream>
+#include <vector>
 #include <string>
 #include <sys/stat.h>
 
@@ -137,6 +145,214 @@ TEST_CASE("dump reader: LAMMPS times in one file belong to the right snapshot", 
   CHECK(t[0] == Approx(100e-6));
   CHECK(t[1] == Approx(300e-6));
   CHECK(ReadAt(r, 300e-6)->GetFieldData()->GetArray("timestep")->GetComponent(0, 0) == 300);
+}
+
+namespace
+{
+// What a read of one dump gave: the reader's errors and warnings (caught, not printed) and the
+// points of its first snapshot.
+struct DumpRead
+{
+  std::string errors, warnings;
+  vtkIdType points = 0;
+};
+
+DumpRead ReadDump(const std::string& file, bool series = false)
+{
+  vtkNew<vtkLIGGGHTSDumpReader> r;
+  DumpRead got;
+  vtkNew<vtkCallbackCommand> catcher;
+  catcher->SetClientData(&got);
+  catcher->SetCallback([](vtkObject*, unsigned long event, void* client, void* message) {
+    auto* g = static_cast<DumpRead*>(client);
+    (event == vtkCommand::ErrorEvent ? g->errors : g->warnings) += static_cast<const char*>(message);
+  });
+  r->AddObserver(vtkCommand::ErrorEvent, catcher);
+  r->AddObserver(vtkCommand::WarningEvent, catcher);
+  r->SetFileName(file.c_str());
+  r->SetReadSeries(series);
+  r->Update();
+  got.points = r->GetOutput()->GetNumberOfPoints();
+  return got;
+}
+
+std::string DumpText(int atoms = 10)
+{
+  std::ostringstream o;
+  WriteSnapshot(o, 0, atoms, false);
+  WriteSnapshot(o, 1000, atoms, false);
+  return o.str();
+}
+
+void WriteText(const std::string& file, const std::string& text)
+{
+  std::ofstream(file, std::ios::binary) << text;
+}
+
+std::string Replaced(std::string text, const std::string& from, const std::string& to)
+{
+  const size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+// The executive's own "returned failure" lines would flood the log: VTK's output goes to a string
+// while a test reads bad files (the reader's own messages reach ReadDump's observer).
+struct QuietVtk
+{
+  vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
+  vtkNew<vtkStringOutputWindow> swallow;
+  QuietVtk()
+  {
+    vtkOutputWindow::SetInstance(swallow);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  }
+  ~QuietVtk()
+  {
+    vtkOutputWindow::SetInstance(previous);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_INFO);
+  }
+};
+}
+
+TEST_CASE("dump reader: a count of atoms that cannot be is an error naming the line", "[plugin][readers]")
+{
+  // Each used to abort pvpython (-1, INT64_MIN: std::length_error), allocate gigabytes for a 7 KB
+  // file (1e8, 1e9) or hang skipping lines that are not there (1e12).
+  QuietVtk quiet;
+  const std::string file = dir + "/bad_count.dump";
+  for (const char* count : { "-1", "-9223372036854775808", "100000000", "1000000000", "1000000000000",
+         "99999999999999999999", "12abc", "3.5", "" })
+  {
+    INFO("NUMBER OF ATOMS " << count);
+    WriteText(file, Replaced(DumpText(), "ITEM: NUMBER OF ATOMS\n10\n",
+                      std::string("ITEM: NUMBER OF ATOMS\n") + count + "\n"));
+    const DumpRead got = ReadDump(file);
+    CHECK_THAT(got.errors, Catch::Contains("line 4") && Catch::Contains("NUMBER OF ATOMS") &&
+                 Catch::Contains("bad_count.dump"));
+    CHECK(got.points == 0);
+  }
+}
+
+TEST_CASE("dump reader: a value that is not a number, or a short row, is an error naming line and column", "[plugin][readers]")
+{
+  QuietVtk quiet;
+  const std::string file = dir + "/bad_value.dump";
+  // Line 10 is the first atom row: "10 2 0.001 -0.002 0.01 ..."; its x (column 3) made text.
+  WriteText(file, Replaced(DumpText(), "10 2 0.001", "10 2 zero"));
+  DumpRead got = ReadDump(file);
+  CHECK_THAT(got.errors, Catch::Contains("line 10") && Catch::Contains("column 'x'") && Catch::Contains("'zero'"));
+  CHECK(got.points == 0);
+  // A row cut after its third value: the fourth column (y) is missing.
+  const std::string text = DumpText();
+  const size_t row = text.find("\n9 1 0.001") + 1;
+  const size_t cut = text.find(" -0.002", row);
+  WriteText(file, text.substr(0, cut) + text.substr(text.find('\n', row)));
+  got = ReadDump(file);
+  CHECK_THAT(got.errors, Catch::Contains("line 11") && Catch::Contains("column 'y' is missing"));
+}
+
+TEST_CASE("dump reader: one damaged file of a series is left out with a warning, the others read", "[plugin][readers]")
+{
+  QuietVtk quiet;
+  mkdir((dir + "/damaged").c_str(), 0755);
+  for (long long step : { 0LL, 500LL, 1000LL })
+  {
+    std::ostringstream o;
+    WriteSnapshot(o, step, 4, false);
+    WriteText(dir + "/damaged/dump." + std::to_string(step) + ".liggghts",
+      step == 500 ? Replaced(o.str(), "ATOMS\n4\n", "ATOMS\n-1\n") : o.str());
+  }
+  vtkNew<vtkLIGGGHTSDumpReader> r;
+  r->SetFileName((dir + "/damaged/dump.0.liggghts").c_str());
+  const DumpRead got = ReadDump(dir + "/damaged/dump.0.liggghts", true);
+  CHECK(got.errors.empty());
+  CHECK(got.points == 4);
+  CHECK_THAT(got.warnings, Catch::Contains("dump.500.liggghts") && Catch::Contains("left out"));
+  r->UpdateInformation();
+  CHECK(r->GetNumberOfSnapshots() == 2);
+}
+
+TEST_CASE("dump reader: 200 mutated dumps give data or a reader error, never an abort or a hang", "[plugin][readers][fuzz]")
+{
+  // Seeded mutations of a two-snapshot dump: lines removed, repeated or swapped, a token replaced
+  // by an extreme, a wrong type or nothing, the text cut at a random byte, bytes scrambled.
+  QuietVtk quiet;
+  const std::string file = dir + "/mutant.dump";
+  const std::string base = DumpText(6);
+  std::vector<std::string> lines;
+  {
+    std::istringstream in(base);
+    for (std::string l; std::getline(in, l);)
+    {
+      lines.push_back(l);
+    }
+  }
+  const char* tokens[] = { "-1", "0", "1e12", "-9223372036854775808", "9223372036854775807", "nan",
+    "inf", "1e400", "abc", "", "ITEM: ATOMS", "ITEM: TIMESTEP", "ITEM: NUMBER OF ATOMS", "\t", "x y z" };
+  std::mt19937 rng(20261216);
+  int errors = 0, read = 0;
+  for (int k = 0; k < 200; ++k)
+  {
+    std::vector<std::string> m = lines;
+    auto any = [&](size_t n) { return std::uniform_int_distribution<size_t>(0, n - 1)(rng); };
+    const int kind = static_cast<int>(any(5));
+    if (kind == 0)
+    {
+      m.erase(m.begin() + any(m.size()));
+    }
+    else if (kind == 1)
+    {
+      const size_t at = any(m.size());
+      m.insert(m.begin() + at, m[at]);
+    }
+    else if (kind == 2)
+    {
+      std::swap(m[any(m.size())], m[any(m.size())]);
+    }
+    else if (kind == 3)
+    {
+      std::string& l = m[any(m.size())];
+      std::istringstream in(l);
+      std::vector<std::string> words;
+      for (std::string w; in >> w;)
+      {
+        words.push_back(w);
+      }
+      if (words.empty())
+      {
+        words.emplace_back();
+      }
+      words[any(words.size())] = tokens[any(std::size(tokens))];
+      l.clear();
+      for (const auto& w : words)
+      {
+        l += (l.empty() ? "" : " ") + w;
+      }
+    }
+    std::string text;
+    for (const auto& l : m)
+    {
+      text += l + "\n";
+    }
+    if (kind == 4)
+    {
+      text.resize(any(text.size()));
+      if (!text.empty() && any(2))
+      {
+        text[any(text.size())] = static_cast<char>(any(256));
+      }
+    }
+    WriteText(file, text);
+    const DumpRead got = ReadDump(file);
+    errors += !got.errors.empty();
+    read += got.errors.empty() && got.points > 0;
+    // A read that succeeded has at most the atoms the file names.
+    CHECK(got.points <= 6);
+  }
+  // Both outcomes occur: the mutations are not all harmless, nor all fatal.
+  CHECK(errors > 10);
+  CHECK(read > 10);
 }
 
 TEST_CASE("run reader: particles, walls and history of a run directory", "[plugin][readers]")

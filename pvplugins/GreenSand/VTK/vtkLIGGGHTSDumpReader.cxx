@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -38,7 +39,9 @@ struct Snapshot
 {
   std::string File;
   std::streamoff Offset = 0; // of its "ITEM: TIMESTEP" line
+  long long Line = 0;        // that line's number (1-based), for messages
   long long Step = 0;
+  long long Atoms = -1; // ITEM: NUMBER OF ATOMS (-1: none given)
   double Time = std::numeric_limits<double>::quiet_NaN(); // ITEM: TIME, when present
 };
 
@@ -47,21 +50,53 @@ bool StartsWith(const std::string& s, const char* p)
   return s.compare(0, std::char_traits<char>::length(p), p) == 0;
 }
 
-// Index the snapshots of one file: seek positions, step numbers, times; atom lines skipped.
-void ScanFile(const std::string& path, std::vector<Snapshot>& out)
+// A whole line that is one integer (surrounding blanks allowed), or false.
+bool ParseInteger(const std::string& line, long long& value)
+{
+  const std::string t = greensand::Trim(line);
+  if (t.empty())
+  {
+    return false;
+  }
+  errno = 0;
+  char* end = nullptr;
+  value = std::strtoll(t.c_str(), &end, 10);
+  return errno == 0 && *end == '\0';
+}
+
+// Index the snapshots of one file: seek positions, step numbers, times and atom counts; atom lines
+// skipped. Returns an empty string, or what is wrong with the file, naming the line: a count of
+// atoms that is not a non-negative integer, or more atoms than the rest of the file can hold (each
+// atom line takes at least two bytes), which a damaged file would otherwise turn into a huge
+// allocation or an endless skip.
+std::string ScanFile(const std::string& path, std::vector<Snapshot>& out)
 {
   std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    return "cannot be opened";
+  }
+  const long long bytes = static_cast<long long>(vtksys::SystemTools::FileLength(path));
   std::string line;
+  long long lineNo = 0;
   Snapshot cur;
   bool open = false;
   bool atoms = false; // the current snapshot's atom lines are behind us
   // LAMMPS writes ITEM: UNITS / ITEM: TIME *before* ITEM: TIMESTEP (dump_modify time yes);
   // a TIME seen after a snapshot's atoms belongs to the next snapshot.
   double pendingTime = std::numeric_limits<double>::quiet_NaN();
+  auto next = [&] {
+    if (!std::getline(in, line))
+    {
+      return false;
+    }
+    ++lineNo;
+    return true;
+  };
   while (true)
   {
     const std::streamoff pos = in.tellg();
-    if (!std::getline(in, line))
+    if (!next())
     {
       break;
     }
@@ -74,18 +109,19 @@ void ScanFile(const std::string& path, std::vector<Snapshot>& out)
       cur = Snapshot();
       cur.File = path;
       cur.Offset = pos;
+      cur.Line = lineNo;
       cur.Time = pendingTime;
       pendingTime = std::numeric_limits<double>::quiet_NaN();
       open = true;
       atoms = false;
-      if (std::getline(in, line))
+      if (next() && !ParseInteger(line, cur.Step))
       {
-        cur.Step = std::atoll(line.c_str());
+        return "line " + std::to_string(lineNo) + ": TIMESTEP '" + line + "' is not an integer";
       }
     }
     else if (StartsWith(line, "ITEM: TIME"))
     {
-      if (std::getline(in, line))
+      if (next())
       {
         (open && !atoms ? cur.Time : pendingTime) = std::atof(line.c_str());
       }
@@ -93,21 +129,29 @@ void ScanFile(const std::string& path, std::vector<Snapshot>& out)
     else if (StartsWith(line, "ITEM: NUMBER OF ATOMS"))
     {
       long long n = 0;
-      if (std::getline(in, line))
+      if (!next() || !ParseInteger(line, n) || n < 0)
       {
-        n = std::atoll(line.c_str());
+        return "line " + std::to_string(lineNo) + ": NUMBER OF ATOMS '" + line +
+          "' is not a count of atoms (a non-negative integer)";
       }
+      const long long left = bytes - static_cast<long long>(in.tellg());
+      if (n > left / 2)
+      {
+        return "line " + std::to_string(lineNo) + ": NUMBER OF ATOMS " + std::to_string(n) +
+          " is more than the " + std::to_string(left) + " bytes left in the file can hold";
+      }
+      cur.Atoms = n;
       // Skip the box (4 lines) to the ATOMS header, then the atom lines without parsing them.
-      for (int k = 0; k < 5 && std::getline(in, line); ++k)
+      for (int k = 0; k < 5 && next(); ++k)
       {
         if (StartsWith(line, "ITEM: ATOMS"))
         {
           break;
         }
       }
-      for (long long k = 0; k < n; ++k)
+      for (long long k = 0; k < n && in.ignore(std::numeric_limits<std::streamsize>::max(), '\n'); ++k)
       {
-        in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+        ++lineNo;
       }
       atoms = true;
     }
@@ -116,6 +160,7 @@ void ScanFile(const std::string& path, std::vector<Snapshot>& out)
   {
     out.push_back(cur);
   }
+  return "";
 }
 
 // Files named like `path` with another number in place of its last run of digits, in
@@ -228,9 +273,25 @@ int vtkLIGGGHTSDumpReader::RequestInformation(
   }
   const std::vector<std::string> files =
     this->ReadSeries ? SeriesOf(this->FileName) : std::vector<std::string>{ this->FileName };
+  // A damaged file of a series is left out with a warning, so that it does not take the series
+  // down; a single damaged file is an error.
   for (const auto& f : files)
   {
-    ScanFile(f, I.Snapshots);
+    std::vector<Snapshot> found;
+    const std::string problem = ScanFile(f, found);
+    if (problem.empty())
+    {
+      I.Snapshots.insert(I.Snapshots.end(), found.begin(), found.end());
+    }
+    else if (files.size() > 1)
+    {
+      vtkWarningMacro("Dump file '" << f << "' is left out of the series: " << problem << ".");
+    }
+    else
+    {
+      vtkErrorMacro("Dump file '" << f << "': " << problem << ".");
+      return 0;
+    }
   }
   if (I.Snapshots.empty())
   {
@@ -283,20 +344,18 @@ int vtkLIGGGHTSDumpReader::RequestData(
   std::ifstream in(snap.File, std::ios::binary);
   in.seekg(snap.Offset);
   std::string line;
-  long long n = 0;
+  long long lineNo = snap.Line - 1;
+  const long long n0 = snap.Atoms;
   double box[6] = { 0, 0, 0, 0, 0, 0 };
   std::vector<std::string> columns;
   while (std::getline(in, line))
   {
-    if (StartsWith(line, "ITEM: NUMBER OF ATOMS"))
-    {
-      std::getline(in, line);
-      n = std::atoll(line.c_str());
-    }
-    else if (StartsWith(line, "ITEM: BOX BOUNDS"))
+    ++lineNo;
+    if (StartsWith(line, "ITEM: BOX BOUNDS"))
     {
       for (int a = 0; a < 3 && std::getline(in, line); ++a)
       {
+        ++lineNo;
         std::istringstream ss(line); // triclinic boxes carry a third (tilt) value: ignored
         ss >> box[2 * a] >> box[2 * a + 1];
       }
@@ -313,29 +372,58 @@ int vtkLIGGGHTSDumpReader::RequestData(
     }
   }
   const int nc = static_cast<int>(columns.size());
+  const std::string where = "Dump file '" + snap.File + "', snapshot at step " + std::to_string(snap.Step);
+  if (n0 < 0)
+  {
+    vtkErrorMacro(<< where << " (line " << snap.Line << ") has no 'ITEM: NUMBER OF ATOMS'.");
+    return 0;
+  }
   if (nc == 0)
   {
-    vtkErrorMacro("Snapshot at step " << snap.Step << " has no 'ITEM: ATOMS' header.");
+    vtkErrorMacro(<< where << " (line " << snap.Line << ") has no 'ITEM: ATOMS' header.");
+    return 0;
+  }
+  long long n = n0;
+  // Each value takes at least two bytes ("0 "): a count the file cannot hold is refused before
+  // the table is allocated.
+  const long long left = static_cast<long long>(vtksys::SystemTools::FileLength(snap.File)) -
+    static_cast<long long>(in.tellg());
+  if (n > 0 && n > left / (2LL * nc))
+  {
+    vtkErrorMacro(<< where << ": " << n << " atoms of " << nc << " columns do not fit in the "
+                  << left << " bytes left in the file.");
     return 0;
   }
 
-  // Read the whole table as doubles first: every LIGGGHTS column is numeric.
+  // Read the whole table as doubles first: every LIGGGHTS column is numeric. A value that is not a
+  // number (or a row that ends early) is an error naming its line and column, not a silent 0.
   std::vector<double> v(static_cast<size_t>(n) * nc);
   long long rows = 0;
   for (; rows < n && std::getline(in, line); ++rows)
   {
+    ++lineNo;
     const char* p = line.c_str();
     for (int c = 0; c < nc; ++c)
     {
       char* end = nullptr;
       v[rows * nc + c] = std::strtod(p, &end);
+      if (end == p)
+      {
+        std::istringstream rest(p);
+        std::string token;
+        rest >> token;
+        vtkErrorMacro(<< where << ", line " << lineNo << ": column '" << columns[c] << "' "
+                      << (token.empty() ? std::string("is missing")
+                                        : "is not a number: '" + token + "'")
+                      << ".");
+        return 0;
+      }
       p = end;
     }
   }
   if (rows < n)
   {
-    vtkWarningMacro("Snapshot at step " << snap.Step << " ends after " << rows << " of " << n
-                                        << " atoms.");
+    vtkWarningMacro(<< where << " ends after " << rows << " of " << n << " atoms.");
     n = rows;
   }
   std::map<std::string, int> col;
