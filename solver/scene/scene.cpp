@@ -43,14 +43,25 @@ class MapReader {
                                                          std::to_string(node_[kv.first.Scalar()].Mark().line + 1) + ")");
   }
 
+  // Fails at the deepest node of `key` (a dotted path, from this map or with its path in front)
+  // that exists, so the message gives that key's own line.
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    const YAML::Node n = node_ && node_.IsMap() && node_[leaf(key)] ? node_[leaf(key)] : node_;
-    fail_at(n, key, what);
+    const std::string rest = !path_.empty() && key.rfind(path_ + ".", 0) == 0 ? key.substr(path_.size() + 1) : key;
+    std::vector<YAML::Node> chain{node_};  // fresh handles: assigning to a yaml-cpp handle would rebind
+    std::stringstream parts(rest);
+    for (std::string p; std::getline(parts, p, '.');) {
+      if (!(chain.back() && chain.back().IsMap() && chain.back()[p])) break;
+      chain.push_back(chain.back()[p]);
+    }
+    fail_at(chain.back(), key, what);
   }
   [[noreturn]] void fail_at(const YAML::Node& n, const std::string& key, const std::string& what) const {
     std::ostringstream m;
     m << "scene '" << source_ << "'";
+    // A value given with --set has no line of the file (apply_override drops the marks of its
+    // own one-line parse, which would all say line 1).
     if (n && n.Mark().line >= 0) m << " line " << n.Mark().line + 1;
+    else if (n) m << " (--set)";
     m << ": " << key << ": " << what;
     throw SceneError(m.str());
   }
@@ -108,10 +119,6 @@ class MapReader {
   }
 
  private:
-  static std::string leaf(const std::string& key) {
-    const auto p = key.rfind('.');
-    return p == std::string::npos ? key : key.substr(p + 1);
-  }
   std::string scalar(const std::string& name) const {
     const YAML::Node n = node_[name];
     if (n.IsScalar()) return n.Scalar();
@@ -203,6 +210,23 @@ void resolve_classes(Scene& s, MapReader& sand) {
 
 }  // namespace
 
+namespace {
+// A copy of a node without the positions of its parse (--set values are parsed on their own: every
+// line would be 1). Error messages then say the value came from --set.
+YAML::Node without_marks(const YAML::Node& n) {
+  if (n.IsScalar()) return YAML::Node(n.Scalar());
+  YAML::Node out;
+  if (n.IsSequence()) {
+    out = YAML::Node(YAML::NodeType::Sequence);
+    for (const auto& e : n) out.push_back(without_marks(e));
+  } else if (n.IsMap()) {
+    out = YAML::Node(YAML::NodeType::Map);
+    for (const auto& kv : n) out[without_marks(kv.first)] = without_marks(kv.second);
+  }
+  return out;
+}
+}  // namespace
+
 void apply_override(YAML::Node& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -213,7 +237,7 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
   for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
   YAML::Node value_node;
   try {
-    value_node = YAML::Load(value);
+    value_node = without_marks(YAML::Load(value));
   } catch (const YAML::Exception& e) {
     throw SceneError("--set " + key + ": value '" + value + "' is not valid YAML");
   }
@@ -221,6 +245,9 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
   std::vector<YAML::Node> chain{root};
   for (size_t k = 0; k + 1 < parts.size(); ++k) {
     YAML::Node cur = chain.back();
+    if (cur.IsScalar())
+      throw SceneError("--set " + key + ": " + (k ? "'" + parts[k - 1] + "'" : std::string("the scene")) + " is a value (" +
+                       cur.Scalar() + "), not a section with keys");
     if (cur.IsSequence()) {
       size_t idx = 0;
       try {
@@ -235,6 +262,9 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
     }
   }
   YAML::Node parent = chain.back();
+  if (parent.IsScalar())
+    throw SceneError("--set " + key + ": " + (parts.size() > 1 ? "'" + parts[parts.size() - 2] + "'" : std::string("the scene")) +
+                     " is a value (" + parent.Scalar() + "), not a section with keys");
   if (parent.IsSequence()) {
     size_t idx = 0;
     try {

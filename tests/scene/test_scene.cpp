@@ -32,7 +32,17 @@ TEST_CASE("overrides (--set) change any key, lists by index, and is validated li
   CHECK(s.table == "identified");  // the paper has no 500-element table
   CHECK(total_count(s.classes) == 500);
   apply_override(root, "material.restitution=7");
-  CHECK_THROWS_WITH(parse_scene(root, "test"), Catch::Contains("material.restitution"));
+  // The value came from --set, not from a line of the file (its own parse would say line 1).
+  CHECK_THROWS_WITH(parse_scene(root, "test"), Catch::Contains("material.restitution") && Catch::Contains("(--set)") &&
+                                                   !Catch::Contains("line"));
+  apply_override(root, "material.restitution=0.5");
+  apply_override(root, "effects=[hcss, rolling]");
+  CHECK_THROWS_WITH(parse_scene(root, "test"), Catch::Contains("(--set): effects") && Catch::Contains("needs 'friction'"));
+  apply_override(root, "effects=[hcss]");
+  apply_override(root, "flask=5");
+  CHECK_THROWS_WITH(parse_scene(root, "test"), Catch::Contains("(--set): flask") && Catch::Contains("must be a mapping"));
+  CHECK_THROWS_WITH(apply_override(root, "flask.radius_m=0.03"),
+                    Catch::Contains("--set flask.radius_m: 'flask' is a value (5), not a section"));
   CHECK_THROWS_WITH(apply_override(root, "phases.9.speed_m_per_s=1"), Catch::Contains("past the end"));
   CHECK_THROWS_WITH(apply_override(root, "novalue"), Catch::Contains("key=value"));
 }
