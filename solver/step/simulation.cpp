@@ -184,7 +184,11 @@ void Simulation::sort_in_space() {
 }
 
 const std::vector<int>& Simulation::coordination() const {
-  contact_stats(particles_, neighbours_, coordination_);
+  // A snapshot's sample has just counted them (contact_stats): the list is walked once per step.
+  if (coordination_step_ != steps_) {
+    contact_stats(particles_, neighbours_, coordination_);
+    coordination_step_ = steps_;
+  }
   return coordination_;
 }
 
@@ -223,6 +227,7 @@ Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
   s.max_speed_m_per_s = std::sqrt(speed2);
   if (with_contacts) {
     contact_stats_ = contact_stats(particles_, neighbours_, coordination_);
+    coordination_step_ = steps_;
     s.contacts = contact_stats_.contacts;
     s.mean_coordination = particles_.size() ? 2.0 * s.contacts / particles_.size() : 0.0;
     s.max_overlap_over_shell = contact_stats_.max_overlap_over_shell;

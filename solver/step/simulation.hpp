@@ -161,6 +161,7 @@ class Simulation {
   double plate_pressure_filtered_Pa_ = 0;
   std::vector<PhaseSummary> phases_done_;
   mutable std::vector<int> coordination_;
+  mutable long coordination_step_ = -1;  // the step coordination_ was counted at
   mutable ContactStats contact_stats_;  // of the last sample with contacts
   mutable WallCoreDepth wall_core_;     // of the same sample
   std::vector<std::string> warnings_;
