@@ -5,7 +5,7 @@
 #   step/     one time step: particles, neighbours, forces, integrator, walls, guards, simulation
 #   output/   what a run leaves: VTP series, history.csv, the run directory, reading snapshots back
 add_library(gsdem_solver
-  scene/psd.cpp scene/sand_presets.cpp scene/effects.cpp scene/scene.cpp
+  scene/psd.cpp scene/sand_presets.cpp scene/effects.cpp scene/yaml_reader.cpp scene/scene.cpp
   contact/contact_damping.cpp contact/contact_table.cpp
   step/neighbours.cpp step/spatial_sort.cpp step/insertion.cpp step/forces.cpp step/integrator.cpp
   step/diagnostics.cpp step/guards.cpp step/simulation.cpp

@@ -139,10 +139,7 @@ int cmd_run(const std::string& scene_path, const std::string& out_dir, int threa
             const std::vector<std::string>& overrides, const std::vector<std::string>& catalyst_scripts, bool quiet) {
   if (threads > 0) omp_set_num_threads(threads);
   Scene scene = load_scene(scene_path, overrides);
-  if (!out_dir.empty()) {
-    scene.output_dir = out_dir;
-    scene.resolved_yaml["output"]["directory"] = out_dir;
-  }
+  if (!out_dir.empty()) set_output_directory(scene, out_dir);
   for (const auto& c : catalyst_scripts) {
     scene.catalyst_scripts.push_back(c);
     scene.resolved_yaml["output"]["catalyst"].push_back(c);

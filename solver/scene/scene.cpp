@@ -8,6 +8,7 @@
 
 #include "scene/effects.hpp"
 #include "scene/sand_presets.hpp"
+#include "scene/yaml_reader.hpp"
 
 namespace gsdem {
 
@@ -22,121 +23,6 @@ const char* phase_name(PhaseType t) {
 }
 
 namespace {
-
-// Reads one YAML map, remembering which keys were used, so an unknown key (a typo) is an error that
-// names it instead of a setting silently ignored.
-class MapReader {
- public:
-  MapReader(const YAML::Node& node, std::string path, const std::string& source)
-      : node_(node), path_(std::move(path)), source_(source) {
-    if (node_ && !node_.IsNull() && !node_.IsMap()) {
-      const std::string what = node_.IsScalar() ? "'" + node_.Scalar() + "'" : "a list";
-      fail(path_.empty() ? "scene" : path_, "must be a mapping of keys to values, got " + what);
-    }
-    // yaml-cpp keeps both entries of a repeated key and returns the first: a second setting would
-    // be silently ignored.
-    std::set<std::string> seen;
-    if (node_ && node_.IsMap())
-      for (const auto& kv : node_)
-        if (!seen.insert(kv.first.Scalar()).second)
-          fail_at(kv.first, key(kv.first.Scalar()), "given twice (first on line " +
-                                                         std::to_string(node_[kv.first.Scalar()].Mark().line + 1) + ")");
-  }
-
-  // Fails at the deepest node of `key` (a dotted path, from this map or with its path in front)
-  // that exists, so the message gives that key's own line.
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    const std::string rest = !path_.empty() && key.rfind(path_ + ".", 0) == 0 ? key.substr(path_.size() + 1) : key;
-    std::vector<YAML::Node> chain{node_};  // fresh handles: assigning to a yaml-cpp handle would rebind
-    std::stringstream parts(rest);
-    for (std::string p; std::getline(parts, p, '.');) {
-      if (!(chain.back() && chain.back().IsMap() && chain.back()[p])) break;
-      chain.push_back(chain.back()[p]);
-    }
-    fail_at(chain.back(), key, what);
-  }
-  [[noreturn]] void fail_at(const YAML::Node& n, const std::string& key, const std::string& what) const {
-    std::ostringstream m;
-    m << "scene '" << source_ << "'";
-    // A value given with --set has no line of the file (apply_override drops the marks of its
-    // own one-line parse, which would all say line 1).
-    if (n && n.Mark().line >= 0) m << " line " << n.Mark().line + 1;
-    else if (n) m << " (--set)";
-    m << ": " << key << ": " << what;
-    throw SceneError(m.str());
-  }
-
-  std::string key(const std::string& name) const { return path_.empty() ? name : path_ + "." + name; }
-  bool has(const std::string& name) const { return node_ && node_.IsMap() && node_[name]; }
-
-  template <class T>
-  T get(const std::string& name, T fallback) {
-    used_.insert(name);
-    if (!has(name)) return fallback;
-    T v{};
-    try {
-      v = node_[name].as<T>();
-    } catch (const YAML::Exception&) {
-      fail(key(name), std::string("expected ") + type_name<T>() + ", got '" + scalar(name) + "'");
-    }
-    if constexpr (std::is_same_v<T, double>)
-      if (!std::isfinite(v)) fail(key(name), "must be a finite number, got '" + scalar(name) + "'");
-    return v;
-  }
-
-  double positive(const std::string& name, double fallback) {
-    const double v = get<double>(name, fallback);
-    if (!(v > 0)) fail(key(name), "must be positive, got " + num(v));
-    return v;
-  }
-  double non_negative(const std::string& name, double fallback) {
-    const double v = get<double>(name, fallback);
-    if (!(v >= 0)) fail(key(name), "must not be negative, got " + num(v));
-    return v;
-  }
-
-  YAML::Node child(const std::string& name) {
-    used_.insert(name);
-    return has(name) ? node_[name] : YAML::Node();
-  }
-
-  void check_all_used() const {
-    if (!node_) return;
-    for (const auto& kv : node_) {
-      const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "(a key that is not a name)";
-      if (!used_.count(k)) {
-        std::string known;
-        for (const auto& u : used_) known += (known.empty() ? "" : ", ") + u;
-        fail(key(k), "unknown key (known here: " + known + ")");
-      }
-    }
-  }
-
-  static std::string num(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-  }
-
- private:
-  std::string scalar(const std::string& name) const {
-    const YAML::Node n = node_[name];
-    if (n.IsScalar()) return n.Scalar();
-    return n.IsSequence() ? "a list" : "a mapping";
-  }
-  template <class T>
-  static const char* type_name() {
-    if constexpr (std::is_same_v<T, double>) return "a number";
-    if constexpr (std::is_same_v<T, int> || std::is_same_v<T, unsigned>) return "an integer";
-    if constexpr (std::is_same_v<T, bool>) return "true or false";
-    return "a string";
-  }
-
-  YAML::Node node_;
-  std::string path_;
-  const std::string& source_;
-  std::set<std::string> used_;
-};
 
 PhaseType parse_phase_type(MapReader& r, const std::string& type) {
   if (type == "fill") return PhaseType::kFill;
@@ -210,87 +96,15 @@ void resolve_classes(Scene& s, MapReader& sand) {
 
 }  // namespace
 
-namespace {
-// A copy of a node without the positions of its parse (--set values are parsed on their own: every
-// line would be 1). Error messages then say the value came from --set.
-YAML::Node without_marks(const YAML::Node& n) {
-  if (n.IsScalar()) return YAML::Node(n.Scalar());
-  YAML::Node out;
-  if (n.IsSequence()) {
-    out = YAML::Node(YAML::NodeType::Sequence);
-    for (const auto& e : n) out.push_back(without_marks(e));
-  } else if (n.IsMap()) {
-    out = YAML::Node(YAML::NodeType::Map);
-    for (const auto& kv : n) out[without_marks(kv.first)] = without_marks(kv.second);
-  }
-  return out;
-}
-}  // namespace
-
-void apply_override(YAML::Node& root, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw SceneError("--set '" + assignment + "': expected key=value");
-  const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
-  std::vector<std::string> parts;
-  std::stringstream ss(key);
-  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
-  YAML::Node value_node;
-  try {
-    value_node = without_marks(YAML::Load(value));
-  } catch (const YAML::Exception& e) {
-    throw SceneError("--set " + key + ": value '" + value + "' is not valid YAML");
-  }
-  // Walk with fresh handles: assigning to a yaml-cpp handle would rebind, not descend.
-  std::vector<YAML::Node> chain{root};
-  for (size_t k = 0; k + 1 < parts.size(); ++k) {
-    YAML::Node cur = chain.back();
-    if (cur.IsScalar())
-      throw SceneError("--set " + key + ": " + (k ? "'" + parts[k - 1] + "'" : std::string("the scene")) + " is a value (" +
-                       cur.Scalar() + "), not a section with keys");
-    if (cur.IsSequence()) {
-      size_t idx = 0;
-      try {
-        idx = std::stoul(parts[k]);
-      } catch (...) {
-        throw SceneError("--set " + key + ": '" + parts[k] + "' must be a list index");
-      }
-      if (idx >= cur.size()) throw SceneError("--set " + key + ": index " + parts[k] + " is past the end of the list");
-      chain.push_back(cur[idx]);
-    } else {
-      chain.push_back(cur[parts[k]]);
-    }
-  }
-  YAML::Node parent = chain.back();
-  if (parent.IsScalar())
-    throw SceneError("--set " + key + ": " + (parts.size() > 1 ? "'" + parts[parts.size() - 2] + "'" : std::string("the scene")) +
-                     " is a value (" + parent.Scalar() + "), not a section with keys");
-  if (parent.IsSequence()) {
-    size_t idx = 0;
-    try {
-      idx = std::stoul(parts.back());
-    } catch (...) {
-      throw SceneError("--set " + key + ": '" + parts.back() + "' must be a list index");
-    }
-    if (idx >= parent.size()) throw SceneError("--set " + key + ": index past the end of the list");
-    parent[idx] = value_node;
-  } else {
-    parent[parts.back()] = value_node;
-  }
-}
-
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw SceneError("scene '" + path + "': cannot open file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::ParserException& e) {
-    throw SceneError("scene '" + path + "' line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-  if (!root || root.IsNull()) throw SceneError("scene '" + path + "': empty file");
+  YAML::Node root = load_yaml_file(path, "scene");
   for (const auto& o : overrides) apply_override(root, o);
   return parse_scene(root, path);
+}
+
+void set_output_directory(Scene& s, const std::string& dir) {
+  s.output_dir = dir;
+  s.resolved_yaml["output"]["directory"] = dir;
 }
 
 Scene parse_scene(const YAML::Node& root, const std::string& source) {

@@ -10,6 +10,8 @@
 #include "step/integrator.hpp"
 #include "scene/material.hpp"
 #include "scene/psd.hpp"
+#include "scene/scene_error.hpp"
+#include "scene/yaml_reader.hpp"
 #include "step/walls.hpp"
 
 namespace gsdem {
@@ -21,9 +23,6 @@ constexpr double kMaxSteps = 1e9;
 constexpr double kMaxSnapshots = 1e5;
 constexpr double kMaxHistoryRows = 1e8;
 
-struct SceneError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 enum class PhaseType { kFill, kSqueeze, kHold, kRelease };
 const char* phase_name(PhaseType t);
@@ -112,10 +111,10 @@ struct Scene {
   YAML::Node resolved_yaml;  // the fully resolved scene, defaults included, echoed into the run
 };
 
-// Applies `key=value` overrides (dotted keys, list indices as numbers: `phases.1.target_pressure_Pa`).
-void apply_override(YAML::Node& root, const std::string& assignment);
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+// Points the run at another directory (gsdem run -o), in the scene and in its resolved echo.
+void set_output_directory(Scene& s, const std::string& dir);
 Scene parse_scene(const YAML::Node& root, const std::string& source);
 
 }  // namespace gsdem

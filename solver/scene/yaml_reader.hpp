@@ -1,0 +1,142 @@
+// The YAML reading shared by scene and study files: a map read key by key with its unknown keys,
+// repeated keys and bad values refused by name and line, `--set key=value` overrides, and the file
+// itself.
+#pragma once
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "scene/scene_error.hpp"
+
+namespace gsdem {
+
+// Reads one YAML map, remembering which keys were used, so an unknown key (a typo) is an error that
+// names it instead of a setting silently ignored. `path` is the map's dotted key in the file ("" for
+// the top), `source` the file, `kind` what the file is ("scene", "study") for the messages.
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, std::string path, const std::string& source, const char* kind = "scene")
+      : node_(node), path_(std::move(path)), source_(source), kind_(kind) {
+    if (node_ && !node_.IsNull() && !node_.IsMap()) {
+      const std::string what = node_.IsScalar() ? "'" + node_.Scalar() + "'" : "a list";
+      fail(path_.empty() ? kind_ : path_, "must be a mapping of keys to values, got " + what);
+    }
+    // yaml-cpp keeps both entries of a repeated key and returns the first: a second setting would
+    // be silently ignored.
+    std::set<std::string> seen;
+    if (node_ && node_.IsMap())
+      for (const auto& kv : node_)
+        if (!seen.insert(kv.first.Scalar()).second)
+          fail_at(kv.first, key(kv.first.Scalar()), "given twice (first on line " +
+                                                         std::to_string(node_[kv.first.Scalar()].Mark().line + 1) + ")");
+  }
+
+  // Fails at the deepest node of `key` (a dotted path, from this map or with its path in front)
+  // that exists, so the message gives that key's own line.
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    const std::string rest = !path_.empty() && key.rfind(path_ + ".", 0) == 0 ? key.substr(path_.size() + 1) : key;
+    std::vector<YAML::Node> chain{node_};  // fresh handles: assigning to a yaml-cpp handle would rebind
+    std::stringstream parts(rest);
+    for (std::string p; std::getline(parts, p, '.');) {
+      if (!(chain.back() && chain.back().IsMap() && chain.back()[p])) break;
+      chain.push_back(chain.back()[p]);
+    }
+    fail_at(chain.back(), key, what);
+  }
+  [[noreturn]] void fail_at(const YAML::Node& n, const std::string& key, const std::string& what) const {
+    std::ostringstream m;
+    m << kind_ << " '" << source_ << "'";
+    // A value given with --set has no line of the file (apply_override drops the marks of its
+    // own one-line parse, which would all say line 1).
+    if (n && n.Mark().line >= 0) m << " line " << n.Mark().line + 1;
+    else if (n) m << " (--set)";
+    m << ": " << key << ": " << what;
+    throw SceneError(m.str());
+  }
+
+  std::string key(const std::string& name) const { return path_.empty() ? name : path_ + "." + name; }
+  bool has(const std::string& name) const { return node_ && node_.IsMap() && node_[name]; }
+
+  template <class T>
+  T get(const std::string& name, T fallback) {
+    used_.insert(name);
+    if (!has(name)) return fallback;
+    T v{};
+    try {
+      v = node_[name].as<T>();
+    } catch (const YAML::Exception&) {
+      fail(key(name), std::string("expected ") + type_name<T>() + ", got '" + scalar(name) + "'");
+    }
+    if constexpr (std::is_same_v<T, double>)
+      if (!std::isfinite(v)) fail(key(name), "must be a finite number, got '" + scalar(name) + "'");
+    return v;
+  }
+
+  double positive(const std::string& name, double fallback) {
+    const double v = get<double>(name, fallback);
+    if (!(v > 0)) fail(key(name), "must be positive, got " + num(v));
+    return v;
+  }
+  double non_negative(const std::string& name, double fallback) {
+    const double v = get<double>(name, fallback);
+    if (!(v >= 0)) fail(key(name), "must not be negative, got " + num(v));
+    return v;
+  }
+
+  YAML::Node child(const std::string& name) {
+    used_.insert(name);
+    return has(name) ? node_[name] : YAML::Node();
+  }
+
+  void check_all_used() const {
+    if (!node_) return;
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "(a key that is not a name)";
+      if (!used_.count(k)) {
+        std::string known;
+        for (const auto& u : used_) known += (known.empty() ? "" : ", ") + u;
+        fail(key(k), "unknown key (known here: " + known + ")");
+      }
+    }
+  }
+
+  static std::string num(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  }
+
+ private:
+  std::string scalar(const std::string& name) const {
+    const YAML::Node n = node_[name];
+    if (n.IsScalar()) return n.Scalar();
+    return n.IsSequence() ? "a list" : "a mapping";
+  }
+  template <class T>
+  static const char* type_name() {
+    if constexpr (std::is_same_v<T, double>) return "a number";
+    if constexpr (std::is_same_v<T, int> || std::is_same_v<T, unsigned>) return "an integer";
+    if constexpr (std::is_same_v<T, bool>) return "true or false";
+    return "a string";
+  }
+
+  YAML::Node node_;
+  std::string path_;
+  std::string source_;
+  const char* kind_;
+  std::set<std::string> used_;
+};
+
+
+// Applies "key.sub=value" (value parsed as YAML; list elements by index: phases.1.speed_m_per_s).
+void apply_override(YAML::Node& root, const std::string& assignment);
+
+// The YAML of a file; `kind` names it in the errors (cannot open, a syntax error's line, empty).
+YAML::Node load_yaml_file(const std::string& path, const char* kind);
+
+}  // namespace gsdem
