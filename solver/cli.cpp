@@ -20,6 +20,9 @@
 #include "scene/scene.hpp"
 #include "step/simulation.hpp"
 #include "output/snapshot_reader.hpp"
+#include "study/study.hpp"
+#include "study/study_aggregate.hpp"
+#include "study/study_runner.hpp"
 #ifdef GSDEM_HAVE_CATALYST
 #include "catalyst_adaptor.hpp"
 #endif
@@ -200,6 +203,34 @@ int cmd_run(const std::string& scene_path, const std::string& out_dir, int threa
   return 0;
 }
 
+// gsdem study [plan|collect] STUDY.yaml: run what is left and collect, print the runs' commands, or
+// collect what has finished.
+int cmd_study(const std::vector<std::string>& args, const std::string& out_dir, int jobs) {
+  const bool plan = args[0] == "plan", collect = args[0] == "collect";
+  if ((plan || collect) != (args.size() == 2) || args.size() > 2)
+    throw std::invalid_argument("usage: gsdem study [plan|collect] STUDY.yaml [-o DIR] [--jobs N]");
+  const Study study = load_study(args.back(), out_dir);
+  namespace fs = std::filesystem;
+  const std::string self = fs::read_symlink("/proc/self/exe").string();
+  if (plan) {
+    // One line per run, for a batch scheduler; "gsdem" as installed or built (this program).
+    for (const StudyRun& r : study.runs) std::printf("%s\n", shell_line(run_command(r, study.threads_per_run, self)).c_str());
+    return 0;
+  }
+  StudyOutcome outcome;
+  if (!collect) {
+    const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    if (jobs <= 0) jobs = std::max<long>(1, cores / study.threads_per_run);
+    outcome = run_study(study, jobs, self, std::cout);
+  }
+  const std::vector<RunResult> runs = collect_study(study);
+  int finished = 0;
+  for (const RunResult& r : runs) finished += r.status == "finished";
+  std::printf("%d of %zu runs finished; aggregates in %s: runs.csv, groups.csv, study.json\n", finished, runs.size(),
+              fs::absolute(study.directory).c_str());
+  return outcome.failed.empty() ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -240,6 +271,15 @@ int main(int argc, char** argv) {
   run->add_option("--catalyst", catalyst_scripts, "run a ParaView Catalyst (V2) script in situ (repeatable)")
       ->check(CLI::ExistingFile);
 
+  auto* study = app.add_subcommand("study", "run a study (scenes x sweeps x seeds) and aggregate it: gsdem study "
+                                            "STUDY.yaml; gsdem study plan STUDY.yaml prints one gsdem run per run; "
+                                            "gsdem study collect STUDY.yaml aggregates what has finished");
+  std::vector<std::string> study_args;
+  int jobs = 0;
+  study->add_option("args", study_args, "[plan|collect] STUDY.yaml")->required()->expected(1, 2);
+  study->add_option("-o,--output", out_dir, "the study's directory (default: its output.directory)");
+  study->add_option("--jobs", jobs, "runs at once (default: cores / threads_per_run)")->check(CLI::PositiveNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -252,6 +292,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*run) return cmd_run(scene_path, out_dir, threads, overrides, catalyst_scripts, quiet);
+    if (*study) return cmd_study(study_args, out_dir, jobs);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gsdem: error: %s\n", e.what());
     return 2;

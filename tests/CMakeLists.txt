@@ -4,7 +4,7 @@ include(Catch)
 # One test file per solver source file, in the folder that mirrors solver/
 # (tests/contact/test_contact_hcss.cpp for solver/contact/contact_hcss.hpp), plus whole-run physics
 # tests (contact/test_impact.cpp, step/test_energy.cpp).
-set(solver_test_dirs scene contact step output)
+set(solver_test_dirs scene contact step output study)
 list(TRANSFORM solver_test_dirs APPEND /test_*.cpp OUTPUT_VARIABLE solver_test_globs)
 list(TRANSFORM solver_test_globs PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 file(GLOB solver_tests CONFIGURE_DEPENDS ${solver_test_globs})

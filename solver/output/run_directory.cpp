@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <omp.h>
 #include <sys/file.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -162,6 +163,9 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
   j["guards_wall_s"] = sim.guards_wall_s();
   j["simulated_time_s"] = sim.time_s();
   j["wall_time_s"] = wall;
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);  // every thread's, since the process started
+  j["cpu_time_s"] = usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
   j["particle_steps_per_s"] = wall > 0 ? sim.particles().size() * static_cast<double>(sim.steps()) / wall : 0.0;
   j["neighbour_list_builds"] = sim.neighbours().builds();
   // List entries per particle (a half list: each pair once), against the contacts: the share of

@@ -1,0 +1,170 @@
+#include "study/study.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+
+#include "scene/scene.hpp"
+#include "scene/yaml_reader.hpp"
+
+namespace gsdem {
+
+namespace fs = std::filesystem;
+
+std::vector<double> default_pressure_grid_Pa() {
+  std::vector<double> grid;
+  const double lo = 2e4, hi = 0.98e6;
+  const int n = 12;
+  for (int k = 0; k < n; ++k) grid.push_back(lo * std::pow(hi / lo, k / double(n - 1)));
+  grid.back() = hi;  // exact, not 0.98e6 * (1 +- 1e-16)
+  return grid;
+}
+
+namespace {
+
+// A key is given when its node is neither missing nor null (MapReader::child gives a null node).
+bool given(const YAML::Node& n) { return n && !n.IsNull(); }
+
+// A YAML value as the text of a --set assignment (lists and maps in flow style).
+std::string as_text(const YAML::Node& v) {
+  if (v.IsScalar()) return v.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << v;
+  return e.c_str();
+}
+
+// "key=value" for every entry of a `set:` mapping, in the file's order.
+std::vector<std::string> assignments(MapReader& r, const std::string& name) {
+  std::vector<std::string> out;
+  const YAML::Node set = r.child(name);
+  if (!given(set)) return out;
+  if (!set.IsMap()) r.fail(r.key(name), "must be a mapping of scene keys to values (e.g. {material.friction: 0.3})");
+  for (const auto& kv : set) out.push_back(kv.first.Scalar() + "=" + as_text(kv.second));
+  return out;
+}
+
+// A value in a directory name: letters, digits, '.', '-' and '_' kept, the rest '_'.
+std::string for_path(const std::string& s) {
+  std::string out;
+  for (char c : s) out += std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_' ? c : '_';
+  return out;
+}
+
+struct Sweep {
+  std::string key;
+  std::vector<std::string> values;
+};
+
+}  // namespace
+
+Study load_study(const std::string& path, const std::string& out_dir) {
+  const YAML::Node root = load_yaml_file(path, "study");
+  Study s;
+  s.source = path;
+  MapReader top(root, "", s.source, "study");
+  s.name = top.get<std::string>("name", fs::path(path).stem().string());
+  const fs::path here = fs::path(path).parent_path();
+  const auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (here / p).lexically_normal().string(); };
+  const std::string default_scene = top.get<std::string>("scene", "");
+  const std::vector<std::string> common = assignments(top, "set");
+  s.threads_per_run = top.get<int>("threads_per_run", 1);
+  if (s.threads_per_run < 1) top.fail("threads_per_run", "must be at least 1");
+  {
+    MapReader out(top.child("output"), "output", s.source, "study");
+    s.directory = out.get<std::string>("directory", "out/studies/" + s.name);
+    out.check_all_used();
+  }
+  if (!out_dir.empty()) s.directory = out_dir;
+
+  s.pressures_Pa = default_pressure_grid_Pa();
+  if (const YAML::Node grid = top.child("pressures_Pa"); given(grid)) {
+    if (!grid.IsSequence() || grid.size() == 0) top.fail("pressures_Pa", "must be a non-empty list of pressures (Pa)");
+    s.pressures_Pa.clear();
+    for (const auto& p : grid) {
+      double v = 0;
+      try {
+        v = p.as<double>();
+      } catch (const YAML::Exception&) {
+        top.fail("pressures_Pa", "'" + as_text(p) + "' is not a pressure (Pa)");
+      }
+      if (!(v > 0 && std::isfinite(v))) top.fail("pressures_Pa", "must be positive, got " + as_text(p));
+      if (!s.pressures_Pa.empty() && v <= s.pressures_Pa.back()) top.fail("pressures_Pa", "must increase");
+      s.pressures_Pa.push_back(v);
+    }
+  }
+
+  std::vector<Sweep> sweeps;
+  if (const YAML::Node sweep = top.child("sweep"); given(sweep)) {
+    if (!sweep.IsMap()) top.fail("sweep", "must be a mapping of scene keys to lists of values (e.g. {seed: [1, 2, 3]})");
+    for (const auto& kv : sweep) {
+      const std::string key = kv.first.Scalar();
+      if (!kv.second.IsSequence() || kv.second.size() == 0)
+        top.fail("sweep." + key, "must be a non-empty list of values");
+      Sweep w{key, {}};
+      for (const auto& v : kv.second) w.values.push_back(as_text(v));
+      sweeps.push_back(w);
+    }
+  }
+
+  struct Case {
+    std::string name, scene;
+    std::vector<std::string> set;
+  };
+  std::vector<Case> cases;
+  if (const YAML::Node list = top.child("cases"); given(list)) {
+    if (!list.IsSequence() || list.size() == 0) top.fail("cases", "must be a non-empty list of {name, scene, set}");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      MapReader c(list[k], "cases." + std::to_string(k), s.source, "study");
+      Case one{c.get<std::string>("name", ""), c.get<std::string>("scene", default_scene), assignments(c, "set")};
+      if (one.name.empty()) c.fail(c.key("name"), "every case needs a name (its directory in the study)");
+      if (for_path(one.name) != one.name) c.fail(c.key("name"), "'" + one.name + "': letters, digits, '.', '-' and '_' only (it names a directory)");
+      for (const Case& earlier : cases)
+        if (earlier.name == one.name) c.fail(c.key("name"), "'" + one.name + "' names two cases");
+      if (one.scene.empty()) c.fail(c.key("scene"), "no scene: give one here or at the top of the study");
+      c.check_all_used();
+      cases.push_back(one);
+    }
+  } else {
+    if (default_scene.empty()) top.fail("scene", "required (or a list of cases, each with its scene)");
+    cases.push_back({fs::path(default_scene).stem().string(), default_scene, {}});
+  }
+  top.check_all_used();
+
+  // Every case x every combination of the sweeps, the first sweep varying slowest.
+  for (const Case& c : cases) {
+    std::size_t combinations = 1;
+    for (const Sweep& w : sweeps) combinations *= w.values.size();
+    for (std::size_t index = 0; index < combinations; ++index) {
+      StudyRun run;
+      run.scene_path = resolve(c.scene);
+      run.overrides = common;
+      run.overrides.insert(run.overrides.end(), c.set.begin(), c.set.end());
+      std::string group = c.name, seed;
+      std::size_t rest = index;
+      std::vector<std::size_t> pick(sweeps.size());
+      for (std::size_t w = sweeps.size(); w-- > 0;) {
+        pick[w] = rest % sweeps[w].values.size();
+        rest /= sweeps[w].values.size();
+      }
+      for (std::size_t w = 0; w < sweeps.size(); ++w) {
+        const std::string& v = sweeps[w].values[pick[w]];
+        run.overrides.push_back(sweeps[w].key + "=" + v);
+        if (sweeps[w].key == "seed") seed = "seed-" + for_path(v);
+        else group += "_" + for_path(sweeps[w].key) + "-" + for_path(v);
+      }
+      run.group = group;
+      run.label = seed.empty() ? group : group + "/" + seed;
+      run.directory = (fs::path(s.directory) / run.label).string();
+      // The run's scene must load: refused here, before any run starts.
+      try {
+        load_scene(run.scene_path, run.overrides);
+      } catch (const std::exception& e) {
+        throw SceneError("study '" + s.source + "': run " + run.label + " cannot start: " + e.what());
+      }
+      s.runs.push_back(run);
+    }
+  }
+  return s;
+}
+
+}  // namespace gsdem
