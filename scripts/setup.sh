@@ -16,8 +16,8 @@ packages=(
   libpng-dev libpython3-dev libtheora-dev libtiff-dev libx11-dev libxt-dev zlib1g-dev
   libdouble-conversion-dev libutfcpp-dev python3-mpi4py libjsoncpp-dev libprotobuf-dev
   libcgns-dev libpugixml-dev libfmt-dev
-  # the mutated-scene test (tests/fuzz/)
-  python3 python3-yaml
+  # the mutated-scene test (tests/fuzz/); the study figures (pipelines/figures/, matplotlib in pvpython)
+  python3 python3-yaml python3-matplotlib
   # off-screen rendering for pvpython tests
   xvfb xauth libgl1-mesa-dri
 )

@@ -22,6 +22,12 @@ catch_discover_tests(gsdem_tests TEST_SPEC "~[hard]" WORKING_DIRECTORY ${test_wo
 catch_discover_tests(gsdem_tests TEST_SPEC "[hard]" TEST_PREFIX "hard: " WORKING_DIRECTORY ${test_work_dir}
   PROPERTIES LABELS hard ENVIRONMENT "${test_env}")
 
+# The study figures (pipelines/figures/, matplotlib in pvpython) on a tiny study.
+find_program(GSDEM_PVPYTHON pvpython)
+if(GSDEM_PVPYTHON)
+  add_test(NAME figures.study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/figures/test_study_figures.sh $<TARGET_FILE:gsdem> ${GSDEM_PVPYTHON})
+endif()
+
 if(GSDEM_WITH_PLUGIN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/CMakeLists.txt)
   add_subdirectory(plugin)
 endif()

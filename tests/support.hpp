@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "contact/contact_table.hpp"
@@ -17,6 +18,13 @@ inline std::string source_file(const std::string& path) {
   const char* src = std::getenv("GSDEM_SOURCE_DIR");
   return std::string(src ? src : "..") + "/" + path;
 }
+// The gsdem program beside the test binary (both are built into build/bin), or $GSDEM_BIN.
+inline std::string gsdem_program() {
+  const char* bin = std::getenv("GSDEM_BIN");
+  if (bin) return bin;
+  return (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "gsdem").string();
+}
+
 // A file under examples/.
 inline std::string example(const std::string& name) { return source_file("examples/" + name); }
 

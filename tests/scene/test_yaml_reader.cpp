@@ -24,7 +24,7 @@ TEST_CASE("a map read key by key: unknown and repeated keys, bad values, by name
   CHECK_THROWS_WITH(t.fail("material.restitution", "bad"), Contains("scene 'f.yaml' line 3: material.restitution: bad"));
 }
 
-TEST_CASE("--set values carry no line of their own", "[yaml_reader]") {
+TEST_CASE("values given by --set carry no line of their own", "[yaml_reader]") {
   YAML::Node root = YAML::Load("a: 1\n");
   apply_override(root, "b.c=2");
   MapReader b(root["b"], "b", "f.yaml");

@@ -36,8 +36,7 @@ TEST_CASE("a command line a shell reads back", "[study]") {
 }
 
 TEST_CASE("a tiny study: runs, aggregates, resumes, reports a failed run, plans", "[study][hard]") {
-  const char* gsdem = std::getenv("GSDEM_BIN");
-  REQUIRE(gsdem != nullptr);
+  const std::string gsdem = test::gsdem_program();
   fs::remove_all("tiny_study");
   {
     std::ofstream f("tiny_study.yaml");

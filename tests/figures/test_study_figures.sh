@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The study figures on a tiny study (examples/studies/tiny.yaml: 2 cases x 2 seeds): each pipeline
+# runs and writes a PNG of its stated size (7 x 3 or 3.5 x 3 inches at 200 dpi) that is not blank.
+# Usage: test_study_figures.sh GSDEM PVPYTHON
+set -euo pipefail
+gsdem=$1 pvpython=$2
+src=$(cd "$(dirname "$0")/../.." && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$gsdem" study "$src/examples/studies/tiny.yaml" -o "$work/tiny" --jobs 2 > "$work/study.log"
+figures="$src/pipelines/figures/study_figures.py"
+"$pvpython" "$figures" fig5 "$work/tiny" "$work/fig5.png"
+"$pvpython" "$figures" fig6 "$work/tiny" "$work/fig6.png"
+"$pvpython" "$figures" fig7 "$work/tiny" "$work/fig7.png" --mono walls-mu-0.3 --psd walls-mu-0.6
+"$pvpython" - "$work" <<'PY'
+import csv, sys
+import matplotlib.image as image
+work = sys.argv[1]
+for name, size in [("fig5", (600, 1400)), ("fig6", (600, 700)), ("fig7", (600, 1400))]:
+    img = image.imread("%s/%s.png" % (work, name))
+    assert img.shape[:2] == size, "%s.png is %s, expected %s" % (name, img.shape[:2], size)
+    grey = img[..., :3].mean(axis=2)
+    # Drawn: a white page with dark axes and text, and some colour (the curves and bands).
+    dark = (grey < 0.3).mean()
+    coloured = ((img[..., :3].max(axis=2) - img[..., :3].min(axis=2)) > 0.3).mean()
+    assert 0.005 < dark < 0.5 and coloured > 0.001, "%s.png looks blank (dark %.4f, coloured %.4f)" % (name, dark, coloured)
+    print("%s.png %dx%d, dark %.3f, coloured %.3f" % (name, size[1], size[0], dark, coloured))
+rows = list(csv.DictReader(open(work + "/linearity.csv")))
+assert [r["group"] for r in rows] == ["walls-mu-0.3", "walls-mu-0.6"], rows
+assert all(0.5 < float(r["r2_line_mean"]) <= 1 for r in rows), rows
+PY
