@@ -7,6 +7,7 @@ static line plots with bands and a paper's fonts, which ParaView's chart views a
     pvpython pipelines/figures/study_figures.py fig6 out/studies/sands docs/images/fig6_sands.png
     pvpython pipelines/figures/study_figures.py fig7 out/studies/sands docs/images/fig7_linearity.png
     pvpython pipelines/figures/study_figures.py all out/studies docs/images     # the three above
+    pvpython pipelines/figures/study_figures.py table out/studies/sands         # a Markdown table of the groups
 
 fig5: plate pressure against plate travel, and void fraction against plate pressure, per group.
 fig6: void fraction against plate pressure per group (--groups: which, in order).
@@ -217,6 +218,31 @@ def fig7(study_dir, png, mono=("M650", "M950"), psd=("650", "950")):
             w.writerow([g, n, "%.5f" % r2[0], "%.5f" % r2[1], "%.4f" % c2[0], "%.4f" % c2[1]])
 
 
+TABLE_COLUMNS = [("fill_void", "fill void", 3), ("void_at_0.483_MPa", "void at 0.48 MPa", 3),
+                 ("final_void", "final void", 3), ("fill_height_m", "fill height mm", 1),
+                 ("final_height_m", "final height mm", 1), ("compactability", "compactability", 3),
+                 ("bottom_over_plate_pressure", "P_bottom/P_sq", 3), ("side_over_plate_pressure", "P_side/P_sq", 3),
+                 ("mean_coordination", "coordination", 2), ("cpu_time_s", "CPU s per run", 0)]
+
+
+def table(study_dir):
+    """The groups' main aggregates as a Markdown table: mean +- sd over the seeds."""
+    study = load_study(study_dir)
+    lines = ["| group | runs | " + " | ".join(t for _, t, _ in TABLE_COLUMNS) + " |",
+             "| --- | --- |" + " --- |" * len(TABLE_COLUMNS)]
+    for g in groups_of(study):
+        cells = []
+        for key, _, digits in TABLE_COLUMNS:
+            m, sd = g[key]["mean"], g[key]["sd"]
+            scale = 1e3 if key.endswith("_m") else 1.0
+            if m is None:
+                cells.append("")
+            else:
+                cells.append("%.*f" % (digits, m * scale) + ("" if sd is None else " +- %.*f" % (digits, sd * scale)))
+        lines.append("| %s | %d | %s |" % (g["group"], g["runs"], " | ".join(cells)))
+    print("\n".join(lines))
+
+
 def save(fig, png):
     os.makedirs(os.path.dirname(png) or ".", exist_ok=True)
     fig.tight_layout()
@@ -227,13 +253,17 @@ def save(fig, png):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("figure", choices=["fig5", "fig6", "fig7", "all"])
+    ap.add_argument("figure", choices=["fig5", "fig6", "fig7", "all", "table"])
     ap.add_argument("study", help="the study's directory (all: the folder of element-counts/ and sands/)")
-    ap.add_argument("png", help="the PNG to write (all: the folder for them)")
+    ap.add_argument("png", nargs="?", help="the PNG to write (all: the folder for them; table: none)")
     ap.add_argument("--groups", nargs="+", help="fig5, fig6: the groups to draw, in order (default: all)")
     ap.add_argument("--mono", nargs="+", default=["M650", "M950"], help="fig7: the mono-size groups")
     ap.add_argument("--psd", nargs="+", default=["650", "950"], help="fig7: the groups with a size distribution")
     a = ap.parse_args()
+    if a.figure == "table":
+        return table(a.study)
+    if not a.png:
+        ap.error("which PNG (or folder, for all) to write")
     if a.figure == "fig5":
         fig5(a.study, a.png, a.groups)
     elif a.figure == "fig6":
