@@ -55,6 +55,92 @@ struct Sweep {
   std::vector<std::string> values;
 };
 
+struct Case {
+  std::string name, scene;
+  std::vector<std::string> set;
+};
+
+std::vector<double> read_grid(MapReader& top) {
+  const YAML::Node grid = top.child("pressures_Pa");
+  if (!given(grid)) return default_pressure_grid_Pa();
+  if (!grid.IsSequence() || grid.size() == 0) top.fail("pressures_Pa", "must be a non-empty list of pressures (Pa)");
+  std::vector<double> out;
+  for (const auto& p : grid) {
+    double v = 0;
+    try {
+      v = p.as<double>();
+    } catch (const YAML::Exception&) {
+      top.fail("pressures_Pa", "'" + as_text(p) + "' is not a pressure (Pa)");
+    }
+    if (!(v > 0 && std::isfinite(v))) top.fail("pressures_Pa", "must be positive, got " + as_text(p));
+    if (!out.empty() && v <= out.back()) top.fail("pressures_Pa", "must increase");
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<Sweep> read_sweeps(MapReader& top) {
+  std::vector<Sweep> sweeps;
+  const YAML::Node sweep = top.child("sweep");
+  if (!given(sweep)) return sweeps;
+  if (!sweep.IsMap()) top.fail("sweep", "must be a mapping of scene keys to lists of values (e.g. {seed: [1, 2, 3]})");
+  for (const auto& kv : sweep) {
+    const std::string key = kv.first.Scalar();
+    if (!kv.second.IsSequence() || kv.second.size() == 0) top.fail("sweep." + key, "must be a non-empty list of values");
+    Sweep w{key, {}};
+    for (const auto& v : kv.second) w.values.push_back(as_text(v));
+    sweeps.push_back(w);
+  }
+  return sweeps;
+}
+
+std::vector<Case> read_cases(MapReader& top, const std::string& default_scene, const std::string& source) {
+  std::vector<Case> cases;
+  const YAML::Node list = top.child("cases");
+  if (!given(list)) {
+    if (default_scene.empty()) top.fail("scene", "required (or a list of cases, each with its scene)");
+    return {{fs::path(default_scene).stem().string(), default_scene, {}}};
+  }
+  if (!list.IsSequence() || list.size() == 0) top.fail("cases", "must be a non-empty list of {name, scene, set}");
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    MapReader c(list[k], "cases." + std::to_string(k), source, "study");
+    Case one{c.get<std::string>("name", ""), c.get<std::string>("scene", default_scene), assignments(c, "set")};
+    if (one.name.empty()) c.fail(c.key("name"), "every case needs a name (its directory in the study)");
+    if (for_path(one.name) != one.name)
+      c.fail(c.key("name"), "'" + one.name + "': letters, digits, '.', '-' and '_' only (it names a directory)");
+    for (const Case& earlier : cases)
+      if (earlier.name == one.name) c.fail(c.key("name"), "'" + one.name + "' names two cases");
+    if (one.scene.empty()) c.fail(c.key("scene"), "no scene: give one here or at the top of the study");
+    c.check_all_used();
+    cases.push_back(one);
+  }
+  return cases;
+}
+
+// Combination `index` of the sweeps (the last sweep varying fastest) as a run of case c: its
+// overrides, and its group and label (every swept value names the group but the seed).
+StudyRun run_of(const Case& c, const std::vector<std::string>& common, const std::vector<Sweep>& sweeps,
+                std::size_t index) {
+  StudyRun run;
+  run.overrides = common;
+  run.overrides.insert(run.overrides.end(), c.set.begin(), c.set.end());
+  std::vector<std::size_t> pick(sweeps.size());
+  for (std::size_t w = sweeps.size(); w-- > 0;) {
+    pick[w] = index % sweeps[w].values.size();
+    index /= sweeps[w].values.size();
+  }
+  std::string group = c.name, seed;
+  for (std::size_t w = 0; w < sweeps.size(); ++w) {
+    const std::string& v = sweeps[w].values[pick[w]];
+    run.overrides.push_back(sweeps[w].key + "=" + v);
+    if (sweeps[w].key == "seed") seed = "seed-" + for_path(v);
+    else group += "_" + for_path(sweeps[w].key) + "-" + for_path(v);
+  }
+  run.group = group;
+  run.label = seed.empty() ? group : group + "/" + seed;
+  return run;
+}
+
 }  // namespace
 
 Study load_study(const std::string& path, const std::string& out_dir) {
@@ -63,8 +149,6 @@ Study load_study(const std::string& path, const std::string& out_dir) {
   s.source = path;
   MapReader top(root, "", s.source, "study");
   s.name = top.get<std::string>("name", fs::path(path).stem().string());
-  const fs::path here = fs::path(path).parent_path();
-  const auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (here / p).lexically_normal().string(); };
   const std::string default_scene = top.get<std::string>("scene", "");
   const std::vector<std::string> common = assignments(top, "set");
   s.threads_per_run = top.get<int>("threads_per_run", 1);
@@ -75,95 +159,28 @@ Study load_study(const std::string& path, const std::string& out_dir) {
     out.check_all_used();
   }
   if (!out_dir.empty()) s.directory = out_dir;
-
-  s.pressures_Pa = default_pressure_grid_Pa();
-  if (const YAML::Node grid = top.child("pressures_Pa"); given(grid)) {
-    if (!grid.IsSequence() || grid.size() == 0) top.fail("pressures_Pa", "must be a non-empty list of pressures (Pa)");
-    s.pressures_Pa.clear();
-    for (const auto& p : grid) {
-      double v = 0;
-      try {
-        v = p.as<double>();
-      } catch (const YAML::Exception&) {
-        top.fail("pressures_Pa", "'" + as_text(p) + "' is not a pressure (Pa)");
-      }
-      if (!(v > 0 && std::isfinite(v))) top.fail("pressures_Pa", "must be positive, got " + as_text(p));
-      if (!s.pressures_Pa.empty() && v <= s.pressures_Pa.back()) top.fail("pressures_Pa", "must increase");
-      s.pressures_Pa.push_back(v);
-    }
-  }
-
-  std::vector<Sweep> sweeps;
-  if (const YAML::Node sweep = top.child("sweep"); given(sweep)) {
-    if (!sweep.IsMap()) top.fail("sweep", "must be a mapping of scene keys to lists of values (e.g. {seed: [1, 2, 3]})");
-    for (const auto& kv : sweep) {
-      const std::string key = kv.first.Scalar();
-      if (!kv.second.IsSequence() || kv.second.size() == 0)
-        top.fail("sweep." + key, "must be a non-empty list of values");
-      Sweep w{key, {}};
-      for (const auto& v : kv.second) w.values.push_back(as_text(v));
-      sweeps.push_back(w);
-    }
-  }
-
-  struct Case {
-    std::string name, scene;
-    std::vector<std::string> set;
-  };
-  std::vector<Case> cases;
-  if (const YAML::Node list = top.child("cases"); given(list)) {
-    if (!list.IsSequence() || list.size() == 0) top.fail("cases", "must be a non-empty list of {name, scene, set}");
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      MapReader c(list[k], "cases." + std::to_string(k), s.source, "study");
-      Case one{c.get<std::string>("name", ""), c.get<std::string>("scene", default_scene), assignments(c, "set")};
-      if (one.name.empty()) c.fail(c.key("name"), "every case needs a name (its directory in the study)");
-      if (for_path(one.name) != one.name) c.fail(c.key("name"), "'" + one.name + "': letters, digits, '.', '-' and '_' only (it names a directory)");
-      for (const Case& earlier : cases)
-        if (earlier.name == one.name) c.fail(c.key("name"), "'" + one.name + "' names two cases");
-      if (one.scene.empty()) c.fail(c.key("scene"), "no scene: give one here or at the top of the study");
-      c.check_all_used();
-      cases.push_back(one);
-    }
-  } else {
-    if (default_scene.empty()) top.fail("scene", "required (or a list of cases, each with its scene)");
-    cases.push_back({fs::path(default_scene).stem().string(), default_scene, {}});
-  }
+  s.pressures_Pa = read_grid(top);
+  const std::vector<Sweep> sweeps = read_sweeps(top);
+  const std::vector<Case> cases = read_cases(top, default_scene, s.source);
   top.check_all_used();
 
-  // Every case x every combination of the sweeps, the first sweep varying slowest.
-  for (const Case& c : cases) {
-    std::size_t combinations = 1;
-    for (const Sweep& w : sweeps) combinations *= w.values.size();
+  // Scenes are named relative to the study file.
+  const fs::path here = fs::path(path).parent_path();
+  std::size_t combinations = 1;
+  for (const Sweep& w : sweeps) combinations *= w.values.size();
+  for (const Case& c : cases)
     for (std::size_t index = 0; index < combinations; ++index) {
-      StudyRun run;
-      run.scene_path = resolve(c.scene);
-      run.overrides = common;
-      run.overrides.insert(run.overrides.end(), c.set.begin(), c.set.end());
-      std::string group = c.name, seed;
-      std::size_t rest = index;
-      std::vector<std::size_t> pick(sweeps.size());
-      for (std::size_t w = sweeps.size(); w-- > 0;) {
-        pick[w] = rest % sweeps[w].values.size();
-        rest /= sweeps[w].values.size();
-      }
-      for (std::size_t w = 0; w < sweeps.size(); ++w) {
-        const std::string& v = sweeps[w].values[pick[w]];
-        run.overrides.push_back(sweeps[w].key + "=" + v);
-        if (sweeps[w].key == "seed") seed = "seed-" + for_path(v);
-        else group += "_" + for_path(sweeps[w].key) + "-" + for_path(v);
-      }
-      run.group = group;
-      run.label = seed.empty() ? group : group + "/" + seed;
+      StudyRun run = run_of(c, common, sweeps, index);
+      run.scene_path = fs::path(c.scene).is_absolute() ? c.scene : (here / c.scene).lexically_normal().string();
       run.directory = (fs::path(s.directory) / run.label).string();
       // The run's scene must load: refused here, before any run starts.
       try {
-        load_scene(run.scene_path, run.overrides);
+        run.elements = total_count(load_scene(run.scene_path, run.overrides).classes);
       } catch (const std::exception& e) {
         throw SceneError("study '" + s.source + "': run " + run.label + " cannot start: " + e.what());
       }
       s.runs.push_back(run);
     }
-  }
   return s;
 }
 

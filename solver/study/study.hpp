@@ -25,6 +25,7 @@ struct StudyRun {
   std::string directory;               // its run directory
   std::string scene_path;              // as given, resolved against the study file's folder
   std::vector<std::string> overrides;  // key=value: the study's set, the case's set, the sweep's values
+  int elements = 0;                    // of its scene: what the runner's ETA weighs runs by
 };
 
 struct Study {

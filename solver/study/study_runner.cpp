@@ -121,7 +121,10 @@ StudyOutcome run_study(const Study& study, int jobs, const std::string& gsdem, s
   const auto start = Clock::now();
   std::map<pid_t, std::pair<const StudyRun*, Clock::time_point>> running;
   std::size_t next = 0, ended = 0;
-  double run_seconds = 0;  // summed over the runs ended so far
+  // The ETA weighs the runs left by their element counts (a run's cost grows with them): seconds
+  // per element of the runs ended so far, times the elements left, over the jobs.
+  double run_seconds = 0, elements_ended = 0, elements_left = 0;
+  for (const StudyRun* r : todo) elements_left += std::max(1, r->elements);
   while (next < todo.size() || !running.empty()) {
     while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
       const StudyRun& r = *todo[next++];
@@ -141,6 +144,8 @@ StudyOutcome run_study(const Study& study, int jobs, const std::string& gsdem, s
     running.erase(it);
     ++ended;
     run_seconds += took;
+    elements_ended += std::max(1, r.elements);
+    elements_left -= std::max(1, r.elements);
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     progress << "  [" << ended << "/" << todo.size() << "] " << r.label << (ok ? " finished" : " FAILED") << " in "
              << duration(took);
@@ -153,7 +158,7 @@ StudyOutcome run_study(const Study& study, int jobs, const std::string& gsdem, s
       progress << ": " << out.failed.back().second;
     }
     const std::size_t left = todo.size() - ended;
-    if (left > 0) progress << "; about " << duration(run_seconds / ended * std::ceil(double(left) / jobs)) << " left";
+    if (left > 0) progress << "; about " << duration(run_seconds / elements_ended * elements_left / jobs) << " left";
     progress << std::endl;
   }
   progress << "study " << study.name << ": " << out.ran << " ran, " << out.failed.size() << " failed, "
