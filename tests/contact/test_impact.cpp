@@ -34,6 +34,30 @@ Scene impact_scene(double restitution, double dt_fraction, const std::string& sc
       "time_step: {integrator: " + scheme + ", fraction_of_contact_time: " + std::to_string(dt_fraction) + "}\n"));
 }
 
+// Steps until the contact `touching` watches has begun and ended: how long it lasted and the
+// deepest `overlap` on the way. `sim` is left at the first step after the contact.
+struct ContactSpan {
+  double duration_s, max_overlap_m;
+};
+template <class Overlap, class Touching>
+ContactSpan step_through_contact(Simulation& sim, Overlap overlap, Touching touching) {
+  long contact_steps = 0;
+  double max_overlap = 0;
+  bool started = false;
+  for (int k = 0; k < 2000000; ++k) {
+    sim.step();
+    max_overlap = std::max(max_overlap, overlap(sim.particles()));
+    if (touching(sim.particles())) {
+      started = true;
+      ++contact_steps;
+    } else if (started) {
+      return {contact_steps * sim.time_step().dt_s, max_overlap};
+    }
+  }
+  FAIL("the contact never ended");
+  return {};
+}
+
 // Head-on impact of an element of class ci against one of class cj of scene s at relative speed v_rel.
 Measured simulate_impact(const Scene& s, double v_rel, int ci, int cj) {
   Particles p;
@@ -41,25 +65,12 @@ Measured simulate_impact(const Scene& s, double v_rel, int ci, int cj) {
   test::place(p, s, ci, V(-Ri - 1e-5, 0, 0.08), V(0.5 * v_rel, 0, 0));
   test::place(p, s, cj, V(Rj + 1e-5, 0, 0.08), V(-0.5 * v_rel, 0, 0));
   Simulation sim(s, p);
-  long contact_steps = 0;
-  double max_overlap = 0;
-  bool started = false;
-  for (int k = 0; k < 2000000; ++k) {
-    sim.step();
-    const Particles& q = sim.particles();
-    const std::size_t a = index_of(q, 0), b = index_of(q, 1);
-    max_overlap = std::max(max_overlap, Ri + Rj - (q.x(b) - q.x(a)).norm());
-    const bool touching = q.force[3 * a] != 0;
-    if (touching) {
-      started = true;
-      ++contact_steps;
-    } else if (started) {
-      const double v_after = q.v(b).x() - q.v(a).x();
-      return {v_after / v_rel, contact_steps * sim.time_step().dt_s, max_overlap};
-    }
-  }
-  FAIL("the contact never ended");
-  return {};
+  const ContactSpan span = step_through_contact(
+      sim, [&](const Particles& q) { return Ri + Rj - (q.x(index_of(q, 1)) - q.x(index_of(q, 0))).norm(); },
+      [&](const Particles& q) { return q.force[3 * index_of(q, 0)] != 0; });
+  const Particles& q = sim.particles();
+  const double v_after = q.v(index_of(q, 1)).x() - q.v(index_of(q, 0)).x();
+  return {v_after / v_rel, span.duration_s, span.max_overlap_m};
 }
 
 // The same for #650 (Table 2; class 2 is 5.07 mm).
@@ -259,22 +270,10 @@ WallImpact simulate_wall_impact(const Scene& s, int c, double v_n, double v_t) {
   const double R = s.classes[c].diameter_m / 2;
   test::place(p, s, c, V(0, 0, R + 1e-5), V(v_t, 0, -v_n));
   Simulation sim(s, p);
-  long contact_steps = 0;
-  double max_overlap = 0;
-  bool started = false;
-  for (int k = 0; k < 2000000; ++k) {
-    sim.step();
-    const Particles& q = sim.particles();
-    max_overlap = std::max(max_overlap, R - q.x(0).z());
-    if (q.force[2] != 0) {
-      started = true;
-      ++contact_steps;
-    } else if (started) {
-      return {{q.v(0).z() / v_n, contact_steps * sim.time_step().dt_s, max_overlap}, q.v(0).x(), q.w(0).y() * R};
-    }
-  }
-  FAIL("the contact never ended");
-  return {};
+  const ContactSpan span = step_through_contact(
+      sim, [&](const Particles& q) { return R - q.x(0).z(); }, [](const Particles& q) { return q.force[2] != 0; });
+  const Particles& q = sim.particles();
+  return {{q.v(0).z() / v_n, span.duration_s, span.max_overlap_m}, q.v(0).x(), q.w(0).y() * R};
 }
 }  // namespace
 
