@@ -91,6 +91,16 @@ DirectoryLock::DirectoryLock(const std::string& dir) {
   }
 }
 
+nlohmann::json read_run_json(const std::string& dir) {
+  std::ifstream in(fs::path(dir) / "run.json");
+  if (!in) return {};
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    return {};
+  }
+}
+
 DirectoryLock::~DirectoryLock() {
   if (fd_ >= 0) ::close(fd_);
 }

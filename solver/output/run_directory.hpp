@@ -16,6 +16,10 @@
 namespace gsdem {
 
 nlohmann::json yaml_to_json(const YAML::Node& node);
+
+// A run directory's run.json read back; null when there is none or it does not parse (a run killed
+// while it was rewritten).
+nlohmann::json read_run_json(const std::string& dir);
 nlohmann::json element_table_json(const std::vector<ElementClass>& classes);
 
 // Holds DIR/.gsdem.lock (an flock) while a run writes DIR, so a second run into the same directory

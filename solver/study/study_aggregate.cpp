@@ -78,30 +78,25 @@ std::vector<std::string> metric_names(const std::vector<double>& pressures_Pa) {
 
 RunResult read_run(const StudyRun& run, const std::vector<double>& pressures_Pa) {
   RunResult r{run.group, run.label, "missing", "", {}};
-  nlohmann::json j;
-  {
-    std::ifstream in(fs::path(run.directory) / "run.json");
-    if (in) {
-      try {
-        j = nlohmann::json::parse(in);
-        r.status = j.value("status", "running");
-        r.error = j.value("error", "");
-      } catch (const nlohmann::json::exception&) {
-        r.status = "running";  // being rewritten, or cut short by a kill
-      }
-    }
+  const nlohmann::json j = read_run_json(run.directory);
+  if (j.is_object()) {
+    r.status = j.value("status", "running");
+    r.error = j.value("error", "");
+  } else if (fs::exists(fs::path(run.directory) / "run.json")) {
+    r.status = "running";  // being rewritten, or cut short by a kill
   }
   for (const std::string& name : metric_names(pressures_Pa)) r.values.emplace_back(name, kUnknown);
   if (r.status != "finished") return r;
   const std::vector<HistoryPoint> h = read_history((fs::path(run.directory) / "history.csv").string());
   // The squeeze's target, if the run reached it.
   double target_Pa = kUnknown;
+  const nlohmann::json phases = j.value("scene", nlohmann::json::object()).value("phases", nlohmann::json::array());
   if (j.value("target_pressure_reached", false))
-    for (const auto& phase : j["scene"]["phases"])
+    for (const auto& phase : phases)
       if (phase.value("type", "") == "squeeze") target_Pa = phase.value("target_pressure_Pa", kUnknown);
   std::size_t k = 0;
   for (double p : pressures_Pa) r.values[k++].second = void_at_pressure(h, p, target_Pa);
-  const nlohmann::json& fin = j["final"];
+  const nlohmann::json fin = j.value("final", nlohmann::json::object());
   const auto final_of = [&](const char* key) { return fin.contains(key) && fin[key].is_number() ? fin[key].get<double>() : kUnknown; };
   double fill_height = kUnknown;
   for (const HistoryPoint& row : h)

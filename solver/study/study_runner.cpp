@@ -50,16 +50,6 @@ std::string shell_line(const std::vector<std::string>& argv) {
 }
 
 namespace {
-nlohmann::json read_run_json(const std::string& dir) {
-  std::ifstream in(fs::path(dir) / "run.json");
-  if (!in) return {};
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return {};  // cut short by a kill: not finished
-  }
-}
-
 // Why a run failed: run.json's error, else the last line of its log, else its exit status.
 std::string failure_of(const StudyRun& run, int status) {
   const nlohmann::json j = read_run_json(run.directory);
