@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include <omp.h>
@@ -307,8 +308,9 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sampl
     plate_pressure_filtered_Pa_ += filter_weight * (plate_pressure_Pa() - plate_pressure_filtered_Pa_);
     obs.on_step(*this, ph.type);
     bool settled = false;
+    std::optional<Sample> sampled;  // this step's, which a snapshot at the same step reuses
     if (time_s_ >= next_sample - eps) {
-      const Sample s = sample(ph.type);
+      const Sample& s = sampled.emplace(sample(ph.type));
       obs.on_sample(*this, s);
       check_contacts(s);
       next_sample += scene_.history_every_s;
@@ -318,7 +320,7 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sampl
                 peak_energy_per_element > ph.kinetic_energy_per_element_J;
     }
     if (time_s_ >= next_snapshot - eps) {
-      obs.on_snapshot(*this, sample(ph.type));
+      obs.on_snapshot(*this, sampled ? *sampled : sample(ph.type));
       next_snapshot += scene_.output_every_s;
     }
     if (settled) {
