@@ -2,8 +2,9 @@
 // that is not finite (a NaN or Inf from a force), an element that has left the flask (through the
 // bottom, through the side, above the plate), a speed the time step cannot resolve, cores that
 // pass through each other or through a wall (checked at each history sample, where the contacts
-// are counted). The time loop calls check_state at every neighbour list build: an element's displacement is compared with the skin every step (neighbours.cpp),
-// and a NaN or an element on its way out triggers a build, so the scan costs no extra pass.
+// are counted). The time loop calls check_state at every neighbour list build: an element's
+// displacement is compared with the skin every step (neighbours.cpp), and a NaN or an element on
+// its way out triggers a build, so the scan costs no extra pass.
 #pragma once
 #include <stdexcept>
 #include <string>
