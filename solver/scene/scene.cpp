@@ -84,6 +84,35 @@ void resolve_classes(Scene& s, MapReader& sand) {
       sand.fail(sand.key("elements"), e.what());
     }
   }
+  if (s.stiffness_from_elements) {
+    // A bed of linear springs under a pressure P strains as P d / k: it has the same stress-strain
+    // curve at any element size only when k grows as d. So each class keeps the stiffness per
+    // diameter of its class (same sieve) in the reference table: the paper's table for that count
+    // where it prints one (unless table: identified), the identification otherwise.
+    const int n_ref = s.stiffness_from_elements;
+    std::optional<std::vector<ElementClass>> ref;
+    if (s.table != "identified" && s.sand != "custom") ref = paper_table(s.sand, n_ref);
+    if (!ref) {
+      try {
+        ref = identify_elements(sieve, n_ref, solid_volume, law);
+      } catch (const std::invalid_argument& e) {
+        sand.fail(sand.key("stiffness_from_elements"), e.what());
+      }
+    }
+    for (ElementClass& c : s.classes) {
+      const ElementClass* r = nullptr;
+      for (const ElementClass& rc : *ref)
+        if (std::abs(rc.sieve_mm - c.sieve_mm) < 1e-9) r = &rc;
+      if (!r)
+        sand.fail(sand.key("stiffness_from_elements"),
+                  "the " + std::to_string(n_ref) + "-element table has no class from the " +
+                      MapReader::num(c.sieve_mm) + " mm sieve to scale the stiffness of (it has " +
+                      std::to_string(ref->size()) + " classes); choose a count that keeps every class");
+      const double scale = c.diameter_m / r->diameter_m;
+      c.core_stiffness_N_per_m = r->core_stiffness_N_per_m * scale;
+      c.shell_stiffness_N_per_m = r->shell_stiffness_N_per_m * scale;
+    }
+  }
   // Finite inputs can still overflow in the derived stiffnesses (shell_to_core_stiffness: 1e308).
   for (const ElementClass& c : s.classes)
     if (!(std::isfinite(c.core_stiffness_N_per_m) && std::isfinite(c.shell_stiffness_N_per_m) &&
@@ -130,6 +159,12 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     s.table = r.get<std::string>("table", "auto");
     if (s.table != "auto" && s.table != "paper" && s.table != "identified")
       r.fail("sand.table", "must be auto, paper or identified, got '" + s.table + "'");
+    if (r.has("stiffness_from_elements")) {
+      s.stiffness_from_elements = r.get<int>("stiffness_from_elements", 0);
+      if (s.stiffness_from_elements < 1)
+        r.fail("sand.stiffness_from_elements", "must be an element count of at least 1, got " +
+                                                   std::to_string(s.stiffness_from_elements));
+    }
     if (r.has("solid_volume_m3")) s.solid_volume_m3 = r.positive("solid_volume_m3", 1);
     if (r.has("mass_kg") || r.has("density_kg_per_m3")) {
       if (s.solid_volume_m3) r.fail("sand.mass_kg", "give either solid_volume_m3 or mass_kg with density_kg_per_m3");
@@ -368,6 +403,7 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
   if (!s.sieve_file.empty()) y["sand"]["sieve_file"] = s.sieve_file;
   y["sand"]["elements"] = s.elements;
   y["sand"]["table"] = s.table;
+  if (s.stiffness_from_elements) y["sand"]["stiffness_from_elements"] = s.stiffness_from_elements;
   if (s.table == "identified") {  // a paper table has its own element law
     y["sand"]["core_ratio"] = s.law.core_ratio;
     y["sand"]["core_stiffness_coeff"] = s.law.core_stiffness_coeff;

@@ -70,6 +70,9 @@ struct Scene {
   std::string sieve_file;
   int elements = 942;
   std::string table = "auto";          // auto | paper | identified
+  // 0, or the element count of the table whose stiffness per diameter every class keeps
+  // (k proportional to d_e, class by class from the same sieve: docs/psd.md)
+  int stiffness_from_elements = 0;
   std::optional<double> solid_volume_m3;
   ElementLaw law;                      // resolved: the preset's, with any overrides
   std::vector<ElementClass> classes;   // resolved
