@@ -14,6 +14,7 @@
 
 #include "contact/contact_table.hpp"
 #include "scene/effects.hpp"
+#include "step/diagnostics.hpp"
 
 #ifndef GSDEM_VERSION
 #define GSDEM_VERSION "unknown"
@@ -131,7 +132,12 @@ void RunDirectory::on_snapshot(const Simulation& sim, const Sample& s) {
 
 void RunDirectory::on_phase_end(const Simulation& sim, const Sample& s) {
   last_ = s;
-  if (s.phase == PhaseType::kFill) void_after_fill_ = s.void_fraction;
+  if (s.phase == PhaseType::kFill) {
+    void_after_fill_ = s.void_fraction;
+    // Beside the height the plate meets (the highest top), the mean of the free surface as a
+    // point probe reads it (docs/physics.md: why the void fraction does not use it).
+    fill_mean_surface_m_ = bed_surface_m(sim.particles(), sim.scene().flask, surface_probe_spacing_m(sim.particles()));
+  }
   // Every phase's end state is on disk (the settled fill, the packing at the target pressure):
   // later runs start from it (insertion.from), the plugin's layers refer to it.
   snapshot_unless_written(sim, s);
@@ -195,7 +201,12 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
   j["final"] = {{"time_s", last_.time_s}, {"phase", phase_name(last_.phase)}};
   for (const auto& [name, value] : sample_quantities(last_)) j["final"][name] = value;
   if (!sim.warnings().empty()) j["warnings"] = sim.warnings();
-  if (void_after_fill_ >= 0) j["void_fraction_after_fill"] = void_after_fill_;
+  if (void_after_fill_ >= 0) {
+    j["void_fraction_after_fill"] = void_after_fill_;
+    j["fill_mean_surface_m"] = fill_mean_surface_m_;
+    j["void_fraction_after_fill_by_mean_surface"] =
+        void_fraction(sim.particles(), sim.scene().flask, fill_mean_surface_m_);
+  }
   nlohmann::json outputs = {{"history", "history.csv"}, {"scene", "scene.yaml"}};
   if (particles_) outputs["particles"] = "particles.pvd";
   if (walls_) outputs["walls"] = "walls.pvd";

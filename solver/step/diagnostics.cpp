@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace gsdem {
@@ -16,6 +17,45 @@ double bed_top_m(const Particles& p) {
   double top = 0;
   for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.pos[3 * i + 2] + p.radius[i]);
   return top;
+}
+
+double bed_surface_m(const Particles& p, const Flask& f, double probe_spacing_m) {
+  // Probe points at the centres of the cells of a square grid centred on the axis, kept when inside
+  // the flask; each element raises the points under it to the top of its sphere there.
+  const double h = probe_spacing_m;
+  const int half = static_cast<int>(std::ceil(f.radius_m / h));
+  const int side = 2 * half;
+  auto coord = [&](int k) { return (k - half + 0.5) * h; };
+  std::vector<double> top(static_cast<std::size_t>(side) * side, 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double x = p.pos[3 * i], y = p.pos[3 * i + 1], z = p.pos[3 * i + 2], r = p.radius[i];
+    const int kx0 = std::max(0, static_cast<int>(std::floor((x - r) / h)) + half);
+    const int kx1 = std::min(side - 1, static_cast<int>(std::floor((x + r) / h)) + half);
+    const int ky0 = std::max(0, static_cast<int>(std::floor((y - r) / h)) + half);
+    const int ky1 = std::min(side - 1, static_cast<int>(std::floor((y + r) / h)) + half);
+    for (int ky = ky0; ky <= ky1; ++ky)
+      for (int kx = kx0; kx <= kx1; ++kx) {
+        const double dx = coord(kx) - x, dy = coord(ky) - y, d2 = r * r - dx * dx - dy * dy;
+        if (d2 <= 0) continue;
+        double& t = top[static_cast<std::size_t>(ky) * side + kx];
+        t = std::max(t, z + std::sqrt(d2));
+      }
+  }
+  double sum = 0;
+  long points = 0;
+  for (int ky = 0; ky < side; ++ky)
+    for (int kx = 0; kx < side; ++kx)
+      if (coord(kx) * coord(kx) + coord(ky) * coord(ky) < f.radius_m * f.radius_m) {
+        sum += top[static_cast<std::size_t>(ky) * side + kx];
+        ++points;
+      }
+  return points ? sum / points : 0.0;
+}
+
+double surface_probe_spacing_m(const Particles& p) {
+  double r_min = std::numeric_limits<double>::infinity();
+  for (double r : p.radius) r_min = std::min(r_min, r);
+  return p.size() ? r_min / 4 : 1e-3;
 }
 
 double void_fraction(const Particles& p, const Flask& f, double height_m) {

@@ -9,6 +9,13 @@ namespace gsdem {
 
 double solid_volume_m3(const Particles& p);
 double bed_top_m(const Particles& p);  // highest point of any element (max z + R)
+// Mean height of the bed's free surface: the height at which a probe lowered at each point of a
+// square grid (spacing probe_spacing_m) over the flask's cross-section first touches an element,
+// averaged over the grid (0 where it reaches the bottom). What a profilometer reads off a filled
+// flask; unlike bed_top_m it does not follow one element standing proud of the surface.
+double bed_surface_m(const Particles& p, const Flask& f, double probe_spacing_m);
+// The probe spacing bed_surface_m uses for a run: a quarter of the smallest element radius.
+double surface_probe_spacing_m(const Particles& p);
 // Global void fraction 1 - V_solid / (pi R^2 h) of the paper, h the plate height during the squeeze,
 // the bed height before it.
 double void_fraction(const Particles& p, const Flask& f, double height_m);
