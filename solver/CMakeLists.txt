@@ -4,7 +4,7 @@
 #             table and the SIMD lanes
 #   step/     one time step: particles, neighbours, forces, integrator, walls, guards, simulation
 #   output/   what a run leaves: VTP series, history.csv, the run directory, reading snapshots back
-#   study/    many runs: the study file, running its runs as processes, their aggregates
+#   study/    many runs: the study file, running its runs as processes, their aggregates, calibration
 add_library(gsdem_solver
   scene/psd.cpp scene/sand_presets.cpp scene/effects.cpp scene/yaml_reader.cpp scene/scene.cpp
   contact/contact_damping.cpp contact/contact_table.cpp
@@ -12,7 +12,7 @@ add_library(gsdem_solver
   step/diagnostics.cpp step/guards.cpp step/simulation.cpp
   output/output_vtk.cpp output/history_csv.cpp output/progress.cpp output/run_directory.cpp
   output/snapshot_reader.cpp
-  study/study.cpp study/study_runner.cpp study/study_aggregate.cpp)
+  study/study.cpp study/study_runner.cpp study/study_aggregate.cpp study/calibration.cpp)
 add_library(gsdem::solver ALIAS gsdem_solver)
 target_include_directories(gsdem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gsdem_solver PRIVATE GSDEM_VERSION="${PROJECT_VERSION}")

@@ -20,6 +20,7 @@
 #include "scene/scene.hpp"
 #include "step/simulation.hpp"
 #include "output/snapshot_reader.hpp"
+#include "study/calibration.hpp"
 #include "study/study.hpp"
 #include "study/study_aggregate.hpp"
 #include "study/study_runner.hpp"
@@ -231,6 +232,26 @@ int cmd_study(const std::vector<std::string>& args, const std::string& out_dir, 
   return outcome.failed.empty() ? 0 : 1;
 }
 
+// gsdem calibrate SCENE: the cohesion strength that gives the scene's fill the target void fraction.
+int cmd_calibrate(const std::string& scene_path, const std::vector<std::string>& overrides,
+                  const CalibrationTarget& target, std::string out_dir, int jobs, const std::string& write_path) {
+  namespace fs = std::filesystem;
+  if (out_dir.empty()) out_dir = (fs::path("out") / "calibrate" / load_scene(scene_path, overrides).name).string();
+  if (jobs <= 0) jobs = std::max<long>(1, sysconf(_SC_NPROCESSORS_ONLN));
+  const std::string self = fs::read_symlink("/proc/self/exe").string();
+  const Calibration c = calibrate_cohesion(scene_path, overrides, target, out_dir, jobs, self, std::cout);
+  std::printf("%s: material.cohesion_strength_N_per_m: %.4g gives a fill void fraction of %.4f +- %.4f over seeds "
+              "1-%zu (target %.3f, residual %+.4f); every strength tried: %s\n",
+              c.converged ? "calibrated" : "NOT within the tolerance", c.best.strength_N_per_m, c.best.mean,
+              c.best.sd, c.best.fill_voids.size(), target.fill_void, c.best.mean - target.fill_void,
+              (fs::absolute(out_dir) / "calibration.json").c_str());
+  if (!write_path.empty()) {
+    write_calibrated_scene(scene_path, overrides, c, target, write_path);
+    std::printf("the calibrated scene: %s\n", write_path.c_str());
+  }
+  return c.converged ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -280,6 +301,24 @@ int main(int argc, char** argv) {
   study->add_option("-o,--output", out_dir, "the study's directory (default: its output.directory)");
   study->add_option("--jobs", jobs, "runs at once (default: cores / threads_per_run)")->check(CLI::PositiveNumber);
 
+  auto* calibrate = app.add_subcommand(
+      "calibrate", "find the cohesion strength that gives a scene's fill a target void fraction (runs of the fill "
+                   "alone, several seeds each): gsdem calibrate SCENE [--target-fill-void 0.60] [--write FILE]");
+  CalibrationTarget target;
+  std::string write_path;
+  calibrate->add_option("scene", scene_path, "scene file (YAML); its first phase must be a fill")->required();
+  calibrate->add_option("--set", overrides, "override a scene key: key=value");
+  calibrate->add_option("--target-fill-void", target.fill_void, "the fill's void fraction to reach (default 0.60)")
+      ->check(CLI::Range(0.01, 0.99));
+  calibrate->add_option("--tolerance", target.tolerance, "on the mean over the seeds (default 0.005)")
+      ->check(CLI::PositiveNumber);
+  calibrate->add_option("--seeds", target.seeds, "seeds 1..N per strength (default 3)")->check(CLI::Range(1, 100));
+  calibrate->add_option("--max-tries", target.max_evaluations, "strengths tried at most (default 10)")
+      ->check(CLI::Range(2, 100));
+  calibrate->add_option("-o,--output", out_dir, "where the fill runs go (default out/calibrate/NAME)");
+  calibrate->add_option("--jobs", jobs, "runs at once (default: cores)")->check(CLI::PositiveNumber);
+  calibrate->add_option("--write", write_path, "write the scene with the calibrated strength to this file");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -293,6 +332,7 @@ int main(int argc, char** argv) {
     }
     if (*run) return cmd_run(scene_path, out_dir, threads, overrides, catalyst_scripts, quiet);
     if (*study) return cmd_study(study_args, out_dir, jobs);
+    if (*calibrate) return cmd_calibrate(scene_path, overrides, target, out_dir, jobs, write_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gsdem: error: %s\n", e.what());
     return 2;

@@ -1,0 +1,199 @@
+#include "study/calibration.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "output/output_vtk.hpp"
+#include "output/run_directory.hpp"
+#include "scene/effects.hpp"
+#include "scene/scene.hpp"
+#include "scene/yaml_reader.hpp"
+#include "study/study_runner.hpp"
+
+namespace gsdem {
+
+namespace {
+
+// Three significant digits: the strengths tried are values a scene would carry, and the same
+// search finds the same run directories again (a calibration is resumable).
+double round3(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", x);
+  return std::stod(b);
+}
+
+std::string num(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", x);
+  return b;
+}
+
+void say(std::ostream& progress, const CalibrationPoint& p) {
+  progress << "  cohesion " << num(p.strength_N_per_m) << " N/m: fill void " << std::fixed;
+  progress.precision(4);
+  progress << p.mean << " +- " << p.sd << " (";
+  progress.precision(3);
+  for (std::size_t k = 0; k < p.fill_voids.size(); ++k) progress << (k ? " " : "") << p.fill_voids[k];
+  progress << ")" << std::defaultfloat << std::endl;
+}
+
+}  // namespace
+
+Calibration search_strength(const std::function<CalibrationPoint(double)>& evaluate, double start_N_per_m,
+                            const CalibrationTarget& target, std::ostream& progress) {
+  Calibration c;
+  auto tried = [&](double s) -> const CalibrationPoint& {
+    s = round3(s);
+    for (const CalibrationPoint& p : c.points)
+      if (p.strength_N_per_m == s) return p;
+    CalibrationPoint p = evaluate(s);
+    p.strength_N_per_m = s;
+    say(progress, p);
+    c.points.push_back(p);
+    if (c.points.size() == 1 || std::abs(p.mean - target.fill_void) < std::abs(c.best.mean - target.fill_void))
+      c.best = p;
+    c.converged = std::abs(c.best.mean - target.fill_void) <= target.tolerance;
+    return c.points.back();
+  };
+  // Bracket: [lo, hi] in log strength with the miss f = mean - target of opposite signs.
+  double lo = std::log(round3(start_N_per_m)), f_lo = tried(start_N_per_m).mean - target.fill_void;
+  if (c.converged) return c;
+  const double step = f_lo < 0 ? std::log(2.0) : -std::log(2.0);
+  double hi = lo, f_hi = f_lo;
+  for (int k = 0; k < 6 && f_hi * f_lo > 0; ++k) {
+    lo = hi;
+    f_lo = f_hi;
+    hi += step;
+    f_hi = tried(std::exp(hi)).mean - target.fill_void;
+    if (c.converged) return c;
+  }
+  if (f_hi * f_lo > 0) {
+    const CalibrationPoint &first = c.points.front(), &last = c.points.back();
+    throw std::runtime_error("the fill void fraction goes from " + num(first.mean) + " at a cohesion of " +
+                             num(first.strength_N_per_m) + " N/m to " + num(last.mean) + " at " +
+                             num(last.strength_N_per_m) + " N/m: cohesion alone does not reach " +
+                             num(target.fill_void) + " (see docs/calibration.md)");
+  }
+  // Regula falsi, Illinois: the end kept twice in a row has its miss halved.
+  int kept = 0;
+  while (static_cast<int>(c.points.size()) < target.max_evaluations) {
+    const double x = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+    const std::size_t before = c.points.size();
+    const double f = tried(std::exp(x)).mean - target.fill_void;
+    if (c.converged || c.points.size() == before) break;  // converged, or rounding repeats a strength
+    if (f * f_hi > 0) {
+      hi = x, f_hi = f;
+      if (kept == -1) f_lo /= 2;
+      kept = -1;
+    } else {
+      lo = x, f_lo = f;
+      if (kept == 1) f_hi /= 2;
+      kept = 1;
+    }
+  }
+  return c;
+}
+
+Study fill_runs(const std::string& scene_path, const std::vector<std::string>& overrides, double strength_N_per_m,
+                int seeds, const std::string& dir) {
+  const Scene scene = load_scene(scene_path, overrides);
+  if (!(scene.effects & kCohesion))
+    throw std::invalid_argument(scene_path + ": effects: the scene has no cohesion to calibrate (add 'cohesion')");
+  if (scene.phases.empty() || scene.phases.front().type != PhaseType::kFill)
+    throw std::invalid_argument(scene_path + ": phases: the calibration runs the scene's fill, its first phase, "
+                                "and this scene does not start with one");
+  YAML::Emitter fill;
+  fill << YAML::Flow << YAML::BeginSeq << scene.resolved_yaml["phases"][0] << YAML::EndSeq;
+  Study study;
+  study.source = scene_path;
+  study.name = "calibration of " + scene.name;
+  study.directory = dir;
+  const std::string strength = num(strength_N_per_m);
+  for (int seed = 1; seed <= seeds; ++seed) {
+    StudyRun run;
+    run.group = "strength-" + strength;
+    run.label = run.group + "/seed-" + std::to_string(seed);
+    run.directory = (std::filesystem::path(dir) / run.label).string();
+    run.scene_path = scene_path;
+    run.overrides = overrides;
+    for (const std::string& o : {"phases=" + std::string(fill.c_str()), std::string("output.particles=false"),
+                                 std::string("output.walls=false"),
+                                 "material.cohesion_strength_N_per_m=" + strength, "seed=" + std::to_string(seed)})
+      run.overrides.push_back(o);
+    run.elements = total_count(scene.classes);
+    study.runs.push_back(run);
+  }
+  return study;
+}
+
+Calibration calibrate_cohesion(const std::string& scene_path, const std::vector<std::string>& overrides,
+                               const CalibrationTarget& target, const std::string& dir, int jobs,
+                               const std::string& gsdem, std::ostream& progress) {
+  const Scene scene = load_scene(scene_path, overrides);
+  double start = scene.material.cohesion_strength_N_per_m;
+  if (!(start > 0)) start = 100;
+  fill_runs(scene_path, overrides, start, target.seeds, dir);  // the scene's own errors, before any run
+  progress << "calibrating the cohesion of " << scene.name << " to a fill void fraction of " << target.fill_void
+           << " +- " << target.tolerance << " (the mean of seeds 1-" << target.seeds << "), runs in " << dir
+           << std::endl;
+  std::ostringstream runs_log;  // the runner's line per run: the search says what matters
+  auto evaluate = [&](double strength) {
+    const Study study = fill_runs(scene_path, overrides, strength, target.seeds, dir);
+    const StudyOutcome outcome = run_study(study, jobs, gsdem, runs_log);
+    for (const auto& [label, error] : outcome.failed) progress << "  failed: " << label << ": " << error << std::endl;
+    CalibrationPoint p;
+    for (const StudyRun& r : study.runs) {
+      const nlohmann::json j = read_run_json(r.directory);
+      if (j.contains("void_fraction_after_fill")) p.fill_voids.push_back(j["void_fraction_after_fill"]);
+    }
+    if (p.fill_voids.empty())
+      throw std::runtime_error("no fill finished at a cohesion of " + num(strength) + " N/m (the runs' logs: " +
+                               dir + "/strength-" + num(strength) + "/seed-*.log)");
+    for (double v : p.fill_voids) p.mean += v / p.fill_voids.size();
+    for (double v : p.fill_voids) p.sd += (v - p.mean) * (v - p.mean);
+    p.sd = p.fill_voids.size() > 1 ? std::sqrt(p.sd / (p.fill_voids.size() - 1)) : 0.0;
+    return p;
+  };
+  const Calibration c = search_strength(evaluate, start, target, progress);
+  nlohmann::json j;
+  j["scene"] = scene_path;
+  j["overrides"] = overrides;
+  j["target_fill_void"] = target.fill_void;
+  j["tolerance"] = target.tolerance;
+  j["seeds"] = target.seeds;
+  for (const CalibrationPoint& p : c.points)
+    j["tried"].push_back({{"cohesion_strength_N_per_m", p.strength_N_per_m},
+                          {"fill_voids", p.fill_voids},
+                          {"mean", p.mean},
+                          {"sd", p.sd}});
+  j["cohesion_strength_N_per_m"] = c.best.strength_N_per_m;
+  j["fill_void_mean"] = c.best.mean;
+  j["fill_void_sd"] = c.best.sd;
+  j["residual"] = c.best.mean - target.fill_void;
+  j["converged"] = c.converged;
+  write_file_atomically((std::filesystem::path(dir) / "calibration.json").string(), j.dump(2) + "\n");
+  return c;
+}
+
+void write_calibrated_scene(const std::string& scene_path, const std::vector<std::string>& overrides,
+                            const Calibration& c, const CalibrationTarget& target, const std::string& path) {
+  YAML::Node root = load_yaml_file(scene_path, "scene");
+  for (const auto& o : overrides) apply_override(root, o);
+  apply_override(root, "material.cohesion_strength_N_per_m=" + num(c.best.strength_N_per_m));
+  YAML::Emitter out;
+  out << root;
+  std::ostringstream text;
+  text << "# " << scene_path << " with material.cohesion_strength_N_per_m calibrated by gsdem calibrate: fill void\n"
+       << "# fraction " << num(c.best.mean) << " +- " << num(c.best.sd) << " over seeds 1-" << c.best.fill_voids.size()
+       << " (target " << num(target.fill_void) << " +- " << num(target.tolerance) << ")\n"
+       << out.c_str() << "\n";
+  write_file_atomically(path, text.str());
+}
+
+}  // namespace gsdem

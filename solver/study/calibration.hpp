@@ -1,0 +1,57 @@
+// Calibration of the bentonite cohesion (docs/calibration.md): the cohesion strength that gives a
+// scene's free-fall fill a target void fraction (the paper: "around 0.6 before squeeze molding"),
+// found over runs of the fill alone, several seeds per strength, run as a study (resumable).
+#pragma once
+#include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "study/study.hpp"
+
+namespace gsdem {
+
+struct CalibrationTarget {
+  double fill_void = 0.60;
+  double tolerance = 0.005;  // on the mean over the seeds
+  int seeds = 3;
+  int max_evaluations = 10;  // strengths tried, each with every seed
+};
+
+struct CalibrationPoint {
+  double strength_N_per_m = 0;
+  std::vector<double> fill_voids;  // one per finished seed
+  double mean = 0, sd = 0;         // over the seeds (sd: sample standard deviation)
+};
+
+struct Calibration {
+  std::vector<CalibrationPoint> points;  // in the order tried
+  CalibrationPoint best;                 // the one closest to the target
+  bool converged = false;                // |best.mean - target| <= tolerance
+};
+
+// The search on any `evaluate`. The fill void grows with the strength and saturates, so the target
+// is bracketed by doubling or halving from `start_N_per_m` (at most 6 times: a target beyond the
+// reach of cohesion is an error that says how far it got), then closed in on by regula falsi in
+// log(strength) (the Illinois variant, which keeps both ends moving).
+Calibration search_strength(const std::function<CalibrationPoint(double)>& evaluate, double start_N_per_m,
+                            const CalibrationTarget& target, std::ostream& progress);
+
+// The fill runs of one strength: seeds 1..N of the scene with only its first phase (a fill), no
+// snapshots, as a study whose runs are DIR/strength-S/seed-K.
+Study fill_runs(const std::string& scene_path, const std::vector<std::string>& overrides, double strength_N_per_m,
+                int seeds, const std::string& dir);
+
+// The whole calibration: the runs (`jobs` at once, `gsdem` the program), the search, and
+// DIR/calibration.json with every strength tried. Throws when the scene has no cohesion or no
+// fill, or the target cannot be bracketed.
+Calibration calibrate_cohesion(const std::string& scene_path, const std::vector<std::string>& overrides,
+                               const CalibrationTarget& target, const std::string& dir, int jobs,
+                               const std::string& gsdem, std::ostream& progress);
+
+// The scene file with the overrides and the calibrated strength applied, written to `path`
+// (atomically, a comment on top saying where the value came from).
+void write_calibrated_scene(const std::string& scene_path, const std::vector<std::string>& overrides,
+                            const Calibration& c, const CalibrationTarget& target, const std::string& path);
+
+}  // namespace gsdem

@@ -1,0 +1,139 @@
+// The cohesion calibration: the search against a known curve of fill void against strength, the
+// fill runs it makes of a scene, and a real calibration of the tiny squeeze's fill.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "scene/scene.hpp"
+#include "study/calibration.hpp"
+#include "support.hpp"
+
+using namespace gsdem;
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+// A saturating curve like the measured one (docs/calibration.md): 0.49 without cohesion, 0.61 at
+// most; 0.60 at s = 100 ln 12 = 248.5 N/m.
+CalibrationPoint curve(double s) {
+  CalibrationPoint p;
+  p.mean = 0.49 + 0.12 * (1 - std::exp(-s / 100));
+  p.fill_voids = {p.mean};
+  return p;
+}
+}  // namespace
+
+TEST_CASE("the search brackets the target from either side and closes in on it", "[study]") {
+  std::ostringstream progress;
+  CalibrationTarget t;
+  t.tolerance = 1e-4;
+  int runs = 0;
+  auto counted = [&](double s) { ++runs; return curve(s); };
+  Calibration up = search_strength(counted, 160, t, progress);  // 0.586 at 160: doubles first
+  CHECK(up.converged);
+  CHECK(std::abs(up.best.mean - 0.60) <= 1e-4);
+  CHECK(up.best.strength_N_per_m == Approx(100 * std::log(12.0)).epsilon(0.01));
+  CHECK(up.points[1].strength_N_per_m == 320);
+  CHECK(runs == static_cast<int>(up.points.size()));
+  CHECK(runs <= t.max_evaluations);
+  CHECK_THAT(progress.str(), Contains("cohesion 160 N/m: fill void 0.5858"));
+
+  t.fill_void = 0.55;  // at 100 ln 2 = 69.3 N/m: halves from 2000
+  Calibration down = search_strength(curve, 2000, t, progress);
+  CHECK(down.converged);
+  CHECK(down.best.strength_N_per_m == Approx(100 * std::log(2.0)).epsilon(0.01));
+  CHECK(down.points[1].strength_N_per_m == 1000);
+}
+
+TEST_CASE("a target cohesion cannot reach is an error that says how far it got", "[study]") {
+  std::ostringstream progress;
+  CalibrationTarget t;
+  t.fill_void = 0.65;
+  CHECK_THROWS_WITH(search_strength(curve, 160, t, progress),
+                    Contains("goes from 0.5858 at a cohesion of 160 N/m to 0.61 at 1.02e+04 N/m") &&
+                        Contains("does not reach 0.65"));
+}
+
+TEST_CASE("a noisy curve: the search stops at its budget with the closest point", "[study]") {
+  std::ostringstream progress;
+  CalibrationTarget t;
+  t.tolerance = 1e-9;  // never met by three-digit strengths
+  t.max_evaluations = 6;
+  const Calibration c = search_strength(curve, 160, t, progress);
+  CHECK_FALSE(c.converged);
+  CHECK(c.points.size() <= 6);
+  for (const CalibrationPoint& p : c.points) CHECK(std::abs(c.best.mean - 0.6) <= std::abs(p.mean - 0.6));
+}
+
+TEST_CASE("the fill runs: the scene's fill alone, no snapshots, one run per seed", "[study]") {
+  const Study s = fill_runs(test::example("tiny-squeeze.yaml"), {"sand.elements=200"}, 250, 2, "cal");
+  REQUIRE(s.runs.size() == 2);
+  CHECK(s.runs[1].directory == "cal/strength-250/seed-2");
+  const Scene run = load_scene(s.runs[1].scene_path, s.runs[1].overrides);
+  CHECK(run.seed == 2);
+  CHECK(total_count(run.classes) == 200);
+  CHECK(run.material.cohesion_strength_N_per_m == 250);
+  REQUIRE(run.phases.size() == 1);
+  CHECK(run.phases[0].type == PhaseType::kFill);
+  CHECK(run.phases[0].min_time_s == 0.15);  // the scene's own fill
+  CHECK_FALSE(run.write_particles);
+  CHECK_THROWS_WITH(fill_runs(test::example("tiny-squeeze.yaml"), {"effects=[hcss, damping, gravity]"}, 250, 2, "cal"),
+                    Contains("effects") && Contains("no cohesion"));
+  CHECK_THROWS_WITH(fill_runs(test::example("tiny-squeeze.yaml"), {"phases=[{type: squeeze}]"}, 250, 2, "cal"),
+                    Contains("phases") && Contains("fill"));
+}
+
+TEST_CASE("calibrating the tiny squeeze's fill: runs, calibration.json, the calibrated scene", "[study][hard]") {
+  fs::remove_all("calibrate_tiny");
+  CalibrationTarget t;
+  t.fill_void = 0.625;  // 0.606 at the scene's 160 N/m: the search has to move
+  t.tolerance = 0.005;
+  t.seeds = 2;
+  std::ostringstream progress;
+  const std::vector<std::string> set{"sand.elements=150"};
+  const Calibration c = calibrate_cohesion(test::example("tiny-squeeze.yaml"), set, t, "calibrate_tiny", 2,
+                                           test::gsdem_program(), progress);
+  INFO(progress.str());
+  REQUIRE(c.converged);
+  CHECK(std::abs(c.best.mean - 0.625) <= 0.005);
+  CHECK(c.points.size() >= 2);
+  CHECK(c.best.fill_voids.size() == 2);
+  // The mean it reports is the runs' own.
+  double mean = 0;
+  for (int seed : {1, 2}) {
+    std::ifstream in("calibrate_tiny/strength-" + [&] {
+      std::ostringstream s;
+      s << c.best.strength_N_per_m;
+      return s.str();
+    }() + "/seed-" + std::to_string(seed) + "/run.json");
+    REQUIRE(in);
+    mean += nlohmann::json::parse(in)["void_fraction_after_fill"].get<double>() / 2;
+  }
+  CHECK(c.best.mean == Approx(mean).epsilon(1e-12));
+  std::ifstream cal("calibrate_tiny/calibration.json");
+  const nlohmann::json j = nlohmann::json::parse(cal);
+  CHECK(j["cohesion_strength_N_per_m"].get<double>() == c.best.strength_N_per_m);
+  CHECK(j["tried"].size() == c.points.size());
+  // A second calibration runs nothing again: every strength it tries has finished runs.
+  const fs::path first_run = "calibrate_tiny/strength-" + std::to_string(static_cast<int>(c.points[0].strength_N_per_m)) +
+                             "/seed-1/run.json";
+  REQUIRE(fs::exists(first_run));
+  const auto written = fs::last_write_time(first_run);
+  std::ostringstream again;
+  const Calibration c2 = calibrate_cohesion(test::example("tiny-squeeze.yaml"), set, t, "calibrate_tiny", 2,
+                                            test::gsdem_program(), again);
+  CHECK(c2.best.strength_N_per_m == c.best.strength_N_per_m);
+  CHECK(c2.best.mean == c.best.mean);
+  CHECK(fs::last_write_time(first_run) == written);
+  // The calibrated scene loads, with the strength and the overrides in it.
+  write_calibrated_scene(test::example("tiny-squeeze.yaml"), set, c, t, "calibrate_tiny/calibrated.yaml");
+  const Scene s = load_scene("calibrate_tiny/calibrated.yaml");
+  CHECK(s.material.cohesion_strength_N_per_m == Approx(c.best.strength_N_per_m).epsilon(1e-3));
+  CHECK(total_count(s.classes) == 150);
+  CHECK(s.phases.size() == 3);
+}
