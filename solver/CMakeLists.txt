@@ -6,7 +6,8 @@
 #   output/   what a run leaves: VTP series, history.csv, the run directory, reading snapshots back
 #   study/    many runs: the study file, running its runs as processes, their aggregates, calibration
 add_library(gsdem_solver
-  scene/psd.cpp scene/sand_presets.cpp scene/effects.cpp scene/yaml_reader.cpp scene/scene.cpp
+  scene/psd.cpp scene/sand_presets.cpp scene/effects.cpp scene/yaml_reader.cpp scene/scene.cpp scene/scene_sand.cpp
+  scene/scene_insertion.cpp scene/scene_phases.cpp
   contact/contact_damping.cpp contact/contact_table.cpp
   step/neighbours.cpp step/spatial_sort.cpp step/insertion.cpp step/forces.cpp step/integrator.cpp
   step/diagnostics.cpp step/guards.cpp step/simulation.cpp

@@ -3,6 +3,7 @@
 // itself.
 #pragma once
 #include <cmath>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -18,10 +19,16 @@ namespace gsdem {
 // Reads one YAML map, remembering which keys were used, so an unknown key (a typo) is an error that
 // names it instead of a setting silently ignored. `path` is the map's dotted key in the file ("" for
 // the top), `source` the file, `kind` what the file is ("scene", "study") for the messages.
+//
+// It also records what it read: every value get() and the checks built on it returned, defaults
+// included, under its key, and the record of each section() and element() once that reader is done
+// (check_all_used). The top reader's record is then the file fully resolved: the run's echo builds
+// itself as the file is read. resolve() replaces a recorded value by what it came to mean (a path
+// found beside the file, "auto" decided).
 class MapReader {
  public:
   MapReader(const YAML::Node& node, std::string path, const std::string& source, const char* kind = "scene")
-      : node_(node), path_(std::move(path)), source_(source), kind_(kind) {
+      : node_(node), path_(std::move(path)), source_(source), kind_(kind), record_(YAML::NodeType::Map) {
     if (node_ && !node_.IsNull() && !node_.IsMap()) {
       const std::string what = node_.IsScalar() ? "'" + node_.Scalar() + "'" : "a list";
       fail(path_.empty() ? kind_ : path_, "must be a mapping of keys to values, got " + what);
@@ -65,16 +72,25 @@ class MapReader {
   template <class T>
   T get(const std::string& name, T fallback) {
     used_.insert(name);
-    if (!has(name)) return fallback;
-    T v{};
-    try {
-      v = node_[name].as<T>();
-    } catch (const YAML::Exception&) {
-      fail(key(name), std::string("expected ") + type_name<T>() + ", got '" + scalar(name) + "'");
+    T v = fallback;
+    if (has(name)) {
+      try {
+        v = node_[name].as<T>();
+      } catch (const YAML::Exception&) {
+        fail(key(name), std::string("expected ") + type_name<T>() + ", got '" + scalar(name) + "'");
+      }
+      if constexpr (std::is_same_v<T, double>)
+        if (!std::isfinite(v)) fail(key(name), "must be a finite number, got '" + scalar(name) + "'");
     }
-    if constexpr (std::is_same_v<T, double>)
-      if (!std::isfinite(v)) fail(key(name), "must be a finite number, got '" + scalar(name) + "'");
+    record_[name] = v;
     return v;
+  }
+  // A key without a default: read (and recorded) when given, else nothing.
+  template <class T>
+  std::optional<T> optional(const std::string& name) {
+    used_.insert(name);
+    if (!has(name)) return std::nullopt;
+    return get<T>(name, T{});
   }
 
   double positive(const std::string& name, double fallback) {
@@ -88,12 +104,40 @@ class MapReader {
     return v;
   }
 
+  // The raw node of a key that is neither a value nor a section (a list the caller reads itself):
+  // what it means goes into the record with resolve().
   YAML::Node child(const std::string& name) {
     used_.insert(name);
     return has(name) ? node_[name] : YAML::Node();
   }
+  // The reader of the map under `name` (absent: an empty one, every key at its default), and of the
+  // k-th map of the list under `name`; their records join this one's at their check_all_used().
+  MapReader section(const std::string& name) {
+    MapReader r(child(name), key(name), source_, kind_);
+    r.parent_ = this;
+    r.slot_ = name;
+    return r;
+  }
+  MapReader element(const std::string& list, std::size_t k) {
+    MapReader r(node_[list][k], key(list) + "." + std::to_string(k), source_, kind_);
+    r.parent_ = this;
+    r.slot_ = list;
+    r.in_list_ = true;
+    return r;
+  }
 
-  void check_all_used() const {
+  template <class T>
+  void resolve(const std::string& name, const T& value) {
+    record_[name] = value;
+  }
+  const YAML::Node& record() const { return record_; }
+
+  // Every key was read (else: "unknown key", naming the known ones); the record joins the parent's.
+  void check_all_used() {
+    if (parent_) {
+      if (in_list_) parent_->record_[slot_].push_back(record_);
+      else parent_->record_[slot_] = record_;
+    }
     if (!node_) return;
     for (const auto& kv : node_) {
       const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "(a key that is not a name)";
@@ -130,6 +174,10 @@ class MapReader {
   std::string source_;
   const char* kind_;
   std::set<std::string> used_;
+  YAML::Node record_;
+  MapReader* parent_ = nullptr;  // a section's or element's reader: where its record goes
+  std::string slot_;
+  bool in_list_ = false;
 };
 
 

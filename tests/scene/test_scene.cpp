@@ -2,6 +2,9 @@
 // run through the gsdem program by check_bad_scene.sh.)
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
+#include "output/run_directory.hpp"
 #include "scene/effects.hpp"
 #include "support.hpp"
 
@@ -58,33 +61,16 @@ TEST_CASE("the resolved scene echoes every default and parses back to the same s
   CHECK(s.resolved_yaml["walls"]["friction"].as<double>() == 0.3);
 }
 
-TEST_CASE("stiffness per diameter from a reference table: Table 4's diameters with Table 2's k/d", "[scene]") {
-  // A bed of linear springs has one stress-strain curve at any element size when k grows as d;
-  // sand.stiffness_from_elements keeps each class's k/d from the reference table, class by sieve.
-  YAML::Node root = YAML::Load(test::base_scene("hcss, damping"));
-  apply_override(root, "sand.elements=3181");
-  apply_override(root, "sand.stiffness_from_elements=942");
-  const Scene s = parse_scene(root, "test");
-  REQUIRE(s.table == "paper");
-  REQUIRE(s.classes.size() == 4);
-  // Table 2's largest class: d_e 10.1 mm, k_c 361135, k_s 72227 N/m; Table 4's: d_e 6.76 mm.
-  CHECK(s.classes[0].diameter_m == 6.76e-3);
-  CHECK(s.classes[0].core_stiffness_N_per_m == Approx(361135 * 6.76 / 10.1).epsilon(1e-12));
-  CHECK(s.classes[0].shell_stiffness_N_per_m == Approx(72227 * 6.76 / 10.1).epsilon(1e-12));
-  // Table 2's smallest: 3.58 mm, k_s 42931; Table 4's: 2.39 mm.
-  CHECK(s.classes[3].shell_stiffness_N_per_m == Approx(42931 * 2.39 / 3.58).epsilon(1e-12));
-  // The echo keeps the key, and parses back to the same table.
-  const Scene again = parse_scene(s.resolved_yaml, "echo");
-  CHECK(again.classes[3].shell_stiffness_N_per_m == s.classes[3].shell_stiffness_N_per_m);
-  // Against the reference count itself it changes nothing.
-  apply_override(root, "sand.elements=942");
-  const Scene same = parse_scene(root, "test");
-  CHECK(same.classes[1].shell_stiffness_N_per_m == 60718);
-  // A reference too small to keep every class (10 elements drop the 0.300 mm sieve's) is refused.
-  apply_override(root, "sand.stiffness_from_elements=10");
-  CHECK_THROWS_WITH(parse_scene(root, "test"), Catch::Contains("sand.stiffness_from_elements") &&
-                                                   Catch::Contains("no class from the 0.3 mm sieve"));
-  apply_override(root, "sand.stiffness_from_elements=0");
-  CHECK_THROWS_WITH(parse_scene(root, "test"), Catch::Contains("sand.stiffness_from_elements") &&
-                                                   Catch::Contains("at least 1"));
+TEST_CASE("the echo of every example scene is a fixed point: it parses back to itself", "[scene]") {
+  // The echo is what the readers recorded as they read; read again it must record the same, or a
+  // run's scene.yaml would not be the run it describes.
+  for (const auto& entry : std::filesystem::directory_iterator(test::source_file("examples"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    INFO(entry.path().string());
+    const Scene s = load_scene(entry.path().string());
+    const Scene again = parse_scene(s.resolved_yaml, "echo");
+    CHECK(yaml_to_json(again.resolved_yaml) == yaml_to_json(s.resolved_yaml));
+    CHECK(total_count(again.classes) == total_count(s.classes));
+    CHECK(again.phases.size() == s.phases.size());
+  }
 }

@@ -1,0 +1,89 @@
+// The scene's insertion section: where the elements start (inserted at random below a height, a
+// saved packing, or placed by hand).
+#include <cmath>
+#include <filesystem>
+
+#include "scene/scene_sections.hpp"
+
+namespace gsdem {
+
+namespace {
+
+// insertion.particles.K: {class, position, velocity}, inside the flask.
+PlacedElement read_placed(MapReader& e, const Scene& s) {
+  PlacedElement pe;
+  pe.element_class = e.get<int>("class", 0);
+  if (pe.element_class < 0 || pe.element_class >= static_cast<int>(s.classes.size()))
+    e.fail(e.key("class"), "must name a row of the element table, 0.." + std::to_string(s.classes.size() - 1));
+  const auto vec3 = [&](const char* key, double* out, bool required) {
+    const YAML::Node v = e.child(key);
+    if (v && !v.IsNull()) {
+      if (!v.IsSequence() || v.size() != 3) e.fail(e.key(key), "must be a list of three numbers");
+      try {
+        for (int c = 0; c < 3; ++c) out[c] = v[c].as<double>();
+      } catch (const YAML::Exception&) {
+        e.fail(e.key(key), "must be a list of three numbers");
+      }
+      for (int c = 0; c < 3; ++c)
+        if (!std::isfinite(out[c])) e.fail(e.key(key), "must be a list of three finite numbers");
+    } else if (required) {
+      e.fail(e.key(key), "required: [x, y, z] in m");
+    }
+    e.resolve(key, std::vector<double>(out, out + 3));
+  };
+  vec3("position", pe.position_m, true);
+  vec3("velocity", pe.velocity_m_per_s, false);
+  e.check_all_used();
+  const double r_e = s.classes[pe.element_class].diameter_m / 2;
+  if (std::hypot(pe.position_m[0], pe.position_m[1]) > s.flask.radius_m - r_e || pe.position_m[2] < r_e ||
+      pe.position_m[2] > s.flask.height_m - r_e)
+    e.fail(e.key("position"), "the element is not inside the flask");
+  return pe;
+}
+
+}  // namespace
+
+void read_insertion(MapReader& top, Scene& s) {
+  MapReader r = top.section("insertion");
+  s.insertion_height_m = r.positive("height_m", s.flask.height_m);
+  if (s.insertion_height_m > s.flask.height_m)
+    r.fail("insertion.height_m", "must be at most the flask's height (" + MapReader::num(s.flask.height_m) +
+                                     " m): the elements are inserted inside the flask");
+  if (const auto from = r.optional<std::string>("from"); from && !from->empty()) {
+    // Like a sieve file, a relative path is found beside the scene file.
+    s.start_from = *from;
+    if (std::filesystem::path(s.start_from).is_relative())
+      s.start_from = (std::filesystem::path(s.source).parent_path() / s.start_from).string();
+    if (!std::filesystem::exists(s.start_from)) r.fail("insertion.from", "no such file or run directory: " + s.start_from);
+    if (r.has("particles")) r.fail("insertion.from", "give either from or particles, not both");
+    r.resolve("from", s.start_from);
+  }
+  const YAML::Node list = r.child("particles");
+  if (list && !list.IsNull()) {
+    if (!list.IsSequence()) r.fail("insertion.particles", "must be a list of {class, position, velocity}");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      MapReader e = r.element("particles", k);
+      s.placed.push_back(read_placed(e, s));
+    }
+  }
+  r.check_all_used();
+}
+
+void check_placed_cores(MapReader& top, const Scene& s) {
+  // Elements placed by hand with their cores inside each other would fly apart at the first step
+  // (or stop the run at the core guard): refused here, naming both.
+  for (std::size_t a = 0; a < s.placed.size(); ++a)
+    for (std::size_t b = a + 1; b < s.placed.size(); ++b) {
+      const PlacedElement &pa = s.placed[a], &pb = s.placed[b];
+      const double rc_a = s.classes[pa.element_class].core_diameter_m / 2, rc_b = s.classes[pb.element_class].core_diameter_m / 2;
+      const double d = std::hypot(pa.position_m[0] - pb.position_m[0], pa.position_m[1] - pb.position_m[1],
+                                  pa.position_m[2] - pb.position_m[2]);
+      const double overlap = (rc_a + rc_b - d) / std::min(rc_a, rc_b);
+      if (overlap > s.guards.max_core_interpenetration)
+        top.fail("insertion", "particles " + std::to_string(a) + " and " + std::to_string(b) + ": their cores overlap by " +
+                                  MapReader::num(overlap) + " of the smaller core radius, more than guards.max_core_interpenetration (" +
+                                  MapReader::num(s.guards.max_core_interpenetration) + ")");
+    }
+}
+
+}  // namespace gsdem
