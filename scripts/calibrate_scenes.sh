@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Calibrates the bentonite cohesion of every scene in the paper's studies (examples/studies/) to a
+# fill void fraction of 0.60 (docs/calibration.md): gsdem calibrate per scene, seeds 1-3.
+# Writes docs/calibration/NAME.json (every strength tried) and docs/calibration/results.md.
+# Resumable (the fill runs stay in out/calibrate/). Usage: scripts/calibrate_scenes.sh [build dir]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+gsdem=${1:-$root/build}/bin/gsdem
+docs=$root/docs/calibration
+mkdir -p "$docs"
+# name | scene | overrides | more options. Silica's fill void flattens out at about 0.59 beyond
+# 640 N/m, with a seed spread (0.008-0.017) above the default tolerance of 0.005: a search to 0.005
+# would chase noise up to 2560 N/m. It is calibrated to the paper's "around 0.6" as 0.60 +- 0.01.
+scenes=(
+  "650-942|squeeze-650.yaml|"
+  "650-2029|squeeze-650-2029.yaml|"
+  "650-3181|squeeze-650-3181.yaml|"
+  "650-3181-identified|squeeze-650-3181.yaml|sand.table=identified"
+  "650-2029-per-diameter|squeeze-650-2029.yaml|sand.stiffness_from_elements=942"
+  "650-3181-per-diameter|squeeze-650-3181.yaml|sand.stiffness_from_elements=942"
+  "silica-1017|squeeze-silica-1017.yaml||--tolerance 0.01"
+  "950-3007|squeeze-950-3007.yaml|"
+  "M650-961|squeeze-M650-961.yaml|"
+  "M950-2998|squeeze-M950-2998.yaml|"
+)
+start=$(date +%s)
+for entry in "${scenes[@]}"; do
+  IFS='|' read -r name scene set more <<< "$entry"
+  args=("$root/examples/$scene" -o "$root/out/calibrate/$name" --seeds 3)
+  [ -n "$set" ] && args+=(--set "$set")
+  [ -n "$more" ] && read -ra extra <<< "$more" && args+=("${extra[@]}")
+  echo "== $name"
+  "$gsdem" calibrate "${args[@]}" || echo "$name: not calibrated (see above)"
+  cp "$root/out/calibrate/$name/calibration.json" "$docs/$name.json"
+done
+{
+  echo "# Cohesion calibrated to a fill void fraction of 0.60"
+  echo
+  echo "\`scripts/calibrate_scenes.sh\`, commit $(git -C "$root" rev-parse --short HEAD), $(date -u '+%Y-%m-%d'), $(( ($(date +%s) - start) / 60 )) min on $(nproc) cores (runs done earlier are not run again)."
+  echo
+  echo "| scene | overrides | cohesion_strength_N_per_m | fill void (mean of seeds 1-3) | sd | tolerance | strengths tried | by the probe's mean surface |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
+  for entry in "${scenes[@]}"; do
+    IFS='|' read -r name scene set more <<< "$entry"
+    python3 - "$docs/$name.json" "$scene" "$set" "$root/out/calibrate/$name" <<'PY'
+import glob, json, sys
+j = json.load(open(sys.argv[1]))
+# The same fills measured by a point probe's mean surface (docs/physics.md): beside, for scale.
+runs = glob.glob("%s/strength-%g/seed-*/run.json" % (sys.argv[4], j["cohesion_strength_N_per_m"]))
+probe = [json.load(open(r))["void_fraction_after_fill_by_mean_surface"] for r in runs]
+tried = ", ".join(f"{t['cohesion_strength_N_per_m']:g}" for t in j["tried"])
+ok = "" if j["converged"] else " (not within %g)" % j["tolerance"]
+print(f"| {sys.argv[2]} | {sys.argv[3] or '-'} | {j['cohesion_strength_N_per_m']:g} | {j['fill_void_mean']:.4f}{ok} | {j['fill_void_sd']:.4f} | {j['tolerance']:g} | {tried} | {sum(probe) / len(probe):.3f} |")
+PY
+  done
+} > "$docs/results.md"
+cat "$docs/results.md"
