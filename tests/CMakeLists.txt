@@ -25,7 +25,12 @@ catch_discover_tests(gsdem_tests TEST_SPEC "[hard]" TEST_PREFIX "hard: " WORKING
 # The study figures (pipelines/figures/, matplotlib in pvpython) on a tiny study.
 find_program(GSDEM_PVPYTHON pvpython)
 if(GSDEM_PVPYTHON)
-  add_test(NAME figures.study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/figures/test_study_figures.sh $<TARGET_FILE:gsdem> ${GSDEM_PVPYTHON})
+  set(fig8_plugin "")
+  if(GSDEM_WITH_PLUGIN)
+    set(fig8_plugin $<TARGET_FILE:GreenSand>)
+  endif()
+  add_test(NAME figures.study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/figures/test_study_figures.sh $<TARGET_FILE:gsdem>
+    ${GSDEM_PVPYTHON} ${fig8_plugin})
 endif()
 
 if(GSDEM_WITH_PLUGIN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/CMakeLists.txt)

@@ -9,13 +9,16 @@ static line plots with bands and a paper's fonts, which ParaView's chart views a
     pvpython pipelines/figures/study_figures.py all out/studies docs/images     # the three above
     pvpython pipelines/figures/study_figures.py table out/studies/sands         # a Markdown table of the groups
 
-fig5: plate pressure against plate travel, and void fraction against plate pressure, per group.
+fig5: plate pressure against plate travel, and void fraction against plate pressure, per group; groups
+named *-per-diameter (stiffness proportional to diameter) get a second row beside the first group.
 fig6: void fraction against plate pressure per group (--groups: which, in order).
 fig7: the mono-size sands (--mono) against the sands with a size distribution (--psd): void fraction
 against plate pressure, and per group how straight the curve is above 0.05 MPa: R^2 of a straight
 line and the curvature (the quadratic term of a parabola, 1/MPa^2). Also written as
 linearity.csv beside the PNG.
-Every figure is 7 x 3 inches at 200 dpi (two panels) or 3.5 x 3 inches (one), 8-point text.
+Every figure is 7 x 3 inches at 200 dpi (two panels; 7 x 6 with a second row) or 3.5 x 3 inches (one),
+8-point text. Fig. 8 (layer renders, the GreenSand plugin): fig8_layers.py; all of them from the
+studies up: all_figures.sh.
 """
 import argparse
 import csv
@@ -135,13 +138,22 @@ def pressure_against_travel(ax, study_dir, study, groups):
 
 
 def fig5(study_dir, png, groups=None):
+    """(a, b) the groups; with groups named *-per-diameter (stiffness proportional to the element
+    diameter, sand.stiffness_from_elements) a second row (c, d): the first group against those."""
     study = load_study(study_dir)
-    gs = groups_of(study, groups)
-    fig, (a, b) = plt.subplots(1, 2, figsize=(7, 3))
-    pressure_against_travel(a, study_dir, study, gs)
-    void_against_pressure(b, study, gs)
-    a.set_title("(a) squeeze: pressure against travel")
-    b.set_title("(b) void fraction against pressure")
+    everything = [g["group"] for g in groups_of(study)]
+    scaled = [n for n in everything if n.endswith("-per-diameter")]
+    first = groups or [n for n in everything if n not in scaled]
+    rows = [first] + ([[first[0]] + scaled] if scaled and not groups else [])
+    fig, axes = plt.subplots(len(rows), 2, figsize=(7, 3 * len(rows)), squeeze=False)
+    for k, names in enumerate(rows):
+        gs = groups_of(study, names)
+        a, b = axes[k]
+        pressure_against_travel(a, study_dir, study, gs)
+        void_against_pressure(b, study, gs)
+        how = "" if len(rows) == 1 else (": the paper's tables" if k == 0 else ": stiffness proportional to diameter")
+        a.set_title("(%s) pressure against travel%s" % ("abcd"[2 * k], how))
+        b.set_title("(%s) void fraction against pressure%s" % ("abcd"[2 * k + 1], how))
     save(fig, png)
 
 

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The study figures on a tiny study (examples/studies/tiny.yaml: 2 cases x 2 seeds): each pipeline
 # runs and writes a PNG of its stated size (7 x 3 or 3.5 x 3 inches at 200 dpi) that is not blank.
-# Usage: test_study_figures.sh GSDEM PVPYTHON
+# With the plugin, Fig. 8's layer renders too (under Xvfb).
+# Usage: test_study_figures.sh GSDEM PVPYTHON [GreenSand.so]
 set -euo pipefail
-gsdem=$1 pvpython=$2
+gsdem=$1 pvpython=$2 plugin=${3:-}
 src=$(cd "$(dirname "$0")/../.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -12,11 +13,19 @@ figures="$src/pipelines/figures/study_figures.py"
 "$pvpython" "$figures" fig5 "$work/tiny" "$work/fig5.png"
 "$pvpython" "$figures" fig6 "$work/tiny" "$work/fig6.png"
 "$pvpython" "$figures" fig7 "$work/tiny" "$work/fig7.png" --mono walls-mu-0.3 --psd walls-mu-0.6
-"$pvpython" - "$work" <<'PY'
+figures=(fig5:600x1400 fig6:600x700 fig7:600x1400)
+if [ -n "$plugin" ]; then
+  "$src/tests/plugin/with_xvfb.sh" 140 "$pvpython" "$src/pipelines/figures/fig8_layers.py" "$work/tiny" "$work/fig8.png" \
+    --groups walls-mu-0.3 walls-mu-0.6 --plugin "$plugin"
+  figures+=(fig8:1380x1400)
+fi
+"$pvpython" - "$work" "${figures[@]}" <<'PY'
 import csv, sys
 import matplotlib.image as image
 work = sys.argv[1]
-for name, size in [("fig5", (600, 1400)), ("fig6", (600, 700)), ("fig7", (600, 1400))]:
+for arg in sys.argv[2:]:
+    name, dims = arg.split(":")
+    size = tuple(int(x) for x in dims.split("x"))
     img = image.imread("%s/%s.png" % (work, name))
     assert img.shape[:2] == size, "%s.png is %s, expected %s" % (name, img.shape[:2], size)
     grey = img[..., :3].mean(axis=2)
