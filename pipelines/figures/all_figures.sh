@@ -9,7 +9,8 @@ build=${1:-$root/build}
 out=${2:-$root/out/studies}
 pvpython=${PVPYTHON:-pvpython}
 for study in element-counts sands; do
-  "$build/bin/gsdem" study "$root/examples/studies/$study.yaml" -o "$out/$study"
+  # A failed run is reported (and left out of its group's mean); the figures still come.
+  "$build/bin/gsdem" study "$root/examples/studies/$study.yaml" -o "$out/$study" || echo "all_figures: $study: some runs failed"
 done
 figures=$root/pipelines/figures
 "$pvpython" "$figures/study_figures.py" all "$out" "$root/docs/images"
