@@ -23,7 +23,6 @@ scenes=(
   "M650-961|squeeze-M650-961.yaml|"
   "M950-2998|squeeze-M950-2998.yaml|"
 )
-start=$(date +%s)
 for entry in "${scenes[@]}"; do
   IFS='|' read -r name scene set more <<< "$entry"
   args=("$root/examples/$scene" -o "$root/out/calibrate/$name" --seeds 3)
@@ -36,7 +35,14 @@ done
 {
   echo "# Cohesion calibrated to a fill void fraction of 0.60"
   echo
-  echo "\`scripts/calibrate_scenes.sh\`, commit $(git -C "$root" rev-parse --short HEAD), $(date -u '+%Y-%m-%d'), $(( ($(date +%s) - start) / 60 )) min on $(nproc) cores (runs done earlier are not run again)."
+  cost=$(python3 - "$root/out/calibrate" "${scenes[@]}" <<'PY'
+import glob, json, sys
+runs = [r for e in sys.argv[2:] for r in glob.glob("%s/%s/strength-*/seed-*/run.json" % (sys.argv[1], e.split("|")[0]))]
+cpu = sum(json.load(open(r)).get("cpu_time_s", 0) for r in runs)
+print("%d fill runs, %.0f CPU minutes in all" % (len(runs), cpu / 60))
+PY
+)
+  echo "\`scripts/calibrate_scenes.sh\`, commit $(git -C "$root" rev-parse --short HEAD), $(date -u '+%Y-%m-%d'): $cost."
   echo
   echo "| scene | overrides | cohesion_strength_N_per_m | fill void (mean of seeds 1-3) | sd | tolerance | strengths tried | by the probe's mean surface |"
   echo "| --- | --- | --- | --- | --- | --- | --- | --- |"

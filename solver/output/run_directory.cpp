@@ -137,6 +137,7 @@ void RunDirectory::on_phase_end(const Simulation& sim, const Sample& s) {
     // Beside the height the plate meets (the highest top), the mean of the free surface as a
     // point probe reads it (docs/physics.md: why the void fraction does not use it).
     fill_mean_surface_m_ = bed_surface_m(sim.particles(), sim.scene().flask, surface_probe_spacing_m(sim.particles()));
+    void_by_mean_surface_ = void_fraction(sim.particles(), sim.scene().flask, fill_mean_surface_m_);
   }
   // Every phase's end state is on disk (the settled fill, the packing at the target pressure):
   // later runs start from it (insertion.from), the plugin's layers refer to it.
@@ -204,8 +205,7 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
   if (void_after_fill_ >= 0) {
     j["void_fraction_after_fill"] = void_after_fill_;
     j["fill_mean_surface_m"] = fill_mean_surface_m_;
-    j["void_fraction_after_fill_by_mean_surface"] =
-        void_fraction(sim.particles(), sim.scene().flask, fill_mean_surface_m_);
+    j["void_fraction_after_fill_by_mean_surface"] = void_by_mean_surface_;
   }
   nlohmann::json outputs = {{"history", "history.csv"}, {"scene", "scene.yaml"}};
   if (particles_) outputs["particles"] = "particles.pvd";

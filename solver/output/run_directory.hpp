@@ -58,7 +58,7 @@ class RunDirectory : public RunObserver {
   Progress progress_;
   Sample last_{};
   double void_after_fill_ = -1;
-  double fill_mean_surface_m_ = 0;
+  double fill_mean_surface_m_ = 0, void_by_mean_surface_ = 0;
   std::size_t warnings_printed_ = 0;
 };
 

@@ -9,6 +9,13 @@
 
 namespace gsdem {
 
+std::string beside_scene(const Scene& s, const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.is_relative() ? std::filesystem::absolute(std::filesystem::path(s.source).parent_path() / p) : p)
+      .lexically_normal()
+      .string();
+}
+
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
   YAML::Node root = load_yaml_file(path, "scene");
   for (const auto& o : overrides) apply_override(root, o);
@@ -146,11 +153,9 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
       if (!scripts.IsSequence()) r.fail("output.catalyst", "must be a list of Catalyst script paths");
       for (const auto& n : scripts) {
         if (!n.IsScalar()) r.fail("output.catalyst", "must be a list of Catalyst script paths");
-        std::filesystem::path script = n.Scalar();
-        // A relative script is found beside the scene file.
-        if (script.is_relative()) script = std::filesystem::path(s.source).parent_path() / script;
-        if (!std::filesystem::is_regular_file(script)) r.fail("output.catalyst", "no such Catalyst script: " + script.string());
-        s.catalyst_scripts.push_back(script.string());
+        const std::string script = beside_scene(s, n.Scalar());
+        if (!std::filesystem::is_regular_file(script)) r.fail("output.catalyst", "no such Catalyst script: " + script);
+        s.catalyst_scripts.push_back(script);
       }
       r.resolve("catalyst", s.catalyst_scripts);
     }

@@ -50,10 +50,7 @@ void read_insertion(MapReader& top, Scene& s) {
     r.fail("insertion.height_m", "must be at most the flask's height (" + MapReader::num(s.flask.height_m) +
                                      " m): the elements are inserted inside the flask");
   if (const auto from = r.optional<std::string>("from"); from && !from->empty()) {
-    // Like a sieve file, a relative path is found beside the scene file.
-    s.start_from = *from;
-    if (std::filesystem::path(s.start_from).is_relative())
-      s.start_from = (std::filesystem::path(s.source).parent_path() / s.start_from).string();
+    s.start_from = beside_scene(s, *from);
     if (!std::filesystem::exists(s.start_from)) r.fail("insertion.from", "no such file or run directory: " + s.start_from);
     if (r.has("particles")) r.fail("insertion.from", "give either from or particles, not both");
     r.resolve("from", s.start_from);

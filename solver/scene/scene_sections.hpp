@@ -7,6 +7,11 @@
 
 namespace gsdem {
 
+// A path a scene file names (a sieve file, a packing to start from, a Catalyst script): a relative
+// one is found beside the scene file. Made absolute, so the resolved echo (a run's scene.yaml, in
+// another folder) still finds it.
+std::string beside_scene(const Scene& s, const std::string& path);
+
 // sand: the preset or sieve file, the element table (the paper's or identified, eq. 4-6), its
 // element law, the stiffness per diameter from another count's table (scene_sand.cpp).
 void read_sand(MapReader& top, Scene& s);

@@ -35,15 +35,27 @@ std::string num(double x) {
 }
 
 void say(std::ostream& progress, const CalibrationPoint& p) {
-  progress << "  cohesion " << num(p.strength_N_per_m) << " N/m: fill void " << std::fixed;
-  progress.precision(4);
-  progress << p.mean << " +- " << p.sd << " (";
-  progress.precision(3);
-  for (std::size_t k = 0; k < p.fill_voids.size(); ++k) progress << (k ? " " : "") << p.fill_voids[k];
-  progress << ")" << std::defaultfloat << std::endl;
+  char line[96];
+  std::snprintf(line, sizeof line, "  cohesion %s N/m: fill void %.4f +- %.4f (", num(p.strength_N_per_m).c_str(), p.mean,
+                p.sd);
+  progress << line;
+  for (std::size_t k = 0; k < p.fill_voids.size(); ++k) {
+    std::snprintf(line, sizeof line, "%s%.3f", k ? " " : "", p.fill_voids[k]);
+    progress << line;
+  }
+  progress << (p.seeds.empty() ? "" : "; " + seeds_text(p.seeds)) << ")" << std::endl;
 }
 
 }  // namespace
+
+std::string seeds_text(const std::vector<int>& seeds) {
+  bool from_one = true;
+  for (std::size_t k = 0; k < seeds.size(); ++k) from_one = from_one && seeds[k] == static_cast<int>(k + 1);
+  if (from_one && seeds.size() > 1) return "seeds 1-" + std::to_string(seeds.size());
+  std::string t = seeds.size() == 1 ? "seed " : "seeds ";
+  for (std::size_t k = 0; k < seeds.size(); ++k) t += (k ? ", " : "") + std::to_string(seeds[k]);
+  return t;
+}
 
 Calibration search_strength(const std::function<CalibrationPoint(double)>& evaluate, double start_N_per_m,
                             const CalibrationTarget& target, std::ostream& progress) {
@@ -66,13 +78,14 @@ Calibration search_strength(const std::function<CalibrationPoint(double)>& evalu
   if (c.converged) return c;
   const double step = f_lo < 0 ? std::log(2.0) : -std::log(2.0);
   double hi = lo, f_hi = f_lo;
-  for (int k = 0; k < 6 && f_hi * f_lo > 0; ++k) {
+  for (int k = 0; k < 6 && f_hi * f_lo > 0 && static_cast<int>(c.points.size()) < target.max_evaluations; ++k) {
     lo = hi;
     f_lo = f_hi;
     hi += step;
     f_hi = tried(std::exp(hi)).mean - target.fill_void;
     if (c.converged) return c;
   }
+  if (f_hi * f_lo > 0 && static_cast<int>(c.points.size()) >= target.max_evaluations) return c;  // out of tries
   if (f_hi * f_lo > 0) {
     const CalibrationPoint &first = c.points.front(), &last = c.points.back();
     throw std::runtime_error("the fill void fraction goes from " + num(first.mean) + " at a cohesion of " +
@@ -100,9 +113,9 @@ Calibration search_strength(const std::function<CalibrationPoint(double)>& evalu
   return c;
 }
 
-Study fill_runs(const std::string& scene_path, const std::vector<std::string>& overrides, double strength_N_per_m,
-                int seeds, const std::string& dir) {
-  const Scene scene = load_scene(scene_path, overrides);
+Study fill_runs(const Scene& scene, const std::vector<std::string>& overrides, double strength_N_per_m, int seeds,
+                const std::string& dir) {
+  const std::string& scene_path = scene.source;
   if (!(scene.effects & kCohesion))
     throw std::invalid_argument(scene_path + ": effects: the scene has no cohesion to calibrate (add 'cohesion')");
   if (scene.phases.empty() || scene.phases.front().type != PhaseType::kFill)
@@ -138,19 +151,28 @@ Calibration calibrate_cohesion(const std::string& scene_path, const std::vector<
   const Scene scene = load_scene(scene_path, overrides);
   double start = scene.material.cohesion_strength_N_per_m;
   if (!(start > 0)) start = 100;
-  fill_runs(scene_path, overrides, start, target.seeds, dir);  // the scene's own errors, before any run
+  fill_runs(scene, overrides, start, target.seeds, dir);  // the scene's own errors, before any run
   progress << "calibrating the cohesion of " << scene.name << " to a fill void fraction of " << target.fill_void
            << " +- " << target.tolerance << " (the mean of seeds 1-" << target.seeds << "), runs in " << dir
            << std::endl;
+  nlohmann::json record = {{"scene", scene_path},
+                           {"overrides", overrides},
+                           {"target_fill_void", target.fill_void},
+                           {"tolerance", target.tolerance},
+                           {"seeds", target.seeds},
+                           {"tried", nlohmann::json::array()}};
+  const std::string record_path = (std::filesystem::path(dir) / "calibration.json").string();
   std::ostringstream runs_log;  // the runner's line per run: the search says what matters
   auto evaluate = [&](double strength) {
-    const Study study = fill_runs(scene_path, overrides, strength, target.seeds, dir);
+    const Study study = fill_runs(scene, overrides, strength, target.seeds, dir);
     const StudyOutcome outcome = run_study(study, jobs, gsdem, runs_log);
     for (const auto& [label, error] : outcome.failed) progress << "  failed: " << label << ": " << error << std::endl;
     CalibrationPoint p;
-    for (const StudyRun& r : study.runs) {
-      const nlohmann::json j = read_run_json(r.directory);
-      if (j.contains("void_fraction_after_fill")) p.fill_voids.push_back(j["void_fraction_after_fill"]);
+    for (std::size_t k = 0; k < study.runs.size(); ++k) {
+      const nlohmann::json j = read_run_json(study.runs[k].directory);
+      if (j.value("status", "") != "finished" || !j.contains("void_fraction_after_fill")) continue;
+      p.seeds.push_back(static_cast<int>(k + 1));
+      p.fill_voids.push_back(j["void_fraction_after_fill"]);
     }
     if (p.fill_voids.empty())
       throw std::runtime_error("no fill finished at a cohesion of " + num(strength) + " N/m (the runs' logs: " +
@@ -158,26 +180,21 @@ Calibration calibrate_cohesion(const std::string& scene_path, const std::vector<
     for (double v : p.fill_voids) p.mean += v / p.fill_voids.size();
     for (double v : p.fill_voids) p.sd += (v - p.mean) * (v - p.mean);
     p.sd = p.fill_voids.size() > 1 ? std::sqrt(p.sd / (p.fill_voids.size() - 1)) : 0.0;
+    record["tried"].push_back({{"cohesion_strength_N_per_m", round3(strength)},
+                               {"seeds", p.seeds},
+                               {"fill_voids", p.fill_voids},
+                               {"mean", p.mean},
+                               {"sd", p.sd}});
+    write_file_atomically(record_path, record.dump(2) + "\n");
     return p;
   };
   const Calibration c = search_strength(evaluate, start, target, progress);
-  nlohmann::json j;
-  j["scene"] = scene_path;
-  j["overrides"] = overrides;
-  j["target_fill_void"] = target.fill_void;
-  j["tolerance"] = target.tolerance;
-  j["seeds"] = target.seeds;
-  for (const CalibrationPoint& p : c.points)
-    j["tried"].push_back({{"cohesion_strength_N_per_m", p.strength_N_per_m},
-                          {"fill_voids", p.fill_voids},
-                          {"mean", p.mean},
-                          {"sd", p.sd}});
-  j["cohesion_strength_N_per_m"] = c.best.strength_N_per_m;
-  j["fill_void_mean"] = c.best.mean;
-  j["fill_void_sd"] = c.best.sd;
-  j["residual"] = c.best.mean - target.fill_void;
-  j["converged"] = c.converged;
-  write_file_atomically((std::filesystem::path(dir) / "calibration.json").string(), j.dump(2) + "\n");
+  record["cohesion_strength_N_per_m"] = c.best.strength_N_per_m;
+  record["fill_void_mean"] = c.best.mean;
+  record["fill_void_sd"] = c.best.sd;
+  record["residual"] = c.best.mean - target.fill_void;
+  record["converged"] = c.converged;
+  write_file_atomically(record_path, record.dump(2) + "\n");
   return c;
 }
 
@@ -190,7 +207,7 @@ void write_calibrated_scene(const std::string& scene_path, const std::vector<std
   out << root;
   std::ostringstream text;
   text << "# " << scene_path << " with material.cohesion_strength_N_per_m calibrated by gsdem calibrate: fill void\n"
-       << "# fraction " << num(c.best.mean) << " +- " << num(c.best.sd) << " over seeds 1-" << c.best.fill_voids.size()
+       << "# fraction " << num(c.best.mean) << " +- " << num(c.best.sd) << " over " << seeds_text(c.best.seeds)
        << " (target " << num(target.fill_void) << " +- " << num(target.tolerance) << ")\n"
        << out.c_str() << "\n";
   write_file_atomically(path, text.str());

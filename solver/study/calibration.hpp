@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/scene.hpp"
 #include "study/study.hpp"
 
 namespace gsdem {
@@ -20,9 +21,13 @@ struct CalibrationTarget {
 
 struct CalibrationPoint {
   double strength_N_per_m = 0;
+  std::vector<int> seeds;          // the seeds whose fill finished
   std::vector<double> fill_voids;  // one per finished seed
-  double mean = 0, sd = 0;         // over the seeds (sd: sample standard deviation)
+  double mean = 0, sd = 0;         // over them (sd: sample standard deviation)
 };
+
+// "seeds 1-3", or "seeds 1, 3" when one failed.
+std::string seeds_text(const std::vector<int>& seeds);
 
 struct Calibration {
   std::vector<CalibrationPoint> points;  // in the order tried
@@ -30,21 +35,23 @@ struct Calibration {
   bool converged = false;                // |best.mean - target| <= tolerance
 };
 
-// The search on any `evaluate`. The fill void grows with the strength and saturates, so the target
-// is bracketed by doubling or halving from `start_N_per_m` (at most 6 times: a target beyond the
-// reach of cohesion is an error that says how far it got), then closed in on by regula falsi in
-// log(strength) (the Illinois variant, which keeps both ends moving).
+// The search on any `evaluate`, at most target.max_evaluations strengths. The fill void grows with
+// the strength and saturates, so the target is bracketed by doubling or halving from
+// `start_N_per_m` (at most 6 times: a target beyond the reach of cohesion is an error that says how
+// far it got), then closed in on by regula falsi in log(strength) (the Illinois variant, which
+// keeps both ends moving).
 Calibration search_strength(const std::function<CalibrationPoint(double)>& evaluate, double start_N_per_m,
                             const CalibrationTarget& target, std::ostream& progress);
 
-// The fill runs of one strength: seeds 1..N of the scene with only its first phase (a fill), no
-// snapshots, as a study whose runs are DIR/strength-S/seed-K.
-Study fill_runs(const std::string& scene_path, const std::vector<std::string>& overrides, double strength_N_per_m,
-                int seeds, const std::string& dir);
+// The fill runs of one strength: seeds 1..N of the scene (loaded from scene_path with the
+// overrides) with only its first phase (a fill), no snapshots, as a study whose runs are
+// DIR/strength-S/seed-K. Throws when the scene has no cohesion or does not start with a fill.
+Study fill_runs(const Scene& scene, const std::vector<std::string>& overrides, double strength_N_per_m, int seeds,
+                const std::string& dir);
 
 // The whole calibration: the runs (`jobs` at once, `gsdem` the program), the search, and
-// DIR/calibration.json with every strength tried. Throws when the scene has no cohesion or no
-// fill, or the target cannot be bracketed.
+// DIR/calibration.json, rewritten after every strength tried (so it holds them all also when the
+// search stops with an error: no cohesion, no fill, a target that cannot be bracketed).
 Calibration calibrate_cohesion(const std::string& scene_path, const std::vector<std::string>& overrides,
                                const CalibrationTarget& target, const std::string& dir, int jobs,
                                const std::string& gsdem, std::ostream& progress);

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The study figures on a tiny study (examples/studies/tiny.yaml: 2 cases x 2 seeds): each pipeline
-# runs and writes a PNG of its stated size (7 x 3 or 3.5 x 3 inches at 200 dpi) that is not blank.
+# runs and writes a PNG of its stated size (7 x 3, 7 x 6 with Fig. 5's second row, or 3.5 x 3 inches
+# at 200 dpi) that is not blank.
 # With the plugin, Fig. 8's layer renders too (under Xvfb).
 # Usage: test_study_figures.sh GSDEM PVPYTHON [GreenSand.so]
 set -euo pipefail
@@ -13,13 +14,25 @@ figures="$src/pipelines/figures/study_figures.py"
 "$pvpython" "$figures" fig5 "$work/tiny" "$work/fig5.png"
 "$pvpython" "$figures" fig6 "$work/tiny" "$work/fig6.png"
 "$pvpython" "$figures" fig7 "$work/tiny" "$work/fig7.png" --mono walls-mu-0.3 --psd walls-mu-0.6
-figures=(fig5:600x1400 fig6:600x700 fig7:600x1400)
+pngs=(fig5:600x1400 fig6:600x700 fig7:600x1400 fig5rows:1200x1400)
+# Fig. 5's second row: a group named *-per-diameter (here a renamed copy of the study's record).
+mkdir -p "$work/rows"
+"$pvpython" - "$work/tiny/study.json" "$work/rows/study.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+for g in s["groups"] + s["runs"]:
+    if g["group"] == "walls-mu-0.6":
+        g["group"] = "walls-mu-0.6-per-diameter"
+json.dump(s, open(sys.argv[2], "w"))
+PY
+for g in walls-mu-0.3 walls-mu-0.6; do ln -s "$work/tiny/$g" "$work/rows/$g"; done
+"$pvpython" "$figures" fig5 "$work/rows" "$work/fig5rows.png"
 if [ -n "$plugin" ]; then
   "$src/tests/plugin/with_xvfb.sh" 140 "$pvpython" "$src/pipelines/figures/fig8_layers.py" "$work/tiny" "$work/fig8.png" \
     --groups walls-mu-0.3 walls-mu-0.6 --plugin "$plugin"
-  figures+=(fig8:1380x1400)
+  pngs+=(fig8:1380x1400)
 fi
-"$pvpython" - "$work" "${figures[@]}" <<'PY'
+"$pvpython" - "$work" "${pngs[@]}" <<'PY'
 import csv, sys
 import matplotlib.image as image
 work = sys.argv[1]

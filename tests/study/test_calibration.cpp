@@ -59,7 +59,7 @@ TEST_CASE("a target cohesion cannot reach is an error that says how far it got",
                         Contains("does not reach 0.65"));
 }
 
-TEST_CASE("a noisy curve: the search stops at its budget with the closest point", "[study]") {
+TEST_CASE("a tolerance no strength meets: the search stops at its budget with the closest point", "[study]") {
   std::ostringstream progress;
   CalibrationTarget t;
   t.tolerance = 1e-9;  // never met by three-digit strengths
@@ -68,10 +68,23 @@ TEST_CASE("a noisy curve: the search stops at its budget with the closest point"
   CHECK_FALSE(c.converged);
   CHECK(c.points.size() <= 6);
   for (const CalibrationPoint& p : c.points) CHECK(std::abs(c.best.mean - 0.6) <= std::abs(p.mean - 0.6));
+  // The bracketing counts against the budget too: two tries from far below stop unbracketed.
+  t.max_evaluations = 2;
+  t.tolerance = 0.005;
+  const Calibration short_of = search_strength(curve, 1, t, progress);
+  CHECK(short_of.points.size() == 2);
+  CHECK_FALSE(short_of.converged);
+}
+
+TEST_CASE("seeds named as they finished", "[study]") {
+  CHECK(seeds_text({1, 2, 3}) == "seeds 1-3");
+  CHECK(seeds_text({1, 3}) == "seeds 1, 3");
+  CHECK(seeds_text({2}) == "seed 2");
 }
 
 TEST_CASE("the fill runs: the scene's fill alone, no snapshots, one run per seed", "[study]") {
-  const Study s = fill_runs(test::example("tiny-squeeze.yaml"), {"sand.elements=200"}, 250, 2, "cal");
+  const std::vector<std::string> set{"sand.elements=200"};
+  const Study s = fill_runs(load_scene(test::example("tiny-squeeze.yaml"), set), set, 250, 2, "cal");
   REQUIRE(s.runs.size() == 2);
   CHECK(s.runs[1].directory == "cal/strength-250/seed-2");
   const Scene run = load_scene(s.runs[1].scene_path, s.runs[1].overrides);
@@ -82,9 +95,11 @@ TEST_CASE("the fill runs: the scene's fill alone, no snapshots, one run per seed
   CHECK(run.phases[0].type == PhaseType::kFill);
   CHECK(run.phases[0].min_time_s == 0.15);  // the scene's own fill
   CHECK_FALSE(run.write_particles);
-  CHECK_THROWS_WITH(fill_runs(test::example("tiny-squeeze.yaml"), {"effects=[hcss, damping, gravity]"}, 250, 2, "cal"),
+  const std::vector<std::string> no_cohesion{"effects=[hcss, damping, gravity]"};
+  CHECK_THROWS_WITH(fill_runs(load_scene(test::example("tiny-squeeze.yaml"), no_cohesion), no_cohesion, 250, 2, "cal"),
                     Contains("effects") && Contains("no cohesion"));
-  CHECK_THROWS_WITH(fill_runs(test::example("tiny-squeeze.yaml"), {"phases=[{type: squeeze}]"}, 250, 2, "cal"),
+  // A scene that does not start with a fill is refused by the scene reader already.
+  CHECK_THROWS_WITH(load_scene(test::example("tiny-squeeze.yaml"), {"phases=[{type: squeeze}]"}),
                     Contains("phases") && Contains("fill"));
 }
 
@@ -119,6 +134,7 @@ TEST_CASE("calibrating the tiny squeeze's fill: runs, calibration.json, the cali
   const nlohmann::json j = nlohmann::json::parse(cal);
   CHECK(j["cohesion_strength_N_per_m"].get<double>() == c.best.strength_N_per_m);
   CHECK(j["tried"].size() == c.points.size());
+  CHECK(j["tried"][0]["seeds"] == nlohmann::json::array({1, 2}));
   // A second calibration runs nothing again: every strength it tries has finished runs.
   const fs::path first_run = "calibrate_tiny/strength-" + std::to_string(static_cast<int>(c.points[0].strength_N_per_m)) +
                              "/seed-1/run.json";
