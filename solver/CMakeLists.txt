@@ -16,7 +16,7 @@ add_library(gsdem_solver
   study/study.cpp study/study_runner.cpp study/study_aggregate.cpp study/calibration.cpp)
 add_library(gsdem::solver ALIAS gsdem_solver)
 target_include_directories(gsdem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(gsdem_solver PRIVATE GSDEM_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(gsdem_solver PUBLIC GSDEM_VERSION="${PROJECT_VERSION}")
 # -fno-math-errno lets sqrt compile to one instruction in the contact kernel.
 target_compile_options(gsdem_solver PRIVATE -Wall -Wextra -fno-math-errno)
 # The build machine's instruction set (AVX, FMA): 1.2-1.4x in the contact kernel (bench/results.md).

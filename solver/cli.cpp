@@ -52,6 +52,17 @@ void print_classes(const std::vector<ElementClass>& classes, bool csv) {
   std::printf("total %7d elements, solid volume %.4e m^3\n", total_count(classes), total_volume_m3(classes));
 }
 
+// The sieve analysis the elements come from, as read (the pan with the opening it was given).
+void print_sieve(const std::string& from, const std::vector<SieveClass>& sieve) {
+  double sum = 0;
+  std::printf("sieve analysis (%s):\n%10s %9s\n", from.c_str(), "sieve[mm]", "mass [%]");
+  for (const SieveClass& c : sieve) {
+    std::printf("%10.3f %9.1f\n", c.sieve_mm, c.mass_percent);
+    sum += c.mass_percent;
+  }
+  std::printf("%10s %9.1f\n", "sum", sum);
+}
+
 int cmd_psd(const std::string& sand, const std::string& sieve_file, int elements, double solid_volume,
             double mass, double density, const std::string& table, bool csv) {
   std::vector<ElementClass> classes;
@@ -64,7 +75,9 @@ int cmd_psd(const std::string& sand, const std::string& sieve_file, int elements
       volume = mass / density;
     }
     if (table == "paper") throw std::invalid_argument("psd --table paper: only for the paper's sands (--sand)");
-    classes = identify_elements(read_sieve_csv(sieve_file), elements, volume, ElementLaw{});
+    const std::vector<SieveClass> analysis = read_sieve_csv(sieve_file);
+    if (!csv) print_sieve(sieve_file, analysis);
+    classes = identify_elements(analysis, elements, volume, ElementLaw{});
   } else {
     const SandPreset& p = sand_preset(sand.empty() ? "650" : sand);
     const auto paper = paper_table(p.name, elements);
@@ -75,10 +88,12 @@ int cmd_psd(const std::string& sand, const std::string& sieve_file, int elements
     } else {
       classes = identify_elements(p.sieve, elements, solid_volume > 0 ? solid_volume : p.solid_volume_m3, p.law);
     }
-    if (!csv)
+    if (!csv) {
+      print_sieve("Table 1, sand " + p.name, p.sieve);
       std::printf("sand %s, %d elements, %s%s\n", p.name.c_str(), elements,
                   table == "paper" ? "the paper's table" : "identified from Table 1 (paper eq. 4-6)",
                   paper && table != "paper" ? " (the paper prints this case: --table paper)" : "");
+    }
   }
   print_classes(classes, csv);
   return 0;
@@ -174,8 +189,9 @@ int cmd_run(const std::string& scene_path, const std::string& out_dir, int threa
   }
 #endif
   if (!quiet) {
-    std::fprintf(stderr, "gsdem: %zu elements, dt %.3e s, %d threads, writing %s\n", sim.particles().size(),
-                 sim.time_step().dt_s, omp_get_max_threads(), scene.output_dir.c_str());
+    std::fprintf(stderr, "gsdem: %zu elements, dt %.3e s, %d thread%s, writing %s\n", sim.particles().size(),
+                 sim.time_step().dt_s, omp_get_max_threads(), omp_get_max_threads() == 1 ? "" : "s",
+                 scene.output_dir.c_str());
     warn_if_busy(omp_get_max_threads());
   }
   try {
@@ -240,10 +256,10 @@ int cmd_calibrate(const std::string& scene_path, const std::vector<std::string>&
   if (jobs <= 0) jobs = std::max<long>(1, sysconf(_SC_NPROCESSORS_ONLN));
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   const Calibration c = calibrate_cohesion(scene_path, overrides, target, out_dir, jobs, self, std::cout);
-  std::printf("%s: material.cohesion_strength_N_per_m: %.4g gives a fill void fraction of %.4f +- %.4f over seeds "
-              "1-%zu (target %.3f, residual %+.4f); every strength tried: %s\n",
+  std::printf("%s: material.cohesion_strength_N_per_m: %.4g gives a fill void fraction of %.4f +- %.4f over %s "
+              "(target %.3f, residual %+.4f); every strength tried: %s\n",
               c.converged ? "calibrated" : "NOT within the tolerance", c.best.strength_N_per_m, c.best.mean,
-              c.best.sd, c.best.fill_voids.size(), target.fill_void, c.best.mean - target.fill_void,
+              c.best.sd, seeds_text(c.best.seeds).c_str(), target.fill_void, c.best.mean - target.fill_void,
               (fs::absolute(out_dir) / "calibration.json").c_str());
   if (!write_path.empty()) {
     write_calibrated_scene(scene_path, overrides, c, target, write_path);
@@ -256,7 +272,8 @@ int cmd_calibrate(const std::string& scene_path, const std::vector<std::string>&
 
 int main(int argc, char** argv) {
   CLI::App app{"gsdem: DEM simulation of green-sand squeeze molding (Hard-Core/Soft-Shell elements)"};
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
+  app.set_version_flag("--version", std::string("gsdem ") + GSDEM_VERSION);
 
   auto* psd = app.add_subcommand("psd", "element classes from a sieve analysis (paper eq. 4-6, Tables 1-8)");
   std::string sand, sieve, table = "identified";
@@ -333,6 +350,8 @@ int main(int argc, char** argv) {
     if (*run) return cmd_run(scene_path, out_dir, threads, overrides, catalyst_scripts, quiet);
     if (*study) return cmd_study(study_args, out_dir, jobs);
     if (*calibrate) return cmd_calibrate(scene_path, overrides, target, out_dir, jobs, write_path);
+    std::printf("%s", app.help().c_str());  // gsdem alone: what it can do
+    return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gsdem: error: %s\n", e.what());
     return 2;

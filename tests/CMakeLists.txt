@@ -37,6 +37,12 @@ if(GSDEM_WITH_PLUGIN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/CMakeLists.tx
   add_subdirectory(plugin)
 endif()
 
+# The command line itself: the version, and the usage when gsdem is given nothing.
+add_test(NAME cli.version COMMAND gsdem --version)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^gsdem [0-9]+\\.[0-9]+")
+add_test(NAME cli.usage COMMAND gsdem)
+set_tests_properties(cli.usage PROPERTIES PASS_REGULAR_EXPRESSION "calibrate")
+
 # Bad input: every malformed scene in the fixture folder must fail with a message naming the key.
 file(GLOB bad_scenes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/bad_scenes/*.yaml)
 foreach(scene ${bad_scenes})

@@ -1,6 +1,7 @@
 #include "scene/psd.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -109,7 +110,7 @@ std::vector<SieveClass> read_sieve_csv(const std::string& path) {
   if (!in) throw std::invalid_argument("sieve file '" + path + "': cannot open");
   std::string line;
   int line_no = 0;
-  int col_sieve = -1, col_mass = -1;
+  int col_sieve = -1, col_mass = -1, pan_line = 0;
   std::vector<SieveClass> sieve;
   while (std::getline(in, line)) {
     ++line_no;
@@ -140,9 +141,14 @@ std::vector<SieveClass> read_sieve_csv(const std::string& path) {
       throw std::invalid_argument("sieve file '" + path + "' line " + std::to_string(line_no) +
                                   ": not a number in sieve_mm or mass_percent");
     }
-    if (!(c.sieve_mm > 0))
+    // 0 is the pan: what passed the finest sieve (every foundry sieve analysis has one).
+    if (!(c.sieve_mm >= 0))
       throw std::invalid_argument("sieve file '" + path + "' line " + std::to_string(line_no) +
-                                  ": sieve_mm must be positive");
+                                  ": sieve_mm must be positive, or 0 for the pan");
+    if (c.sieve_mm == 0 && pan_line)
+      throw std::invalid_argument("sieve file '" + path + "' line " + std::to_string(line_no) +
+                                  ": a second pan row (sieve_mm 0; the first is on line " + std::to_string(pan_line) + ")");
+    if (c.sieve_mm == 0) pan_line = line_no;
     if (!(c.mass_percent >= 0))
       throw std::invalid_argument("sieve file '" + path + "' line " + std::to_string(line_no) +
                                   ": mass_percent must not be negative");
@@ -151,6 +157,36 @@ std::vector<SieveClass> read_sieve_csv(const std::string& path) {
   if (col_sieve < 0) throw std::invalid_argument("sieve file '" + path + "': empty");
   if (sieve.empty()) throw std::invalid_argument("sieve file '" + path + "': no data rows");
   std::sort(sieve.begin(), sieve.end(), [](const SieveClass& a, const SieveClass& b) { return a.sieve_mm > b.sieve_mm; });
+  // The pan's grains are finer than the finest sieve: they get the next opening of the sqrt(2)
+  // series below it (docs/psd.md).
+  if (pan_line) {
+    if (sieve.size() < 2)
+      throw std::invalid_argument("sieve file '" + path + "' line " + std::to_string(pan_line) +
+                                  ": a pan row (sieve_mm 0) needs at least one sieve above it");
+    sieve.back().sieve_mm = sieve[sieve.size() - 2].sieve_mm / std::sqrt(2.0);
+  }
+  // Mass retained per sieve, in percent of the sample: the rows sum to 100 (a sieve analysis
+  // loses a little; more is a mistake). Cumulative percentages (passing or retained) run up to
+  // 100 row by row and sum to far more.
+  double sum = 0, largest = 0;
+  bool rising = true, falling = true;
+  for (std::size_t k = 0; k < sieve.size(); ++k) {
+    sum += sieve[k].mass_percent;
+    largest = std::max(largest, sieve[k].mass_percent);
+    if (k && sieve[k].mass_percent < sieve[k - 1].mass_percent) rising = false;
+    if (k && sieve[k].mass_percent > sieve[k - 1].mass_percent) falling = false;
+  }
+  if (std::abs(sum - 100) > kSieveSumTolerancePercent) {
+    const bool cumulative = sieve.size() > 2 && (rising || falling) && std::abs(largest - 100) <= kSieveSumTolerancePercent;
+    char figure[32];
+    std::snprintf(figure, sizeof figure, "%.4g", sum);
+    throw std::invalid_argument(
+        "sieve file '" + path + "': mass_percent sums to " + figure + " %, not 100 +- " +
+        std::to_string(static_cast<int>(kSieveSumTolerancePercent)) + " %" +
+        (cumulative ? ": these look like cumulative percentages (passing or retained); give the mass retained on "
+                      "each sieve alone (the differences of consecutive rows)"
+                    : ": give the mass retained on each sieve, in percent of the sample"));
+  }
   return sieve;
 }
 

@@ -41,8 +41,13 @@ std::vector<ElementClass> identify_elements(const std::vector<SieveClass>& sieve
 double total_volume_m3(const std::vector<ElementClass>& classes);
 int total_count(const std::vector<ElementClass>& classes);
 
+// How far the mass percentages of a sieve analysis may sum from 100 (what a sieving loses).
+constexpr double kSieveSumTolerancePercent = 2;
+
 // Reads a sieve analysis CSV with a header naming the columns sieve_mm and mass_percent
-// (any order, other columns ignored). Errors name the file and line.
+// (any order, other columns ignored), the mass retained on each sieve in percent of the sample;
+// sieve_mm 0 is the pan (given the next opening of the sqrt(2) series below the finest sieve).
+// The percentages must sum to 100 +- kSieveSumTolerancePercent. Errors name the file and line.
 std::vector<SieveClass> read_sieve_csv(const std::string& path);
 
 }  // namespace gsdem

@@ -43,8 +43,10 @@ const std::vector<SandPreset>& sand_presets() {
 }
 
 const SandPreset& sand_preset(const std::string& name) {
+  // "#650" as the paper writes it, or "650".
+  const std::string bare = !name.empty() && name[0] == '#' ? name.substr(1) : name;
   for (const auto& p : sand_presets())
-    if (p.name == name) return p;
+    if (p.name == bare) return p;
   std::string known;
   for (const auto& p : sand_presets()) known += (known.empty() ? "" : ", ") + p.name;
   throw std::invalid_argument("sand '" + name + "' is not a preset (known: " + known + ")");

@@ -12,14 +12,14 @@ namespace {
 // sand.stiffness_from_elements: each class keeps the stiffness per diameter of its class (the same
 // sieve) in the reference table.
 void scale_stiffness_per_diameter(Scene& s, MapReader& sand, const std::vector<SieveClass>& sieve, double solid_volume,
-                                  const ElementLaw& law) {
+                                  const ElementLaw& law, bool paper_reference) {
   // A bed of linear springs under a pressure P strains as P d / k: it has the same stress-strain
   // curve at any element size only when k grows as d. So each class keeps the stiffness per
   // diameter of its class (same sieve) in the reference table: the paper's table for that count
   // where it prints one (unless table: identified), the identification otherwise.
   const int n_ref = s.stiffness_from_elements;
   std::optional<std::vector<ElementClass>> ref;
-  if (s.table != "identified" && s.sand != "custom") ref = paper_table(s.sand, n_ref);
+  if (paper_reference && s.sand != "custom") ref = paper_table(s.sand, n_ref);
   if (!ref) {
     try {
       ref = identify_elements(sieve, n_ref, solid_volume, law);
@@ -59,6 +59,8 @@ void resolve_classes(Scene& s, MapReader& sand) {
   } else {
     try {
       const SandPreset& p = sand_preset(s.sand);
+      s.sand = p.name;  // "#650" as the paper writes it is "650"
+      sand.resolve("preset", p.name);
       sieve = p.sieve;
       law = p.law;
       solid_volume = s.solid_volume_m3.value_or(p.solid_volume_m3);
@@ -80,6 +82,7 @@ void resolve_classes(Scene& s, MapReader& sand) {
     sand.fail(sand.key("table"), "the paper prints no table for sand " + s.sand + " with " +
                                      std::to_string(s.elements) + " elements (it has 650/942, 650/3181, "
                                      "silica/1017, M650/961, M950/2998)");
+  const bool identified_asked = s.table == "identified";  // the reference table follows what was asked
   if (s.table == "auto") s.table = paper ? "paper" : "identified";
   sand.resolve("table", s.table);
   if (s.table == "paper") {
@@ -100,7 +103,7 @@ void resolve_classes(Scene& s, MapReader& sand) {
     sand.resolve("core_stiffness_coeff", law.core_stiffness_coeff);
     sand.resolve("shell_to_core_stiffness", law.shell_to_core_stiffness);
   }
-  if (s.stiffness_from_elements) scale_stiffness_per_diameter(s, sand, sieve, solid_volume, law);
+  if (s.stiffness_from_elements) scale_stiffness_per_diameter(s, sand, sieve, solid_volume, law, !identified_asked);
   // Finite inputs can still overflow in the derived stiffnesses (shell_to_core_stiffness: 1e308).
   for (const ElementClass& c : s.classes)
     if (!(std::isfinite(c.core_stiffness_N_per_m) && std::isfinite(c.shell_stiffness_N_per_m) &&
@@ -117,13 +120,14 @@ void read_sand(MapReader& top, Scene& s) {
   MapReader r = top.section("sand");
   if (r.has("preset") && r.has("sieve_file")) r.fail("sand.sieve_file", "give either preset or sieve_file, not both");
   if (const auto file = r.optional<std::string>("sieve_file")) {
-    // A relative sieve file is found beside the scene file.
-    s.sieve_file = *file;
-    if (std::filesystem::path(s.sieve_file).is_relative())
-      s.sieve_file = (std::filesystem::path(s.source).parent_path() / s.sieve_file).string();
+    s.sieve_file = beside_scene(s, *file);
     r.resolve("sieve_file", s.sieve_file);
     s.sand = "custom";
   } else {
+    // In YAML an unquoted # starts a comment: "preset: #650" gives the key no value at all.
+    if (r.has("preset") && r.child("preset").IsNull())
+      r.fail("sand.preset", "has no value: in YAML an unquoted # starts a comment, so write preset: \"#650\" "
+                            "(quoted) or preset: 650 (on the command line: --set sand.preset=650)");
     s.sand = r.get<std::string>("preset", "650");
   }
   s.elements = r.get<int>("elements", 942);

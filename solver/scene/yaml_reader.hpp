@@ -2,6 +2,7 @@
 // repeated keys and bad values refused by name and line, `--set key=value` overrides, and the file
 // itself.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <set>
@@ -119,6 +120,7 @@ class MapReader {
     return r;
   }
   MapReader element(const std::string& list, std::size_t k) {
+    used_.insert(list);
     MapReader r(node_[list][k], key(list) + "." + std::to_string(k), source_, kind_);
     r.parent_ = this;
     r.slot_ = list;
@@ -144,7 +146,8 @@ class MapReader {
       if (!used_.count(k)) {
         std::string known;
         for (const auto& u : used_) known += (known.empty() ? "" : ", ") + u;
-        fail(key(k), "unknown key (known here: " + known + ")");
+        const std::string near = closest(k);
+        fail(key(k), "unknown key (" + (near.empty() ? "" : "did you mean '" + near + "'? ") + "known here: " + known + ")");
       }
     }
   }
@@ -156,6 +159,27 @@ class MapReader {
   }
 
  private:
+  // The known key a typo most likely meant: at most a third of its letters (and at least one) off.
+  std::string closest(const std::string& typo) const {
+    std::string best;
+    std::size_t best_distance = std::max<std::size_t>(1, typo.size() / 3) + 1;
+    for (const auto& k : used_) {
+      // Levenshtein distance, one row at a time.
+      std::vector<std::size_t> row(k.size() + 1);
+      for (std::size_t j = 0; j <= k.size(); ++j) row[j] = j;
+      for (std::size_t i = 1; i <= typo.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= k.size(); ++j) {
+          const std::size_t up = row[j];
+          row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (typo[i - 1] == k[j - 1] ? 0 : 1)});
+          diagonal = up;
+        }
+      }
+      if (row[k.size()] < best_distance) best_distance = row[k.size()], best = k;
+    }
+    return best;
+  }
   std::string scalar(const std::string& name) const {
     const YAML::Node n = node_[name];
     if (n.IsScalar()) return n.Scalar();

@@ -110,3 +110,30 @@ TEST_CASE("a sieve CSV is read by column name; errors name the line", "[psd]") {
   CHECK_THROWS_WITH(read_sieve_csv("does_not_exist.csv"), Catch::Contains("no such file"));
   std::remove(path.c_str());
 }
+
+TEST_CASE("a sieve CSV: the pan row, the sum of the percentages, cumulative data refused", "[psd]") {
+  const std::string path = "test_psd_pan.csv";
+  const auto write = [&](const std::string& text) {
+    std::ofstream f(path);
+    f << "sieve_mm,mass_percent\n" << text;
+  };
+  // #650 with 1.6 % in the pan: the pan gets the next opening of the sqrt(2) series, 0.106 / sqrt(2).
+  write("0.300,2.9\n0.212,40.3\n0.150,43.0\n0.106,12.2\n0,1.6\n");
+  const auto sieve = read_sieve_csv(path);
+  REQUIRE(sieve.size() == 5);
+  CHECK(sieve[4].sieve_mm == Approx(0.106 / std::sqrt(2.0)).epsilon(1e-12));
+  CHECK(sieve[4].mass_percent == 1.6);
+  write("0.300,2.9\n0,40.3\n0,43.0\n");
+  CHECK_THROWS_WITH(read_sieve_csv(path), Catch::Contains("line 4") && Catch::Contains("second pan row"));
+  write("0,100\n");
+  CHECK_THROWS_WITH(read_sieve_csv(path), Catch::Contains("needs at least one sieve above it"));
+  // The rows must sum to 100 +- 2 %.
+  write("0.300,2.9\n0.212,40.3\n");
+  CHECK_THROWS_WITH(read_sieve_csv(path), Catch::Contains("sums to 43.2 %") && Catch::Contains("retained on each sieve"));
+  // Cumulative passing (100 at the top sieve, falling), as a sieve report often prints it.
+  write("0.300,100\n0.212,97.1\n0.150,56.8\n0.106,13.8\n");
+  CHECK_THROWS_WITH(read_sieve_csv(path), Catch::Contains("sums to 267.7 %") && Catch::Contains("cumulative"));
+  write("0.300,2.9\n0.212,43.2\n0.150,86.2\n0.106,98.4\n");  // cumulative retained
+  CHECK_THROWS_WITH(read_sieve_csv(path), Catch::Contains("cumulative"));
+  std::remove(path.c_str());
+}

@@ -9,6 +9,8 @@ using namespace gsdem;
 TEST_CASE("the five sands of Table 1 are presets", "[presets]") {
   for (const char* name : {"silica", "M650", "M950", "650", "950"}) CHECK(sand_preset(name).name == name);
   CHECK_THROWS_WITH(sand_preset("sand"), Catch::Contains("known: silica, M650, M950, 650, 950"));
+  CHECK(sand_preset("#650").name == "650");  // as the paper writes it
+  CHECK(sand_preset("#950").name == "950");
 }
 
 TEST_CASE("Table 1 mass percentages add up to about 100", "[presets]") {

@@ -2,6 +2,8 @@
 // the stiffness per diameter from another count's table, and what the echo keeps of it.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
 #include "output/run_directory.hpp"
 #include "support.hpp"
 
@@ -27,7 +29,9 @@ TEST_CASE("a sieve-file sand: its file found beside the scene, its solid volume,
   root["sand"] = YAML::Load("{sieve_file: ten_to_one.csv, elements: 50, solid_volume_m3: 1.0e-5}");
   const Scene s = parse_scene(root, test::source_file("tests/fixtures/sands/scene.yaml"));
   CHECK(s.sand == "custom");
-  CHECK(s.sieve_file == test::source_file("tests/fixtures/sands/ten_to_one.csv"));
+  // Found beside the scene file, and made absolute (the echo goes to a run directory elsewhere).
+  CHECK(s.sieve_file ==
+        std::filesystem::absolute(test::source_file("tests/fixtures/sands/ten_to_one.csv")).lexically_normal().string());
   REQUIRE(s.classes.size() == 2);
   CHECK(s.classes[0].diameter_m / s.classes[1].diameter_m == Approx(10).epsilon(1e-12));  // 1.0 / 0.1 mm
   // The echo has the file (its full path), the solid volume and no preset: read back, the same.
@@ -67,4 +71,16 @@ TEST_CASE("stiffness per diameter from a reference table: Table 4's diameters wi
   apply_override(root, "sand.stiffness_from_elements=0");
   CHECK_THROWS_WITH(parse_scene(root, "test"), Catch::Contains("sand.stiffness_from_elements") &&
                                                    Catch::Contains("at least 1"));
+}
+
+TEST_CASE("the paper's #650 names the preset; an unquoted # in YAML is explained", "[scene]") {
+  YAML::Node root = YAML::Load(test::base_scene("hcss, damping"));
+  root["sand"]["preset"] = "#650";
+  const Scene s = parse_scene(root, "test");
+  CHECK(s.sand == "650");
+  CHECK(s.table == "paper");  // Table 2 found under its plain name
+  CHECK(s.resolved_yaml["sand"]["preset"].as<std::string>() == "650");
+  const YAML::Node commented = YAML::Load("sand:\n  preset: #650\n  elements: 942\neffects: [hcss]\nphases: [{type: fill}]\n");
+  CHECK_THROWS_WITH(parse_scene(commented, "test"), Catch::Contains("sand.preset") && Catch::Contains("starts a comment") &&
+                                                        Catch::Contains("\"#650\""));
 }

@@ -32,3 +32,48 @@ TEST_CASE("values given by --set carry no line of their own", "[yaml_reader]") {
   CHECK_THROWS_WITH(apply_override(root, "a.x=1"), Contains("--set a.x: 'a' is a value (1), not a section"));
   CHECK_THROWS_WITH(load_yaml_file("no_such.yaml", "study"), Contains("study 'no_such.yaml': cannot open file"));
 }
+
+TEST_CASE("an unknown key close to a known one: did you mean", "[yaml_reader]") {
+  MapReader r(YAML::Load("friciton: 0.3\nrestitution: 0.5\n"), "material", "f.yaml");
+  r.get<double>("friction", 0.5);
+  r.get<double>("restitution", 0.5);
+  CHECK_THROWS_WITH(r.check_all_used(), Contains("material.friciton: unknown key (did you mean 'friction'? known here: "
+                                                 "friction, restitution)"));
+  MapReader far(YAML::Load("colour: red\n"), "", "f.yaml");
+  far.get<double>("friction", 0.5);
+  CHECK_THROWS_WITH(far.check_all_used(), Contains("colour: unknown key (known here: friction)"));
+}
+
+TEST_CASE("the record: what was read, defaults included, sections and list elements in place", "[yaml_reader]") {
+  const YAML::Node root = YAML::Load("a: 2\nsec: {b: x}\nlist: [{c: 1}, {c: 2}]\n");
+  MapReader top(root, "", "f.yaml");
+  top.get<double>("a", 0);
+  top.get<int>("default_only", 7);  // not in the file: recorded at its default
+  CHECK_FALSE(top.optional<double>("absent"));
+  {
+    MapReader sec = top.section("sec");
+    sec.get<std::string>("b", "");
+    sec.resolve("b", std::string("resolved"));
+    sec.check_all_used();
+  }
+  {
+    MapReader missing = top.section("missing");  // an absent section: all defaults
+    missing.get<double>("d", 0.5);
+    missing.check_all_used();
+  }
+  for (std::size_t k = 0; k < 2; ++k) {
+    MapReader e = top.element("list", k);
+    CHECK(e.get<int>("c", 0) == static_cast<int>(k + 1));
+    CHECK_THROWS_WITH(e.fail(e.key("c"), "bad"), Contains("line 3: list." + std::to_string(k) + ".c: bad"));
+    e.check_all_used();
+  }
+  top.check_all_used();
+  const YAML::Node r = top.record();
+  CHECK(r["a"].as<double>() == 2);
+  CHECK(r["default_only"].as<int>() == 7);
+  CHECK_FALSE(r["absent"]);
+  CHECK(r["sec"]["b"].as<std::string>() == "resolved");
+  CHECK(r["missing"]["d"].as<double>() == 0.5);
+  REQUIRE(r["list"].size() == 2);
+  CHECK(r["list"][1]["c"].as<int>() == 2);
+}
