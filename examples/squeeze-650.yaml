@@ -1,4 +1,4 @@
-# The paper's main job: squeeze molding of ceramic sand #650 with 942 elements (Table 2) in a
+# The paper's squeeze: squeeze molding of ceramic sand #650 with 942 elements (Table 2) in a
 # phi 50 x 170 mm flask: free-fall fill, plate at 0.05 m/s down to 0.98 MPa, hold.
 name: squeeze-650
 seed: 1

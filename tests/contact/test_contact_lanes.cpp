@@ -78,7 +78,7 @@ using Setup = test::ContactSetup;
 
 }  // namespace
 
-TEST_CASE("lanes = evaluate_contact: the main job's law (HCSS, dash-pot, friction, cohesion)", "[contact]") {
+TEST_CASE("lanes = evaluate_contact: the #650 squeeze's law (HCSS, dash-pot, friction, cohesion)", "[contact]") {
   const Setup s("hcss, damping, friction, cohesion");
   compare_on_random_contacts<kHcss | kDamping | kFriction | kCohesion>(s.table, s.table.classes);
 }

@@ -6,7 +6,7 @@
 
 using namespace gsdem;
 
-TEST_CASE("the main job's 942 elements go in without overlap, reproducibly", "[insertion]") {
+TEST_CASE("the #650 squeeze's 942 elements go in without overlap, reproducibly", "[insertion]") {
   const auto classes = *paper_table("650", 942);
   const Flask f;
   Particles a, b, c;

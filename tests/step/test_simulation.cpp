@@ -41,7 +41,7 @@ TEST_CASE("a coarse squeeze: pressure rises to the target, void fraction falls, 
     CHECK(x.plate_pressure_Pa >= running_max - 0.05 * target);
     running_max = std::max(running_max, x.plate_pressure_Pa);
   }
-  CHECK(void_after_fill > 0.5);  // a loose, cohesive fill (0.6 for the calibrated main job)
+  CHECK(void_after_fill > 0.5);  // a loose, cohesive fill (0.6 for the calibrated squeeze of #650)
   CHECK(last_squeeze_void < first_squeeze_void - 0.15);
   const Sample end = sim.sample(PhaseType::kHold);
   CHECK(end.plate_pressure_Pa == Approx(target).epsilon(0.15));  // the servo holds it
