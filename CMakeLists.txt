@@ -12,6 +12,8 @@ set(BUILD_SHARED_LIBS ON)
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+# cmake --install build --prefix PREFIX: PREFIX/bin/gsdem finds its libraries in PREFIX/lib.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # ParaView brings its bundled VTK (VTK:: targets); do not mix with libvtk9-dev.
 find_package(ParaView QUIET)
@@ -36,6 +38,9 @@ endif()
 if(GSDEM_WITH_CATALYST AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/catalyst/CMakeLists.txt)
   add_subdirectory(catalyst)
 endif()
+
+# The pipelines (pvpython) and the example scenes and studies, beside the program.
+install(DIRECTORY pipelines examples DESTINATION ${CMAKE_INSTALL_DATADIR}/gsdem PATTERN "__pycache__" EXCLUDE)
 
 if(GSDEM_BUILD_TESTS)
   enable_testing()

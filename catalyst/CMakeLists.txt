@@ -13,4 +13,5 @@ target_link_libraries(gsdem_catalyst
   PRIVATE ParaView::Catalyst ParaView::PythonCatalyst VTK::PythonInterpreter)
 
 target_link_libraries(gsdem PRIVATE gsdem_catalyst)
+install(TARGETS gsdem_catalyst LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 target_compile_definitions(gsdem PRIVATE GSDEM_HAVE_CATALYST)

@@ -19,8 +19,9 @@ import sys
 from paraview.simple import *
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_PLUGIN = os.path.join(HERE, "..", "build", "lib", "paraview-5.11", "plugins",
-                              "GreenSand", "GreenSand.so")
+# The plugin of the build tree beside the sources, or of an install (PREFIX/share/gsdem/pipelines).
+DEFAULT_PLUGINS = [os.path.join(HERE, *up, "lib", "paraview-5.11", "plugins", "GreenSand", "GreenSand.so")
+                   for up in ((os.pardir, "build"), (os.pardir, os.pardir, os.pardir))]
 # The plugin's five layer colours (vtkGreenSandLayers::LayerColour), bottom to top.
 COLOURS = [(44, 123, 182), (77, 175, 74), (255, 217, 47), (253, 141, 60), (215, 25, 28)]
 
@@ -28,7 +29,7 @@ COLOURS = [(44, 123, 182), (77, 175, 74), (255, 217, 47), (253, 141, 60), (215, 
 def load_plugin(path=None):
     if "LayerColouring" in globals():
         return
-    for candidate in (path, os.environ.get("GSDEM_PLUGIN"), DEFAULT_PLUGIN):
+    for candidate in [path, os.environ.get("GSDEM_PLUGIN")] + DEFAULT_PLUGINS:
         if candidate and os.path.exists(candidate):
             LoadPlugin(candidate, ns=globals())
             return

@@ -30,3 +30,4 @@ target_link_libraries(gsdem_solver
 
 add_executable(gsdem cli.cpp)
 target_link_libraries(gsdem PRIVATE gsdem::solver CLI11::CLI11)
+install(TARGETS gsdem gsdem_solver RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

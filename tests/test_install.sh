@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# cmake --install into a fresh folder: the program runs from there (its libraries found through its
+# RPATH), checks an installed example, and the plugin and the pipelines are where the README says.
+# Usage: test_install.sh BUILD_DIR PREFIX [with-plugin]
+set -euo pipefail
+build=$1 prefix=$2
+rm -rf "$prefix"
+cmake --install "$build" --prefix "$prefix" > "$prefix.log"
+"$prefix/bin/gsdem" --version
+"$prefix/bin/gsdem" check "$prefix/share/gsdem/examples/squeeze-650.yaml" > /dev/null
+test -f "$prefix/share/gsdem/pipelines/figures/study_figures.py"
+test -f "$prefix/share/gsdem/examples/studies/sands.yaml"
+if [ "${3:-}" = with-plugin ]; then
+  test -f "$prefix/lib/paraview-5.11/plugins/GreenSand/GreenSand.so"
+fi
+echo "installed and runs from $prefix"
