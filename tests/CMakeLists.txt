@@ -43,6 +43,20 @@ set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^gsdem [0-9
 add_test(NAME cli.usage COMMAND gsdem)
 set_tests_properties(cli.usage PROPERTIES PASS_REGULAR_EXPRESSION "calibrate")
 
+# Every repository path the README and docs/ name exists.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME docs.paths COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_doc_paths.py ${PROJECT_SOURCE_DIR})
+endif()
+
+# cmake --install: the program, its libraries, the plugin, the pipelines and examples under a prefix.
+set(install_plugin "")
+if(GSDEM_WITH_PLUGIN)
+  set(install_plugin with-plugin)
+endif()
+add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_BINARY_DIR}
+  ${CMAKE_BINARY_DIR}/test-install ${install_plugin})
+
 # Bad input: every malformed scene in the fixture folder must fail with a message naming the key.
 file(GLOB bad_scenes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/bad_scenes/*.yaml)
 foreach(scene ${bad_scenes})

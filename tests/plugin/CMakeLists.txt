@@ -31,12 +31,11 @@ if(GSDEM_PVPYTHON)
   add_test(NAME plugin.pv.void_profile
     COMMAND ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pv_pipelines.py ${plugin}
             ${work_dir}/pv_pipelines ${PROJECT_SOURCE_DIR}/pipelines)
-  # A real solver run (tiny-fill.yaml, else tiny-squeeze.yaml): skipped (exit 77) until the
-  # solver and a scene exist.
+  # A real solver run of examples/tiny-squeeze.yaml (skipped, exit 77, without the solver).
   add_test(NAME plugin.pv.solver_run
     COMMAND ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pv_solver_run.py ${plugin}
             ${work_dir}/pv_solver_run "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/gsdem"
-            ${PROJECT_SOURCE_DIR}/examples/tiny-fill.yaml ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml)
+            ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml)
   set_tests_properties(plugin.pv.solver_run PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
   if(GSDEM_XVFB)
     # Rendering needs an X server: with_xvfb.sh starts an Xvfb of its own and waits until it is
