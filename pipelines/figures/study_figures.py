@@ -151,9 +151,9 @@ def fig5(study_dir, png, groups=None):
         a, b = axes[k]
         pressure_against_travel(a, study_dir, study, gs)
         void_against_pressure(b, study, gs)
-        how = "" if len(rows) == 1 else (": the paper's tables" if k == 0 else ": stiffness proportional to diameter")
-        a.set_title("(%s) pressure against travel%s" % ("abcd"[2 * k], how))
-        b.set_title("(%s) void fraction against pressure%s" % ("abcd"[2 * k + 1], how))
+        how = "" if len(rows) == 1 else ("the paper's tables: " if k == 0 else "k $\\propto$ d$_e$: ")
+        a.set_title("(%s) %spressure against travel" % ("abcd"[2 * k], how))
+        b.set_title("(%s) %svoid fraction against pressure" % ("abcd"[2 * k + 1], how))
     save(fig, png)
 
 
