@@ -52,6 +52,19 @@ def layer_lut(n):
     return lut
 
 
+def white_view(size):
+    """A render view of `size` pixels, white, without the orientation axes."""
+    view = CreateView("RenderView")
+    view.ViewSize = list(size)
+    view.Background = [1, 1, 1]
+    try:
+        view.UseColorPaletteForBackground = 0
+    except AttributeError:
+        pass
+    view.OrientationAxesVisibility = 0
+    return view
+
+
 def spheres(source, view, lut):
     """True-size spheres as Point Gaussian sprites (fast, no glyphs)."""
     d = Show(source, view)
@@ -106,14 +119,7 @@ def render(path, out, reference_index=None, time_index=-1, layers=5, size=(1200,
     shifted = Transform(Input=after)
     shifted.Transform.Translate = [1.4 * width, 0.0, 0.0]
 
-    view = CreateView("RenderView")
-    view.ViewSize = list(size)
-    view.Background = [1, 1, 1]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
-    view.OrientationAxesVisibility = 0
+    view = white_view(size)
     lut = layer_lut(layers)
     spheres(before, view, lut)
     d = spheres(shifted, view, lut)

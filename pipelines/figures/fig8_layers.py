@@ -40,20 +40,25 @@ PANEL_PX = (330, 600)  # width, height of one rendered panel: the flask and a ma
 LAYERS = 5
 
 
-def states(run_dir, snapshot_times):
-    """[(name, time s, plate height m or None, void fraction, plate pressure Pa)] at the snapshots
-    nearest the run's end of fill, the middle of the squeeze's plate travel and the end of the
-    squeeze (history.csv), each with the history row nearest its snapshot."""
+def read_history(run_dir):
+    """history.csv's rows, and the last row of the fill (the bed's height as the squeeze finds it)."""
     with open(os.path.join(run_dir, "history.csv")) as f:
         rows = list(csv.DictReader(f))
     fill = [r for r in rows if r["phase"] == "fill"]
-    squeeze = [r for r in rows if r["phase"] == "squeeze"]
-    if not fill or not squeeze:
+    if not fill or not any(r["phase"] == "squeeze" for r in rows):
         sys.exit("%s: history.csv has no fill or no squeeze rows" % run_dir)
-    z0, z1 = float(fill[-1]["plate_z_m"]), float(squeeze[-1]["plate_z_m"])
+    return rows, fill[-1]
+
+
+def states(rows, end_of_fill, snapshot_times):
+    """[(name, time s, plate height m or None, void fraction, plate pressure Pa)] at the snapshots
+    nearest the run's end of fill, the middle of the squeeze's plate travel and the end of the
+    squeeze, each with the history row nearest its snapshot."""
+    squeeze = [r for r in rows if r["phase"] == "squeeze"]
+    z0, z1 = float(end_of_fill["plate_z_m"]), float(squeeze[-1]["plate_z_m"])
     half = min(squeeze, key=lambda r: abs(float(r["plate_z_m"]) - 0.5 * (z0 + z1)))
     out = []
-    for name, r in (("end of fill", fill[-1]), ("half way", half), (None, squeeze[-1])):
+    for name, r in (("end of fill", end_of_fill), ("half way", half), (None, squeeze[-1])):
         t = snapshot_times[nearest_index(snapshot_times, float(r["time_s"]))]
         r = min(rows, key=lambda x: abs(float(x["time_s"]) - t))
         p = float(r["plate_pressure_Pa"])
@@ -78,14 +83,14 @@ def flask_lines(view, radius_m, height_m, plate_z_m):
         d.LineWidth = 2.0
 
 
-def render_run(run_dir, out_dir, tag, view_height_m):
-    """Renders the three states of one run; returns [(png, state)]."""
+def render_run(run_dir, history, out_dir, tag, view_height_m):
+    """Renders the three states of one run (history: read_history's); returns [(png, state)]."""
     with open(os.path.join(run_dir, "scene.yaml")) as f:
         radius_m = float(yaml.safe_load(f)["flask"]["radius_m"])  # the flask as the run resolved it
     src = OpenDataFile(os.path.join(run_dir, "run.json"))
     src.UpdatePipelineInformation()
     times = list(src.TimestepValues)
-    found = states(run_dir, times)
+    found = states(*history, times)
     reference = nearest_index(times, found[0][1])
     coloured = render_layers.LayerColouring(Input=src, NumberOfLayers=LAYERS, ReferenceTimeIndex=reference)
     particles = ExtractBlock(Input=coloured, Selectors=["/Root/particles"])
@@ -96,14 +101,7 @@ def render_run(run_dir, out_dir, tag, view_height_m):
         half = Clip(Input=at, ClipType="Plane", Crinkleclip=1)
         half.ClipType.Origin = [0, 0, 0]
         half.ClipType.Normal = [0, 1, 0]
-        view = CreateView("RenderView")
-        view.ViewSize = list(PANEL_PX)
-        view.Background = [1, 1, 1]
-        try:
-            view.UseColorPaletteForBackground = 0
-        except AttributeError:
-            pass
-        view.OrientationAxesVisibility = 0
+        view = render_layers.white_view(PANEL_PX)
         render_layers.spheres(half, view, render_layers.layer_lut(LAYERS))
         flask_lines(view, radius_m, view_height_m, st[2])
         # Side view onto the cut face, z up, every panel at the same scale.
@@ -140,12 +138,11 @@ def main():
         if not match:
             sys.exit("%s: no finished run %s (runs: %s)" % (a.study, wanted, ", ".join(r["run"] for r in study["runs"])))
         runs[g] = os.path.join(a.study, wanted)
-    # One scale for every panel: the highest fill of them, and a margin.
-    top = max(float(r["plate_z_m"]) for d in runs.values() for r in csv.DictReader(open(os.path.join(d, "history.csv")))
-              if r["phase"] == "fill")
-    view_height_m = 1.08 * top
+    histories = {g: read_history(d) for g, d in runs.items()}
+    # One scale for every panel: the highest of the settled fills, and a margin.
+    view_height_m = 1.08 * max(float(end["plate_z_m"]) for _, end in histories.values())
     with tempfile.TemporaryDirectory() as tmp:
-        panels = {g: render_run(d, tmp, "p%d" % i, view_height_m) for i, (g, d) in enumerate(runs.items())}
+        panels = {g: render_run(d, histories[g], tmp, "p%d" % i, view_height_m) for i, (g, d) in enumerate(runs.items())}
         rows = len(a.groups)
         fig, axes = plt.subplots(rows, 3, figsize=(7, 3.3 * rows + 0.3), squeeze=False)
         for i, g in enumerate(a.groups):
