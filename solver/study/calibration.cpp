@@ -14,6 +14,7 @@
 #include "scene/effects.hpp"
 #include "scene/scene.hpp"
 #include "scene/yaml_reader.hpp"
+#include "study/study_aggregate.hpp"
 #include "study/study_runner.hpp"
 
 namespace gsdem {
@@ -177,9 +178,9 @@ Calibration calibrate_cohesion(const std::string& scene_path, const std::vector<
     if (p.fill_voids.empty())
       throw std::runtime_error("no fill finished at a cohesion of " + num(strength) + " N/m (the runs' logs: " +
                                dir + "/strength-" + num(strength) + "/seed-*.log)");
-    for (double v : p.fill_voids) p.mean += v / p.fill_voids.size();
-    for (double v : p.fill_voids) p.sd += (v - p.mean) * (v - p.mean);
-    p.sd = p.fill_voids.size() > 1 ? std::sqrt(p.sd / (p.fill_voids.size() - 1)) : 0.0;
+    const MeanSd s = mean_and_sd(p.fill_voids);
+    p.mean = s.mean;
+    p.sd = p.fill_voids.size() > 1 ? s.sd : 0.0;  // one seed: no spread to report
     record["tried"].push_back({{"cohesion_strength_N_per_m", round3(strength)},
                                {"seeds", p.seeds},
                                {"fill_voids", p.fill_voids},

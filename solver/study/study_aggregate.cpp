@@ -117,6 +117,17 @@ RunResult read_run(const StudyRun& run, const std::vector<double>& pressures_Pa)
   return r;
 }
 
+MeanSd mean_and_sd(const std::vector<double>& values) {
+  MeanSd r{kUnknown, kUnknown};
+  if (values.empty()) return r;
+  double sum = 0, sum_sq = 0;
+  for (double v : values) sum += v;
+  r.mean = sum / values.size();
+  for (double v : values) sum_sq += (v - r.mean) * (v - r.mean);
+  if (values.size() > 1) r.sd = std::sqrt(sum_sq / (values.size() - 1));
+  return r;
+}
+
 std::vector<GroupResult> group_results(const std::vector<RunResult>& runs, std::size_t metrics) {
   std::vector<GroupResult> groups;
   for (const RunResult& r : runs) {  // in the order the groups first appear
@@ -129,19 +140,13 @@ std::vector<GroupResult> group_results(const std::vector<RunResult>& runs, std::
     g.sd.assign(metrics, kUnknown);
     for (std::size_t m = 0; m < metrics; ++m) {
       // Over the finished runs that have this value (a pressure one seed never reached is left out).
-      double sum = 0, sum_sq = 0;
-      int n = 0;
-      for (const RunResult& r : runs)
-        if (r.group == g.group && r.status == "finished" && std::isfinite(r.values[m].second)) {
-          sum += r.values[m].second;
-          ++n;
-        }
-      if (n == 0) continue;
-      g.mean[m] = sum / n;
+      std::vector<double> values;
       for (const RunResult& r : runs)
         if (r.group == g.group && r.status == "finished" && std::isfinite(r.values[m].second))
-          sum_sq += (r.values[m].second - g.mean[m]) * (r.values[m].second - g.mean[m]);
-      if (n > 1) g.sd[m] = std::sqrt(sum_sq / (n - 1));
+          values.push_back(r.values[m].second);
+      const MeanSd s = mean_and_sd(values);
+      g.mean[m] = s.mean;
+      g.sd[m] = s.sd;
     }
     for (const RunResult& r : runs) g.runs += r.group == g.group && r.status == "finished";
   }

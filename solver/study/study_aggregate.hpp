@@ -37,6 +37,13 @@ std::vector<std::string> metric_names(const std::vector<double>& pressures_Pa);
 
 RunResult read_run(const StudyRun& run, const std::vector<double>& pressures_Pa);
 
+// The mean and the sample standard deviation (over n - 1) of some runs' values: NaN where there
+// are too few (no value: both; one value: the sd).
+struct MeanSd {
+  double mean, sd;
+};
+MeanSd mean_and_sd(const std::vector<double>& values);
+
 struct GroupResult {
   std::string group;
   int runs = 0;                   // finished runs averaged
