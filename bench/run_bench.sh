@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Speed benchmark of issue 2: the #650 squeeze with 942 and 3181 elements, a fixed 0.1 s (50000
+# Speed benchmark: the #650 squeeze with 942 and 3181 elements, a fixed 0.1 s (50000
 # steps at dt = 2e-6 s) of the dense squeeze phase, on 1 and 2 threads, side by side with the best
 # peer (LAMMPS gran/hooke/history, bench/peers) on the same packing sizes, dt and skin, in the same
 # run; plus the whole main job (examples/squeeze-650.yaml) on 2 threads.
@@ -88,7 +88,7 @@ def best(code, n, t):
     return max(runs(code, n, t), key=lambda r: r["particle_steps_per_s"])
 def median(code, n, t):
     return statistics.median(r["particle_steps_per_s"] for r in runs(code, n, t))
-L = ["# gsdem speed benchmark (issue 2)", "",
+L = ["# gsdem speed benchmark", "",
      f"- date: {datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC, commit {commit}",
      f"- machine: {cpu}, {cores} cores (shared with other work: compare the ratios, measured in the same run)",
      "- scene: #650 squeeze, Table 2 (942) and Table 4 (3181) elements, phi 50 x 170 mm flask, dt 2e-6 s, skin 0.5 mm;",

@@ -36,7 +36,7 @@ for scene in squeeze-650 squeeze-silica-1017; do
     start=$(date +%s.%N)
     set +e
     "$gsdem" run "examples/$scene.yaml" -o "$dir" --overwrite --threads 2 --quiet \
-      --set time_step.fraction_of_contact_time="$f" --set time_step.limit=single_contact \
+      --set time_step.fraction_of_contact_time="$f" --set time_step.adaptive=false --set time_step.limit=single_contact \
       --set phases.2.max_time_s=0.05 > /dev/null 2> "$dir.err"
     set -e
     wall=$(python3 -c "print($(date +%s.%N) - $start)")

@@ -16,7 +16,7 @@ walls:
   friction: 0.3
 effects: [hcss, damping, friction, cohesion, gravity]
 flask: {radius_m: 0.025, height_m: 0.170}
-time_step: {integrator: symplectic_euler, fraction_of_contact_time: 0.05}
+time_step: {integrator: symplectic_euler, adaptive: true, fraction_of_contact_time: 0.1}  # docs/accuracy.md
 phases:
   - {type: fill, min_time_s: 0.25, max_time_s: 0.6, kinetic_energy_per_element_J: 1.0e-8}
   - {type: squeeze, speed_m_per_s: 0.05, target_pressure_Pa: 0.98e6, max_time_s: 1.5}

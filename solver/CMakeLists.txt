@@ -10,7 +10,7 @@ add_library(gsdem_solver
   scene/scene_insertion.cpp scene/scene_phases.cpp
   contact/contact_damping.cpp contact/contact_table.cpp
   step/neighbours.cpp step/spatial_sort.cpp step/insertion.cpp step/forces.cpp step/integrator.cpp
-  step/diagnostics.cpp step/guards.cpp step/simulation.cpp
+  step/diagnostics.cpp step/guards.cpp step/time_step.cpp step/simulation.cpp
   output/output_vtk.cpp output/history_csv.cpp output/progress.cpp output/run_directory.cpp
   output/snapshot_reader.cpp
   study/study.cpp study/study_runner.cpp study/study_aggregate.cpp study/study_accuracy.cpp

@@ -113,11 +113,19 @@ void print_check(const Scene& s) {
     const Particles p = read_start_packing(s);
     std::printf("starts from the packing in %s: %zu elements\n", snapshot_file(s.start_from).c_str(), p.size());
   }
-  std::printf("time step: %.4e s (%s) = contact time %.4e s x %.4g; stable limit %.4e s (%.3g of it); integrator %s\n",
-              dt.dt_s, s.dt_s ? "given" : "fraction of the contact time", dt.contact_time_s,
-              dt.dt_s / dt.contact_time_s, dt.stable_limit_s, dt.stable_limit_s / dt.contact_time_s,
-              scheme_name(s.scheme).c_str());
-  std::printf("dt over each class pair's contact time, shell slope / core slope:");
+  if (dt.adaptive)
+    std::printf("time step: adaptive, %.4g of the contact time of the stiffest slope in reach: from %.4e s (a core in "
+                "reach, shorter for fast elements; contact time %.4e s) to %.4e s (shells only); stable limit %.4e s (%.3g "
+                "of the contact time); "
+                "integrator %s\n",
+                dt.fraction, dt.dt_s, dt.contact_time_s, dt.max_dt_s, dt.stable_limit_s,
+                dt.stable_limit_s / dt.contact_time_s, scheme_name(s.scheme).c_str());
+  else
+    std::printf("time step: %.4e s (%s) = contact time %.4e s x %.4g; stable limit %.4e s (%.3g of it); integrator %s\n",
+                dt.dt_s, s.dt_s ? "given" : "fraction of the contact time", dt.contact_time_s,
+                dt.dt_s / dt.contact_time_s, dt.stable_limit_s, dt.stable_limit_s / dt.contact_time_s,
+                scheme_name(s.scheme).c_str());
+  std::printf("dt%s over each class pair's contact time, shell slope / core slope:", dt.adaptive ? " (shortest)" : "");
   const std::vector<PairContactTime> pairs = pair_contact_times(t);
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const PairContactTime& c = pairs[k];
@@ -131,7 +139,7 @@ void print_check(const Scene& s) {
     std::printf(" %s (<= %.3g s)", phase_name(p.type), p.max_time_s);
     max_time += p.max_time_s;
   }
-  const double steps = max_time / dt.dt_s;
+  const double steps = max_time / dt.dt_s;  // adaptive: at most
   const int n = total_count(s.classes);
   // Per element: ~25 doubles of state, ~12 neighbour entries (an index and the contact history),
   // the walls' contact history, force/torque buffers per thread.
@@ -191,9 +199,12 @@ int cmd_run(const std::string& scene_path, const std::string& out_dir, int threa
   }
 #endif
   if (!quiet) {
-    std::fprintf(stderr, "gsdem: %zu elements, dt %.3e s, %d thread%s, writing %s\n", sim.particles().size(),
-                 sim.time_step().dt_s, omp_get_max_threads(), omp_get_max_threads() == 1 ? "" : "s",
-                 scene.output_dir.c_str());
+    const TimeStepInfo& dt = sim.time_step();
+    char step[96];
+    if (dt.adaptive) std::snprintf(step, sizeof step, "dt %.3e-%.3e s (adaptive)", dt.dt_s, dt.max_dt_s);
+    else std::snprintf(step, sizeof step, "dt %.3e s", dt.dt_s);
+    std::fprintf(stderr, "gsdem: %zu elements, %s, %d thread%s, writing %s\n", sim.particles().size(), step,
+                 omp_get_max_threads(), omp_get_max_threads() == 1 ? "" : "s", scene.output_dir.c_str());
     warn_if_busy(omp_get_max_threads());
   }
   try {

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Cost of in-situ processing (issue 4): the 3181-element #650 squeeze of bench/scenes (the dense
+# Cost of in-situ processing: the 3181-element #650 squeeze of bench/scenes (the dense
 # squeeze from the settled fill, bench/scenes/fill-3181.yaml, run first if out/bench has none), a
 # fixed stretch of STEPS steps, run
 #   base     without Catalyst (no particle output)

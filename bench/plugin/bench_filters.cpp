@@ -4,7 +4,7 @@
 //
 // Packing: a face-centred cubic lattice (the densest packing, 12 neighbours, so the
 // coordination search is at its busiest), positions jittered by 2% of the radius and radii
-// 1.02-1.06 times the touching radius (most neighbours overlap), inside a cube. Targets (issue 3): coordination and layers < 1 s at 1e6,
+// 1.02-1.06 times the touching radius (most neighbours overlap), inside a cube. Targets: coordination and layers < 1 s at 1e6,
 // voxel void fraction < 2 s at 1e6 with 64^3 voxels.
 #include <vtkGreenSandCoordination.h>
 #include <vtkGreenSandLayers.h>

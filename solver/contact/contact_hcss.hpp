@@ -90,4 +90,12 @@ inline double hcss_slope(const HcssPair& p, double delta) {
   return hcss_by_slope(p, delta, p.k_shell, p.k_mixed, p.k_core);
 }
 
+// omega^2 = k / m_eff (1/s^2) of the slope in use at overlap delta, 0 at a gap: the contact's
+// pi / omega is what the adaptive time step resolves (step/time_step.hpp). Plain doubles, for
+// the SIMD lanes.
+inline double hcss_omega2(double k_shell, double k_mixed, double k_core, double first_flat_m, double both_flat_m,
+                          double inv_m_eff_per_kg, double delta) {
+  return delta > 0 ? by_slope(first_flat_m, both_flat_m, delta, k_shell, k_mixed, k_core) * inv_m_eff_per_kg : 0.0;
+}
+
 }  // namespace gsdem

@@ -42,7 +42,7 @@ struct PairLanes {
   double wix[kLanes], wiy[kLanes], wiz[kLanes];  // rad/s, spin of i
   double wjx[kLanes], wjy[kLanes], wjz[kLanes];  // rad/s, spin of j
   double k_shell[kLanes], k_mixed[kLanes], k_core[kLanes], first_flat[kLanes], both_flat[kLanes];
-  double damp_shell[kLanes], damp_mixed[kLanes], damp_core[kLanes];
+  double damp_shell[kLanes], damp_mixed[kLanes], damp_core[kLanes], inv_m_eff[kLanes];
   double friction[kLanes], pull[kLanes], rupture_gap[kLanes], rolling_arm[kLanes];
   // In and out: the tangential spring force (N); zero again when the contact has opened.
   double hx[kLanes], hy[kLanes], hz[kLanes];
@@ -50,6 +50,8 @@ struct PairLanes {
   double fx[kLanes], fy[kLanes], fz[kLanes];
   double tix[kLanes], tiy[kLanes], tiz[kLanes];
   double tjx[kLanes], tjy[kLanes], tjz[kLanes];
+  // Out: omega^2 of the slope the contact will be on look_ahead_s ahead (contact_hcss.hpp).
+  double omega2[kLanes];
 
   // Lane l: the pair's constants (its row of the table), x_i - x_j and its square, the radii,
   // v_i - v_j, the spins and the spring (none without friction).
@@ -83,6 +85,7 @@ struct PairLanes {
     damp_shell[l] = p.damp_shell;
     damp_mixed[l] = p.damp_mixed;
     damp_core[l] = p.damp_core;
+    inv_m_eff[l] = p.inv_m_eff_per_kg;
     friction[l] = p.friction;
     pull[l] = p.cohesion.pull_N;
     rupture_gap[l] = p.cohesion.rupture_gap_m;
@@ -92,8 +95,9 @@ struct PairLanes {
 
 // Fills every lane's outputs and springs (all kLanes: lanes the caller did not fill compute
 // harmless numbers that it ignores; PairLanes starts with every lane at a benign open contact).
+// look_ahead_s: how far ahead omega2 looks at the present approach speed (step/time_step.hpp).
 template <unsigned Effects>
-inline void evaluate_lanes(PairLanes& b, double dt_s, TangentialRatios tangential) {
+inline void evaluate_lanes(PairLanes& b, double dt_s, TangentialRatios tangential, double look_ahead_s) {
 #pragma omp simd
   for (int l = 0; l < kLanes; ++l) {
     // The geometry: one square root and one division, for the normal and the overlap.
@@ -111,6 +115,8 @@ inline void evaluate_lanes(PairLanes& b, double dt_s, TangentialRatios tangentia
     const double ry = b.vy[l] - (sz * nx - sx * nz);
     const double rz = b.vz[l] - (sx * ny - sy * nx);
     const double v_n = rx * nx + ry * ny + rz * nz;
+    b.omega2[l] = hcss_omega2(b.k_shell[l], b.k_mixed[l], b.k_core[l], first_flat, both_flat, b.inv_m_eff[l],
+                              delta - look_ahead_s * std::min(v_n, 0.0));
 
     // HCSS (contact_hcss.hpp) and the clamped dash-pot (contact_damping.hpp).
     double fn = hcss_force(b.k_shell[l], b.k_mixed[l], b.k_core[l], first_flat, both_flat, delta);

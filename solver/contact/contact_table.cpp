@@ -23,6 +23,7 @@ PairParams make_pair(const HcssPair& hcss, double shell_range, double m_eff, dou
   PairParams p{};
   p.hcss = hcss;
   p.m_eff_kg = m_eff;
+  p.inv_m_eff_per_kg = 1 / m_eff;
   p.zeta = (effects & kDamping) ? zeta_from_restitution(restitution) : 0.0;
   p.damp_shell = 2 * p.zeta * std::sqrt(m_eff * hcss.k_shell);
   p.damp_mixed = 2 * p.zeta * std::sqrt(m_eff * hcss.k_mixed);

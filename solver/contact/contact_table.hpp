@@ -13,6 +13,7 @@ namespace gsdem {
 struct PairParams {
   HcssPair hcss;
   double m_eff_kg;
+  double inv_m_eff_per_kg;           // 1 / m_eff, for the adaptive step's omega^2 (contact_hcss.hpp)
   double zeta;                       // damping ratio (0 without the 'damping' effect)
   // N s/m, the dash-pot c = 2 zeta sqrt(m_eff k) for each of the three slopes (contact_hcss.hpp)
   double damp_shell, damp_mixed, damp_core;

@@ -211,6 +211,11 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
   j["contact_time_s"] = sim.time_step().contact_time_s;
   j["critical_dt_s"] = sim.time_step().critical_s;
   j["stable_dt_s"] = sim.time_step().stable_limit_s;
+  // Adaptive (step/time_step.hpp): dt_s is the shortest step, max_dt_s the longest, mean_dt_s what
+  // the run took on average (each phase's is in its row below).
+  j["adaptive_time_step"] = sim.time_step().adaptive;
+  j["max_dt_s"] = sim.time_step().max_dt_s;
+  j["mean_dt_s"] = sim.steps() ? sim.time_s() / sim.steps() : sim.time_step().dt_s;
   // dt against each class pair's own contact times: how finely each kind of contact is resolved.
   nlohmann::json pairs = nlohmann::json::array();
   for (const PairContactTime& c : pair_contact_times(sim.contact_table()))
@@ -241,6 +246,7 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
                       {"end_s", p.end_s},
                       {"ended_by", p.ended_by},
                       {"steps", p.steps},
+                      {"mean_dt_s", p.steps ? (p.end_s - p.start_s) / p.steps : 0.0},
                       {"wall_s", p.wall_s},
                       {"particle_steps_per_s", p.wall_s > 0 ? sim.particles().size() * static_cast<double>(p.steps) / p.wall_s : 0.0}});
   j["phases"] = phases;

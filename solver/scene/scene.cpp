@@ -121,6 +121,10 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
       r.fail("time_step.dt_s", "give either dt_s or fraction_of_contact_time");
     if (r.has("dt_s")) s.dt_s = r.positive("dt_s", 1);
     else s.dt_fraction = r.positive("fraction_of_contact_time", s.dt_fraction);
+    // A dt_s is fixed: adaptive only where asked for, and then it is a contradiction.
+    s.dt_adaptive = r.get<bool>("adaptive", s.dt_adaptive && !s.dt_s);
+    if (s.dt_adaptive && s.dt_s)
+      r.fail("time_step.adaptive", "an adaptive step is a fraction_of_contact_time, not a fixed dt_s");
     const std::string limit = r.get<std::string>("limit", "dense_beds");
     if (limit != "dense_beds" && limit != "single_contact")
       r.fail("time_step.limit", "must be dense_beds or single_contact, got '" + limit + "'");

@@ -94,7 +94,8 @@ struct Scene {
   // time stepping
   Scheme scheme = Scheme::kSymplecticEuler;
   std::optional<double> dt_s;          // absolute, or
-  double dt_fraction = 0.05;           // of the shortest contact time (t_c / 20)
+  double dt_fraction = 0.1;            // of the shortest contact time (t_c / 10), or adaptive:
+  bool dt_adaptive = true;             // of the stiffest slope in reach (step/time_step.hpp)
   // The largest dt allowed: "dense_beds" (kStableFractionOfContactTime, measured) or
   // "single_contact" (one contact's limit: for measuring the dense beds' limit again).
   bool dt_limit_single_contact = false;

@@ -36,6 +36,8 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   double* SM = share.spill_torque.data();
 
   double plate_N = 0, side_N = 0, bottom_N = 0;
+  double max_omega2 = 0, max_speed2 = 0;
+  const double look_ahead_s = ctx.look_ahead_s;
   const BodyMotion still{Vec3::Zero(), Vec3::Zero()};
   const BodyMotion plate_motion{Vec3(0, 0, ctx.plate.vz_m_per_s), Vec3::Zero()};
   const bool plate_present = ctx.plate.present;
@@ -49,9 +51,10 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   double* lane_history[kLanes];
   int used = 0;
   auto flush = [&] {
-    evaluate_lanes<Effects>(lanes, dt, tangential);
+    evaluate_lanes<Effects>(lanes, dt, tangential, look_ahead_s);
     for (int l = 0; l < used; ++l) {
       const int i = lane_i[l], j = lane_j[l];
+      max_omega2 = std::max(max_omega2, lanes.omega2[l]);
       const double f[3] = {lanes.fx[l], lanes.fy[l], lanes.fz[l]};
       const double ti[3] = {lanes.tix[l], lanes.tiy[l], lanes.tiz[l]};
       const double tj[3] = {lanes.tjx[l], lanes.tjy[l], lanes.tjz[l]};
@@ -81,6 +84,7 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
     const double Ri = P.radius[i];
     const int ci = P.cls[i];
     const BodyMotion bi{P.v(i), P.w(i)};
+    max_speed2 = std::max(max_speed2, bi.v.squaredNorm());
     Vec3 fi = Vec3::Zero(), mi = Vec3::Zero();
 
     for (int k = L.begin(i); k < L.end(i); ++k) {
@@ -118,6 +122,10 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
     };
     auto wall = [&](const ContactGeometry& g, const BodyMotion& wm, int w) -> double {
       if (g.delta <= -pw.range_m) return no_wall_contact(w);
+      const double v_n = (bi.v - wm.v).dot(g.n);  // < 0: closing
+      max_omega2 = std::max(max_omega2, hcss_omega2(pw.hcss.k_shell, pw.hcss.k_mixed, pw.hcss.k_core, pw.hcss.first_flat_m,
+                                                    pw.hcss.both_flat_m, pw.inv_m_eff_per_kg,
+                                                    g.delta - look_ahead_s * std::min(v_n, 0.0)));
       ContactResult r;
       if (!evaluate_contact<Effects>(pw, g, bi, wm, dt, wh ? wh + kHistory * w : nullptr, r)) return 0.0;
       fi += r.force_i;
@@ -143,6 +151,8 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   if (used > 0) flush();
   share.spill_end = spill_end;
   share.loads = {plate_N, side_N, bottom_N};
+  share.max_omega2 = max_omega2;
+  share.max_speed2 = max_speed2;
 }
 
 // The effects that shape the kernel (effects.hpp), one bit each of a compact index.

@@ -20,6 +20,7 @@ struct ForceContext {
   const Material& material;
   std::vector<double>& wall_history;  // 3 doubles x kWallCount per particle with friction, else empty
   double dt_s;
+  double look_ahead_s;  // the adaptive step's look-ahead (step/time_step.hpp)
 };
 
 // One thread's share of a step: a contiguous range of particles (a slab of the flask, as the
@@ -38,6 +39,10 @@ struct ThreadShare {
   // touches in a step, so they can be integrated as soon as this thread's forces are done.
   int shared_end = 0;
   WallLoads loads;
+  // The largest omega^2 = k / m_eff of the slopes this share's contacts (pairs and walls) are on
+  // within the look-ahead: what the adaptive step resolves (step/time_step.hpp).
+  double max_omega2 = 0;
+  double max_speed2 = 0;  // the largest |v|^2 of this share's particles (m^2/s^2), at the step's start
 };
 
 using ForceKernel = void (*)(ForceContext&, ThreadShare&);

@@ -37,12 +37,12 @@ void Integrator::before_forces(Particles& p, double dt_s, int begin, int end) co
   }
 }
 
-void Integrator::after_forces(Particles& p, double dt_s, int begin, int end) const {
+void Integrator::after_forces(Particles& p, double dt_s, double previous_dt_s, int begin, int end) const {
   if (scheme_ == Scheme::kVelocityVerlet) {
     kick(p, 0.5 * dt_s, begin, end);
   } else {
     // Two passes over the thread's own share, which is still in its cache for the second.
-    kick(p, dt_s, begin, end);
+    kick(p, 0.5 * (previous_dt_s + dt_s), begin, end);
     drift(p, dt_s, begin, end);
   }
 }

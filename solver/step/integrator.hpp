@@ -21,7 +21,11 @@ class Integrator {
  public:
   Integrator(Scheme scheme, const Eigen::Vector3d& gravity_m_per_s2) : scheme_(scheme), g_(gravity_m_per_s2) {}
   void before_forces(Particles& p, double dt_s, int begin, int end) const;
-  void after_forces(Particles& p, double dt_s, int begin, int end) const;
+  // previous_dt_s: the step before this one (this one's at the first step). Symplectic Euler's
+  // velocities are half a step off the positions (it is the leapfrog scheme), so from one to the
+  // next lies half of each step: its kick is (previous_dt_s + dt_s) / 2, which keeps a varying
+  // (adaptive) step second order; for a fixed step it is dt_s exactly.
+  void after_forces(Particles& p, double dt_s, double previous_dt_s, int begin, int end) const;
   // Whether before_forces moves particles (then the forces must wait for every thread's share).
   bool moves_before_forces() const { return scheme_ == Scheme::kVelocityVerlet; }
   Scheme scheme() const { return scheme_; }

@@ -17,52 +17,6 @@
 
 namespace gsdem {
 
-TimeStepInfo resolve_time_step(const Scene& s, const ContactTable& t) {
-  TimeStepInfo info{};
-  info.contact_time_s = min_contact_time_s(t);
-  info.critical_s = critical_time_step_s(t);
-  info.stable_limit_s = s.dt_limit_single_contact
-                            ? info.critical_s
-                            : std::min(info.critical_s, kStableFractionOfContactTime * info.contact_time_s);
-  info.dt_s = s.dt_s ? *s.dt_s : s.dt_fraction * info.contact_time_s;
-  if (info.dt_s > info.stable_limit_s) {
-    std::ostringstream m;
-    m << "scene '" << s.source << "': time_step: dt = " << info.dt_s << " s is " << info.dt_s / info.contact_time_s
-      << " of the shortest contact time " << info.contact_time_s << " s, above the stable limit "
-      << info.stable_limit_s / info.contact_time_s << " (" << info.stable_limit_s << " s)";
-    if (s.dt_limit_single_contact)
-      m << " of a single contact";
-    else
-      m << ": dense beds under load gain energy beyond it (a single contact's limit, "
-        << info.critical_s / info.contact_time_s << ", applies with time_step.limit: single_contact)";
-    m << "; use at most fraction_of_contact_time: " << info.stable_limit_s / info.contact_time_s
-      << " or dt_s: " << info.stable_limit_s;
-    throw SceneError(m.str());
-  }
-  const auto num = [](double v) {
-    std::ostringstream m;
-    m << v;
-    return m.str();
-  };
-  if (!(info.dt_s > 0))
-    throw SceneError("scene '" + s.source + "': time_step: dt = " + num(info.dt_s) + " s (contact time " +
-                     num(info.contact_time_s) + " s): must be positive");
-  double max_time_s = 0;
-  for (const Phase& p : s.phases) max_time_s += p.max_time_s;
-  const auto bound = [&](double count, double limit, const std::string& key, const std::string& what) {
-    if (!(count <= limit)) {
-      std::ostringstream m;
-      m << "scene '" << s.source << "': " << key << ": " << max_time_s << " s of phases (their max_time_s) make "
-        << count << " " << what << ", more than the " << limit << " a run may have";
-      throw SceneError(m.str());
-    }
-  };
-  bound(max_time_s / info.dt_s, kMaxSteps, "time_step", "time steps of " + num(info.dt_s) + " s");
-  bound(max_time_s / s.output_every_s, kMaxSnapshots, "output.every_s", "snapshots");
-  bound(max_time_s / s.history_every_s, kMaxHistoryRows, "output.history_every_s", "history rows");
-  return info;
-}
-
 namespace {
 double pair_range(const ContactTable& t) {
   double r = 0;
@@ -91,30 +45,36 @@ Simulation::Simulation(const Scene& scene, Particles particles)
       particles_(std::move(particles)),
       table_(build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects)),
       dt_(resolve_time_step(scene, table_)),
+      dt_now_s_(dt_.dt_s),
       neighbours_(scene.skin_m, pair_range(table_), contact_history_doubles(scene.effects)),
       kernel_(select_force_kernel(scene.effects)),
       integrator_(scene.scheme, Eigen::Vector3d(0, 0, (scene.effects & kGravity) ? -scene.gravity_m_per_s2 : 0.0)) {
   wall_history_.assign(contact_history_doubles(scene.effects) * kWallCount * particles_.size(), 0.0);
-  // A start packing read from a file is checked like the state of a running step.
+  // A start packing read from a file is checked like the state of a running step; its speeds
+  // against the shortest step the run may take (the adaptive one shortens for fast elements:
+  // the first step's is known only once the forces are).
   max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);
-  check_state(particles_, scene_.flask, plate_, 0, 0.0, dt_.dt_s, max_travel_m_);
+  check_state(particles_, scene_.flask, plate_, 0, 0.0, dt_.adaptive ? kShortestAdaptiveShare * dt_.dt_s : dt_.dt_s,
+              max_travel_m_);
   sort_in_space();
   neighbours_.build(particles_);
-  // Forces at t = 0, which velocity Verlet's first half kick uses.
+  // Forces at t = 0, which velocity Verlet's first half kick uses (and the first adaptive step).
   advance(false);
 }
 
 void Simulation::step() {
   if (moved_beyond_skin_) {
     const auto t0 = std::chrono::steady_clock::now();
-    check_state(particles_, scene_.flask, plate_, steps_, time_s_, dt_.dt_s, max_travel_m_);
+    check_state(particles_, scene_.flask, plate_, steps_, time_s_, dt_now_s_, max_travel_m_);
     guards_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     sort_in_space();
     neighbours_.build(particles_);
   }
-  if (plate_.present) plate_.z_m += plate_.vz_m_per_s * dt_.dt_s;
-  advance(true);
-  time_s_ += dt_.dt_s;
+  const double dt = dt_now_s_;
+  if (plate_.present) plate_.z_m += plate_.vz_m_per_s * dt;
+  advance(true);  // sets the next step's dt_now_s_
+  dt_previous_s_ = dt;
+  time_s_ += dt;
   ++steps_;
 }
 
@@ -128,8 +88,10 @@ void Simulation::advance(bool integrate) {
     split_by_cost(particles_, neighbours_, threads, shares_);
     shares_build_ = neighbours_.builds();
   }
-  const double dt = dt_.dt_s;
-  ForceContext ctx{particles_, neighbours_, table_, scene_.flask, plate_, scene_.material, wall_history_, dt};
+  const double dt = dt_now_s_, previous_dt = steps_ ? dt_previous_s_ : dt;
+  // Looking ahead by the longest step: the next one may be longer than this one.
+  ForceContext ctx{particles_, neighbours_, table_, scene_.flask, plate_, scene_.material, wall_history_, dt,
+                   kLookAheadSteps * dt_.max_dt_s};
   std::vector<char> moved(threads, 0);
   // The whole step in one parallel region: each thread integrates and computes its own share;
   // the only synchronisation is the barrier before the spills are gathered (and, for velocity
@@ -145,7 +107,7 @@ void Simulation::advance(bool integrate) {
 #pragma omp barrier
     }
     kernel_(ctx, share);
-    if (integrate) integrator_.after_forces(particles_, dt, share.shared_end, share.end);
+    if (integrate) integrator_.after_forces(particles_, dt, previous_dt, share.shared_end, share.end);
 #pragma omp barrier
     // The band of the next share (the particles this share's pairs reach) is finished by this
     // thread: the spills it adds are its own, still in this core's cache, and the next thread,
@@ -155,18 +117,22 @@ void Simulation::advance(bool integrate) {
       const ThreadShare& next = shares_[t + 1];
       gather_spills(particles_, shares_, t + 1);
       if (integrate) {
-        integrator_.after_forces(particles_, dt, next.begin, next.shared_end);
+        integrator_.after_forces(particles_, dt, previous_dt, next.begin, next.shared_end);
         moved_here = neighbours_.needs_rebuild(particles_, next.begin, next.shared_end);
       }
     }
     if (integrate) moved[t] = moved_here || neighbours_.needs_rebuild(particles_, share.shared_end, share.end);
   }
   loads_ = WallLoads{};
+  double max_omega2 = 0, max_speed2 = 0;  // maxima: the same for every thread count
   for (const ThreadShare& s : shares_) {
     loads_.plate_N += s.loads.plate_N;
     loads_.side_N += s.loads.side_N;
     loads_.bottom_N += s.loads.bottom_N;
+    max_omega2 = std::max(max_omega2, s.max_omega2);
+    max_speed2 = std::max(max_speed2, s.max_speed2);
   }
+  dt_now_s_ = next_dt_s(dt_, max_omega2, std::sqrt(max_speed2), max_travel_m_);
   moved_beyond_skin_ = false;
   for (char m : moved) moved_beyond_skin_ = moved_beyond_skin_ || m;
 }
@@ -205,7 +171,8 @@ std::vector<std::pair<const char*, double>> sample_quantities(const Sample& s) {
           {"max_overlap_over_shell", s.max_overlap_over_shell},
           {"max_core_interpenetration", s.max_core_interpenetration},
           {"max_speed_m_per_s", s.max_speed_m_per_s},
-          {"max_core_in_wall", s.max_core_in_wall}};
+          {"max_core_in_wall", s.max_core_in_wall},
+          {"dt_s", s.dt_s}};
 }
 
 Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
@@ -213,6 +180,7 @@ Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
   s.time_s = time_s_;
   s.step = steps_;
   s.phase = phase;
+  s.dt_s = dt_now_s_;
   const double area = disc_area_m2(scene_.flask);
   const double height = plate_.present ? plate_.z_m : bed_top_m(particles_);
   s.plate_z_m = height;
@@ -295,17 +263,20 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sampl
   double peak_energy_per_element = 0;
   // Sample times are absolute multiples of the cadence; a step lands within dt of them.
   const double eps = 1e-3 * dt_.dt_s;
-  // The filter's weight of each step: exact for a first-order low-pass sampled every dt (1 without
-  // a filter: the filtered pressure is the instantaneous one).
-  const double filter_weight = ph.pressure_filter_s > 0 ? -std::expm1(-dt_.dt_s / ph.pressure_filter_s) : 1.0;
+  // The filter's weight of a step of dt: exact for a first-order low-pass (1 without a filter: the
+  // filtered pressure is the instantaneous one).
+  const auto filter_weight = [&](double dt) {
+    return ph.pressure_filter_s > 0 ? -std::expm1(-dt / ph.pressure_filter_s) : 1.0;
+  };
   while (time_s_ - t0 < ph.max_time_s - eps) {
     if (ph.type == PhaseType::kHold) {
       // Servo: plate speed proportional to the relative pressure error, limited to the servo speed.
       const double error = (ph.target_pressure_Pa - plate_pressure_filtered_Pa_) / ph.target_pressure_Pa;
       plate_.vz_m_per_s = -ph.servo_speed_m_per_s * std::clamp(4 * error, -1.0, 1.0);
     }
+    const double dt = dt_now_s_;
     step();
-    plate_pressure_filtered_Pa_ += filter_weight * (plate_pressure_Pa() - plate_pressure_filtered_Pa_);
+    plate_pressure_filtered_Pa_ += filter_weight(dt) * (plate_pressure_Pa() - plate_pressure_filtered_Pa_);
     obs.on_step(*this, ph.type);
     bool settled = false;
     std::optional<Sample> sampled;  // this step's, which a snapshot at the same step reuses

@@ -11,6 +11,7 @@
 #include "step/guards.hpp"
 #include "step/integrator.hpp"
 #include "step/neighbours.hpp"
+#include "step/time_step.hpp"
 #include "step/particles.hpp"
 #include "scene/scene.hpp"
 #include "step/walls.hpp"
@@ -31,6 +32,7 @@ struct Sample {
   double max_core_interpenetration = 0;  // deepest core overlap over the smaller core radius
   double max_core_in_wall = 0;           // deepest core inside a wall, over its core radius
   double max_speed_m_per_s = 0;
+  double dt_s = 0;  // the time step the contacts call for now (fixed, or adaptive: time_step.hpp)
 };
 
 // The sample's quantities by name, in history.csv's order (after time_s and phase): the one list
@@ -79,23 +81,6 @@ struct PhaseSummary {
   double wall_s = 0;     // wall-clock time of the phase, for per-phase throughput (bench/)
 };
 
-// The largest stable time step on the hardest beds, as a fraction of the shortest contact time:
-// dense #650 and silica beds held at 0.98 MPa run stable at 0.25 t_c and gain energy from 0.27 t_c
-// (bench/stability_limit.md), well below a single contact's limit of about 0.49 t_c.
-constexpr double kStableFractionOfContactTime = 0.25;
-
-struct TimeStepInfo {
-  double contact_time_s;     // shortest contact time, pi sqrt(m_eff / k_core)
-  double critical_s;         // a single contact's stability limit, (2 / omega)(sqrt(1 + zeta^2) - zeta)
-  double stable_limit_s;     // what a run may use: the smaller of critical_s and the dense beds' limit
-  double dt_s;
-};
-
-// Derives the time step from the scene (absolute, or a fraction of the contact time) and refuses
-// one above the stability limit, and a run of more steps, snapshots or history rows than the bounds
-// of scene.hpp (SceneError naming the key).
-TimeStepInfo resolve_time_step(const Scene& s, const ContactTable& t);
-
 class Simulation {
  public:
   // Inserts the scene's elements at random (insertion.hpp).
@@ -115,6 +100,7 @@ class Simulation {
   Plate& plate() { return plate_; }
   const WallLoads& loads() const { return loads_; }
   const TimeStepInfo& time_step() const { return dt_; }
+  double dt_s() const { return dt_now_s_; }  // the next step's (adaptive: from the last step's contacts)
   double time_s() const { return time_s_; }
   long steps() const { return steps_; }
   const std::vector<PhaseSummary>& phases_done() const { return phases_done_; }
@@ -143,6 +129,8 @@ class Simulation {
   Particles particles_;
   ContactTable table_;
   TimeStepInfo dt_;
+  double dt_now_s_;
+  double dt_previous_s_ = 0;  // the last step's (symplectic Euler's kick spans half of it)
   NeighbourList neighbours_;
   ForceKernel kernel_;
   Integrator integrator_;

@@ -10,6 +10,7 @@ needs an X server (CTest runs it under xvfb-run).
 """
 import csv
 import glob
+import json
 import math
 import os
 import re
@@ -93,7 +94,6 @@ def field(data, name):
 
 
 def steps_of(out):
-    import json
     with open(os.path.join(out, "run.json")) as f:
         return int(json.load(f)["steps"])
 
@@ -367,7 +367,11 @@ def case_live_no_gui(work):
     out = os.path.join(work, "live")
     run(out, [os.path.join(SCRIPTS, "live.py")],
         env={"GSDEM_CATALYST_LIVE_URL": "localhost:1", "GSDEM_CATALYST_EVERY": "500"})
-    check(steps_of(out) > 1000, "the run did not complete")
+    with open(os.path.join(out, "run.json")) as f:
+        summary = json.load(f)
+    # All three phases to their max_time_s (0.004 + 0.002 + 0.0002 s).
+    check(summary["status"] == "finished" and abs(summary["simulated_time_s"] - 0.0062) < 1e-4,
+          "the run did not complete")
     print("live_no_gui: run completed with no GUI attached")
 
 

@@ -109,3 +109,17 @@ TEST_CASE("energy is the integral of the force; slope and dash-pot pick the rang
   CHECK(hcss_by_slope(p, 1.5 * p.both_flat_m, 1, 2, 3) == 3);
   CHECK(hcss_slope(p, 1.1 * p.first_flat_m) == p.k_mixed);
 }
+
+TEST_CASE("omega^2 of the slope in use: k / m_eff on each slope, zero at a gap", "[hcss]") {
+  const HcssPair p = hcss_pair(paper_body("650", 942, 0), paper_body("650", 942, 3));
+  REQUIRE(p.first_flat_m < p.both_flat_m);
+  const double inv_m = 1 / 2e-4;  // 1 / kg
+  const auto omega2 = [&](double delta) {
+    return hcss_omega2(p.k_shell, p.k_mixed, p.k_core, p.first_flat_m, p.both_flat_m, inv_m, delta);
+  };
+  CHECK(omega2(-1e-6) == 0);
+  CHECK(omega2(0) == 0);
+  CHECK(omega2(0.5 * p.first_flat_m) == Approx(p.k_shell * inv_m).epsilon(1e-15));
+  CHECK(omega2(0.5 * (p.first_flat_m + p.both_flat_m)) == Approx(p.k_mixed * inv_m).epsilon(1e-15));
+  CHECK(omega2(2 * p.both_flat_m) == Approx(p.k_core * inv_m).epsilon(1e-15));
+}

@@ -21,7 +21,7 @@ void compare_on_random_contacts(const ContactTable& table, int classes) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> unit(-1, 1);
   auto random_vec = [&](double scale) -> V { return V(unit(rng), unit(rng), unit(rng)) * scale; };
-  const double dt = 2e-6;
+  const double dt = 2e-6, look_ahead_s = 1e-4;
   int touching = 0, gaps = 0, slipping = 0;
   for (int round = 0; round < 200; ++round) {
     PairLanes lanes{};
@@ -29,6 +29,7 @@ void compare_on_random_contacts(const ContactTable& table, int classes) {
       bool interacts;
       ContactResult r;
       V spring;
+      double omega2;
     } expected[kLanes];
     for (int l = 0; l < kLanes; ++l) {
       const int ci = round % classes, cj = (round / classes + l) % classes;
@@ -48,6 +49,9 @@ void compare_on_random_contacts(const ContactTable& table, int classes) {
       const ContactGeometry g{d * inv_dist, arm_i + arm_j - d.squaredNorm() * inv_dist, arm_i, arm_j};
       Expected& e = expected[l];
       e.spring = spring;
+      // The slope in reach (step/time_step.hpp): the overlap look_ahead_s ahead at the approach speed.
+      e.omega2 = hcss_omega2(p.hcss.k_shell, p.hcss.k_mixed, p.hcss.k_core, p.hcss.first_flat_m, p.hcss.both_flat_m,
+                             1 / p.m_eff_kg, g.delta + look_ahead_s * std::max(-(bi.v - bj.v).dot(g.n), 0.0));
       e.interacts = evaluate_contact<E>(p, g, bi, bj, dt, (E & kFriction) ? e.spring.data() : nullptr, e.r);
       if (!e.interacts) e.r = ContactResult{};
       touching += delta > 0;
@@ -58,7 +62,7 @@ void compare_on_random_contacts(const ContactTable& table, int classes) {
 
       lanes.set(l, p, d, d.squaredNorm(), arm_i, arm_j, V(bi.v - bj.v), bi.w, bj.w, spring.data());
     }
-    evaluate_lanes<E>(lanes, dt, TangentialRatios{table.pair[0].kt_per_kn, table.pair[0].ct_per_cn});
+    evaluate_lanes<E>(lanes, dt, TangentialRatios{table.pair[0].kt_per_kn, table.pair[0].ct_per_cn}, look_ahead_s);
     for (int l = 0; l < kLanes; ++l) {
       const Expected& e = expected[l];
       INFO("round " << round << " lane " << l);
@@ -66,6 +70,7 @@ void compare_on_random_contacts(const ContactTable& table, int classes) {
       CHECK(rel_diff(V(lanes.tix[l], lanes.tiy[l], lanes.tiz[l]), e.r.torque_i) < 1e-12);
       CHECK(rel_diff(V(lanes.tjx[l], lanes.tjy[l], lanes.tjz[l]), e.r.torque_j) < 1e-12);
       if constexpr ((E & kFriction) != 0) CHECK(rel_diff(V(lanes.hx[l], lanes.hy[l], lanes.hz[l]), e.spring) < 1e-12);
+      CHECK(lanes.omega2[l] == Approx(e.omega2).epsilon(1e-12));
     }
   }
   // The random contacts covered what they are meant to.

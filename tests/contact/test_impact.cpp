@@ -24,34 +24,42 @@ std::size_t index_of(const Particles& p, std::int64_t id) {
 
 struct Measured {
   double restitution, duration_s, max_overlap_m;
+  long steps = 0;  // of the simulated contact
 };
 
 // A scene of impacts: the sand's classes, the elastic law and dash-pot only (no gravity, no
 // cohesion), at dt = dt_fraction of the shortest contact time.
-Scene impact_scene(double restitution, double dt_fraction, const std::string& scheme = "symplectic_euler") {
+// adaptive: dt_fraction of the contact time of the stiffest slope in reach (step/time_step.hpp).
+Scene impact_scene(double restitution, double dt_fraction, const std::string& scheme = "symplectic_euler",
+                   bool adaptive = false) {
   return test::scene_from(test::base_scene("hcss, damping",
       "material: {restitution: " + std::to_string(restitution) + "}\nwalls: {restitution: 0.5}\n"
-      "time_step: {integrator: " + scheme + ", fraction_of_contact_time: " + std::to_string(dt_fraction) + "}\n"));
+      "time_step: {integrator: " + scheme + ", fraction_of_contact_time: " + std::to_string(dt_fraction) +
+      ", adaptive: " + (adaptive ? "true" : "false") + "}\n"));
 }
 
-// Steps until the contact `touching` watches has begun and ended: how long it lasted and the
-// deepest `overlap` on the way. `sim` is left at the first step after the contact.
+// Steps until the contact `touching` watches has begun and ended: how long it lasted (the steps
+// it was on, fixed or adaptive), in how many steps, and the deepest `overlap` on the way. `sim` is
+// left at the first step after the contact.
 struct ContactSpan {
   double duration_s, max_overlap_m;
+  long steps;
 };
 template <class Overlap, class Touching>
 ContactSpan step_through_contact(Simulation& sim, Overlap overlap, Touching touching) {
   long contact_steps = 0;
-  double max_overlap = 0;
+  double max_overlap = 0, duration_s = 0;
   bool started = false;
   for (int k = 0; k < 2000000; ++k) {
+    const double dt = sim.dt_s();
     sim.step();
     max_overlap = std::max(max_overlap, overlap(sim.particles()));
     if (touching(sim.particles())) {
       started = true;
       ++contact_steps;
+      duration_s += dt;
     } else if (started) {
-      return {contact_steps * sim.time_step().dt_s, max_overlap};
+      return {duration_s, max_overlap, contact_steps};
     }
   }
   FAIL("the contact never ended");
@@ -70,7 +78,7 @@ Measured simulate_impact(const Scene& s, double v_rel, int ci, int cj) {
       [&](const Particles& q) { return q.force[3 * index_of(q, 0)] != 0; });
   const Particles& q = sim.particles();
   const double v_after = q.v(index_of(q, 1)).x() - q.v(index_of(q, 0)).x();
-  return {v_after / v_rel, span.duration_s, span.max_overlap_m};
+  return {v_after / v_rel, span.duration_s, span.max_overlap_m, span.steps};
 }
 
 // The same for #650 (Table 2; class 2 is 5.07 mm).
@@ -203,12 +211,20 @@ TEST_CASE("fast impact reaching the hard cores matches the piecewise closed form
   CHECK(expect.duration_s < clamped_contact_time(p.zeta, std::sqrt(p.hcss.k_shell / p.m_eff_kg)));
 }
 
-TEST_CASE("at the production time step (t_c / 20) the restitution error stays small", "[impact]") {
-  // Not a closed-form check: it records what the default costs in accuracy (bench/ has the curve).
-  const Measured euler = simulate_impact(1.0, 0.5, 0.05);
-  const Measured verlet = simulate_impact(1.0, 0.5, 0.05, "velocity_verlet");
-  CHECK(euler.restitution == Approx(0.5).epsilon(0.05));
-  CHECK(verlet.restitution == Approx(0.5).epsilon(0.05));
+TEST_CASE("at the default time step (adaptive, t_c / 10) a fill's impacts keep their restitution to 10 %", "[impact]") {
+  // Not a closed-form check: it records what the default costs in accuracy on single contacts
+  // (bench/accuracy_cost.md, docs/accuracy.md "The single contact"): at 2 m/s, the smallest
+  // elements' shell contact is resolved at 1/10 of its time and loses about 9 %, the largest's at
+  // 1/37 and about 2.5 %; the fixed t_c / 20 of before, about 1 %.
+  const Scene defaults = test::scene_from(test::base_scene("hcss, damping", "material: {restitution: 0.5}\n"));
+  REQUIRE(defaults.dt_adaptive);
+  const Measured smallest = simulate_impact(defaults, 2.0, 3, 3), largest = simulate_impact(defaults, 2.0, 0, 0);
+  CHECK(smallest.restitution == Approx(0.5).epsilon(0.10));
+  CHECK(largest.restitution == Approx(0.5).epsilon(0.03));
+  const Measured fixed = simulate_impact(2.0, 0.5, 0.05, "symplectic_euler", 3, 3);
+  CHECK(fixed.restitution == Approx(0.5).epsilon(0.015));
+  const Measured verlet = simulate_impact(2.0, 0.5, 0.05, "velocity_verlet", 3, 3);
+  CHECK(verlet.restitution == Approx(0.5).epsilon(0.015));
 }
 
 TEST_CASE("core-reaching impacts of equal and unequal pairs at 2, 10 and 30 m/s follow the closed form", "[impact][hard]") {
@@ -327,4 +343,69 @@ TEST_CASE("oblique impacts on the bottom at 2, 10 and 30 m/s: the normal closed 
         CHECK(got.spin_R == Approx(2.5 * dv_t).epsilon(0.005));
       }
     }
+}
+
+TEST_CASE("the adaptive step: core-reaching impacts follow the closed form, each step resolves the slope in reach",
+          "[impact][hard]") {
+  // A fine adaptive step changes dt within the contact, as the slopes change: the impacts of the
+  // fixed-step test above still follow the piecewise closed form within 0.5 %.
+  const Scene fine = impact_scene(0.5, 0.0005, "symplectic_euler", true);
+  const ContactTable table = build_contact_table(fine.classes, fine.material, fine.wall_material, fine.effects);
+  for (const auto& [ci, cj] : {std::pair{2, 2}, std::pair{0, 3}})
+    for (double v : {2.0, 10.0, 30.0}) {
+      INFO("classes " << ci << " + " << cj << " at " << v << " m/s");
+      const PairParams& p = table.between(ci, cj);
+      const Measured expect = closed_form(p, v);
+      const Measured got = simulate_impact(fine, v, ci, cj);
+      CHECK(got.max_overlap_m == Approx(expect.max_overlap_m).epsilon(0.005));
+      CHECK(got.duration_s == Approx(expect.duration_s).epsilon(0.005));
+      CHECK(got.restitution == Approx(expect.restitution).epsilon(0.01));
+    }
+
+  // At t_c / 20: a shell-only impact (1 m/s) takes the longest step, 1/20 of the smallest
+  // elements' shell contact time (this pair's own is longer): sqrt(k_c / k_s) = sqrt(5) fewer
+  // steps than the fixed step, with the same restitution to 5 %.
+  const double f = 0.05;
+  const Scene adaptive = impact_scene(0.5, f, "symplectic_euler", true);
+  const TimeStepInfo steps = resolve_time_step(adaptive, table);
+  const PairParams& p22 = table.between(2, 2);
+  const Measured slow = simulate_impact(adaptive, 1.0, 2, 2);
+  const Measured slow_fixed = simulate_impact(impact_scene(0.5, f), 1.0, 2, 2);
+  REQUIRE(slow.max_overlap_m < p22.hcss.first_flat_m);
+  REQUIRE(f * M_PI * std::sqrt(p22.m_eff_kg / p22.hcss.k_shell) > steps.max_dt_s);
+  CHECK(slow.duration_s / slow.steps == Approx(steps.max_dt_s).epsilon(1e-12));
+  CHECK(double(slow_fixed.steps) / slow.steps == Approx(std::sqrt(5.0)).epsilon(0.05));
+  CHECK(slow.restitution == Approx(0.5).epsilon(0.05));
+
+  // The look-ahead: at 30 m/s the overlap crosses into the middle and the core slopes; every step
+  // on a slope was already at most f of that slope's contact time (2 steps ahead at the speed).
+  Particles two;
+  const double R = adaptive.classes[2].diameter_m / 2;
+  test::place(two, adaptive, 2, V(-R - 1e-5, 0, 0.08), V(15, 0, 0));
+  test::place(two, adaptive, 2, V(R + 1e-5, 0, 0.08), V(-15, 0, 0));
+  Simulation sim(adaptive, two);
+  double deepest = 0;
+  int core_steps = 0;
+  for (int k = 0; k < 100000 && (k < 10 || sim.particles().force[0] != 0); ++k) {
+    const double dt = sim.dt_s();
+    sim.step();
+    const double overlap = 2 * R - (sim.particles().x(1) - sim.particles().x(0)).norm();
+    deepest = std::max(deepest, overlap);
+    if (overlap <= 0) continue;
+    const double k_in_use = hcss_slope(p22.hcss, overlap);
+    INFO("step " << k << ", overlap " << overlap << " m");
+    CHECK(dt <= f * M_PI * std::sqrt(p22.m_eff_kg / k_in_use) * (1 + 1e-12));
+    core_steps += overlap > p22.hcss.both_flat_m;
+  }
+  CHECK(deepest > p22.hcss.both_flat_m);
+  CHECK(core_steps > 5);
+
+  // Without the dash-pot, an impact through the cores of the smallest elements at 20 m/s gives
+  // its energy back to 1 % (0.4 % measured; kicking symplectic Euler by the new step alone when
+  // the step changes, instead of half the old and half the new, gained 6.5 %).
+  const Scene elastic = test::scene_from(
+      test::base_scene("hcss", "time_step: {integrator: symplectic_euler, fraction_of_contact_time: 0.05, adaptive: true}\n"));
+  const Measured through = simulate_impact(elastic, 20.0, 3, 3);
+  CHECK(through.max_overlap_m > table.between(3, 3).hcss.both_flat_m);
+  CHECK(std::abs(through.restitution * through.restitution - 1) < 0.01);
 }

@@ -10,13 +10,14 @@
 
 using namespace gsdem;
 
-TEST_CASE("defaults: the paper's flask, #650 Table 2, t_c / 20", "[scene]") {
+TEST_CASE("defaults: the paper's flask, #650 Table 2, an adaptive t_c / 10", "[scene]") {
   const Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, gravity"));
   CHECK(s.flask.radius_m == 0.025);
   CHECK(s.flask.height_m == 0.170);
   CHECK(s.table == "paper");
   CHECK(total_count(s.classes) == 942);
-  CHECK(s.dt_fraction == 0.05);
+  CHECK(s.dt_fraction == 0.1);
+  CHECK(s.dt_adaptive);
   CHECK(s.material.density_kg_per_m3 == 2185);
   CHECK(s.effects == (kHcss | kDamping | kFriction | kCohesion | kGravity));
 }
@@ -57,7 +58,10 @@ TEST_CASE("the resolved scene echoes every default and parses back to the same s
   CHECK(again.effects == s.effects);
   CHECK(again.phases.size() == s.phases.size());
   CHECK(again.phases[0].kinetic_energy_per_element_J == s.phases[0].kinetic_energy_per_element_J);
-  CHECK(s.resolved_yaml["time_step"]["fraction_of_contact_time"].as<double>() == 0.05);
+  CHECK(s.resolved_yaml["time_step"]["fraction_of_contact_time"].as<double>() == 0.1);
+  CHECK(s.resolved_yaml["time_step"]["adaptive"].as<bool>());
+  // A fixed dt_s is not adaptive, and says so.
+  CHECK_FALSE(test::scene_from(test::base_scene("hcss", "time_step: {dt_s: 2.0e-6}\n")).resolved_yaml["time_step"]["adaptive"].as<bool>());
   CHECK(s.resolved_yaml["walls"]["friction"].as<double>() == 0.3);
 }
 

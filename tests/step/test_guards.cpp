@@ -82,8 +82,8 @@ TEST_CASE("the speed limit is the stated fraction of the thinnest shell per step
 }
 
 TEST_CASE("an element shot faster than the time step resolves stops the run by name", "[guards][hard]") {
-  // #650's thinnest shell is 0.2 mm: the limit is 0.1 mm per step (58 m/s at this scene's dt).
-  const Scene s = test::scene_from(test::base_scene("hcss, damping"));
+  // #650's thinnest shell is 0.2 mm: the limit is 0.1 mm per step (29 m/s at this scene's fixed dt).
+  const Scene s = test::scene_from(test::base_scene("hcss, damping", "time_step: {adaptive: false}\n"));
   Particles slow = two_elements(s, V(0, 0, 0.01), V(0.01, 0, 0.01)), fast = slow;
   const Simulation probe(s, slow);
   const double v_limit = max_travel_per_step_m(probe.particles(), s.guards) / probe.time_step().dt_s;
@@ -91,6 +91,13 @@ TEST_CASE("an element shot faster than the time step resolves stops the run by n
   fast.vel[3] = -1.1 * v_limit;
   CHECK(run_until_stopped(s, slow).empty());
   CHECK_THAT(run_until_stopped(s, fast), Contains("element 1") && Contains("cannot resolve"));
+  // The adaptive step shortens for it instead (to half the limit per step), down to a tenth of the
+  // cores' step: 5 times the fixed step's limit runs, 20 times is stopped.
+  const Scene adaptive = test::scene_from(test::base_scene("hcss, damping", "time_step: {adaptive: true}\n"));
+  fast.vel[3] = -5 * v_limit;
+  CHECK(run_until_stopped(adaptive, fast).empty());
+  fast.vel[3] = -20 * v_limit;
+  CHECK_THAT(run_until_stopped(adaptive, fast), Contains("element 1") && Contains("cannot resolve"));
 }
 
 TEST_CASE("coincident centres stop the run with a message, never a NaN state run on", "[guards][hard]") {
@@ -111,12 +118,12 @@ TEST_CASE("a sound run is not stopped", "[guards]") {
 }
 
 TEST_CASE("cores pressed through each other stop the run, or warn once and run on, as the scene says", "[guards][hard]") {
-  // tiny-squeeze's cores overlap by 0.05 of the smaller core radius at about 0.3 MPa (0.15 at the
-  // 0.98 MPa it reaches): a limit of 0.05 must stop it there.
+  // tiny-squeeze's cores overlap by 0.05 of the smaller core radius, each other's or a wall's, at
+  // about 0.3 MPa (0.15 at the 0.98 MPa it reaches): a limit of 0.05 must stop it there.
   struct Rows : RunObserver {
     double deepest = 0, last_pressure_Pa = 0;
     void on_sample(const Simulation&, const Sample& s) override {
-      deepest = std::max(deepest, s.max_core_interpenetration);
+      deepest = std::max({deepest, s.max_core_interpenetration, s.max_core_in_wall});
       last_pressure_Pa = s.plate_pressure_Pa;
     }
   };
@@ -124,7 +131,8 @@ TEST_CASE("cores pressed through each other stop the run, or warn once and run o
   {
     Simulation sim(load_scene(test::example("tiny-squeeze.yaml"), {tight}));
     Rows rows;
-    CHECK_THROWS_WITH(sim.run(rows), Contains("cores pass through each other") && Contains("0.05"));
+    CHECK_THROWS_WITH(sim.run(rows), (Contains("cores pass through each other") || Contains("a core passes into a wall")) &&
+                                         Contains("0.05"));
     CHECK(rows.deepest > 0.05);
     CHECK(rows.deepest < 0.06);  // stopped at the first sample past the limit
     CHECK(rows.last_pressure_Pa < 0.98e6);
@@ -135,7 +143,8 @@ TEST_CASE("cores pressed through each other stop the run, or warn once and run o
     sim.run(rows);
     CHECK(sim.target_reached());
     REQUIRE(sim.warnings().size() == 1);
-    CHECK_THAT(sim.warnings()[0], Contains("cores pass through each other"));
+    CHECK_THAT(sim.warnings()[0], (Contains("cores pass through each other") || Contains("a core passes into a wall")) &&
+                                      Contains("0.05"));
     CHECK(rows.deepest > 0.1);
   }
   {

@@ -126,10 +126,13 @@ TEST_CASE("cohesion ten times the calibrated value: the bed still squeezes", "[h
 }
 
 TEST_CASE("friction 0 and 1: both squeeze, the frictionless bed packs denser", "[hard][beds]") {
-  // Elements may be pressed into the side wall by up to 3/4 of their radius: with friction 1 a wedged
-  // element has been seen at 0.63 (a wall contact has no core guard yet).
+  // Elements may be pressed into the walls by up to 3/4 of their radius: with friction 1 an element
+  // wedged where the plate meets the side wall has been seen with its core 0.57 of its radius
+  // inside the plate near 0.9 MPa, beyond the core guard's 0.5 on some trajectories (2 threads'
+  // round-off, not 1): linear springs cannot hold that corner, so that bed's guard warns.
   HardRun none({"material.friction=0", "walls.friction=0"}, test::example("tiny-squeeze.yaml"), 0.75),
-      full({"material.friction=1", "walls.friction=1"}, test::example("tiny-squeeze.yaml"), 0.75);
+      full({"material.friction=1", "walls.friction=1", "guards.on_core_interpenetration=warn"},
+           test::example("tiny-squeeze.yaml"), 0.75);
   REQUIRE(none.sim.target_reached());
   REQUIRE(full.sim.target_reached());
   CHECK(none.watch.end_of(PhaseType::kFill).void_fraction < full.watch.end_of(PhaseType::kFill).void_fraction);

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
+#include <tuple>
 #include <omp.h>
 
 #include "step/simulation.hpp"
@@ -59,23 +60,68 @@ TEST_CASE("a switched-off effect has no storage", "[run]") {
 }
 
 TEST_CASE("thread count changes the trajectory only by round-off", "[run]") {
-  const Scene s = load_scene(test::example("tiny-squeeze.yaml"));
-  auto run = [&](int threads) {
-    omp_set_num_threads(threads);
-    Simulation sim(s);
-    for (int k = 0; k < 3000; ++k) sim.step();
-    return sim.particles();
-  };
-  const int saved = omp_get_max_threads();
-  const Particles one = run(1), two = run(2);
-  omp_set_num_threads(saved);
-  REQUIRE(one.size() == two.size());
-  double worst = 0;
-  for (std::size_t i = 0; i < one.size(); ++i) {
-    REQUIRE(one.id[i] == two.id[i]);
-    worst = std::max(worst, (one.x(i) - two.x(i)).norm());
+  // The adaptive step too: its dt is a maximum over the threads' contacts, the same for any count.
+  for (const char* adaptive : {"false", "true"}) {
+    const Scene s = load_scene(test::example("tiny-squeeze.yaml"), {std::string("time_step.adaptive=") + adaptive});
+    auto run = [&](int threads) {
+      omp_set_num_threads(threads);
+      Simulation sim(s);
+      for (int k = 0; k < 3000; ++k) sim.step();
+      return std::make_pair(sim.particles(), sim.time_s());
+    };
+    const int saved = omp_get_max_threads();
+    const auto [one, t_one] = run(1);
+    const auto [two, t_two] = run(2);
+    omp_set_num_threads(saved);
+    INFO("adaptive: " << adaptive);
+    CHECK(t_one == t_two);
+    REQUIRE(one.size() == two.size());
+    double worst = 0;
+    for (std::size_t i = 0; i < one.size(); ++i) {
+      REQUIRE(one.id[i] == two.id[i]);
+      worst = std::max(worst, (one.x(i) - two.x(i)).norm());
+    }
+    CHECK(worst < 1e-12);
   }
-  CHECK(worst < 1e-12);
+}
+
+TEST_CASE("the adaptive step squeezes the coarse bed as the fixed one does, in fewer steps", "[run][hard]") {
+  // The same fraction (t_c / 20) of the contact time of the stiffest slope in reach: the shells'
+  // longer steps while no core is near, the cores' once one is. The squeeze reaches the target and
+  // ends near the fixed step's void fraction (two runs of one seed differ by their chaos: 0.01),
+  // its kinetic energy after the fill no higher, the cores no deeper.
+  struct Run : RunObserver {
+    double energy_J = 0, core = 0, shortest_dt_s = 1, longest_dt_s = 0;
+    double fill_dt_s = 0;  // the longest step of the fill
+    void on_sample(const Simulation&, const Sample& s) override {
+      if (s.phase != PhaseType::kFill) energy_J = std::max(energy_J, s.kinetic_energy_J);
+      if (s.phase == PhaseType::kFill) fill_dt_s = std::max(fill_dt_s, s.dt_s);
+      core = std::max(core, s.max_core_interpenetration);
+      shortest_dt_s = std::min(shortest_dt_s, s.dt_s);
+      longest_dt_s = std::max(longest_dt_s, s.dt_s);
+    }
+  };
+  const auto squeeze = [](bool adaptive, Run& run) {
+    Simulation sim(load_scene(test::example("tiny-squeeze.yaml"),
+                              {std::string("time_step.adaptive=") + (adaptive ? "true" : "false")}));
+    sim.run(run);
+    test::require_inside_and_finite(sim);
+    CHECK(sim.target_reached());
+    return std::make_tuple(sim.steps(), sim.sample(PhaseType::kHold).void_fraction, sim.time_step());
+  };
+  Run fixed, adaptive;
+  const auto [fixed_steps, fixed_void, fixed_dt] = squeeze(false, fixed);
+  const auto [adaptive_steps, adaptive_void, adaptive_dt] = squeeze(true, adaptive);
+  CHECK(adaptive_void == Approx(fixed_void).margin(0.01));
+  CHECK(adaptive.energy_J < 2 * fixed.energy_J);
+  CHECK(adaptive.core < 1.5 * fixed.core + 0.01);
+  CHECK(adaptive_steps < 0.8 * fixed_steps);
+  // Every step within its bounds; the shells' longest in the fill, where no core is in reach.
+  CHECK(fixed.shortest_dt_s == fixed_dt.dt_s);
+  CHECK(fixed.longest_dt_s == fixed_dt.dt_s);
+  CHECK(adaptive.shortest_dt_s >= adaptive_dt.dt_s);
+  CHECK(adaptive.longest_dt_s <= adaptive_dt.max_dt_s);
+  CHECK(adaptive.fill_dt_s == adaptive_dt.max_dt_s);
 }
 
 TEST_CASE("dt at the measured stable limit runs a dense squeeze stably; above it is refused", "[run][hard]") {
