@@ -88,7 +88,10 @@ def end_of_fill_index(rows, times):
     fill = [float(r["time_s"]) for r in rows if r["phase"] == "fill"]
     if not fill:
         return 0
-    return next((i for i, t in enumerate(times) if t >= fill[-1] - 1e-12), len(times) - 1)
+    # history.csv prints 10 significant digits, the .pvd 12: the fill's last row may read a hair
+    # later than the snapshot taken at the same step.
+    end = fill[-1] * (1 - 1e-9)
+    return next((i for i, t in enumerate(times) if t >= end), len(times) - 1)
 
 
 def flask_lines(view, radius_m, height_m, plate_z_m, y_m=0.0):

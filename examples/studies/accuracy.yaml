@@ -1,22 +1,25 @@
 # What accuracy costs in time, on the paper's own squeeze (#650, 942 elements, 0.05 m/s, to
 # 0.98 MPa and the hold): each knob moved one at a time from the default, five seeds each, against
-# a reference at the finest time step. accuracy.csv gives each setting's error (the RMS of its
+# a reference at the finest fixed time step. accuracy.csv gives each setting's error (the RMS of its
 # void-against-pressure curve from the reference's, and its fill void, final void, compactability
 # and P_bottom/P_sq differences) beside the reference's seed-to-seed spread, and its CPU time;
 # pipelines/figures/accuracy_pareto.py draws the Pareto plot (docs/accuracy.md).
-#   gsdem study examples/studies/accuracy.yaml --jobs 2     # about 1.5 hours from nothing; resumable
+#   gsdem study examples/studies/accuracy.yaml --jobs 2     # about 20 minutes from nothing; resumable
 name: accuracy
 scene: ../squeeze-650.yaml
 set: {output.every_s: 0.05}
 sweep: {seed: [1, 2, 3, 4, 5]}
 reference: reference
 cases:
-  - {name: reference, set: {time_step.fraction_of_contact_time: 0.02}}
-  - {name: default}                                           # dt = t_c / 20, symplectic Euler
-  - {name: dt-0.1, set: {time_step.fraction_of_contact_time: 0.1}}
-  - {name: dt-0.2, set: {time_step.fraction_of_contact_time: 0.2}}
+  - {name: reference, set: {time_step.adaptive: false, time_step.fraction_of_contact_time: 0.02}}
+  - {name: default}                                           # adaptive, t_c / 10, symplectic Euler
+  - {name: adaptive-0.05, set: {time_step.fraction_of_contact_time: 0.05}}
+  - {name: adaptive-0.2, set: {time_step.fraction_of_contact_time: 0.2}}
+  - {name: fixed-0.05, set: {time_step.adaptive: false, time_step.fraction_of_contact_time: 0.05}}
+  - {name: fixed-0.1, set: {time_step.adaptive: false, time_step.fraction_of_contact_time: 0.1}}
+  - {name: fixed-0.2, set: {time_step.adaptive: false, time_step.fraction_of_contact_time: 0.2}}
   - {name: verlet, set: {time_step.integrator: velocity_verlet}}
-  - {name: verlet-dt-0.1, set: {time_step.integrator: velocity_verlet, time_step.fraction_of_contact_time: 0.1}}
+  - {name: verlet-fixed-0.1, set: {time_step.integrator: velocity_verlet, time_step.adaptive: false}}
   - {name: stiffness-0.3, set: {sand.stiffness_scale: 0.3}}
   - {name: stiffness-0.1, set: {sand.stiffness_scale: 0.1}}
   - {name: speed-0.1, set: {phases.1.speed_m_per_s: 0.1}}
