@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# How the cost grows with the element count: the #650 squeeze's flask widened so that 10^3 to 10^6
+# elements fill it as 942 fill the paper's (radius 25 mm x sqrt(N / 942), the same 170 mm height,
+# the sand identified for N elements and N / 942 times the solid volume, eq. 4-6: the same element
+# sizes as the 942-element table), the first 1 ms of the fill (the elements
+# falling from their random insertion, few contacts). For each N: the set-up (reading the scene,
+# inserting N elements without overlap, the first neighbour list), the time per step and per
+# element-step, the peak memory and what it is per element beyond the 942-element run, the bytes
+# of a snapshot per element, and the time of a snapshot (the same run without the particle output
+# against with it, 6 snapshots). Two threads. Writes bench/scale.md and bench/scale.png.
+# Usage: bench/scale.sh [build dir]   (about 3 minutes)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/.." && pwd)
+gsdem=${1:-$root/build}/bin/gsdem
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+counts=${COUNTS:-"942 10000 100000 1000000"}
+: > "$work/rows"
+for n in $counts; do
+  radius=$(python3 -c "import math; print(0.025 * math.sqrt($n / 942))")
+  volume=$(python3 -c "print(6.86e-5 * $n / 942)")  # the paper's elements: the same sizes for any N
+  common=(--threads 2 --quiet --overwrite --set "sand.elements=$n" --set "sand.solid_volume_m3=$volume"
+          --set "flask.radius_m=$radius"
+          --set "phases=[{type: fill, min_time_s: 0.001, max_time_s: 0.001}]"
+          --set output.every_s=0.0002 --set output.history_every_s=0.0005 --set output.walls=false)
+  echo "$n elements (flask radius $radius m)"
+  /usr/bin/time -f "%M" -o "$work/rss" "$gsdem" run "$root/examples/squeeze-650.yaml" -o "$work/with" "${common[@]}" > /dev/null
+  "$gsdem" run "$root/examples/squeeze-650.yaml" -o "$work/without" "${common[@]}" --set output.particles=false > /dev/null
+  snapshot_bytes=$(stat -c %s "$work/with/particles/particles_000001.vtp")
+  snapshots=$(ls "$work/with/particles" | wc -l)
+  python3 - "$n" "$(cat "$work/rss")" "$snapshot_bytes" "$work/with/run.json" "$work/without/run.json" "$snapshots" >> "$work/rows" <<'PY'
+import json, sys
+n, rss_kB, snap_bytes, with_path, without_path, snapshots = sys.argv[1:]
+w, wo = json.load(open(with_path)), json.load(open(without_path))
+fill = wo["phases"][0]
+setup_s = wo["wall_time_s"] - fill["wall_s"]
+per_step_s = fill["wall_s"] / fill["steps"]
+# The snapshots (every 0.2 ms of the fill): the difference of the two runs' wall times.
+snapshot_s = max(0.0, (w["wall_time_s"] - wo["wall_time_s"]) / int(snapshots))
+print(n, setup_s, per_step_s, per_step_s / int(n), int(rss_kB) / 1024, int(snap_bytes), snapshot_s, fill["steps"],
+      w["final"]["contacts"] / int(n))
+PY
+done
+commit=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)
+/usr/bin/python3 - "$work/rows" "$here/scale.md" "$here/scale.png" "$commit" "$(lscpu | sed -n 's/^Model name:[[:space:]]*//p' | head -n 1)" <<'PY'
+import datetime, sys
+rows_path, md, png, commit, cpu = sys.argv[1:]
+rows = [line.split() for line in open(rows_path)]
+rows = [(int(r[0]), *map(float, r[1:5]), int(r[5]), float(r[6]), int(r[7]), float(r[8])) for r in rows]
+base_n, base_rss = rows[0][0], rows[0][4]
+L = ["# The cost against the element count", "",
+     f"- date {datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC, commit {commit}, {cpu}, 2 threads",
+     "- command: `bench/scale.sh` (examples/squeeze-650.yaml with `sand.elements` = N, `sand.solid_volume_m3`",
+     "  N / 942 times the 942 elements' (the same element sizes) and the flask's radius 25 mm x sqrt(N / 942):",
+     "  the paper's flask widened; the first 1 ms of the fill, elements falling from their random insertion)",
+     "- memory per element: (peak RSS - the 942-element run's) / (N - 942); snapshot: particles only, zlib",
+     "  compressed float64 (docs/output.md); its time: the run with the particle output against the run without,",
+     "  over its 6 snapshots (every 0.2 ms).", "",
+     "| elements | set-up s | ms per step | ns per element-step | peak RSS MB | bytes per element beyond 942's | snapshot MB | bytes per element | s per snapshot | contacts per element |",
+     "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+for n, setup, step, per_el, rss, snap, snap_s, steps, contacts in rows:
+    beyond = "" if n == base_n else f"{(rss - base_rss) * 1024 * 1024 / (n - base_n):.0f}"
+    L.append(f"| {n} | {setup:.3f} | {step * 1e3:.3f} | {per_el * 1e9:.1f} | {rss:.0f} | {beyond} | {snap / 1e6:.2f} | "
+             f"{snap / n:.0f} | {snap_s:.3f} | {contacts:.2f} |")
+open(md, "w").write("\n".join(L) + "\n")
+print("\n".join(L))
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+ns = [r[0] for r in rows]
+fig, ax = plt.subplots(figsize=(7, 4.5))
+ax.loglog(ns, [r[2] for r in rows], "o-", label="time per step (s)")
+ax.loglog(ns, [r[1] for r in rows], "s-", label="set-up: insertion and first list (s)")
+ax.loglog(ns, [r[6] for r in rows], "^-", label="time per snapshot (s)")
+ax.loglog(ns, [r[4] / 1024 for r in rows], "d-", label="peak memory (GB)")
+ref = rows[-1][2] / ns[-1]
+ax.loglog(ns, [ref * n for n in ns], "k:", label="proportional to N")
+ax.set_xlabel("elements N")
+ax.set_title("gsdem against the element count (#650, 2 threads)")
+ax.grid(True, which="both", alpha=0.3)
+ax.legend(fontsize=8)
+fig.tight_layout()
+fig.savefig(png, dpi=120)
+PY
