@@ -26,15 +26,18 @@ for n in $counts; do
           --set output.every_s=0.0002 --set output.history_every_s=0.0005 --set output.walls=false)
   echo "$n elements (flask radius $radius m)"
   /usr/bin/time -f "%M" -o "$work/rss" "$gsdem" run "$root/examples/squeeze-650.yaml" -o "$work/with" "${common[@]}" > /dev/null
-  "$gsdem" run "$root/examples/squeeze-650.yaml" -o "$work/without" "${common[@]}" --set output.particles=false > /dev/null
+  /usr/bin/time -f "%e" -o "$work/process_s" "$gsdem" run "$root/examples/squeeze-650.yaml" -o "$work/without" "${common[@]}" \
+    --set output.particles=false > /dev/null
   snapshot_bytes=$(stat -c %s "$work/with/particles/particles_000001.vtp")
   snapshots=$(ls "$work/with/particles" | wc -l)
-  python3 - "$n" "$(cat "$work/rss")" "$snapshot_bytes" "$work/with/run.json" "$work/without/run.json" "$snapshots" >> "$work/rows" <<'PY'
+  python3 - "$n" "$(cat "$work/rss")" "$snapshot_bytes" "$work/with/run.json" "$work/without/run.json" "$snapshots" \
+    "$(cat "$work/process_s")" >> "$work/rows" <<'PY'
 import json, sys
-n, rss_kB, snap_bytes, with_path, without_path, snapshots = sys.argv[1:]
+n, rss_kB, snap_bytes, with_path, without_path, snapshots, process_s = sys.argv[1:]
 w, wo = json.load(open(with_path)), json.load(open(without_path))
 fill = wo["phases"][0]
-setup_s = wo["wall_time_s"] - fill["wall_s"]
+# Everything but the steps: reading the scene, the insertion, the first list, the start and the end.
+setup_s = float(process_s) - fill["wall_s"]
 per_step_s = fill["wall_s"] / fill["steps"]
 # The snapshots (every 0.2 ms of the fill): the difference of the two runs' wall times.
 snapshot_s = max(0.0, (w["wall_time_s"] - wo["wall_time_s"]) / int(snapshots))
