@@ -18,7 +18,8 @@ rows=$work/rows.txt
 : > "$rows"
 
 impact() {  # run directory, class, relative speed (m/s), extra --set arguments...
-  local dir=$1 class=$2 speed=$3
+  local dir=$1 class=$2 half
+  half=$(python3 -c "print($3 / 2)")
   shift 3
   # Two elements of the class a hair apart on the x axis, meeting head-on.
   local x  # the radius (gsdem check's element table: class, count, diameter) and 10 micrometres
@@ -26,8 +27,7 @@ impact() {  # run directory, class, relative speed (m/s), extra --set arguments.
   "$gsdem" run "$root/examples/two-sphere-impact.yaml" -o "$dir" --overwrite --quiet --threads 1 "$@" \
     --set "insertion.particles.0.class=$class" --set "insertion.particles.1.class=$class" \
     --set "insertion.particles.0.position=[-$x, 0, 0.08]" --set "insertion.particles.1.position=[$x, 0, 0.08]" \
-    --set "insertion.particles.0.velocity=[$(python3 -c "print($speed / 2)"), 0, 0]" \
-    --set "insertion.particles.1.velocity=[-$(python3 -c "print($speed / 2)"), 0, 0]" > /dev/null
+    --set "insertion.particles.0.velocity=[$half, 0, 0]" --set "insertion.particles.1.velocity=[-$half, 0, 0]" > /dev/null
 }
 
 # KE after / KE before (history.csv), and the step taken over the pair's shell contact time

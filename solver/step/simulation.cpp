@@ -54,12 +54,12 @@ Simulation::Simulation(const Scene& scene, Particles particles)
   // against the shortest step the run may take (the adaptive one shortens for fast elements:
   // the first step's is known only once the forces are).
   max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);
-  check_state(particles_, scene_.flask, plate_, 0, 0.0, dt_.adaptive ? kShortestAdaptiveShare * dt_.dt_s : dt_.dt_s,
-              max_travel_m_);
+  check_state(particles_, scene_.flask, plate_, 0, 0.0, shortest_dt_s(dt_), max_travel_m_);
   sort_in_space();
   neighbours_.build(particles_);
   // Forces at t = 0, which velocity Verlet's first half kick uses (and the first adaptive step).
   advance(false);
+  dt_previous_s_ = dt_now_s_;  // the first step's kick spans that step alone
 }
 
 void Simulation::step() {
@@ -88,7 +88,7 @@ void Simulation::advance(bool integrate) {
     split_by_cost(particles_, neighbours_, threads, shares_);
     shares_build_ = neighbours_.builds();
   }
-  const double dt = dt_now_s_, previous_dt = steps_ ? dt_previous_s_ : dt;
+  const double dt = dt_now_s_, previous_dt = dt_previous_s_;
   // Looking ahead by the longest step: the next one may be longer than this one.
   ForceContext ctx{particles_, neighbours_, table_, scene_.flask, plate_, scene_.material, wall_history_, dt,
                    kLookAheadSteps * dt_.max_dt_s};
@@ -274,9 +274,8 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sampl
       const double error = (ph.target_pressure_Pa - plate_pressure_filtered_Pa_) / ph.target_pressure_Pa;
       plate_.vz_m_per_s = -ph.servo_speed_m_per_s * std::clamp(4 * error, -1.0, 1.0);
     }
-    const double dt = dt_now_s_;
     step();
-    plate_pressure_filtered_Pa_ += filter_weight(dt) * (plate_pressure_Pa() - plate_pressure_filtered_Pa_);
+    plate_pressure_filtered_Pa_ += filter_weight(dt_previous_s_) * (plate_pressure_Pa() - plate_pressure_filtered_Pa_);
     obs.on_step(*this, ph.type);
     bool settled = false;
     std::optional<Sample> sampled;  // this step's, which a snapshot at the same step reuses

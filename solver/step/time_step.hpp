@@ -53,6 +53,9 @@ TimeStepInfo resolve_time_step(const Scene& s, const ContactTable& t);
 constexpr double kSpeedShareOfGuard = 0.5;
 constexpr double kShortestAdaptiveShare = 0.1;
 
+// The shortest step a run takes: the fixed one, or the adaptive one's floor for fast elements.
+inline double shortest_dt_s(const TimeStepInfo& t) { return t.adaptive ? kShortestAdaptiveShare * t.dt_s : t.dt_s; }
+
 // The next step: fixed, or the adaptive fraction of pi / sqrt(max_omega2), the largest omega^2
 // in reach over all contacts (0: none), within [dt_s, max_dt_s]; and no longer than the fastest
 // element (max_speed_m_per_s) may take to travel kSpeedShareOfGuard of max_travel_m.
@@ -61,7 +64,7 @@ inline double next_dt_s(const TimeStepInfo& t, double max_omega2, double max_spe
   const double contacts_s = max_omega2 > 0 ? std::clamp(t.fraction * M_PI / std::sqrt(max_omega2), t.dt_s, t.max_dt_s)
                                            : t.max_dt_s;
   if (!(max_speed_m_per_s * contacts_s > kSpeedShareOfGuard * max_travel_m)) return contacts_s;
-  return std::max(kSpeedShareOfGuard * max_travel_m / max_speed_m_per_s, kShortestAdaptiveShare * t.dt_s);
+  return std::max(kSpeedShareOfGuard * max_travel_m / max_speed_m_per_s, shortest_dt_s(t));
 }
 
 }  // namespace gsdem
