@@ -12,7 +12,7 @@ add_library(gsdem_solver
   step/neighbours.cpp step/spatial_sort.cpp step/insertion.cpp step/forces.cpp step/integrator.cpp
   step/diagnostics.cpp step/guards.cpp step/time_step.cpp step/simulation.cpp
   output/output_vtk.cpp output/history_csv.cpp output/progress.cpp output/run_directory.cpp
-  output/snapshot_reader.cpp
+  output/snapshot_reader.cpp output/checkpoint.cpp output/stop_signal.cpp
   study/study.cpp study/study_runner.cpp study/study_aggregate.cpp study/study_accuracy.cpp
   study/calibration.cpp)
 add_library(gsdem::solver ALIAS gsdem_solver)
@@ -27,7 +27,8 @@ if(GSDEM_NATIVE)
 endif()
 target_link_libraries(gsdem_solver
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp nlohmann_json::nlohmann_json
-         VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+         VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+  PRIVATE ZLIB::ZLIB)
 
 add_executable(gsdem cli.cpp)
 target_link_libraries(gsdem PRIVATE gsdem::solver CLI11::CLI11)

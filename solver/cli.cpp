@@ -15,6 +15,7 @@
 #include "contact/contact_table.hpp"
 #include "scene/effects.hpp"
 #include "scene/psd.hpp"
+#include "output/checkpoint.hpp"
 #include "output/run_directory.hpp"
 #include "scene/sand_presets.hpp"
 #include "scene/scene.hpp"
@@ -147,7 +148,9 @@ void print_check(const Scene& s) {
   const double bytes = n * (25.0 * 8 + 12 * (4 + history_bytes) + kWallCount * history_bytes + omp_get_max_threads() * 48.0);
   std::printf("\nat most %.3g s simulated, %.3g steps, %.3g particle-steps; memory about %.1f MB\n", max_time, steps,
               steps * n, bytes / 1e6);
-  std::printf("output: %s every %.3g s, history every %.3g s\n", s.output_dir.c_str(), s.output_every_s, s.history_every_s);
+  std::printf("output: %s every %.3g s, history every %.3g s, ", s.output_dir.c_str(), s.output_every_s, s.history_every_s);
+  if (s.checkpoint_every_s > 0) std::printf("checkpoints every %.3g s (gsdem run --restart)\n", s.checkpoint_every_s);
+  else std::printf("checkpoints only when stopped by a signal\n");
 }
 
 // The threads meet at every step (a few tens of microseconds apart): on a machine whose cores are
@@ -162,14 +165,56 @@ void warn_if_busy(int threads) {
                  load, cores, threads);
 }
 
+// The run of `dir` continued from its newest good checkpoint: the simulation, then its outputs.
+struct Continued {
+  std::unique_ptr<Simulation> sim;
+  std::unique_ptr<RunDirectory> out;
+};
+
+Continued continue_run(const Scene& scene, const std::string& dir, bool quiet) {
+  std::vector<std::string> skipped;
+  const Checkpoint c = newest_checkpoint(dir, scene_checksum(scene), skipped);
+  for (const std::string& s : skipped) std::fprintf(stderr, "gsdem: warning: %s; an older one is used\n", s.c_str());
+  Continued run;
+  try {
+    StateReader saved(c.state.data(), c.state.size());
+    run.sim = std::make_unique<Simulation>(scene, saved);
+    run.out = std::make_unique<RunDirectory>(dir, *run.sim, quiet, c, saved);
+  } catch (const StateReadError& e) {
+    throw CheckpointError("checkpoint " + c.path + " does not read back as a state of this scene: " + e.what());
+  }
+  if (c.header.threads != static_cast<std::uint32_t>(omp_get_max_threads()))
+    std::fprintf(stderr,
+                 "gsdem: warning: the checkpoint was written by a run on %u threads; on %d the run continues, equal "
+                 "to the uninterrupted one only to round-off (bit for bit with --threads %u)\n",
+                 c.header.threads, omp_get_max_threads(), c.header.threads);
+  if (!quiet)
+    std::fprintf(stderr, "gsdem: continuing %s from %s (%.6g s simulated, step %lld)\n", dir.c_str(), c.path.c_str(),
+                 c.header.time_s, static_cast<long long>(c.header.step));
+  return run;
+}
+
 int cmd_run(const std::string& scene_path, const std::string& out_dir, int threads,
             const std::vector<std::string>& overrides, const std::vector<std::string>& catalyst_scripts, bool quiet,
-            bool overwrite) {
+            bool overwrite, const std::string& restart_dir) {
+  namespace fs = std::filesystem;
+  // From here on Ctrl-C and SIGTERM stop the run at its first step or next one, with a checkpoint,
+  // instead of killing it.
+  catch_stop_signals();
   if (threads > 0) omp_set_num_threads(threads);
   Scene scene = load_scene(scene_path, overrides);
-  if (!out_dir.empty()) set_output_directory(scene, out_dir);
+  if (!restart_dir.empty()) {
+    if (overwrite) throw std::invalid_argument("--restart continues the run in its directory; --overwrite would delete it");
+    if (!out_dir.empty() && fs::weakly_canonical(out_dir) != fs::weakly_canonical(restart_dir))
+      throw std::invalid_argument("-o " + out_dir + " and --restart " + restart_dir +
+                                  " name different directories: a restarted run continues in its own");
+    if (!fs::is_directory(restart_dir)) throw std::invalid_argument("--restart " + restart_dir + ": no such run directory");
+    set_output_directory(scene, restart_dir);
+  } else if (!out_dir.empty()) {
+    set_output_directory(scene, out_dir);
+  }
   for (const auto& c : catalyst_scripts) {  // relative to the current directory, as -o
-    const std::string script = std::filesystem::absolute(c).lexically_normal().string();
+    const std::string script = fs::absolute(c).lexically_normal().string();
     scene.catalyst_scripts.push_back(script);
     scene.resolved_yaml["output"]["catalyst"].push_back(script);
   }
@@ -180,15 +225,21 @@ int cmd_run(const std::string& scene_path, const std::string& out_dir, int threa
 #endif
   if (!scene.start_from.empty()) {
     // A run must not overwrite the snapshot it starts from.
-    namespace fs = std::filesystem;
     const fs::path from = fs::weakly_canonical(scene.start_from), dir = fs::weakly_canonical(scene.output_dir);
     const auto [d, f] = std::mismatch(dir.begin(), dir.end(), from.begin(), from.end());
     if (d == dir.end())
       throw SceneError("scene '" + scene.source + "': insertion.from: " + scene.start_from +
                        " is in the output directory " + scene.output_dir + " that this run writes; use another -o");
   }
-  Simulation sim(scene);
-  RunDirectory out(scene.output_dir, sim, quiet, overwrite);
+  Continued run;
+  if (restart_dir.empty()) {
+    run.sim = std::make_unique<Simulation>(scene);
+    run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite);
+  } else {
+    run = continue_run(scene, scene.output_dir, quiet);
+  }
+  Simulation& sim = *run.sim;
+  RunDirectory& out = *run.out;
   ObserverList observers;
   observers.add(out);
 #ifdef GSDEM_HAVE_CATALYST
@@ -208,7 +259,12 @@ int cmd_run(const std::string& scene_path, const std::string& out_dir, int threa
     warn_if_busy(omp_get_max_threads());
   }
   try {
-    sim.run(observers);
+    if (restart_dir.empty()) sim.run(observers);
+    else sim.resume(observers);
+  } catch (const RunStopped& stop) {
+    out.stopped(sim, stop);
+    std::fprintf(stderr, "\ngsdem: %s\n", stop.what());
+    return 128 + stop.signal();
   } catch (const std::exception& e) {
     // The run's own failure is the message; one in closing the outputs (a full disk) only adds to it.
     try {
@@ -227,7 +283,6 @@ int cmd_run(const std::string& scene_path, const std::string& out_dir, int threa
   const Sample last = sim.sample(phases.empty() ? PhaseType::kFill : phases.back().type);
   std::printf("  final: plate pressure %.4g Pa, void fraction %.4f, mean coordination %.2f\n", last.plate_pressure_Pa,
               last.void_fraction, last.mean_coordination);
-  namespace fs = std::filesystem;
   std::printf("outputs in %s: run.json, history.csv, particles.pvd, walls.pvd, scene.yaml\n",
               fs::absolute(scene.output_dir).c_str());
   return 0;
@@ -320,6 +375,10 @@ int main(int argc, char** argv) {
   run->add_flag("-q,--quiet", quiet, "no progress line");
   bool overwrite = false;
   run->add_flag("--overwrite", overwrite, "replace an earlier run in the run directory (its files are deleted first)");
+  std::string restart_dir;
+  run->add_option("--restart", restart_dir,
+                  "continue the run in DIR from its newest checkpoint (the same scene and --set options; bit for bit "
+                  "with the same --threads)");
   std::vector<std::string> catalyst_scripts;
   run->add_option("--catalyst", catalyst_scripts, "run a ParaView Catalyst (V2) script in situ (repeatable)")
       ->check(CLI::ExistingFile);
@@ -362,7 +421,7 @@ int main(int argc, char** argv) {
       print_check(load_scene(scene_path, overrides));
       return 0;
     }
-    if (*run) return cmd_run(scene_path, out_dir, threads, overrides, catalyst_scripts, quiet, overwrite);
+    if (*run) return cmd_run(scene_path, out_dir, threads, overrides, catalyst_scripts, quiet, overwrite, restart_dir);
     if (*study) return cmd_study(study_args, out_dir, jobs);
     if (*calibrate) return cmd_calibrate(scene_path, overrides, target, out_dir, jobs, write_path);
     std::printf("%s", app.help().c_str());  // gsdem alone: what it can do

@@ -90,6 +90,8 @@ if(Python3_Interpreter_FOUND)
 endif()
 
 # A disk that fills up during a run (a 600 KB tmpfs; skipped where it cannot be mounted).
+add_test(NAME output.kill_restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output/kill_restart.sh $<TARGET_FILE:gsdem>
+         ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml 6)
 add_test(NAME output.full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output/full_disk.sh $<TARGET_FILE:gsdem>
          ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml)
 set_tests_properties(output.full_disk PROPERTIES SKIP_RETURN_CODE 77)

@@ -21,6 +21,18 @@ HistoryCsv::HistoryCsv(const std::string& path) : out_(path), path_(path) {
   write_row(header());
 }
 
+HistoryCsv::HistoryCsv(const std::string& path, std::uintmax_t keep_bytes) : path_(path), whole_bytes_(keep_bytes) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || size < keep_bytes)
+    throw std::runtime_error("cannot continue " + path + ": it " +
+                             (ec ? "is missing" : "holds " + std::to_string(size) + " bytes") + ", the checkpoint's rows take " +
+                             std::to_string(keep_bytes));
+  std::filesystem::resize_file(path, keep_bytes);
+  out_.open(path, std::ios::app);
+  if (!out_) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+}
+
 void HistoryCsv::write(const Sample& s) {
   std::ostringstream row;
   row.precision(10);

@@ -13,7 +13,12 @@ struct Sample;
 class HistoryCsv {
  public:
   explicit HistoryCsv(const std::string& path);
+  // Continues the file of a restored run: its first `keep_bytes` (the rows up to the checkpoint)
+  // are kept, the rest cut off. Refuses a file shorter than that.
+  HistoryCsv(const std::string& path, std::uintmax_t keep_bytes);
   void write(const Sample& s);
+  std::uintmax_t bytes() const { return whole_bytes_; }
+  const std::string& path() const { return path_; }
   static std::string header();  // time_s, phase, then sample_quantities' names
 
  private:

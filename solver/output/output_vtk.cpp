@@ -25,11 +25,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
+#include "output/checkpoint.hpp"
 #include "step/simulation.hpp"
 
 namespace gsdem {
@@ -259,6 +261,25 @@ void write_file_atomically(const std::string& path, const std::string& contents)
 
 PvdSeries::PvdSeries(std::string dir, std::string name) : dir_(std::move(dir)), name_(std::move(name)) {
   fs::create_directories(fs::path(dir_) / name_);
+}
+
+PvdSeries::PvdSeries(std::string dir, std::string name, Entries entries)
+    : dir_(std::move(dir)), name_(std::move(name)), entries_(std::move(entries)), synced_(entries_.size()) {
+  std::set<std::string> kept;
+  for (const auto& [t, file] : entries_) {
+    if (!fs::is_regular_file(fs::path(dir_) / file))
+      throw std::runtime_error("cannot continue " + name_ + ".pvd: the snapshot " + (fs::path(dir_) / file).string() +
+                               " of the checkpoint is missing");
+    kept.insert(fs::path(file).filename().string());
+  }
+  fs::create_directories(fs::path(dir_) / name_);
+  for (const auto& e : fs::directory_iterator(fs::path(dir_) / name_))
+    if (!kept.count(e.path().filename().string())) fs::remove(e.path());
+  write_collection();
+}
+
+void PvdSeries::sync_new() {
+  for (; synced_ < entries_.size(); ++synced_) sync_file((fs::path(dir_) / entries_[synced_].second).string());
 }
 
 void PvdSeries::write(vtkPolyData* data, double time_s) {

@@ -32,15 +32,23 @@ bool update_walls_polydata(vtkPolyData* pd, const Simulation& sim, const Sample&
 
 class PvdSeries {
  public:
+  using Entries = std::vector<std::pair<double, std::string>>;  // (time_s, file relative to DIR)
   PvdSeries(std::string dir, std::string name);  // writes DIR/NAME.pvd and DIR/NAME/NAME_NNNNNN.vtp
+  // Continues the series of a restored run with the snapshots it had at the checkpoint: the .pvd
+  // lists those again, later snapshots are removed. Refuses when one of those is missing.
+  PvdSeries(std::string dir, std::string name, Entries entries);
   void write(vtkPolyData* data, double time_s);
   int count() const { return static_cast<int>(entries_.size()); }
   double last_time_s() const { return entries_.empty() ? -1.0 : entries_.back().first; }
+  const Entries& entries() const { return entries_; }
+  // Syncs the snapshots written since the last call to disk (before a checkpoint refers to them).
+  void sync_new();
 
  private:
   void write_collection() const;
   std::string dir_, name_;
-  std::vector<std::pair<double, std::string>> entries_;
+  Entries entries_;
+  std::size_t synced_ = 0;
 };
 
 // Writes a whole file through DIR/.NAME.tmp and a rename, so readers never see half of it.

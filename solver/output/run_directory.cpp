@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -76,7 +77,7 @@ fs::path reserve_path(const std::string& dir) { return fs::path(dir) / ".gsdem.r
 // What a run leaves in its directory (besides .gsdem.lock): one of these makes it a run's.
 bool is_run_file(const fs::path& name) {
   static const char* const kRunFiles[] = {"run.json", "scene.yaml", "history.csv", "particles.pvd", "walls.pvd",
-                                          ".gsdem.reserve"};
+                                          ".gsdem.reserve", "checkpoints"};
   return std::find(std::begin(kRunFiles), std::end(kRunFiles), name.string()) != std::end(kRunFiles);
 }
 
@@ -149,11 +150,21 @@ DirectoryLock::~DirectoryLock() {
   if (fd_ >= 0) ::close(fd_);
 }
 
+namespace {
+double cpu_time_s() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);  // every thread's, since the process started
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+}  // namespace
+
 RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool quiet, bool overwrite)
     : dir_(checked_run_directory(dir, overwrite)),
       lock_(dir, overwrite),
-      history_((fs::path(dir) / "history.csv").string()),
-      progress_(quiet) {
+      history_(std::make_unique<HistoryCsv>((fs::path(dir) / "history.csv").string())),
+      progress_(quiet),
+      scene_checksum_(scene_checksum(sim.scene())) {
+  record_.next_checkpoint_s = sim.scene().checkpoint_every_s;
   const Scene& s = sim.scene();
   write_file_atomically(reserve_path(dir_).string(), std::string(kReserveBytes, '\0'));
   YAML::Emitter e;
@@ -161,12 +172,77 @@ RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool q
   write_file_atomically((fs::path(dir_) / "scene.yaml").string(), std::string("# resolved scene, defaults included\n") + e.c_str() + "\n");
   if (s.write_particles) particles_ = std::make_unique<PvdSeries>(dir_, "particles");
   if (s.write_walls) walls_ = std::make_unique<PvdSeries>(dir_, "walls");
-  write_file_atomically((fs::path(dir_) / "run.json").string(), summary(sim, "running").dump(2) + "\n");
+  write_run_json(sim, "running");
+}
+
+RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool quiet, const Checkpoint& from,
+                           StateReader& saved)
+    : dir_(dir), lock_(dir), progress_(quiet), scene_checksum_(scene_checksum(sim.scene())) {
+  std::uint64_t history_bytes = 0;
+  PvdSeries::Entries particles, walls;
+  saved(history_bytes, particles, walls, record_);
+  if (!saved.at_end()) throw CheckpointError("checkpoint " + from.path + " holds more than a state of this scene");
+  write_file_atomically(reserve_path(dir_).string(), std::string(kReserveBytes, '\0'));
+  history_ = std::make_unique<HistoryCsv>((fs::path(dir_) / "history.csv").string(), history_bytes);
+  if (sim.scene().write_particles) particles_ = std::make_unique<PvdSeries>(dir_, "particles", particles);
+  if (sim.scene().write_walls) walls_ = std::make_unique<PvdSeries>(dir_, "walls", walls);
+  nlohmann::json restarts = nlohmann::json::parse(record_.restarts);
+  restarts.push_back({{"checkpoint", fs::relative(from.path, dir_).string()},
+                      {"time_s", from.header.time_s},
+                      {"step", from.header.step},
+                      {"threads", omp_get_max_threads()},
+                      {"threads_before", from.header.threads}});
+  record_.restarts = restarts.dump();
+  newest_checkpoint_ = fs::relative(from.path, dir_).string();
+  write_run_json(sim, "running");
+}
+
+void RunDirectory::save_state(StateWriter& out) const {
+  out(history_->bytes(), particles_ ? particles_->entries() : PvdSeries::Entries{},
+      walls_ ? walls_->entries() : PvdSeries::Entries{});
+  Record now = record_;  // with this process's time added to the earlier ones'
+  now.earlier_wall_s += progress_.elapsed_s();
+  now.earlier_cpu_s += cpu_time_s();
+  out(now);
+}
+
+std::string RunDirectory::checkpoint(const Simulation& sim) {
+  // What the checkpoint refers to is on disk before it is.
+  sync_file(history_->path());
+  if (particles_) particles_->sync_new();
+  if (walls_) walls_->sync_new();
+  StateWriter state;
+  sim.save_state(state);
+  save_state(state);
+  CheckpointHeader h;
+  h.threads = static_cast<std::uint32_t>(omp_get_max_threads());
+  h.elements = sim.particles().size();
+  h.scene_checksum = scene_checksum_;
+  h.step = sim.steps();
+  h.time_s = sim.time_s();
+  const std::string path = write_checkpoint(dir_, h, state.bytes());
+  newest_checkpoint_ = fs::relative(path, dir_).string();
+  return path;
+}
+
+void RunDirectory::on_resumable(const Simulation& sim) {
+  if (const int signal = stop_signal()) {
+    const std::string path = checkpoint(sim);
+    char what[160];
+    std::snprintf(what, sizeof what, "stopped by %s at %.6g s simulated (step %ld); the checkpoint ",
+                  signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal", sim.time_s(), sim.steps());
+    throw RunStopped(signal, what + path + " continues it: gsdem run SCENE --restart " + dir_);
+  }
+  const double every = sim.scene().checkpoint_every_s;
+  if (every > 0 && sim.time_s() >= record_.next_checkpoint_s) {
+    while (record_.next_checkpoint_s <= sim.time_s()) record_.next_checkpoint_s += every;
+    checkpoint(sim);
+  }
 }
 
 void RunDirectory::on_sample(const Simulation& sim, const Sample& s) {
-  history_.write(s);
-  last_ = s;
+  history_->write(s);
+  record_.last = s;
   print_new_warnings(sim);
   progress_.update(sim, s);
 }
@@ -177,13 +253,13 @@ void RunDirectory::on_snapshot(const Simulation& sim, const Sample& s) {
 }
 
 void RunDirectory::on_phase_end(const Simulation& sim, const Sample& s) {
-  last_ = s;
+  record_.last = s;
   if (s.phase == PhaseType::kFill) {
-    void_after_fill_ = s.void_fraction;
+    record_.void_after_fill = s.void_fraction;
     // Beside the height the plate meets (the highest top), the mean of the free surface as a
     // point probe reads it (docs/physics.md: why the void fraction does not use it).
-    fill_mean_surface_m_ = bed_surface_m(sim.particles(), sim.scene().flask, surface_probe_spacing_m(sim.particles()));
-    void_by_mean_surface_ = void_fraction(sim.particles(), sim.scene().flask, fill_mean_surface_m_);
+    record_.fill_mean_surface_m = bed_surface_m(sim.particles(), sim.scene().flask, surface_probe_spacing_m(sim.particles()));
+    record_.void_by_mean_surface = void_fraction(sim.particles(), sim.scene().flask, record_.fill_mean_surface_m);
   }
   // Every phase's end state is on disk (the settled fill, the packing at the target pressure):
   // later runs start from it (insertion.from), the plugin's layers refer to it.
@@ -197,7 +273,7 @@ void RunDirectory::snapshot_unless_written(const Simulation& sim, const Sample& 
 
 nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& status) const {
   const Scene& s = sim.scene();
-  const double wall = progress_.elapsed_s();
+  const double wall = record_.earlier_wall_s + progress_.elapsed_s();
   nlohmann::json j;
   j["version"] = GSDEM_VERSION;
   j["status"] = status;
@@ -231,9 +307,8 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
   j["guards_wall_s"] = sim.guards_wall_s();
   j["simulated_time_s"] = sim.time_s();
   j["wall_time_s"] = wall;
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);  // every thread's, since the process started
-  j["cpu_time_s"] = usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  // Of every process of the run (a restarted run's earlier ones up to the checkpoints continued).
+  j["cpu_time_s"] = record_.earlier_cpu_s + cpu_time_s();
   j["particle_steps_per_s"] = wall > 0 ? sim.particles().size() * static_cast<double>(sim.steps()) / wall : 0.0;
   j["neighbour_list_builds"] = sim.neighbours().builds();
   // List entries per particle (a half list: each pair once), against the contacts: the share of
@@ -251,24 +326,28 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
                       {"particle_steps_per_s", p.wall_s > 0 ? sim.particles().size() * static_cast<double>(p.steps) / p.wall_s : 0.0}});
   j["phases"] = phases;
   j["target_pressure_reached"] = sim.target_reached();
-  j["final"] = {{"time_s", last_.time_s}, {"phase", phase_name(last_.phase)}};
-  for (const auto& [name, value] : sample_quantities(last_)) j["final"][name] = value;
+  j["final"] = {{"time_s", record_.last.time_s}, {"phase", phase_name(record_.last.phase)}};
+  for (const auto& [name, value] : sample_quantities(record_.last)) j["final"][name] = value;
   if (!sim.warnings().empty()) j["warnings"] = sim.warnings();
-  if (void_after_fill_ >= 0) {
-    j["void_fraction_after_fill"] = void_after_fill_;
-    j["fill_mean_surface_m"] = fill_mean_surface_m_;
-    j["void_fraction_after_fill_by_mean_surface"] = void_by_mean_surface_;
+  if (record_.void_after_fill >= 0) {
+    j["void_fraction_after_fill"] = record_.void_after_fill;
+    j["fill_mean_surface_m"] = record_.fill_mean_surface_m;
+    j["void_fraction_after_fill_by_mean_surface"] = record_.void_by_mean_surface;
   }
   nlohmann::json outputs = {{"history", "history.csv"}, {"scene", "scene.yaml"}};
   if (particles_) outputs["particles"] = "particles.pvd";
   if (walls_) outputs["walls"] = "walls.pvd";
   j["outputs"] = outputs;
+  j["checkpoint_every_s"] = s.checkpoint_every_s;
+  if (!newest_checkpoint_.empty()) j["checkpoint"] = newest_checkpoint_;
+  const nlohmann::json restarts = nlohmann::json::parse(record_.restarts);
+  if (!restarts.empty()) j["restarts"] = restarts;
   return j;
 }
 
 void RunDirectory::print_new_warnings(const Simulation& sim) {
-  for (; warnings_printed_ < sim.warnings().size(); ++warnings_printed_)
-    std::fprintf(stderr, "\ngsdem: warning: %s\n", sim.warnings()[warnings_printed_].c_str());
+  for (; record_.warnings_printed < sim.warnings().size(); ++record_.warnings_printed)
+    std::fprintf(stderr, "\ngsdem: warning: %s\n", sim.warnings()[record_.warnings_printed].c_str());
 }
 
 void RunDirectory::finish(const Simulation& sim, const std::string& error) {
@@ -278,14 +357,28 @@ void RunDirectory::finish(const Simulation& sim, const std::string& error) {
     // A last snapshot of the state the run stopped in, so that it opens in ParaView beside the
     // message; when that cannot be written either (a full disk), the message is what counts.
     try {
-      snapshot_unless_written(sim, sim.sample(last_.phase));
+      snapshot_unless_written(sim, sim.sample(record_.last.phase));
     } catch (const std::exception&) {
     }
+  } else if (sim.scene().checkpoint_every_s > 0) {
+    checkpoint(sim);
   }
-  nlohmann::json j = summary(sim, error.empty() ? "finished" : "failed");
-  if (!error.empty()) j["error"] = error;
-  std::error_code ignored;
-  fs::remove(reserve_path(dir_), ignored);  // the room for this last write, on a full disk
+  write_run_json(sim, error.empty() ? "finished" : "failed", error.empty() ? nlohmann::json{} : nlohmann::json{{"error", error}});
+}
+
+void RunDirectory::stopped(const Simulation& sim, const RunStopped& why) {
+  progress_.finish(sim);
+  print_new_warnings(sim);
+  write_run_json(sim, "stopped", {{"stopped", why.what()}});
+}
+
+void RunDirectory::write_run_json(const Simulation& sim, const std::string& status, const nlohmann::json& extra) {
+  nlohmann::json j = summary(sim, status);
+  for (const auto& [key, value] : extra.items()) j[key] = value;
+  if (status != "running") {
+    std::error_code ignored;
+    fs::remove(reserve_path(dir_), ignored);  // the room for this last write, on a full disk
+  }
   write_file_atomically((fs::path(dir_) / "run.json").string(), j.dump(2) + "\n");
 }
 

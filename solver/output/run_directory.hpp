@@ -1,5 +1,6 @@
 // The run directory of the output contract: scene.yaml (the resolved scene), particles.pvd,
-// walls.pvd, history.csv and run.json, written as the run goes. run.json is written when the run
+// walls.pvd, history.csv and run.json, written as the run goes, and the checkpoints a run continues
+// from (output/checkpoint.hpp). run.json is written when the run
 // starts (status "running") and rewritten at the end ("finished" or "failed" with the error). So
 // that the last rewrite succeeds on a full disk, the run keeps a small reserve file until then.
 #pragma once
@@ -8,9 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "output/checkpoint.hpp"
 #include "output/history_csv.hpp"
 #include "output/output_vtk.hpp"
 #include "output/progress.hpp"
+#include "output/stop_signal.hpp"
 #include "step/simulation.hpp"
 
 namespace gsdem {
@@ -42,27 +45,55 @@ class RunDirectory : public RunObserver {
   // A new or empty `dir`; with `overwrite`, also an earlier run's directory, cleared first. Any
   // other directory with files in it is refused before anything is written.
   RunDirectory(const std::string& dir, const Simulation& sim, bool quiet, bool overwrite);
+  // Continues the run of `dir` from checkpoint `from`, whose simulation state `saved` has been
+  // read (Simulation(scene, saved)): history.csv and the .pvd series are cut back to what they
+  // held at the checkpoint, and run.json records the restart.
+  RunDirectory(const std::string& dir, const Simulation& sim, bool quiet, const Checkpoint& from, StateReader& saved);
   void on_sample(const Simulation& sim, const Sample& s) override;
   void on_snapshot(const Simulation& sim, const Sample& s) override;
   void on_phase_end(const Simulation& sim, const Sample& s) override;
-  // Writes the final run.json; `error` empty for a finished run.
+  // Writes a checkpoint every output.checkpoint_every_s; when a signal asked the run to stop,
+  // writes one and throws RunStopped.
+  void on_resumable(const Simulation& sim) override;
+  // Writes the final run.json (and, for a finished run with checkpoints, a last checkpoint);
+  // `error` empty for a finished run.
   void finish(const Simulation& sim, const std::string& error = "");
+  // The run was stopped by a signal at the checkpoint on_resumable wrote: run.json says so.
+  void stopped(const Simulation& sim, const RunStopped& why);
   const std::string& dir() const { return dir_; }
 
  private:
   nlohmann::json summary(const Simulation& sim, const std::string& status) const;
+  // The outputs' part of a checkpoint: the files' extent, then the record.
+  void save_state(StateWriter& out) const;
+  std::string checkpoint(const Simulation& sim);  // writes one; returns its path
+  void write_run_json(const Simulation& sim, const std::string& status, const nlohmann::json& extra = {});
   // A snapshot of sample s, unless one of that time is on disk already.
   void snapshot_unless_written(const Simulation& sim, const Sample& s);
   void print_new_warnings(const Simulation& sim);  // on stderr, even when quiet: they are rare
   std::string dir_;
   DirectoryLock lock_;  // before any file of the directory is opened
-  HistoryCsv history_;
+  std::unique_ptr<HistoryCsv> history_;
   std::unique_ptr<PvdSeries> particles_, walls_;
   Progress progress_;
-  Sample last_{};
-  double void_after_fill_ = -1;
-  double fill_mean_surface_m_ = 0, void_by_mean_surface_ = 0;
-  std::size_t warnings_printed_ = 0;
+  std::uint32_t scene_checksum_;
+  // What run.json is made from besides the simulation: saved in checkpoints with it.
+  struct Record {
+    Sample last{};
+    double void_after_fill = -1;
+    double fill_mean_surface_m = 0, void_by_mean_surface = 0;
+    std::uint64_t warnings_printed = 0;
+    double next_checkpoint_s = 0;
+    std::string restarts = "[]";  // run.json's list of the restarts so far (JSON)
+    // Wall-clock and CPU time of the processes before this one (up to the checkpoint each continued).
+    double earlier_wall_s = 0, earlier_cpu_s = 0;
+    template <class Archive>
+    void archive(Archive& a) {
+      a(last, void_after_fill, fill_mean_surface_m, void_by_mean_surface, warnings_printed, next_checkpoint_s, restarts,
+        earlier_wall_s, earlier_cpu_s);
+    }
+  } record_;
+  std::string newest_checkpoint_;  // relative to dir_
 };
 
 }  // namespace gsdem

@@ -163,6 +163,10 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     s.history_every_s = r.positive("history_every_s", s.history_every_s);
     s.write_particles = r.get<bool>("particles", s.write_particles);
     s.write_walls = r.get<bool>("walls", s.write_walls);
+    s.checkpoint_every_s = r.get<double>("checkpoint_every_s", s.checkpoint_every_s);
+    if (!(s.checkpoint_every_s >= 0))
+      r.fail("output.checkpoint_every_s", "must be a simulated time in seconds, or 0 for checkpoints only when the run "
+                                          "is stopped by a signal; got " + MapReader::num(s.checkpoint_every_s));
     s.layers = r.get<int>("layers", s.layers);
     if (s.layers < 1) r.fail("output.layers", "must be at least 1");
     s.catalyst_every_steps = r.get<int>("catalyst_every_steps", s.catalyst_every_steps);

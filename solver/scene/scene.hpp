@@ -108,6 +108,9 @@ struct Scene {
   double history_every_s = 1e-3;
   bool write_particles = true;
   bool write_walls = true;
+  // Simulated time between checkpoints (output/checkpoint.hpp); 0: none but when the run is stopped
+  // by a signal.
+  double checkpoint_every_s = 0.1;
   int layers = 5;
   std::vector<std::string> catalyst_scripts;  // ParaView Catalyst (V2) scripts run in situ
   // The scripts are asked whether they want a step on every N-th step only: asking costs 8 us

@@ -33,6 +33,12 @@ class NeighbourList {
   double* history(int k) { return history_.data() + static_cast<std::size_t>(k) * history_doubles_; }
   int builds() const { return builds_; }
   double skin_m() const { return skin_m_; }
+  // The list as built, with its history and the positions it was built at (a checkpoint: the pair
+  // order is the force sums' order, so a restored run continues bit for bit only with this list).
+  template <class Archive>
+  void archive(Archive& a) {
+    a(builds_, start_, partner_, history_, ref_pos_);
+  }
 
  private:
   double skin_m_, extra_range_m_;

@@ -41,6 +41,12 @@ struct Particles {
     layer.push_back(-1);
   }
 
+  // Every array, for a checkpoint (step/state_archive.hpp).
+  template <class Archive>
+  void archive(Archive& a) {
+    a(id, cls, radius, core_radius, mass, inv_mass, inv_inertia, pos, vel, omega, force, torque, initial_pos, layer);
+  }
+
   // Re-orders every array: new index k holds the particle that was at old_of_new[k].
   void permute(const std::vector<int>& old_of_new) {
     permute_each(old_of_new, 1, id, cls, layer);

@@ -1,6 +1,7 @@
 #include "step/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -40,7 +41,9 @@ Simulation::Simulation(const Scene& scene) : Simulation(scene, [&] {
   return p;
 }()) {}
 
-Simulation::Simulation(const Scene& scene, Particles particles)
+Simulation::Simulation(const Scene& scene, Particles particles) : Simulation(scene, std::move(particles), true) {}
+
+Simulation::Simulation(const Scene& scene, Particles particles, bool start)
     : scene_(scene),
       particles_(std::move(particles)),
       table_(build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects)),
@@ -49,17 +52,65 @@ Simulation::Simulation(const Scene& scene, Particles particles)
       neighbours_(scene.skin_m, pair_range(table_), contact_history_doubles(scene.effects)),
       kernel_(select_force_kernel(scene.effects)),
       integrator_(scene.scheme, Eigen::Vector3d(0, 0, (scene.effects & kGravity) ? -scene.gravity_m_per_s2 : 0.0)) {
+  max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);
+  if (!start) return;
   wall_history_.assign(contact_history_doubles(scene.effects) * kWallCount * particles_.size(), 0.0);
   // A start packing read from a file is checked like the state of a running step; its speeds
   // against the shortest step the run may take (the adaptive one shortens for fast elements:
   // the first step's is known only once the forces are).
-  max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);
   check_state(particles_, scene_.flask, plate_, 0, 0.0, shortest_dt_s(dt_), max_travel_m_);
   sort_in_space();
   neighbours_.build(particles_);
   // Forces at t = 0, which velocity Verlet's first half kick uses (and the first adaptive step).
   advance(false);
   dt_previous_s_ = dt_now_s_;  // the first step's kick spans that step alone
+}
+
+// Each field that a step reads and a later step depends on. Not saved: what the scene decides
+// (the contact table, the kernel, the step's bounds) and scratch (the spill buffers, the caches of
+// the last sample). The thread shares' bounds are: they were split by the contacts at the last
+// list build, and the shares fix the order of the force sums.
+template <class Self, class Archive>
+void Simulation::archive_state(Self& self, Archive& a) {
+  a(self.particles_, self.neighbours_, self.wall_history_, self.dt_now_s_, self.dt_previous_s_, self.plate_, self.loads_, self.moved_beyond_skin_,
+    self.time_s_, self.steps_, self.target_reached_, self.plate_pressure_filtered_Pa_, self.phases_done_,
+    self.warnings_, self.guards_wall_s_);
+}
+
+void Simulation::save_state(StateWriter& out) const {
+  archive_state(*this, out);
+  std::vector<std::array<int, 3>> shares;
+  for (const ThreadShare& s : shares_) shares.push_back({s.begin, s.end, s.shared_end});
+  RunPosition position = position_;
+  if (position.phase_started)
+    position.phase_wall_before_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - phase_clock_).count();
+  out(shares, position);
+}
+
+Simulation::Simulation(const Scene& scene, StateReader& saved) : Simulation(scene, Particles{}, false) {
+  archive_state(*this, saved);
+  std::vector<std::array<int, 3>> shares;
+  saved(shares, position_);
+  phase_clock_ = std::chrono::steady_clock::now();
+  // Another thread count splits the step anew (advance): the run goes on, equal only to round-off.
+  if (static_cast<int>(shares.size()) == step_threads()) {
+    shares_.resize(shares.size());
+    for (std::size_t t = 0; t < shares.size(); ++t) {
+      ThreadShare& s = shares_[t];
+      s.begin = shares[t][0];
+      s.end = s.spill_end = shares[t][1];
+      s.shared_end = shares[t][2];
+      s.spill_force.assign(3 * particles_.size(), 0.0);
+      s.spill_torque.assign(3 * particles_.size(), 0.0);
+    }
+    shares_build_ = neighbours_.builds();
+  }
+}
+
+int Simulation::step_threads() const {
+  // A thread's share must be worth the per-step meeting: at least kMinShare particles each.
+  constexpr int kMinShare = 128;
+  return std::max(1, std::min(omp_get_max_threads(), static_cast<int>(particles_.size()) / kMinShare));
 }
 
 void Simulation::step() {
@@ -80,9 +131,7 @@ void Simulation::step() {
 
 void Simulation::advance(bool integrate) {
   const int n = static_cast<int>(particles_.size());
-  // A thread's share must be worth the per-step meeting: at least kMinShare particles each.
-  constexpr int kMinShare = 128;
-  const int threads = std::max(1, std::min(omp_get_max_threads(), n / kMinShare));
+  const int threads = step_threads();
   // Re-split after each neighbour list build (the particles were re-sorted and the work moved).
   if (static_cast<int>(shares_.size()) != threads || shares_.back().end != n || shares_build_ != neighbours_.builds()) {
     split_by_cost(particles_, neighbours_, threads, shares_);
@@ -229,38 +278,44 @@ double Simulation::plate_pressure_Pa() const {
 }
 
 void Simulation::run(RunObserver& obs) {
-  double next_sample = 0, next_snapshot = 0;
   const PhaseType first = scene_.phases.empty() ? PhaseType::kFill : scene_.phases.front().type;
   const Sample start = sample(first);
   obs.on_sample(*this, start);
   check_contacts(start);
   obs.on_snapshot(*this, start);
-  next_sample += scene_.history_every_s;
-  next_snapshot += scene_.output_every_s;
-  for (const Phase& ph : scene_.phases) run_phase(ph, obs, next_sample, next_snapshot);
+  position_.next_sample_s = scene_.history_every_s;
+  position_.next_snapshot_s = scene_.output_every_s;
+  resume(obs);
 }
 
-void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sample, double& next_snapshot) {
-  const double t0 = time_s_;
-  const long step0 = steps_;
-  const auto wall0 = std::chrono::steady_clock::now();
-  const double n = static_cast<double>(std::max<std::size_t>(1, particles_.size()));
-  switch (ph.type) {
-    case PhaseType::kFill: plate_.present = false; break;
-    case PhaseType::kSqueeze:
-      if (!plate_.present) {
-        plate_.present = true;
-        plate_.z_m = std::min(bed_top_m(particles_) + ph.start_gap_m, scene_.flask.height_m);
-      }
-      plate_.vz_m_per_s = -ph.speed_m_per_s;
-      break;
-    case PhaseType::kHold: break;
-    case PhaseType::kRelease: plate_.vz_m_per_s = ph.speed_m_per_s; break;
+void Simulation::resume(RunObserver& obs) {
+  for (; position_.phase < scene_.phases.size(); ++position_.phase) {
+    run_phase(scene_.phases[position_.phase], obs);
+    position_.phase_started = false;
   }
+}
+
+void Simulation::run_phase(const Phase& ph, RunObserver& obs) {
+  RunPosition& at = position_;
+  if (!at.phase_started) {
+    at = RunPosition{at.phase, true, time_s_, steps_, 0.0, 0.0, at.next_sample_s, at.next_snapshot_s};
+    phase_clock_ = std::chrono::steady_clock::now();
+    switch (ph.type) {
+      case PhaseType::kFill: plate_.present = false; break;
+      case PhaseType::kSqueeze:
+        if (!plate_.present) {
+          plate_.present = true;
+          plate_.z_m = std::min(bed_top_m(particles_) + ph.start_gap_m, scene_.flask.height_m);
+        }
+        plate_.vz_m_per_s = -ph.speed_m_per_s;
+        break;
+      case PhaseType::kHold: break;
+      case PhaseType::kRelease: plate_.vz_m_per_s = ph.speed_m_per_s; break;
+    }
+  }
+  const double t0 = at.phase_start_s;
+  const double n = static_cast<double>(std::max<std::size_t>(1, particles_.size()));
   std::string ended_by = "max_time_s";
-  // A fill has settled when the kinetic energy, having risen in the fall, is down again below the
-  // threshold (elements inserted at rest start below it, which is not "settled").
-  double peak_energy_per_element = 0;
   // Sample times are absolute multiples of the cadence; a step lands within dt of them.
   const double eps = 1e-3 * dt_.dt_s;
   // The filter's weight of a step of dt: exact for a first-order low-pass (1 without a filter: the
@@ -279,23 +334,25 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sampl
     obs.on_step(*this, ph.type);
     bool settled = false;
     std::optional<Sample> sampled;  // this step's, which a snapshot at the same step reuses
-    if (time_s_ >= next_sample - eps) {
+    if (time_s_ >= at.next_sample_s - eps) {
       const Sample& s = sampled.emplace(sample(ph.type));
       obs.on_sample(*this, s);
       check_contacts(s);
-      next_sample += scene_.history_every_s;
-      peak_energy_per_element = std::max(peak_energy_per_element, s.kinetic_energy_J / n);
+      at.next_sample_s += scene_.history_every_s;
+      // A fill has settled when the kinetic energy, having risen in the fall, is down again below
+      // the threshold (elements inserted at rest start below it, which is not "settled").
+      at.peak_energy_per_element_J = std::max(at.peak_energy_per_element_J, s.kinetic_energy_J / n);
       settled = ph.type == PhaseType::kFill && time_s_ - t0 >= ph.min_time_s &&
                 s.kinetic_energy_J / n < ph.kinetic_energy_per_element_J &&
-                peak_energy_per_element > ph.kinetic_energy_per_element_J;
+                at.peak_energy_per_element_J > ph.kinetic_energy_per_element_J;
     }
     const bool target = ph.type == PhaseType::kSqueeze && plate_pressure_filtered_Pa_ >= ph.target_pressure_Pa;
     const bool last_step = settled || target || time_s_ - t0 >= ph.max_time_s - eps;
-    if (time_s_ >= next_snapshot - eps) {
+    if (time_s_ >= at.next_snapshot_s - eps) {
       // A phase's last step is written by on_phase_end, once the phase's end is applied (the
       // fill's layers): written here, it would say layer -1 at the settled fill's time.
       if (!last_step) obs.on_snapshot(*this, sampled ? *sampled : sample(ph.type));
-      next_snapshot += scene_.output_every_s;
+      at.next_snapshot_s += scene_.output_every_s;
     }
     if (settled) {
       ended_by = "settled";
@@ -306,11 +363,13 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs, double& next_sampl
       ended_by = "target pressure";
       break;
     }
+    if (!last_step) obs.on_resumable(*this);
   }
   if (ph.type == PhaseType::kFill) assign_layers(particles_, scene_.layers);
   if (ph.type == PhaseType::kSqueeze || ph.type == PhaseType::kRelease) plate_.vz_m_per_s = 0;
-  phases_done_.push_back({ph.type, t0, time_s_, ended_by, steps_ - step0,
-                          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()});
+  phases_done_.push_back({ph.type, t0, time_s_, ended_by, steps_ - at.phase_start_step,
+                          at.phase_wall_before_s +
+                              std::chrono::duration<double>(std::chrono::steady_clock::now() - phase_clock_).count()});
   obs.on_phase_end(*this, sample(ph.type));
 }
 

@@ -3,6 +3,8 @@
 // for the scene's effects when the run was set up. Output goes through an observer, outside the
 // hot loop, at the scene's cadences.
 #pragma once
+#include <chrono>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,7 @@
 #include "step/neighbours.hpp"
 #include "step/time_step.hpp"
 #include "step/particles.hpp"
+#include "step/state_archive.hpp"
 #include "scene/scene.hpp"
 #include "step/walls.hpp"
 
@@ -50,6 +53,9 @@ class RunObserver {
   virtual void on_sample(const Simulation&, const Sample&) {}    // every history_every_s
   virtual void on_snapshot(const Simulation&, const Sample&) {}  // every output every_s
   virtual void on_phase_end(const Simulation&, const Sample&) {}
+  // At the end of a step that does not end its phase, once its samples and snapshots are out: a
+  // point the run can be saved at and continued from (Simulation::save_state, checkpoints).
+  virtual void on_resumable(const Simulation&) {}
 };
 
 // Several observers as one, called in the order added.
@@ -68,6 +74,9 @@ class ObserverList : public RunObserver {
   void on_phase_end(const Simulation& s, const Sample& x) override {
     for (auto* o : list_) o->on_phase_end(s, x);
   }
+  void on_resumable(const Simulation& s) override {
+    for (auto* o : list_) o->on_resumable(s);
+  }
 
  private:
   std::vector<RunObserver*> list_;
@@ -79,16 +88,40 @@ struct PhaseSummary {
   std::string ended_by;  // e.g. "target pressure", "settled", "max_time_s"
   long steps = 0;
   double wall_s = 0;     // wall-clock time of the phase, for per-phase throughput (bench/)
+  template <class Archive>
+  void archive(Archive& a) {
+    a(type, start_s, end_s, ended_by, steps, wall_s);
+  }
+};
+
+// Where the run loop is, between two steps: what a restored run continues from.
+struct RunPosition {
+  std::uint64_t phase = 0;     // the scene's phase being run (phases.size(): the run is done)
+  bool phase_started = false;  // its start (the plate lowered, its speed set) is done
+  double phase_start_s = 0;
+  long phase_start_step = 0;
+  double phase_wall_before_s = 0;            // the phase's wall-clock time in earlier processes
+  double peak_energy_per_element_J = 0;      // the fill's: settled once below the threshold again
+  double next_sample_s = 0, next_snapshot_s = 0;  // absolute multiples of the cadences
 };
 
 class Simulation {
  public:
   // Inserts the scene's elements at random (insertion.hpp).
   explicit Simulation(const Scene& scene);
-  // Starts from the given particles instead (tests, restarts).
+  // Starts from the given particles instead (tests, insertion.from).
   Simulation(const Scene& scene, Particles particles);
+  // Continues from a saved state (save_state) of the same scene: every step after it is the one the
+  // saved run would have taken, bit for bit, with the same thread count.
+  Simulation(const Scene& scene, StateReader& saved);
 
   void run(RunObserver& observer);
+  // The rest of the run from where it is (a restored run: its next step); run() starts with it.
+  void resume(RunObserver& observer);
+  void save_state(StateWriter& out) const;
+  const RunPosition& position() const { return position_; }
+  // The threads a step of this run is split among (fewer than OpenMP's for small runs).
+  int step_threads() const;
   void step();  // one time step at the current plate motion
 
   const Scene& scene() const { return scene_; }
@@ -122,7 +155,14 @@ class Simulation {
   void advance(bool integrate);  // one step's forces (and integration), in one parallel region
   double plate_pressure_Pa() const;  // the instantaneous plate pressure, 0 without the plate
   void sort_in_space();  // re-order the particles by cell, before each neighbour list build
-  void run_phase(const Phase& ph, RunObserver& obs, double& next_sample, double& next_snapshot);
+  // The members the scene decides; with `start`, also the first neighbour list and forces (a
+  // restore reads them instead).
+  Simulation(const Scene& scene, Particles particles, bool start);
+  void run_phase(const Phase& ph, RunObserver& obs);
+  // The state's fields, saved and restored by the one list (step/state_archive.hpp); the run
+  // position is apart (its wall-clock time is brought up to date when saved).
+  template <class Self, class Archive>
+  static void archive_state(Self& self, Archive& a);
   void check_contacts(const Sample& s);  // the core interpenetration guard, at each history sample
 
   Scene scene_;
@@ -148,6 +188,8 @@ class Simulation {
   // squeeze and what the hold's servo holds.
   double plate_pressure_filtered_Pa_ = 0;
   std::vector<PhaseSummary> phases_done_;
+  RunPosition position_;
+  std::chrono::steady_clock::time_point phase_clock_;  // when this process started the phase
   mutable std::vector<int> coordination_;
   mutable long coordination_step_ = -1;  // the step coordination_ was counted at
   mutable ContactStats contact_stats_;  // of the last sample with contacts

@@ -29,3 +29,30 @@ TEST_CASE("one row per sample under the contract's header, flushed at once", "[h
         "kinetic_energy_J,contacts,mean_coordination,max_overlap_over_shell,max_core_interpenetration,max_speed_m_per_s,max_core_in_wall,dt_s");
   CHECK(row == "0.25,squeeze,0,980000,0,0,0,0,12,0,0,0.05,1.5,0,2.5e-06");
 }
+
+TEST_CASE("a continued history keeps the rows up to the checkpoint and appends after them", "[history]") {
+  const std::string path = "test_history_continued.csv";
+  Sample s;
+  std::uintmax_t at_checkpoint = 0;
+  {
+    HistoryCsv h(path);
+    for (int k = 1; k <= 5; ++k) {
+      s.time_s = 0.001 * k;
+      h.write(s);
+      if (k == 3) at_checkpoint = h.bytes();
+    }
+  }
+  {
+    HistoryCsv h(path, at_checkpoint);  // the rows of t = 0.004 and 0.005 are cut off
+    CHECK(h.bytes() == at_checkpoint);
+    s.time_s = 0.0045;
+    h.write(s);
+  }
+  std::ifstream in(path);
+  std::vector<std::string> times;
+  for (std::string row; std::getline(in, row);) times.push_back(row.substr(0, row.find(',')));
+  CHECK(times == std::vector<std::string>{"time_s", "0.001", "0.002", "0.003", "0.0045"});
+  // A file shorter than the checkpoint's rows is not continued (it would leave a gap).
+  CHECK_THROWS_WITH(HistoryCsv(path, 1u << 20), Catch::Contains(path) && Catch::Contains("the checkpoint's rows take"));
+  CHECK_THROWS_WITH(HistoryCsv("no_such_history.csv", 10), Catch::Contains("is missing"));
+}

@@ -140,3 +140,33 @@ TEST_CASE("particles data updated in place equals particles data made anew", "[o
           fresh->GetFieldData()->GetArray(f)->GetTuple1(0));
   CHECK(kept->GetFieldData()->GetArray("step")->GetTuple1(0) == 400);
 }
+
+TEST_CASE("a continued .pvd series lists the checkpoint's snapshots again and drops later ones", "[output]") {
+  const std::string dir = "test_pvd_continued";
+  fs::remove_all(dir);
+  const Scene s = test::scene_from(test::base_scene("hcss"));
+  const Simulation sim(s);
+  const auto data = walls_polydata(sim, sim.sample(PhaseType::kFill));
+  PvdSeries::Entries at_checkpoint;
+  {
+    PvdSeries series(dir, "walls");
+    for (int k = 0; k < 4; ++k) {
+      series.write(data, 0.01 * k);
+      if (k == 1) at_checkpoint = series.entries();
+    }
+    series.sync_new();
+  }
+  PvdSeries continued(dir, "walls", at_checkpoint);
+  CHECK(continued.count() == 2);
+  CHECK(fs::exists(fs::path(dir) / "walls" / "walls_000001.vtp"));
+  CHECK_FALSE(fs::exists(fs::path(dir) / "walls" / "walls_000002.vtp"));
+  continued.write(data, 0.015);
+  CHECK(fs::exists(fs::path(dir) / "walls" / "walls_000002.vtp"));
+  std::ifstream in(fs::path(dir) / "walls.pvd");
+  const std::string pvd((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(pvd.find("timestep=\"0.015\"") != std::string::npos);
+  CHECK(pvd.find("timestep=\"0.02\"") == std::string::npos);
+  // A snapshot the checkpoint lists but the disk does not hold: refused, named.
+  fs::remove(fs::path(dir) / "walls" / "walls_000000.vtp");
+  CHECK_THROWS_WITH(PvdSeries(dir, "walls", at_checkpoint), Catch::Contains("walls_000000.vtp") && Catch::Contains("missing"));
+}

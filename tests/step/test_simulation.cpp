@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <tuple>
 #include <omp.h>
 
@@ -16,6 +17,32 @@ struct Recorder : RunObserver {
   std::vector<Sample> samples;
   void on_sample(const Simulation&, const Sample& s) override { samples.push_back(s); }
 };
+
+// Saves the run's state at its n-th resumable point and stops it there, as a signal would.
+struct Stopped {};
+struct SaveAndStop : Recorder {
+  long at;
+  std::string state;
+  RunPosition position;
+  long seen = 0;
+  explicit SaveAndStop(long n) : at(n) {}
+  void on_resumable(const Simulation& sim) override {
+    if (++seen < at) return;
+    StateWriter out;
+    sim.save_state(out);
+    state = out.bytes();
+    position = sim.position();
+    throw Stopped{};
+  }
+};
+
+bool same_sample(const Sample& a, const Sample& b) {
+  if (a.time_s != b.time_s || a.step != b.step || a.phase != b.phase) return false;
+  const auto qa = sample_quantities(a), qb = sample_quantities(b);
+  for (std::size_t k = 0; k < qa.size(); ++k)
+    if (std::memcmp(&qa[k].second, &qb[k].second, sizeof(double)) != 0) return false;  // bits, not values
+  return true;
+}
 
 }  // namespace
 
@@ -83,6 +110,72 @@ TEST_CASE("thread count changes the trajectory only by round-off", "[run]") {
     }
     CHECK(worst < 1e-12);
   }
+}
+
+TEST_CASE("a run restored from its saved state takes the uninterrupted run's steps, bit for bit", "[run]") {
+  // Saved in the fill, in the squeeze and in the hold; one thread and two (the shares' split, which
+  // orders the force sums, is part of the state).
+  const Scene s = load_scene(test::example("tiny-squeeze.yaml"));
+  const int threads_before = omp_get_max_threads();
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Simulation whole(s);
+    Recorder all;
+    whole.run(all);
+    REQUIRE(whole.phases_done().size() == 3);
+    for (double share : {0.2, 0.8, 0.995}) {
+      INFO(threads << " threads, saved at " << share << " of the steps");
+      Simulation first(s);
+      SaveAndStop save(static_cast<long>(share * whole.steps()));
+      REQUIRE_THROWS_AS(first.run(save), Stopped);
+      StateReader saved(save.state.data(), save.state.size());
+      Simulation rest(s, saved);
+      REQUIRE(saved.at_end());
+      CHECK(rest.position().phase == save.position.phase);
+      CHECK(rest.steps() == first.steps());
+      Recorder after;
+      rest.resume(after);
+
+      std::vector<Sample> joined = save.samples;
+      joined.insert(joined.end(), after.samples.begin(), after.samples.end());
+      REQUIRE(joined.size() == all.samples.size());
+      for (std::size_t k = 0; k < joined.size(); ++k) {
+        INFO("sample " << k << " at " << all.samples[k].time_s << " s");
+        REQUIRE(same_sample(joined[k], all.samples[k]));
+      }
+      const Particles &a = whole.particles(), &b = rest.particles();
+      CHECK(a.id == b.id);
+      CHECK(a.pos == b.pos);  // == on doubles: equal bits but for signed zeros
+      CHECK(a.vel == b.vel);
+      CHECK(a.omega == b.omega);
+      CHECK(a.layer == b.layer);
+      CHECK(rest.time_s() == whole.time_s());
+      CHECK(rest.steps() == whole.steps());
+      REQUIRE(rest.phases_done().size() == 3);
+      for (int p = 0; p < 3; ++p) {
+        CHECK(rest.phases_done()[p].end_s == whole.phases_done()[p].end_s);
+        CHECK(rest.phases_done()[p].steps == whole.phases_done()[p].steps);
+        CHECK(rest.phases_done()[p].ended_by == whole.phases_done()[p].ended_by);
+      }
+    }
+  }
+  omp_set_num_threads(threads_before);
+}
+
+TEST_CASE("a saved state cut short does not read back; whole, it gives the same state", "[run]") {
+  const Scene s = load_scene(test::example("tiny-squeeze.yaml"));
+  Simulation sim(s);
+  for (int k = 0; k < 10; ++k) sim.step();
+  StateWriter out;
+  sim.save_state(out);
+  const std::string& bytes = out.bytes();
+  StateReader cut(bytes.data(), bytes.size() / 2);
+  CHECK_THROWS_AS(Simulation(s, cut), StateReadError);
+  StateReader whole(bytes.data(), bytes.size());
+  Simulation again(s, whole);
+  CHECK(whole.at_end());
+  CHECK(again.particles().pos == sim.particles().pos);
+  CHECK(again.dt_s() == sim.dt_s());
 }
 
 TEST_CASE("the adaptive step squeezes the coarse bed as the fixed one does, in fewer steps", "[run][hard]") {

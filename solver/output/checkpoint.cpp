@@ -1,0 +1,213 @@
+#include "output/checkpoint.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <utility>
+
+#include <yaml-cpp/yaml.h>
+
+#include "scene/scene.hpp"
+
+namespace gsdem {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr char kMagic[8] = {'G', 'S', 'D', 'E', 'M', 'C', 'K', 'P'};
+constexpr int kKept = 2;  // the newest, and the one before it in case the newest is damaged
+const char* const kExtension = ".gsdc";
+
+std::uint32_t crc32_of(const char* data, std::size_t size) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  // zlib takes at most 4 GB per call
+  for (std::size_t done = 0; done < size;) {
+    const uInt n = static_cast<uInt>(std::min<std::size_t>(size - done, 1u << 30));
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(data + done), n);
+    done += n;
+  }
+  return static_cast<std::uint32_t>(crc);
+}
+
+template <class T>
+void append(std::string& s, const T& v) {
+  s.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+// Checkpoints of a run directory, newest (highest step) first.
+std::vector<std::pair<long long, fs::path>> checkpoint_files(const fs::path& dir) {
+  std::vector<std::pair<long long, fs::path>> found;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return found;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    // checkpoint_STEP.gsdc; the temporary .checkpoint_STEP.gsdc.tmp of a killed write is not one
+    if (name.rfind("checkpoint_", 0) != 0 || e.path().extension() != kExtension) continue;
+    try {
+      found.emplace_back(std::stoll(name.substr(11)), e.path());
+    } catch (const std::exception&) {
+    }
+  }
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  return found;
+}
+
+void sync_fd(int fd, const std::string& what) {
+  if (::fsync(fd) != 0) {
+    const std::string why = std::strerror(errno);
+    ::close(fd);
+    throw std::runtime_error("cannot sync " + what + ": " + why);
+  }
+}
+}  // namespace
+
+std::uint32_t scene_checksum(const Scene& s) {
+  YAML::Node scene = YAML::Clone(s.resolved_yaml);
+  if (scene["output"]) {
+    for (const char* key : {"directory", "checkpoint_every_s", "catalyst", "catalyst_every_steps"})
+      scene["output"].remove(key);
+  }
+  YAML::Emitter e;
+  e << scene;
+  return crc32_of(e.c_str(), e.size());
+}
+
+void sync_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error("cannot sync " + path + ": " + std::strerror(errno));
+  sync_fd(fd, path);
+  ::close(fd);
+}
+
+std::string write_checkpoint(const std::string& run_dir, const CheckpointHeader& h, const std::string& state) {
+  const fs::path dir = fs::path(run_dir) / "checkpoints";
+  fs::create_directories(dir);
+  std::ostringstream name;
+  name << "checkpoint_" << std::setw(12) << std::setfill('0') << h.step << kExtension;
+  const fs::path target = dir / name.str(), tmp = dir / ("." + name.str() + ".tmp");
+
+  std::string head(kMagic, sizeof kMagic);
+  append(head, h.version);
+  append(head, h.threads);
+  append(head, h.elements);
+  append(head, h.scene_checksum);
+  append(head, h.step);
+  append(head, h.time_s);
+  append(head, static_cast<std::uint64_t>(state.size()));
+  uLong crc = crc32_of(head.data(), head.size());
+  crc = crc32_combine(crc, crc32_of(state.data(), state.size()), static_cast<z_off_t>(state.size()));
+  std::string tail;
+  append(tail, static_cast<std::uint32_t>(crc));
+
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write " + target.string() + ": " + std::strerror(errno));
+  for (const std::string* part : {&std::as_const(head), &state, &std::as_const(tail)}) {
+    for (std::size_t done = 0; done < part->size();) {
+      const ssize_t n = ::write(fd, part->data() + done, part->size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        const std::string why = std::strerror(errno);
+        ::close(fd);
+        std::error_code ignored;
+        fs::remove(tmp, ignored);
+        throw std::runtime_error("cannot write " + target.string() + ": " + why + " (the earlier checkpoints are kept)");
+      }
+      done += static_cast<std::size_t>(n);
+    }
+  }
+  try {
+    sync_fd(fd, target.string());
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw;
+  }
+  ::close(fd);
+  fs::rename(tmp, target);
+  // The rename is on disk once the directory is synced.
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    sync_fd(dfd, dir.string());
+    ::close(dfd);
+  }
+  const auto files = checkpoint_files(dir);
+  for (std::size_t k = kKept; k < files.size(); ++k) {
+    std::error_code ignored;
+    fs::remove(files[k].second, ignored);
+  }
+  return target.string();
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CheckpointError("cannot read checkpoint " + path + ": " + std::strerror(errno));
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto refuse = [&](const std::string& why) { return CheckpointError("checkpoint " + path + " " + why); };
+  Checkpoint c;
+  c.path = path;
+  CheckpointHeader& h = c.header;
+  constexpr std::size_t kHead = sizeof kMagic + 4 + 4 + 8 + 4 + 8 + 8 + 8;
+  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    throw refuse("is not a gsdem checkpoint");
+  if (bytes.size() < kHead + 4) throw refuse("is cut short (" + std::to_string(bytes.size()) + " bytes)");
+  const char* at = bytes.data() + sizeof kMagic;
+  const auto take = [&](auto& v) {
+    std::memcpy(&v, at, sizeof v);
+    at += sizeof v;
+  };
+  take(h.version);
+  if (h.version != kCheckpointVersion)
+    throw refuse("is of format version " + std::to_string(h.version) + "; this gsdem reads version " +
+                 std::to_string(kCheckpointVersion) + " (continue the run with the gsdem that wrote it)");
+  take(h.threads);
+  take(h.elements);
+  take(h.scene_checksum);
+  take(h.step);
+  take(h.time_s);
+  std::uint64_t state_bytes = 0;
+  take(state_bytes);
+  if (bytes.size() != kHead + state_bytes + 4)
+    throw refuse("is cut short or too long (" + std::to_string(bytes.size()) + " bytes, its header says " +
+                 std::to_string(kHead + state_bytes + 4) + ")");
+  std::uint32_t stored = 0;
+  std::memcpy(&stored, bytes.data() + kHead + state_bytes, sizeof stored);
+  if (crc32_of(bytes.data(), kHead + state_bytes) != stored) throw refuse("is damaged (its checksum does not match)");
+  c.state = bytes.substr(kHead, state_bytes);
+  return c;
+}
+
+Checkpoint newest_checkpoint(const std::string& run_dir, std::uint32_t checksum, std::vector<std::string>& skipped) {
+  const auto files = checkpoint_files(fs::path(run_dir) / "checkpoints");
+  if (files.empty())
+    throw CheckpointError("run directory " + run_dir + " holds no checkpoint (" + run_dir +
+                          "/checkpoints/checkpoint_*.gsdc) to continue from");
+  for (const auto& [step, path] : files) {
+    Checkpoint c;
+    try {
+      c = read_checkpoint(path.string());
+    } catch (const CheckpointError& e) {
+      skipped.push_back(e.what());
+      continue;
+    }
+    if (c.header.scene_checksum != checksum)
+      throw CheckpointError("checkpoint " + c.path + " is of another scene than the one given (scene checksum " +
+                            std::to_string(c.header.scene_checksum) + ", the given scene's " +
+                            std::to_string(checksum) +
+                            "): continue it with the scene and --set options it was started with (" + run_dir +
+                            "/scene.yaml shows them resolved)");
+    return c;
+  }
+  std::string why;
+  for (const std::string& s : skipped) why += "; " + s;
+  throw CheckpointError("run directory " + run_dir + " holds no checkpoint that reads back whole" + why);
+}
+
+}  // namespace gsdem

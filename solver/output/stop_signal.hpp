@@ -1,0 +1,24 @@
+// Stopping a run from outside: SIGINT (Ctrl-C) or SIGTERM (a batch system's end of allocation) asks
+// the run to stop after its current step; the run directory then writes a checkpoint and its
+// outputs, and gsdem exits with 128 + the signal's number (the shell's convention). A second signal
+// ends the process at once, as without this.
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace gsdem {
+
+void catch_stop_signals();
+int stop_signal();  // the signal that asked the run to stop, or 0
+
+// Thrown at the step where the run stopped, once its checkpoint is written.
+class RunStopped : public std::runtime_error {
+ public:
+  RunStopped(int signal, const std::string& what) : std::runtime_error(what), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
+
+}  // namespace gsdem
