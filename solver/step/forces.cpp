@@ -27,10 +27,9 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   double* M = P.torque.data();
   std::fill(F + 3 * begin, F + 3 * end, 0.0);
   std::fill(M + 3 * begin, M + 3 * end, 0.0);
-  if (share.spill_end > end) {
-    std::fill(share.spill_force.begin() + 3 * end, share.spill_force.begin() + 3 * share.spill_end, 0.0);
-    std::fill(share.spill_torque.begin() + 3 * end, share.spill_torque.begin() + 3 * share.spill_end, 0.0);
-  }
+  // The spill buffers start at particle `end` (ThreadShare).
+  std::fill(share.spill_force.begin(), share.spill_force.begin() + 3 * (share.spill_end - end), 0.0);
+  std::fill(share.spill_torque.begin(), share.spill_torque.begin() + 3 * (share.spill_end - end), 0.0);
   int spill_end = end;
   double* SF = share.spill_force.data();
   double* SM = share.spill_torque.data();
@@ -61,8 +60,8 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
       double* Fj = F + 3 * j;
       double* Mj = M + 3 * j;
       if (j >= end) {
-        Fj = SF + 3 * j;
-        Mj = SM + 3 * j;
+        Fj = SF + 3 * (j - end);
+        Mj = SM + 3 * (j - end);
         spill_end = std::max(spill_end, j + 1);
       }
       for (int a = 0; a < 3; ++a) {
@@ -238,12 +237,18 @@ void split_by_cost(const Particles& p, const NeighbourList& list, int threads, s
     if (t == threads - 1) i = n;
     s.end = i;
     s.shared_end = std::clamp(reached, s.begin, s.end);
-    for (int k = s.begin; k < s.end; ++k)
-      if (list.end(k) > list.begin(k)) reached = std::max(reached, list.partner(list.end(k) - 1) + 1);
-    s.spill_force.assign(3 * static_cast<std::size_t>(n), 0.0);
-    s.spill_torque.assign(3 * static_cast<std::size_t>(n), 0.0);
-    s.spill_end = s.end;
+    reached = std::max(reached, size_spills(s, list));
   }
+}
+
+int size_spills(ThreadShare& s, const NeighbourList& list) {
+  int reach = s.end;  // one past the highest partner of the share's particles (partners are sorted)
+  for (int k = s.begin; k < s.end; ++k)
+    if (list.end(k) > list.begin(k)) reach = std::max(reach, list.partner(list.end(k) - 1) + 1);
+  s.spill_force.assign(3 * static_cast<std::size_t>(reach - s.end), 0.0);
+  s.spill_torque.assign(3 * static_cast<std::size_t>(reach - s.end), 0.0);
+  s.spill_end = s.end;
+  return reach;
 }
 
 void gather_spills(Particles& p, std::vector<ThreadShare>& shares, int t) {
@@ -252,8 +257,8 @@ void gather_spills(Particles& p, std::vector<ThreadShare>& shares, int t) {
     const ThreadShare& other = shares[s];
     const int hi = std::min(other.spill_end, own.end);
     for (int k = 3 * own.begin; k < 3 * hi; ++k) {
-      p.force[k] += other.spill_force[k];
-      p.torque[k] += other.spill_torque[k];
+      p.force[k] += other.spill_force[k - 3 * other.end];
+      p.torque[k] += other.spill_torque[k - 3 * other.end];
     }
   }
 }

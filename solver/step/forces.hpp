@@ -32,7 +32,9 @@ struct ForceContext {
 // thread count, different across thread counts only by round-off.
 struct ThreadShare {
   int begin = 0, end = 0;
-  std::vector<double> spill_force, spill_torque;  // 3N, used from `end` up to spill_end
+  // The forces on particles [end, spill_end), from index 0: as long as the share's pairs reach
+  // (3 x the next share's band, not 3N: a million elements would clear 48 MB at every list build).
+  std::vector<double> spill_force, spill_torque;
   int spill_end = 0;
   // [begin, shared_end) are the particles of this share that earlier shares' pairs reach (they
   // get spills, and are read by those threads): the rest, [shared_end, end), no other thread
@@ -53,6 +55,9 @@ using ForceKernel = void (*)(ForceContext&, ThreadShare&);
 // leave one thread waiting at every step. Depends on the state only, not on timings: a run is the
 // same for the same thread count. Clears the spill buffers and sets each share's shared_end.
 void split_by_cost(const Particles& p, const NeighbourList& list, int threads, std::vector<ThreadShare>& shares);
+
+// Sizes a share's spill buffers for the partners its pairs reach; returns one past the highest.
+int size_spills(ThreadShare& s, const NeighbourList& list);
 
 // Adds the spills of the shares before `t` into share t's particles (call after a barrier; they
 // reach only share t's band, [begin, shared_end)).

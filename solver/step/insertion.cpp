@@ -6,7 +6,6 @@
 #include <random>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 
 #include "contact/contact_table.hpp"
 
@@ -22,15 +21,19 @@ void insert_random(Particles& p, const std::vector<ElementClass>& classes, doubl
 
   double d_max = 0;
   for (const auto& c : classes) d_max = std::max(d_max, c.diameter_m);
-  // Hash grid of placed spheres, cells of the largest diameter: a candidate checks 27 cells.
-  const double cell = d_max;
-  auto key = [&](const Eigen::Vector3d& x) {
-    const long ix = static_cast<long>(std::floor((x.x() + flask.radius_m) / cell));
-    const long iy = static_cast<long>(std::floor((x.y() + flask.radius_m) / cell));
-    const long iz = static_cast<long>(std::floor(x.z() / cell));
-    return (iz * 4096 + iy) * 4096 + ix;
+  // A cell-linked grid of the placed spheres over the region (a candidate checks the 27 cells around
+  // it): cells of the largest diameter, coarser when the region would need more than kMaxCells
+  // (a tall, wide region of tiny elements). The test is exact either way: the same packing.
+  constexpr double kMaxCells = 1 << 24;
+  const double width = 2 * flask.radius_m;
+  const double cell = std::max(d_max, std::cbrt(width * width * height_m / kMaxCells));
+  const int nx = std::max(1, static_cast<int>(std::ceil(width / cell)));
+  const int nz = std::max(1, static_cast<int>(std::ceil(height_m / cell)));
+  const auto index = [&](double v, double origin, int n) {
+    return std::clamp(static_cast<int>(std::floor((v - origin) / cell)), 0, n - 1);
   };
-  std::unordered_map<long, std::vector<int>> grid;
+  std::vector<int> head(static_cast<std::size_t>(nx) * nx * nz, -1), next;  // next: per placed sphere
+  const std::size_t first = p.size();
   std::int64_t next_id = static_cast<std::int64_t>(p.size());
 
   for (int c : order) {
@@ -47,22 +50,23 @@ void insert_random(Particles& p, const std::vector<ElementClass>& classes, doubl
         // Uniform in the disc of radius `room`, uniform in height.
         const double rho = room * std::sqrt(unit(rng)), phi = 2 * M_PI * unit(rng);
         const Eigen::Vector3d x(rho * std::cos(phi), rho * std::sin(phi), r + (height_m - 2 * r) * unit(rng));
+        const int ix = index(x.x(), -flask.radius_m, nx), iy = index(x.y(), -flask.radius_m, nx),
+                  iz = index(x.z(), 0, nz);
         bool free = true;
-        for (int dz = -1; dz <= 1 && free; ++dz)
-          for (int dy = -1; dy <= 1 && free; ++dy)
-            for (int dx = -1; dx <= 1 && free; ++dx) {
-              const auto it = grid.find(key(x + cell * Eigen::Vector3d(dx, dy, dz)));
-              if (it == grid.end()) continue;
-              for (int j : it->second) {
+        for (int z = std::max(0, iz - 1); z <= std::min(nz - 1, iz + 1) && free; ++z)
+          for (int y = std::max(0, iy - 1); y <= std::min(nx - 1, iy + 1) && free; ++y)
+            for (int xc = std::max(0, ix - 1); xc <= std::min(nx - 1, ix + 1) && free; ++xc)
+              for (int j = head[(static_cast<std::size_t>(z) * nx + y) * nx + xc]; j >= 0; j = next[j - first]) {
                 const double reach = r + p.radius[j];
                 if ((p.x(j) - x).squaredNorm() < reach * reach) {
                   free = false;
                   break;
                 }
               }
-            }
         if (!free) continue;
-        grid[key(x)].push_back(static_cast<int>(p.size()));
+        int& cell_head = head[(static_cast<std::size_t>(iz) * nx + iy) * nx + ix];
+        next.push_back(cell_head);
+        cell_head = static_cast<int>(p.size());
         p.add(next_id++, c, r, ec.core_diameter_m / 2, m, x);
         placed = true;
       }

@@ -98,10 +98,9 @@ Simulation::Simulation(const Scene& scene, StateReader& saved) : Simulation(scen
     for (std::size_t t = 0; t < shares.size(); ++t) {
       ThreadShare& s = shares_[t];
       s.begin = shares[t][0];
-      s.end = s.spill_end = shares[t][1];
+      s.end = shares[t][1];
       s.shared_end = shares[t][2];
-      s.spill_force.assign(3 * particles_.size(), 0.0);
-      s.spill_torque.assign(3 * particles_.size(), 0.0);
+      size_spills(s, neighbours_);
     }
     shares_build_ = neighbours_.builds();
   }

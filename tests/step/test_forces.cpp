@@ -64,7 +64,13 @@ TEST_CASE("threads get contiguous shares of equal work, counted in list entries 
         for (int k = l.begin(i); k < l.end(i); ++k) CHECK(l.partner(k) < std::max(shares[t].shared_end, shares[t].begin));
       CHECK(shares[t].shared_end >= shares[t].begin);
       CHECK(shares[t].shared_end <= shares[t].end);
-      CHECK(shares[t].spill_force.size() == 3 * 400);
+      // The spill buffers span [end, one past the highest partner of the share), not all 400.
+      int reach = shares[t].end;
+      for (int i = shares[t].begin; i < shares[t].end; ++i)
+        for (int k = l.begin(i); k < l.end(i); ++k) reach = std::max(reach, l.partner(k) + 1);
+      CHECK(shares[t].spill_force.size() == 3 * static_cast<std::size_t>(reach - shares[t].end));
+      CHECK(shares[t].spill_torque.size() == shares[t].spill_force.size());
+      if (t + 1 < threads) CHECK(reach == shares[t].end + 1);  // a pair of neighbours across the boundary
     }
   }
   split_by_cost(p, l, 2, shares);
