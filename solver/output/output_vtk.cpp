@@ -259,12 +259,17 @@ void write_file_atomically(const std::string& path, const std::string& contents)
   fs::rename(tmp, target);
 }
 
-PvdSeries::PvdSeries(std::string dir, std::string name) : dir_(std::move(dir)), name_(std::move(name)) {
+PvdSeries::PvdSeries(std::string dir, std::string name, std::string compression)
+    : dir_(std::move(dir)), name_(std::move(name)), compression_(std::move(compression)) {
+  if (compression_ != "zlib" && compression_ != "lz4" && compression_ != "none")
+    throw std::invalid_argument("snapshot compression must be zlib, lz4 or none, not " + compression_);
   fs::create_directories(fs::path(dir_) / name_);
 }
 
-PvdSeries::PvdSeries(std::string dir, std::string name, Entries entries)
-    : dir_(std::move(dir)), name_(std::move(name)), entries_(std::move(entries)), synced_(entries_.size()) {
+PvdSeries::PvdSeries(std::string dir, std::string name, std::string compression, Entries entries)
+    : PvdSeries(std::move(dir), std::move(name), std::move(compression)) {
+  entries_ = std::move(entries);
+  synced_ = entries_.size();
   std::set<std::string> kept;
   for (const auto& [t, file] : entries_) {
     if (!fs::is_regular_file(fs::path(dir_) / file))
@@ -290,7 +295,9 @@ void PvdSeries::write(vtkPolyData* data, double time_s) {
   writer->SetInputData(data);
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
-  writer->SetCompressorTypeToZLib();
+  if (compression_ == "zlib") writer->SetCompressorTypeToZLib();
+  else if (compression_ == "lz4") writer->SetCompressorTypeToLZ4();
+  else writer->SetCompressorTypeToNone();
   // Write() returns 1 on a full disk too: the error code tells. A half-written file is removed, so
   // the .pvd (not rewritten) lists only whole ones.
   const fs::path path = fs::path(dir_) / file.str();

@@ -1,5 +1,5 @@
 // VTK output of the contract (DESIGN.md): particles.pvd + particles/particles_NNNNNN.vtp and
-// walls.pvd + walls/walls_NNNNNN.vtp, through VTK's XML writers (binary appended, zlib).
+// walls.pvd + walls/walls_NNNNNN.vtp, through VTK's XML writers (binary appended, zlib by default).
 // Each .pvd is rewritten through a temporary file and renamed after every snapshot, so an
 // interrupted run leaves a valid collection of the files written so far.
 #pragma once
@@ -33,10 +33,12 @@ bool update_walls_polydata(vtkPolyData* pd, const Simulation& sim, const Sample&
 class PvdSeries {
  public:
   using Entries = std::vector<std::pair<double, std::string>>;  // (time_s, file relative to DIR)
-  PvdSeries(std::string dir, std::string name);  // writes DIR/NAME.pvd and DIR/NAME/NAME_NNNNNN.vtp
+  // Writes DIR/NAME.pvd and DIR/NAME/NAME_NNNNNN.vtp, compressed with zlib, lz4 or none
+  // (output.compression).
+  PvdSeries(std::string dir, std::string name, std::string compression = "zlib");
   // Continues the series of a restored run with the snapshots it had at the checkpoint: the .pvd
   // lists those again, later snapshots are removed. Refuses when one of those is missing.
-  PvdSeries(std::string dir, std::string name, Entries entries);
+  PvdSeries(std::string dir, std::string name, std::string compression, Entries entries);
   void write(vtkPolyData* data, double time_s);
   int count() const { return static_cast<int>(entries_.size()); }
   double last_time_s() const { return entries_.empty() ? -1.0 : entries_.back().first; }
@@ -46,7 +48,7 @@ class PvdSeries {
 
  private:
   void write_collection() const;
-  std::string dir_, name_;
+  std::string dir_, name_, compression_;
   Entries entries_;
   std::size_t synced_ = 0;
 };

@@ -170,8 +170,8 @@ RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool q
   YAML::Emitter e;
   e << s.resolved_yaml;
   write_file_atomically((fs::path(dir_) / "scene.yaml").string(), std::string("# resolved scene, defaults included\n") + e.c_str() + "\n");
-  if (s.write_particles) particles_ = std::make_unique<PvdSeries>(dir_, "particles");
-  if (s.write_walls) walls_ = std::make_unique<PvdSeries>(dir_, "walls");
+  if (s.write_particles) particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression);
+  if (s.write_walls) walls_ = std::make_unique<PvdSeries>(dir_, "walls", s.snapshot_compression);
   write_run_json(sim, "running");
 }
 
@@ -184,8 +184,9 @@ RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool q
   if (!saved.at_end()) throw CheckpointError("checkpoint " + from.path + " holds more than a state of this scene");
   write_file_atomically(reserve_path(dir_).string(), std::string(kReserveBytes, '\0'));
   history_ = std::make_unique<HistoryCsv>((fs::path(dir_) / "history.csv").string(), history_bytes);
-  if (sim.scene().write_particles) particles_ = std::make_unique<PvdSeries>(dir_, "particles", particles);
-  if (sim.scene().write_walls) walls_ = std::make_unique<PvdSeries>(dir_, "walls", walls);
+  const Scene& s = sim.scene();
+  if (s.write_particles) particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression, particles);
+  if (s.write_walls) walls_ = std::make_unique<PvdSeries>(dir_, "walls", s.snapshot_compression, walls);
   nlohmann::json restarts = nlohmann::json::parse(record_.restarts);
   restarts.push_back({{"checkpoint", fs::relative(from.path, dir_).string()},
                       {"time_s", from.header.time_s},

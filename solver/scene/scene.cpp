@@ -163,6 +163,9 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     s.history_every_s = r.positive("history_every_s", s.history_every_s);
     s.write_particles = r.get<bool>("particles", s.write_particles);
     s.write_walls = r.get<bool>("walls", s.write_walls);
+    s.snapshot_compression = r.get<std::string>("compression", s.snapshot_compression);
+    if (s.snapshot_compression != "zlib" && s.snapshot_compression != "lz4" && s.snapshot_compression != "none")
+      r.fail("output.compression", "must be zlib, lz4 or none, got '" + s.snapshot_compression + "'");
     s.checkpoint_every_s = r.get<double>("checkpoint_every_s", s.checkpoint_every_s);
     if (!(s.checkpoint_every_s >= 0))
       r.fail("output.checkpoint_every_s", "must be a simulated time in seconds, or 0 for checkpoints only when the run "

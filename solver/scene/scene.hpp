@@ -108,6 +108,9 @@ struct Scene {
   double history_every_s = 1e-3;
   bool write_particles = true;
   bool write_walls = true;
+  // The snapshots' compressor: "zlib" (the default), "lz4" (faster, larger files) or "none"
+  // (docs/output.md, what each costs).
+  std::string snapshot_compression = "zlib";
   // Simulated time between checkpoints (output/checkpoint.hpp); 0: none but when the run is stopped
   // by a signal.
   double checkpoint_every_s = 0.1;

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "output/run_directory.hpp"
@@ -156,7 +157,7 @@ TEST_CASE("a continued .pvd series lists the checkpoint's snapshots again and dr
     }
     series.sync_new();
   }
-  PvdSeries continued(dir, "walls", at_checkpoint);
+  PvdSeries continued(dir, "walls", "zlib", at_checkpoint);
   CHECK(continued.count() == 2);
   CHECK(fs::exists(fs::path(dir) / "walls" / "walls_000001.vtp"));
   CHECK_FALSE(fs::exists(fs::path(dir) / "walls" / "walls_000002.vtp"));
@@ -168,5 +169,33 @@ TEST_CASE("a continued .pvd series lists the checkpoint's snapshots again and dr
   CHECK(pvd.find("timestep=\"0.02\"") == std::string::npos);
   // A snapshot the checkpoint lists but the disk does not hold: refused, named.
   fs::remove(fs::path(dir) / "walls" / "walls_000000.vtp");
-  CHECK_THROWS_WITH(PvdSeries(dir, "walls", at_checkpoint), Catch::Contains("walls_000000.vtp") && Catch::Contains("missing"));
+  CHECK_THROWS_WITH(PvdSeries(dir, "walls", "zlib", at_checkpoint),
+                    Catch::Contains("walls_000000.vtp") && Catch::Contains("missing"));
+}
+
+TEST_CASE("snapshots compressed with zlib, lz4 or none read back the same arrays", "[output]") {
+  const Scene s = test::scene_from(test::base_scene("hcss, gravity"));
+  const Simulation sim(s);
+  const auto data = particles_polydata(sim, sim.sample(PhaseType::kFill));
+  std::map<std::string, std::uintmax_t> bytes;
+  for (const char* compression : {"zlib", "lz4", "none"}) {
+    const std::string dir = std::string("test_pvd_") + compression;
+    fs::remove_all(dir);
+    PvdSeries(dir, "particles", compression).write(data, 0.0);
+    const std::string file = dir + "/particles/particles_000000.vtp";
+    bytes[compression] = fs::file_size(file);
+    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    vtkPolyData* back = reader->GetOutput();
+    REQUIRE(back->GetNumberOfPoints() == static_cast<vtkIdType>(sim.particles().size()));
+    vtkDataArray* radius = back->GetPointData()->GetArray("radius");
+    REQUIRE(radius);
+    for (vtkIdType i = 0; i < back->GetNumberOfPoints(); ++i) REQUIRE(radius->GetTuple1(i) == sim.particles().radius[i]);
+    for (int k = 0; k < 3; ++k) CHECK(back->GetPoint(7)[k] == sim.particles().pos[3 * 7 + k]);
+  }
+  INFO("zlib " << bytes["zlib"] << ", lz4 " << bytes["lz4"] << ", none " << bytes["none"] << " bytes");
+  CHECK(bytes["zlib"] < bytes["lz4"]);
+  CHECK(bytes["lz4"] < bytes["none"]);
+  CHECK_THROWS_WITH(PvdSeries("test_pvd_bad", "particles", "gzip"), Catch::Contains("zlib, lz4 or none"));
 }
