@@ -16,17 +16,16 @@ root=$(cd "$here/.." && pwd)
 gsdem=${1:-$root/build}/bin/gsdem
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+. "$here/widened_flask.sh"
 counts=${COUNTS:-"942 10000 100000 1000000"}
 : > "$work/rows"
 for n in $counts; do
-  radius=$(python3 -c "import math; print(0.025 * math.sqrt($n / 942))")
-  volume=$(python3 -c "print(6.86e-5 * $n / 942)")  # the paper's elements: the same sizes for any N
-  common=(--threads 2 --quiet --overwrite --set "sand.elements=$n" --set "sand.solid_volume_m3=$volume"
-          --set "flask.radius_m=$radius"
+  widened_flask "$n"
+  common=(--threads 2 --quiet --overwrite "${widened[@]}"
           --set "phases=[{type: fill, min_time_s: 0.001, max_time_s: 0.001}]"
           --set output.every_s=0.0002 --set output.history_every_s=0.0005 --set output.walls=false
           --set output.checkpoint_every_s=0)
-  echo "$n elements (flask radius $radius m)"
+  echo "$n elements (${widened[*]})"
   /usr/bin/time -f "%M" -o "$work/rss" "$gsdem" run "$root/examples/squeeze-650.yaml" -o "$work/with" "${common[@]}" > /dev/null
   /usr/bin/time -f "%e" -o "$work/process_s" "$gsdem" run "$root/examples/squeeze-650.yaml" -o "$work/without" "${common[@]}" \
     --set output.particles=false > /dev/null

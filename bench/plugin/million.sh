@@ -20,11 +20,10 @@ plugin=$build/lib/paraview-5.11/plugins/GreenSand/GreenSand.so
 [ -x "$gsdem" ] && [ -f "$plugin" ] || { echo "build gsdem with the plugin first (scripts/setup.sh, cmake --build build)"; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+. "$here/../widened_flask.sh"
 n=1000000
-radius=$(python3 -c "import math; print(0.025 * math.sqrt($n / 942))")
-volume=$(python3 -c "print(6.86e-5 * $n / 942)")
-common=(--threads 2 --quiet --overwrite --set "sand.elements=$n" --set "sand.solid_volume_m3=$volume"
-        --set "flask.radius_m=$radius" --set "phases=[{type: fill, min_time_s: 0.002, max_time_s: 0.002}]"
+widened_flask "$n"
+common=(--threads 2 --quiet --overwrite "${widened[@]}" --set "phases=[{type: fill, min_time_s: 0.002, max_time_s: 0.002}]"
         --set output.every_s=0.001 --set output.history_every_s=0.0005 --set output.checkpoint_every_s=0)
 scene=$root/examples/squeeze-650.yaml
 xvfb=$root/tests/plugin/with_xvfb.sh
