@@ -184,6 +184,10 @@ Checkpoint read_checkpoint(const std::string& path) {
   return c;
 }
 
+bool has_checkpoint(const std::string& run_dir) {
+  return !checkpoint_files(fs::path(run_dir) / "checkpoints").empty();
+}
+
 Checkpoint newest_checkpoint(const std::string& run_dir, std::uint32_t checksum, std::vector<std::string>& skipped) {
   const auto files = checkpoint_files(fs::path(run_dir) / "checkpoints");
   if (files.empty())

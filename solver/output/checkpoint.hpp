@@ -57,6 +57,9 @@ Checkpoint read_checkpoint(const std::string& path);
 // `skipped`. Refuses a run without one and a checkpoint of another scene.
 Checkpoint newest_checkpoint(const std::string& run_dir, std::uint32_t scene_checksum, std::vector<std::string>& skipped);
 
+// Whether RUN_DIR holds a checkpoint file (whole or not: newest_checkpoint tells).
+bool has_checkpoint(const std::string& run_dir);
+
 // Syncs a file written before (the outputs a checkpoint refers to must be on disk before it is).
 void sync_file(const std::string& path);
 

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -13,9 +14,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
+#include "output/checkpoint.hpp"
 #include "output/run_directory.hpp"
 #include "scene/scene.hpp"
 
@@ -25,16 +28,16 @@ namespace gsdem {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> run_command(const StudyRun& run, int threads, const std::string& gsdem) {
+std::vector<std::string> run_command(const StudyRun& run, int threads, const std::string& gsdem, bool restart) {
   std::vector<std::string> argv{gsdem, "run", run.scene_path};
   for (const auto& o : run.overrides) {
     argv.push_back("--set");
     argv.push_back(o);
   }
-  // Only unfinished runs are run (again): a failed or killed run's files are replaced.
-  for (const std::string& a : {std::string("-o"), run.directory, std::string("--overwrite"), std::string("--quiet"),
-                               std::string("--threads"), std::to_string(threads)})
-    argv.push_back(a);
+  // Only unfinished runs are run (again): a failed run's files are replaced, a stopped one continued.
+  if (restart) argv.insert(argv.end(), {"--restart", run.directory});
+  else argv.insert(argv.end(), {"-o", run.directory, "--overwrite"});
+  argv.insert(argv.end(), {"--quiet", "--threads", std::to_string(threads)});
   return argv;
 }
 
@@ -88,24 +91,41 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& log) {
 }
 }  // namespace
 
-bool finished_with_same_scene(const StudyRun& run) {
+namespace {
+// Whether run.json's status is one of `statuses` and its scene the one this run resolves to.
+bool same_scene_with_status(const StudyRun& run, std::initializer_list<const char*> statuses) {
   const nlohmann::json j = read_run_json(run.directory);
-  if (!j.contains("status") || j["status"] != "finished" || !j.contains("scene")) return false;
+  if (!j.contains("status") || !j.contains("scene")) return false;
+  if (std::none_of(statuses.begin(), statuses.end(), [&](const char* s) { return j["status"] == s; })) return false;
   Scene s = load_scene(run.scene_path, run.overrides);
   set_output_directory(s, run.directory);
   return j["scene"] == yaml_to_json(s.resolved_yaml);
+}
+}  // namespace
+
+bool finished_with_same_scene(const StudyRun& run) { return same_scene_with_status(run, {"finished"}); }
+
+bool continuable(const StudyRun& run) {
+  // "running": killed while it ran (run.json was not rewritten).
+  return has_checkpoint(run.directory) && same_scene_with_status(run, {"stopped", "running"});
 }
 
 StudyOutcome run_study(const Study& study, int jobs, const std::string& gsdem, std::ostream& progress) {
   StudyOutcome out;
   std::vector<const StudyRun*> todo;
+  std::set<const StudyRun*> to_continue;
   for (const StudyRun& r : study.runs) {
-    if (finished_with_same_scene(r)) ++out.done_before;
-    else todo.push_back(&r);
+    if (finished_with_same_scene(r)) {
+      ++out.done_before;
+      continue;
+    }
+    todo.push_back(&r);
+    if (continuable(r)) to_continue.insert(&r);
   }
   jobs = std::max(1, std::min<int>(jobs, static_cast<int>(todo.size())));
   progress << "study " << study.name << ": " << study.runs.size() << " runs, " << out.done_before
-           << " finished earlier, " << todo.size() << " to run, " << jobs << " at a time ("
+           << " finished earlier, " << todo.size() << " to run (" << to_continue.size()
+           << " continued from their checkpoints), " << jobs << " at a time ("
            << study.threads_per_run << " thread" << (study.threads_per_run > 1 ? "s" : "") << " each), in "
            << study.directory << std::endl;
   using Clock = std::chrono::steady_clock;
@@ -120,7 +140,8 @@ StudyOutcome run_study(const Study& study, int jobs, const std::string& gsdem, s
     while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
       const StudyRun& r = *todo[next++];
       fs::create_directories(fs::path(r.directory).parent_path());
-      running[spawn(run_command(r, study.threads_per_run, gsdem), r.directory + ".log")] = {&r, Clock::now()};
+      running[spawn(run_command(r, study.threads_per_run, gsdem, to_continue.count(&r) > 0), r.directory + ".log")] = {
+          &r, Clock::now()};
     }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);
@@ -138,7 +159,8 @@ StudyOutcome run_study(const Study& study, int jobs, const std::string& gsdem, s
     elements_ended += std::max(1, r.elements);
     elements_left -= std::max(1, r.elements);
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    progress << "  [" << ended << "/" << todo.size() << "] " << r.label << (ok ? " finished" : " FAILED") << " in "
+    progress << "  [" << ended << "/" << todo.size() << "] " << r.label << (to_continue.count(&r) ? " (continued)" : "")
+             << (ok ? " finished" : " FAILED") << " in "
              << duration(took);
     if (ok) {
       ++out.ran;

@@ -48,7 +48,11 @@ for arg in sys.argv[2:]:
     # Drawn: a white page with dark axes and text, and some colour (the curves and bands).
     dark = (grey < 0.3).mean()
     coloured = ((img[..., :3].max(axis=2) - img[..., :3].min(axis=2)) > 0.3).mean()
-    assert 0.005 < dark < 0.5 and coloured > 0.001, "%s.png looks blank (dark %.4f, coloured %.4f)" % (name, dark, coloured)
+    # The Pareto plot's colour is its markers on the front: with two groups and CPU times that
+    # differ by noise, the other group may be off the front (grey), leaving the reference's marker
+    # and label alone, 0.07 % of the image.
+    least = 0.0003 if name == "pareto" else 0.001
+    assert 0.005 < dark < 0.5 and coloured > least, "%s.png looks blank (dark %.4f, coloured %.4f)" % (name, dark, coloured)
     print("%s.png %dx%d, dark %.3f, coloured %.3f" % (name, size[1], size[0], dark, coloured))
 rows = list(csv.DictReader(open(work + "/linearity.csv")))
 assert [r["group"] for r in rows] == ["walls-mu-0.3", "walls-mu-0.6"], rows

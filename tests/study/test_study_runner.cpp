@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "output/run_directory.hpp"
 #include "study/study_aggregate.hpp"
 #include "study/study_runner.hpp"
 #include "support.hpp"
@@ -114,6 +115,31 @@ TEST_CASE("a tiny study: runs, aggregates, resumes, reports a failed run, plans"
   CHECK(second.ran == 0);
   CHECK(second.failed.size() == 2);
   CHECK(fs::last_write_time(fs::path(study.runs[0].directory) / "history.csv") == written);
+
+  // A run stopped while it ran (run.json says so; its checkpoints are there): continued from its
+  // newest checkpoint, not run again, and the same run.
+  const fs::path stopped_json = fs::path(study.runs[1].directory) / "run.json";
+  {
+    nlohmann::json j = nlohmann::json::parse(text_of(stopped_json));
+    j["status"] = "stopped";
+    std::ofstream(stopped_json) << j.dump(2);
+  }
+  CHECK(continuable(study.runs[1]));
+  CHECK_FALSE(continuable(study.runs[0]));  // finished
+  CHECK_FALSE(continuable(study.runs[2]));  // failed: run again
+  const std::string history_before = text_of(fs::path(study.runs[1].directory) / "history.csv");
+  std::ostringstream third;
+  const StudyOutcome after_stop = run_study(study, 2, gsdem, third);
+  CHECK(after_stop.done_before == 1);
+  CHECK(after_stop.ran == 1);
+  CHECK_THAT(third.str(), Contains("(1 continued from their checkpoints)") && Contains("a/seed-2 (continued) finished"));
+  CHECK(text_of(fs::path(study.runs[1].directory) / "history.csv") == history_before);
+  CHECK(read_run_json(study.runs[1].directory)["restarts"].size() == 1);
+  CHECK(finished_with_same_scene(study.runs[1]));
+  std::vector<std::string> continued{"gsdem", "run", study.runs[1].scene_path};
+  for (const std::string& o : study.runs[1].overrides) continued.insert(continued.end(), {"--set", o});
+  continued.insert(continued.end(), {"--restart", study.runs[1].directory, "--quiet", "--threads", "2"});
+  CHECK(run_command(study.runs[1], 2, "gsdem", true) == continued);
 
   // A planned command gives the same run directory and the same run (same threads: bit for bit).
   const std::string before = text_of(fs::path(study.runs[1].directory) / "history.csv");
