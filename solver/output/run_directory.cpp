@@ -7,8 +7,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <csignal>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -232,7 +232,8 @@ void RunDirectory::on_resumable(const Simulation& sim) {
     char what[160];
     std::snprintf(what, sizeof what, "stopped by %s at %.6g s simulated (step %ld); the checkpoint ",
                   signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal", sim.time_s(), sim.steps());
-    throw RunStopped(signal, what + path + " continues it: gsdem run SCENE --restart " + dir_);
+    throw RunStopped(signal, what + path + " continues it: gsdem run " + sim.scene().source + " --restart " + dir_ +
+                                 " (with the same --set options)");
   }
   const double every = sim.scene().checkpoint_every_s;
   if (every > 0 && sim.time_s() >= record_.next_checkpoint_s) {
@@ -362,7 +363,12 @@ void RunDirectory::finish(const Simulation& sim, const std::string& error) {
     } catch (const std::exception&) {
     }
   } else if (sim.scene().checkpoint_every_s > 0) {
-    checkpoint(sim);
+    try {
+      checkpoint(sim);
+    } catch (const std::exception& e) {  // a full disk: the run's outputs are whole, its end is not saved
+      write_run_json(sim, "failed", {{"error", e.what()}});
+      throw;
+    }
   }
   write_run_json(sim, error.empty() ? "finished" : "failed", error.empty() ? nlohmann::json{} : nlohmann::json{{"error", error}});
 }

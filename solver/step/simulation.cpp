@@ -52,8 +52,8 @@ Simulation::Simulation(const Scene& scene, Particles particles, bool start)
       neighbours_(scene.skin_m, pair_range(table_), contact_history_doubles(scene.effects)),
       kernel_(select_force_kernel(scene.effects)),
       integrator_(scene.scheme, Eigen::Vector3d(0, 0, (scene.effects & kGravity) ? -scene.gravity_m_per_s2 : 0.0)) {
-  max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);
   if (!start) return;
+  max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);
   wall_history_.assign(contact_history_doubles(scene.effects) * kWallCount * particles_.size(), 0.0);
   // A start packing read from a file is checked like the state of a running step; its speeds
   // against the shortest step the run may take (the adaptive one shortens for fast elements:
@@ -66,15 +66,15 @@ Simulation::Simulation(const Scene& scene, Particles particles, bool start)
   dt_previous_s_ = dt_now_s_;  // the first step's kick spans that step alone
 }
 
-// Each field that a step reads and a later step depends on. Not saved: what the scene decides
-// (the contact table, the kernel, the step's bounds) and scratch (the spill buffers, the caches of
+// Each field that a step reads and a later step depends on. Not saved: what the scene and the
+// elements decide (the contact table, the kernel, the step's bounds, the speed limit) and scratch (the spill buffers, the caches of
 // the last sample). The thread shares' bounds are: they were split by the contacts at the last
 // list build, and the shares fix the order of the force sums.
 template <class Self, class Archive>
 void Simulation::archive_state(Self& self, Archive& a) {
-  a(self.particles_, self.neighbours_, self.wall_history_, self.dt_now_s_, self.dt_previous_s_, self.plate_, self.loads_, self.moved_beyond_skin_,
-    self.time_s_, self.steps_, self.target_reached_, self.plate_pressure_filtered_Pa_, self.phases_done_,
-    self.warnings_, self.guards_wall_s_);
+  a(self.particles_, self.neighbours_, self.wall_history_, self.dt_now_s_, self.dt_previous_s_, self.plate_,
+    self.loads_, self.moved_beyond_skin_, self.time_s_, self.steps_, self.target_reached_,
+    self.plate_pressure_filtered_Pa_, self.phases_done_, self.warnings_, self.guards_wall_s_);
 }
 
 void Simulation::save_state(StateWriter& out) const {
@@ -91,6 +91,7 @@ Simulation::Simulation(const Scene& scene, StateReader& saved) : Simulation(scen
   archive_state(*this, saved);
   std::vector<std::array<int, 3>> shares;
   saved(shares, position_);
+  max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);  // of the elements just read
   phase_clock_ = std::chrono::steady_clock::now();
   // Another thread count splits the step anew (advance): the run goes on, equal only to round-off.
   if (static_cast<int>(shares.size()) == step_threads()) {

@@ -7,6 +7,7 @@
 #include <tuple>
 #include <omp.h>
 
+#include "step/guards.hpp"
 #include "step/simulation.hpp"
 #include "support.hpp"
 
@@ -160,6 +161,30 @@ TEST_CASE("a run restored from its saved state takes the uninterrupted run's ste
     }
   }
   omp_set_num_threads(threads_before);
+}
+
+TEST_CASE("a restored run keeps the speed limit of its elements: the adaptive step shortens as before", "[run]") {
+  // An element at 5 times the speed the cores' step resolves: the adaptive step shortens for it
+  // (to half the limit per step). A restored run that lost the limit would take longer steps.
+  const Scene s = test::scene_from(test::base_scene("hcss, damping", "time_step: {adaptive: true}\n"));
+  Particles p;
+  test::place(p, s, 0, Eigen::Vector3d(0, 0, 0.01));
+  test::place(p, s, 3, Eigen::Vector3d(0.01, 0, 0.08));
+  Simulation probe(s, p);
+  p.vel[5] = -5 * max_travel_per_step_m(p, s.guards) / probe.time_step().dt_s;
+  Simulation whole(s, p);
+  for (int k = 0; k < 20; ++k) whole.step();
+  StateWriter out;
+  whole.save_state(out);
+  StateReader saved(out.bytes().data(), out.bytes().size());
+  Simulation rest(s, saved);
+  for (int k = 0; k < 50; ++k) {
+    whole.step();
+    rest.step();
+    REQUIRE(rest.dt_s() == whole.dt_s());
+  }
+  CHECK(whole.dt_s() < 0.5 * whole.time_step().max_dt_s);  // the speed bound is what set it
+  CHECK(rest.particles().pos == whole.particles().pos);
 }
 
 TEST_CASE("a saved state cut short does not read back; whole, it gives the same state", "[run]") {
