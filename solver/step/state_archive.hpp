@@ -40,7 +40,7 @@ class StateWriter {
   void put(const std::vector<T>& v) {
     put(static_cast<std::uint64_t>(v.size()));
     if constexpr (std::is_trivially_copyable_v<T>) {
-      bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+      if (!v.empty()) bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
     } else {
       for (const T& x : v) put(x);
     }
@@ -68,6 +68,7 @@ class StateReader {
 
  private:
   void take(void* to, std::size_t n) {
+    if (n == 0) return;  // an empty vector's data() may be null, which memcpy must not see
     if (static_cast<std::size_t>(end_ - at_) < n) throw StateReadError("the saved state ends early");
     std::memcpy(to, at_, n);
     at_ += n;
