@@ -11,11 +11,11 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
-#include <utility>
 
 #include <yaml-cpp/yaml.h>
 
 #include "scene/scene.hpp"
+#include "step/state_archive.hpp"
 
 namespace gsdem {
 
@@ -35,11 +35,6 @@ std::uint32_t crc32_of(const char* data, std::size_t size) {
     done += n;
   }
   return static_cast<std::uint32_t>(crc);
-}
-
-template <class T>
-void append(std::string& s, const T& v) {
-  s.append(reinterpret_cast<const char*>(&v), sizeof v);
 }
 
 // Checkpoints of a run directory, newest (highest step) first.
@@ -94,22 +89,19 @@ std::string write_checkpoint(const std::string& run_dir, const CheckpointHeader&
   name << "checkpoint_" << std::setw(12) << std::setfill('0') << h.step << kExtension;
   const fs::path target = dir / name.str(), tmp = dir / ("." + name.str() + ".tmp");
 
-  std::string head(kMagic, sizeof kMagic);
-  append(head, h.version);
-  append(head, h.threads);
-  append(head, h.elements);
-  append(head, h.scene_checksum);
-  append(head, h.step);
-  append(head, h.time_s);
-  append(head, static_cast<std::uint64_t>(state.size()));
+  StateWriter head_writer;
+  head_writer(kMagic, h.version, h.threads, h.elements, h.scene_checksum, h.step, h.time_s,
+              static_cast<std::uint64_t>(state.size()));
+  const std::string& head = head_writer.bytes();
   uLong crc = crc32_of(head.data(), head.size());
   crc = crc32_combine(crc, crc32_of(state.data(), state.size()), static_cast<z_off_t>(state.size()));
-  std::string tail;
-  append(tail, static_cast<std::uint32_t>(crc));
+  StateWriter tail_writer;
+  tail_writer(static_cast<std::uint32_t>(crc));
+  const std::string& tail = tail_writer.bytes();
 
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error("cannot write " + target.string() + ": " + std::strerror(errno));
-  for (const std::string* part : {&std::as_const(head), &state, &std::as_const(tail)}) {
+  for (const std::string* part : {&head, &state, &tail}) {
     for (std::size_t done = 0; done < part->size();) {
       const ssize_t n = ::write(fd, part->data() + done, part->size() - done);
       if (n < 0 && errno == EINTR) continue;
@@ -158,22 +150,13 @@ Checkpoint read_checkpoint(const std::string& path) {
   if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
     throw refuse("is not a gsdem checkpoint");
   if (bytes.size() < kHead + 4) throw refuse("is cut short (" + std::to_string(bytes.size()) + " bytes)");
-  const char* at = bytes.data() + sizeof kMagic;
-  const auto take = [&](auto& v) {
-    std::memcpy(&v, at, sizeof v);
-    at += sizeof v;
-  };
-  take(h.version);
+  StateReader head(bytes.data() + sizeof kMagic, kHead - sizeof kMagic);  // long enough: checked above
+  head(h.version);
   if (h.version != kCheckpointVersion)
     throw refuse("is of format version " + std::to_string(h.version) + "; this gsdem reads version " +
                  std::to_string(kCheckpointVersion) + " (continue the run with the gsdem that wrote it)");
-  take(h.threads);
-  take(h.elements);
-  take(h.scene_checksum);
-  take(h.step);
-  take(h.time_s);
   std::uint64_t state_bytes = 0;
-  take(state_bytes);
+  head(h.threads, h.elements, h.scene_checksum, h.step, h.time_s, state_bytes);
   if (bytes.size() != kHead + state_bytes + 4)
     throw refuse("is cut short or too long (" + std::to_string(bytes.size()) + " bytes, its header says " +
                  std::to_string(kHead + state_bytes + 4) + ")");

@@ -298,7 +298,11 @@ void Simulation::resume(RunObserver& obs) {
 void Simulation::run_phase(const Phase& ph, RunObserver& obs) {
   RunPosition& at = position_;
   if (!at.phase_started) {
-    at = RunPosition{at.phase, true, time_s_, steps_, 0.0, 0.0, at.next_sample_s, at.next_snapshot_s};
+    at.phase_started = true;
+    at.phase_start_s = time_s_;
+    at.phase_start_step = steps_;
+    at.phase_wall_before_s = 0;
+    at.peak_energy_per_element_J = 0;
     phase_clock_ = std::chrono::steady_clock::now();
     switch (ph.type) {
       case PhaseType::kFill: plate_.present = false; break;
