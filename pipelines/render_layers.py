@@ -26,17 +26,19 @@ DEFAULT_PLUGINS = [os.path.join(HERE, *up, "lib", "paraview-5.11", "plugins", "G
 COLOURS = [(44, 123, 182), (77, 175, 74), (255, 217, 47), (253, 141, 60), (215, 25, 28)]
 
 
-def load_plugin(path=None):
-    if "LayerColouring" in globals():
+def load_plugin(path=None, ns=None):
+    """Loads the GreenSand plugin, its proxies into `ns` (a module's globals; this one's by default)."""
+    ns = globals() if ns is None else ns
+    if "LayerColouring" in ns:
         return
     for candidate in [path, os.environ.get("GSDEM_PLUGIN")] + DEFAULT_PLUGINS:
         if candidate and os.path.exists(candidate):
-            LoadPlugin(candidate, ns=globals())
+            LoadPlugin(candidate, ns=ns)
             return
     try:
-        LoadDistributedPlugin("GreenSand", ns=globals())  # found through PV_PLUGIN_PATH
+        LoadDistributedPlugin("GreenSand", ns=ns)  # found through PV_PLUGIN_PATH
     except Exception:
-        sys.exit("render_layers: GreenSand plugin not found; pass --plugin PATH")
+        sys.exit("GreenSand plugin not found; pass --plugin PATH")
 
 
 def layer_name(k, n):

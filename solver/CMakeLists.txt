@@ -7,10 +7,10 @@
 #   study/    many runs: the study file, running its runs as processes, their aggregates, calibration
 add_library(gsdem_solver
   scene/psd.cpp scene/sand_presets.cpp scene/effects.cpp scene/yaml_reader.cpp scene/scene.cpp scene/scene_sand.cpp
-  scene/scene_insertion.cpp scene/scene_phases.cpp
+  scene/scene_insertion.cpp scene/scene_phases.cpp scene/scene_patterns.cpp scene/surface_mesh.cpp
   contact/contact_damping.cpp contact/contact_table.cpp
   step/neighbours.cpp step/spatial_sort.cpp step/insertion.cpp step/forces.cpp step/integrator.cpp
-  step/diagnostics.cpp step/guards.cpp step/time_step.cpp step/simulation.cpp
+  step/diagnostics.cpp step/guards.cpp step/time_step.cpp step/simulation.cpp step/walls.cpp step/mesh_wall.cpp
   output/output_vtk.cpp output/history_csv.cpp output/progress.cpp output/run_directory.cpp
   output/snapshot_reader.cpp output/checkpoint.cpp output/stop_signal.cpp
   study/study.cpp study/study_runner.cpp study/study_aggregate.cpp study/study_accuracy.cpp
@@ -27,7 +27,7 @@ if(GSDEM_NATIVE)
 endif()
 target_link_libraries(gsdem_solver
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp nlohmann_json::nlohmann_json
-         VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+         VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOGeometry VTK::IOLegacy VTK::FiltersCore
   PRIVATE ZLIB::ZLIB)
 
 add_executable(gsdem cli.cpp)

@@ -109,6 +109,13 @@ void print_check(const Scene& s) {
   std::string effects;
   for (const auto& e : effect_names(s.effects)) effects += (effects.empty() ? "" : ", ") + e;
   std::printf("effects: %s\n", effects.c_str());
+  if (s.flask.shape == FlaskShape::kCylinder)
+    std::printf("flask: cylinder, radius %.4g m, height %.4g m\n", s.flask.radius_m, s.flask.height_m);
+  else
+    std::printf("flask: box, %.4g x %.4g m, height %.4g m\n", s.flask.width_m, s.flask.depth_m, s.flask.height_m);
+  for (const Pattern& p : s.patterns)
+    std::printf("pattern %s: %zu triangles, %.4g m^3, motion %s (%s)\n", p.name.c_str(), p.mesh.triangles.size(),
+                p.volume_m3, motion_name(p.motion), p.file.c_str());
   if (!s.start_from.empty()) {
     // Read it now: a packing of another element table is refused by check, not after the start.
     const Particles p = read_start_packing(s);
@@ -145,7 +152,7 @@ void print_check(const Scene& s) {
   // Per element: ~25 doubles of state, ~12 neighbour entries (an index and the contact history),
   // the walls' contact history, force/torque buffers per thread.
   const double history_bytes = 8.0 * contact_history_doubles(s.effects);
-  const double bytes = n * (25.0 * 8 + 12 * (4 + history_bytes) + kWallCount * history_bytes + omp_get_max_threads() * 48.0);
+  const double bytes = n * (25.0 * 8 + 12 * (4 + history_bytes) + flask_wall_count(s.flask) * history_bytes + omp_get_max_threads() * 48.0);
   std::printf("\nat most %.3g s simulated, %.3g steps, %.3g particle-steps; memory about %.1f MB\n", max_time, steps,
               steps * n, bytes / 1e6);
   std::printf("output: %s every %.3g s, history every %.3g s, ", s.output_dir.c_str(), s.output_every_s, s.history_every_s);

@@ -17,6 +17,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -149,7 +150,7 @@ vtkSmartPointer<vtkPolyData> particles_polydata(const Simulation& sim, const Sam
 }
 
 namespace {
-constexpr int kWallSegments = 72;  // points per ring: bottom, top of the cylinder, plate
+constexpr int kWallSegments = 72;  // points per ring of a cylinder (a box's ring: its 4 corners)
 
 // Sets a one-value field array made by add_field / add_sample_fields; false if it is not there.
 bool set_field(vtkFieldData* fd, const char* name, double value) {
@@ -190,56 +191,169 @@ bool update_particles_polydata(vtkPolyData* pd, const Simulation& sim, const Sam
   return true;
 }
 
-bool update_walls_polydata(vtkPolyData* pd, const Simulation& sim, const Sample& s) {
-  const bool plate = sim.plate().present;
-  vtkPoints* points = pd->GetPoints();
-  if (!points || points->GetNumberOfPoints() != (plate ? 3 : 2) * kWallSegments) return false;
-  if (!update_sample_fields(pd->GetFieldData(), s)) return false;
-  if (plate) {
-    for (int k = 0; k < kWallSegments; ++k) {
-      double x[3];
-      points->GetPoint(2 * kWallSegments + k, x);
-      x[2] = sim.plate().z_m;
-      points->SetPoint(2 * kWallSegments + k, x);
+namespace {
+// The walls' cells, in their order: the bottom, the side's quads, the plate (when present), then
+// each present pattern's triangles. Each cell's role, its wall of the table (-1 for a triangle)
+// and its pattern (-1 for the flask's and the plate's).
+struct WallCell {
+  WallRole role;
+  int table_wall, pattern, triangle;
+};
+
+std::vector<WallCell> wall_cells(const Simulation& sim, const std::vector<Eigen::Vector2d>& outline) {
+  const WallTable& table = sim.walls();
+  std::vector<WallCell> cells{{WallRole::kBottom, 0, -1, -1}};
+  for (std::size_t k = 0; k < outline.size(); ++k) {
+    // The side wall through the quad's middle: the cylinder, or the box's plane there.
+    const Eigen::Vector2d mid = 0.5 * (outline[k] + outline[(k + 1) % outline.size()]);
+    int best = -1;
+    double nearest = INFINITY;
+    for (int w = 0; w < table.size(); ++w) {
+      const AnalyticWall& a = table.walls[w];
+      if (a.role != WallRole::kSide) continue;
+      const double off = std::abs(wall_contact(a, Eigen::Vector3d(mid.x(), mid.y(), 0), 0).delta);
+      if (off < nearest) nearest = off, best = w;
     }
-    points->Modified();
+    cells.push_back({WallRole::kSide, best, -1, -1});
   }
+  if (sim.plate().present) cells.push_back({WallRole::kPlate, table.plate, -1, -1});
+  for (std::size_t m = 0; m < sim.meshes().size(); ++m)
+    if (sim.meshes()[m].present)
+      for (std::size_t t = 0; t < sim.meshes()[m].triangles().size(); ++t)
+        cells.push_back({WallRole::kPattern, -1, static_cast<int>(m), static_cast<int>(t)});
+  return cells;
+}
+
+// Each cell's pressure (Pa: its wall's load over its area, a side over the bed's height) and the
+// elements touching it, from the last step's loads.
+void wall_cell_loads(const Simulation& sim, const Sample& s, const std::vector<WallCell>& cells,
+                     const std::vector<Eigen::Vector2d>& outline, vtkDoubleArray* pressure, vtkIntArray* contacts) {
+  std::array<double, kMaxAnalyticWalls> load_N;
+  std::array<int, kMaxAnalyticWalls> touching;
+  sim.analytic_wall_loads(load_N, touching);
+  std::vector<double> triangle_N;
+  std::vector<int> triangle_contacts;
+  sim.triangle_loads(triangle_N, triangle_contacts);
+  const Flask& f = sim.scene().flask;
+  const double height = s.plate_z_m;
+  pressure->SetNumberOfTuples(static_cast<vtkIdType>(cells.size()));
+  contacts->SetNumberOfTuples(static_cast<vtkIdType>(cells.size()));
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    const WallCell& w = cells[c];
+    double area = 0, load = 0;
+    int touch = 0;
+    if (w.pattern >= 0) {
+      const MeshWall& m = sim.meshes()[w.pattern];
+      area = m.triangles()[w.triangle].area_m2;
+      load = triangle_N[m.first_triangle + w.triangle];
+      touch = triangle_contacts[m.first_triangle + w.triangle];
+    } else {
+      load = load_N[w.table_wall];
+      touch = touching[w.table_wall];
+      if (w.role != WallRole::kSide) area = cross_section_m2(f);
+      else if (f.shape == FlaskShape::kCylinder) area = perimeter_m(f) * height;
+      else {  // the box side this quad is
+        const std::size_t k = c - 1;
+        area = (outline[(k + 1) % outline.size()] - outline[k]).norm() * height;
+      }
+    }
+    pressure->SetValue(static_cast<vtkIdType>(c), area > 0 ? load / area : 0.0);
+    contacts->SetValue(static_cast<vtkIdType>(c), touch);
+  }
+  pressure->Modified();
+  contacts->Modified();
+}
+
+// The walls' points: the bottom ring, the top ring, the plate's ring (when present), each present
+// pattern's vertices where the pattern is now.
+void wall_points(const Simulation& sim, const std::vector<Eigen::Vector2d>& outline, vtkPoints* points) {
+  points->Reset();
+  for (double z : {0.0, sim.scene().flask.height_m})
+    for (const Eigen::Vector2d& p : outline) points->InsertNextPoint(p.x(), p.y(), z);
+  if (sim.plate().present)
+    for (const Eigen::Vector2d& p : outline) points->InsertNextPoint(p.x(), p.y(), sim.plate().z_m);
+  for (const MeshWall& m : sim.meshes()) {
+    if (!m.present) continue;
+    std::vector<Eigen::Vector3d> at(m.vertex_count());
+    for (const MeshTriangle& t : m.triangles()) {
+      at[t.vertex[0]] = t.a;
+      at[t.vertex[1]] = t.b;
+      at[t.vertex[2]] = t.c;
+    }
+    for (const Eigen::Vector3d& x : at) {
+      const Eigen::Vector3d world = x + m.offset_m;
+      points->InsertNextPoint(world.data());
+    }
+  }
+  points->Modified();
+}
+}  // namespace
+
+bool update_walls_polydata(vtkPolyData* pd, const Simulation& sim, const Sample& s) {
+  const std::vector<Eigen::Vector2d> outline = footprint_outline(sim.scene().flask, kWallSegments);
+  const std::vector<WallCell> cells = wall_cells(sim, outline);
+  vtkPoints* points = pd->GetPoints();
+  auto* pressure = vtkDoubleArray::SafeDownCast(pd->GetCellData()->GetArray("pressure_Pa"));
+  auto* contacts = vtkIntArray::SafeDownCast(pd->GetCellData()->GetArray("contacts"));
+  if (!points || !pressure || !contacts || pd->GetNumberOfCells() != static_cast<vtkIdType>(cells.size())) return false;
+  const vtkIdType before = points->GetNumberOfPoints();
+  wall_points(sim, outline, points);
+  if (points->GetNumberOfPoints() != before) return false;  // the cells no longer match (cannot happen with equal cells)
+  if (!update_sample_fields(pd->GetFieldData(), s)) return false;
+  wall_cell_loads(sim, s, cells, outline, pressure, contacts);
   pd->Modified();
   return true;
 }
 
 vtkSmartPointer<vtkPolyData> walls_polydata(const Simulation& sim, const Sample& s) {
-  const Flask& f = sim.scene().flask;
-  const int segments = kWallSegments;
+  const std::vector<Eigen::Vector2d> outline = footprint_outline(sim.scene().flask, kWallSegments);
+  const vtkIdType ring = static_cast<vtkIdType>(outline.size());
+  const std::vector<WallCell> cells = wall_cells(sim, outline);
   auto points = vtkSmartPointer<vtkPoints>::New();
+  wall_points(sim, outline, points);
   auto polys = vtkSmartPointer<vtkCellArray>::New();
+  const auto disc = [&](vtkIdType first) {
+    polys->InsertNextCell(ring);
+    for (vtkIdType k = 0; k < ring; ++k) polys->InsertCellPoint(first + k);
+  };
+  disc(0);
+  for (vtkIdType k = 0; k < ring; ++k) {
+    const vtkIdType q[4] = {k, (k + 1) % ring, ring + (k + 1) % ring, ring + k};
+    polys->InsertNextCell(4, q);
+  }
+  vtkIdType first = 2 * ring;
+  if (sim.plate().present) {
+    disc(first);
+    first += ring;
+  }
+  for (const MeshWall& m : sim.meshes()) {
+    if (!m.present) continue;
+    for (const MeshTriangle& t : m.triangles()) {
+      const vtkIdType ids[3] = {first + t.vertex[0], first + t.vertex[1], first + t.vertex[2]};
+      polys->InsertNextCell(3, ids);
+    }
+    first += m.vertex_count();
+  }
   auto wall = vtkSmartPointer<vtkIntArray>::New();
   wall->SetName("wall");
-  auto ring = [&](double z) {
-    const vtkIdType first = points->GetNumberOfPoints();
-    for (int k = 0; k < segments; ++k) {
-      const double a = 2 * M_PI * k / segments;
-      points->InsertNextPoint(f.radius_m * std::cos(a), f.radius_m * std::sin(a), z);
-    }
-    return first;
-  };
-  auto disc = [&](vtkIdType first, int id) {
-    polys->InsertNextCell(segments);
-    for (int k = 0; k < segments; ++k) polys->InsertCellPoint(first + k);
-    wall->InsertNextValue(id);
-  };
-  const vtkIdType bottom = ring(0.0), top = ring(f.height_m);
-  disc(bottom, 0);
-  for (int k = 0; k < segments; ++k) {
-    const vtkIdType q[4] = {bottom + k, bottom + (k + 1) % segments, top + (k + 1) % segments, top + k};
-    polys->InsertNextCell(4, q);
-    wall->InsertNextValue(1);
+  auto pattern = vtkSmartPointer<vtkIntArray>::New();
+  pattern->SetName("pattern");
+  for (const WallCell& c : cells) {
+    wall->InsertNextValue(static_cast<int>(c.role));
+    pattern->InsertNextValue(c.pattern);
   }
-  if (sim.plate().present) disc(ring(sim.plate().z_m), 2);
+  auto pressure = vtkSmartPointer<vtkDoubleArray>::New();
+  pressure->SetName("pressure_Pa");
+  auto contacts = vtkSmartPointer<vtkIntArray>::New();
+  contacts->SetName("contacts");
+  wall_cell_loads(sim, s, cells, outline, pressure, contacts);
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   pd->SetPoints(points);
   pd->SetPolys(polys);
   pd->GetCellData()->AddArray(wall);
+  if (!sim.meshes().empty()) pd->GetCellData()->AddArray(pattern);
+  pd->GetCellData()->AddArray(pressure);
+  pd->GetCellData()->AddArray(contacts);
   add_sample_fields(pd, s);
   return pd;
 }

@@ -22,8 +22,8 @@ vtkSmartPointer<vtkPolyData> particles_polydata(const Simulation& sim, const Sam
 // the solver's storage again (a neighbour-list rebuild re-orders it), coordination and the field
 // values are refreshed, no VTK object is made. False when it cannot (the element count changed).
 bool update_particles_polydata(vtkPolyData* pd, const Simulation& sim, const Sample& s);
-// Flask cylinder, bottom and (when present) the plate as polygons; cell data `wall` (0 bottom,
-// 1 cylinder, 2 plate); field data plate_z_m and the pressures.
+// The flask's side (a cylinder or a box's four sides), bottom and (when present) the plate as
+// polygons; cell data `wall` (0 bottom, 1 side, 2 plate); field data plate_z_m and the pressures.
 vtkSmartPointer<vtkPolyData> walls_polydata(const Simulation& sim, const Sample& s);
 // Brings walls data made by walls_polydata up to date in place (the plate's height, the sample's
 // field values), creating no VTK object: in situ, every vtkX::New() walks ParaView's object

@@ -261,7 +261,8 @@ void RunDirectory::on_phase_end(const Simulation& sim, const Sample& s) {
     // Beside the height the plate meets (the highest top), the mean of the free surface as a
     // point probe reads it (docs/physics.md: why the void fraction does not use it).
     record_.fill_mean_surface_m = bed_surface_m(sim.particles(), sim.scene().flask, surface_probe_spacing_m(sim.particles()));
-    record_.void_by_mean_surface = void_fraction(sim.particles(), sim.scene().flask, record_.fill_mean_surface_m);
+    record_.void_by_mean_surface = void_fraction(sim.particles(), sim.scene().flask, record_.fill_mean_surface_m,
+                                                sim.pattern_volume_m3());
   }
   // Every phase's end state is on disk (the settled fill, the packing at the target pressure):
   // later runs start from it (insertion.from), the plugin's layers refer to it.
@@ -284,7 +285,13 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
   j["effects"] = effect_names(s.effects);
   j["elements"] = element_table_json(s.classes);
   j["element_count"] = sim.particles().size();
-  j["flask"] = {{"radius_m", s.flask.radius_m}, {"height_m", s.flask.height_m}};
+  j["flask"] = s.flask.shape == FlaskShape::kCylinder
+                   ? nlohmann::json{{"shape", "cylinder"}, {"radius_m", s.flask.radius_m}, {"height_m", s.flask.height_m}}
+                   : nlohmann::json{{"shape", "box"}, {"width_m", s.flask.width_m}, {"depth_m", s.flask.depth_m},
+                                    {"height_m", s.flask.height_m}};
+  for (const Pattern& p : s.patterns)
+    j["patterns"].push_back({{"name", p.name}, {"file", p.file}, {"triangles", p.mesh.triangles.size()},
+                             {"volume_m3", p.volume_m3}, {"motion", motion_name(p.motion)}});
   j["dt_s"] = sim.time_step().dt_s;
   j["contact_time_s"] = sim.time_step().contact_time_s;
   j["critical_dt_s"] = sim.time_step().critical_s;

@@ -100,12 +100,27 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
   for (const auto& c : s.classes) d_max = std::max(d_max, c.diameter_m);
   {
     MapReader r = top.section("flask");
-    s.flask.radius_m = r.positive("radius_m", s.flask.radius_m);
+    const std::string shape = r.get<std::string>("shape", "cylinder");
+    if (shape != "cylinder" && shape != "box")
+      r.fail("flask.shape", "must be cylinder or box (a rectangular molding box), got '" + shape + "'");
+    s.flask.shape = shape == "box" ? FlaskShape::kBox : FlaskShape::kCylinder;
+    if (s.flask.shape == FlaskShape::kCylinder) {
+      for (const char* key : {"width_m", "depth_m"})
+        if (r.has(key)) r.fail(std::string("flask.") + key, "is a box's size: give flask.shape: box, or radius_m alone");
+      s.flask.radius_m = r.positive("radius_m", s.flask.radius_m);
+    } else {
+      if (r.has("radius_m")) r.fail("flask.radius_m", "is a cylinder's size: a box has width_m and depth_m");
+      s.flask.width_m = r.positive("width_m", s.flask.width_m);
+      s.flask.depth_m = r.positive("depth_m", s.flask.depth_m);
+    }
     s.flask.height_m = r.positive("height_m", s.flask.height_m);
     r.check_all_used();
-    if (d_max >= 2 * s.flask.radius_m)
-      r.fail("flask.radius_m", "the largest element (" + MapReader::num(d_max) + " m) does not fit in the flask");
+    const Eigen::Vector2d half = footprint_half_size_m(s.flask);
+    if (d_max >= 2 * half.minCoeff())
+      r.fail(s.flask.shape == FlaskShape::kCylinder ? "flask.radius_m" : half.x() <= half.y() ? "flask.width_m" : "flask.depth_m",
+             "the largest element (" + MapReader::num(d_max) + " m) does not fit in the flask");
   }
+  read_patterns(top, s);
   read_insertion(top, s);
   {
     MapReader r = top.section("time_step");

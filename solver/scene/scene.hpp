@@ -12,6 +12,7 @@
 #include "scene/material.hpp"
 #include "scene/psd.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/surface_mesh.hpp"
 #include "scene/yaml_reader.hpp"
 #include "step/walls.hpp"
 
@@ -52,6 +53,18 @@ struct PlacedElement {
   double velocity_m_per_s[3] = {0, 0, 0};
 };
 
+// A pattern: a surface read from a file (STL), in the flask as a wall (step/mesh_wall.hpp).
+struct Pattern {
+  std::string name;      // for messages and the walls' output
+  std::string file;      // absolute
+  SurfaceMesh mesh;      // scaled and moved to where it starts (m)
+  enum class Motion { kFixed, kWithPlate, kVelocity } motion = Motion::kFixed;
+  // With the plate: the mesh's frame has z = 0 at the plate's lower face (the pattern hangs below it).
+  Eigen::Vector3d velocity_m_per_s = Eigen::Vector3d::Zero();  // kVelocity: from t = 0 on
+  double volume_m3 = 0;  // what it takes of the flask (enclosed, or down to z = 0 for an open base)
+};
+const char* motion_name(Pattern::Motion m);  // the scene's word: fixed, plate, velocity
+
 // When the run-time guards stop a run (step/guards.hpp); the scene's `guards` section.
 struct GuardLimits {
   // An element may move at most this fraction of the thinnest shell in one step: faster, and the
@@ -87,6 +100,7 @@ struct Scene {
   std::vector<std::string> effect_list;
   double gravity_m_per_s2 = 9.81;
   Flask flask;
+  std::vector<Pattern> patterns;       // mesh walls in the flask (scene_patterns.cpp)
   double insertion_height_m = 0.17;    // elements are inserted between the bottom and this height
   std::vector<PlacedElement> placed;   // if given, these instead of the random insertion
   std::string start_from;              // or the packing of a saved snapshot (snapshot_reader.hpp)
@@ -125,6 +139,10 @@ struct Scene {
   YAML::Node resolved_yaml;  // the fully resolved scene, defaults included, echoed into the run
 };
 
+
+// The lowest height elements are inserted at: above the patterns standing in the flask at the
+// start (those carried by the plate come with it, later).
+double insertion_floor_m(const Scene& s);
 
 // Relative paths a scene file names are relative to the scene file; relative paths of --set
 // assignments are relative to the current directory, as every path typed in a shell.

@@ -15,27 +15,11 @@ PlacedElement read_placed(MapReader& e, const Scene& s) {
   pe.element_class = e.get<int>("class", 0);
   if (pe.element_class < 0 || pe.element_class >= static_cast<int>(s.classes.size()))
     e.fail(e.key("class"), "must name a row of the element table, 0.." + std::to_string(s.classes.size() - 1));
-  const auto vec3 = [&](const char* key, double* out, bool required) {
-    const YAML::Node v = e.child(key);
-    if (v && !v.IsNull()) {
-      if (!v.IsSequence() || v.size() != 3) e.fail(e.key(key), "must be a list of three numbers");
-      try {
-        for (int c = 0; c < 3; ++c) out[c] = v[c].as<double>();
-      } catch (const YAML::Exception&) {
-        e.fail(e.key(key), "must be a list of three numbers");
-      }
-      for (int c = 0; c < 3; ++c)
-        if (!std::isfinite(out[c])) e.fail(e.key(key), "must be a list of three finite numbers");
-    } else if (required) {
-      e.fail(e.key(key), "required: [x, y, z] in m");
-    }
-    e.resolve(key, std::vector<double>(out, out + 3));
-  };
-  vec3("position", pe.position_m, true);
-  vec3("velocity", pe.velocity_m_per_s, false);
+  e.vec3("position", pe.position_m, true);
+  e.vec3("velocity", pe.velocity_m_per_s);
   e.check_all_used();
   const double r_e = s.classes[pe.element_class].diameter_m / 2;
-  if (std::hypot(pe.position_m[0], pe.position_m[1]) > s.flask.radius_m - r_e || pe.position_m[2] < r_e ||
+  if (!inside_footprint(s.flask, pe.position_m[0], pe.position_m[1], r_e) || pe.position_m[2] < r_e ||
       pe.position_m[2] > s.flask.height_m - r_e)
     e.fail(e.key("position"), "the element is not inside the flask");
   return pe;
@@ -49,6 +33,9 @@ void read_insertion(MapReader& top, Scene& s) {
   if (s.insertion_height_m > s.flask.height_m)
     r.fail("insertion.height_m", "must be at most the flask's height (" + MapReader::num(s.flask.height_m) +
                                      " m): the elements are inserted inside the flask");
+  if (const double floor_m = insertion_floor_m(s); s.insertion_height_m <= floor_m)
+    r.fail("insertion.height_m", "must be above the patterns' top (" + MapReader::num(floor_m) +
+                                     " m): the elements are inserted between it and this height");
   if (const auto from = r.optional<std::string>("from"); from && !from->empty()) {
     s.start_from = beside_scene(s, *from);
     if (!std::filesystem::exists(s.start_from)) r.fail("insertion.from", "no such file or run directory: " + s.start_from);

@@ -20,6 +20,9 @@ void read_sand(MapReader& top, Scene& s);
 void read_insertion(MapReader& top, Scene& s);
 // After the whole file: elements placed by hand must not start with their cores inside each other.
 void check_placed_cores(MapReader& top, const Scene& s);
+// patterns: surfaces read from STL files, fixed, carried by the plate or moving, checked to be
+// inside the flask and closed where they do not lie on it (scene_patterns.cpp). Needs the flask.
+void read_patterns(MapReader& top, Scene& s);
 // phases: fill, squeeze, hold, release, in an order that makes sense (scene_phases.cpp).
 void read_phases(MapReader& top, Scene& s);
 

@@ -104,6 +104,24 @@ class MapReader {
     if (!(v >= 0)) fail(key(name), "must not be negative, got " + num(v));
     return v;
   }
+  // A list of three finite numbers ([x, y, z]) into out, which keeps its values when the key is
+  // absent (required: an error then).
+  void vec3(const std::string& name, double* out, bool required = false) {
+    const YAML::Node v = child(name);
+    if (v && !v.IsNull()) {
+      if (!v.IsSequence() || v.size() != 3) fail(key(name), "must be a list of three numbers");
+      try {
+        for (int c = 0; c < 3; ++c) out[c] = v[c].as<double>();
+      } catch (const YAML::Exception&) {
+        fail(key(name), "must be a list of three numbers");
+      }
+      for (int c = 0; c < 3; ++c)
+        if (!std::isfinite(out[c])) fail(key(name), "must be a list of three finite numbers");
+    } else if (required) {
+      fail(key(name), "required: [x, y, z] in m");
+    }
+    resolve(name, std::vector<double>(out, out + 3));
+  }
 
   // The raw node of a key that is neither a value nor a section (a list the caller reads itself):
   // what it means goes into the record with resolve().

@@ -20,33 +20,34 @@ double bed_top_m(const Particles& p) {
 }
 
 double bed_surface_m(const Particles& p, const Flask& f, double probe_spacing_m) {
-  // Probe points at the centres of the cells of a square grid centred on the axis, kept when inside
-  // the flask; each element raises the points under it to the top of its sphere there.
+  // Probe points at the centres of the cells of a grid centred on the axis, kept when inside the
+  // flask; each element raises the points under it to the top of its sphere there.
   const double h = probe_spacing_m;
-  const int half = static_cast<int>(std::ceil(f.radius_m / h));
-  const int side = 2 * half;
-  auto coord = [&](int k) { return (k - half + 0.5) * h; };
-  std::vector<double> top(static_cast<std::size_t>(side) * side, 0.0);
+  const Eigen::Vector2d half_size = footprint_half_size_m(f);
+  const int half_x = static_cast<int>(std::ceil(half_size.x() / h)), half_y = static_cast<int>(std::ceil(half_size.y() / h));
+  const int side_x = 2 * half_x, side_y = 2 * half_y;
+  auto coord = [&](int k, int half) { return (k - half + 0.5) * h; };
+  std::vector<double> top(static_cast<std::size_t>(side_x) * side_y, 0.0);
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double x = p.pos[3 * i], y = p.pos[3 * i + 1], z = p.pos[3 * i + 2], r = p.radius[i];
-    const int kx0 = std::max(0, static_cast<int>(std::floor((x - r) / h)) + half);
-    const int kx1 = std::min(side - 1, static_cast<int>(std::floor((x + r) / h)) + half);
-    const int ky0 = std::max(0, static_cast<int>(std::floor((y - r) / h)) + half);
-    const int ky1 = std::min(side - 1, static_cast<int>(std::floor((y + r) / h)) + half);
+    const int kx0 = std::max(0, static_cast<int>(std::floor((x - r) / h)) + half_x);
+    const int kx1 = std::min(side_x - 1, static_cast<int>(std::floor((x + r) / h)) + half_x);
+    const int ky0 = std::max(0, static_cast<int>(std::floor((y - r) / h)) + half_y);
+    const int ky1 = std::min(side_y - 1, static_cast<int>(std::floor((y + r) / h)) + half_y);
     for (int ky = ky0; ky <= ky1; ++ky)
       for (int kx = kx0; kx <= kx1; ++kx) {
-        const double dx = coord(kx) - x, dy = coord(ky) - y, d2 = r * r - dx * dx - dy * dy;
+        const double dx = coord(kx, half_x) - x, dy = coord(ky, half_y) - y, d2 = r * r - dx * dx - dy * dy;
         if (d2 <= 0) continue;
-        double& t = top[static_cast<std::size_t>(ky) * side + kx];
+        double& t = top[static_cast<std::size_t>(ky) * side_x + kx];
         t = std::max(t, z + std::sqrt(d2));
       }
   }
   double sum = 0;
   long points = 0;
-  for (int ky = 0; ky < side; ++ky)
-    for (int kx = 0; kx < side; ++kx)
-      if (coord(kx) * coord(kx) + coord(ky) * coord(ky) < f.radius_m * f.radius_m) {
-        sum += top[static_cast<std::size_t>(ky) * side + kx];
+  for (int ky = 0; ky < side_y; ++ky)
+    for (int kx = 0; kx < side_x; ++kx)
+      if (inside_footprint(f, coord(kx, half_x), coord(ky, half_y), 0)) {
+        sum += top[static_cast<std::size_t>(ky) * side_x + kx];
         ++points;
       }
   return points ? sum / points : 0.0;
@@ -58,8 +59,8 @@ double surface_probe_spacing_m(const Particles& p) {
   return p.size() ? r_min / 4 : 1e-3;
 }
 
-double void_fraction(const Particles& p, const Flask& f, double height_m) {
-  return 1 - solid_volume_m3(p) / (disc_area_m2(f) * height_m);
+double void_fraction(const Particles& p, const Flask& f, double height_m, double pattern_volume_m3) {
+  return 1 - solid_volume_m3(p) / (cross_section_m2(f) * height_m - pattern_volume_m3);
 }
 
 double kinetic_energy_J(const Particles& p) {

@@ -17,8 +17,8 @@ double bed_surface_m(const Particles& p, const Flask& f, double probe_spacing_m)
 // The probe spacing bed_surface_m uses for a run: a quarter of the smallest element radius.
 double surface_probe_spacing_m(const Particles& p);
 // Global void fraction 1 - V_solid / (pi R^2 h) of the paper, h the plate height during the squeeze,
-// the bed height before it.
-double void_fraction(const Particles& p, const Flask& f, double height_m);
+// the bed height before it; the patterns' volume (below h) is not the bed's.
+double void_fraction(const Particles& p, const Flask& f, double height_m, double pattern_volume_m3 = 0);
 double kinetic_energy_J(const Particles& p);  // translation and rotation
 // `layers` equal-count layers by the current height (0 = bottom), as the paper's Fig. 8 colours.
 void assign_layers(Particles& p, int layers);

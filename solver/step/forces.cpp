@@ -34,12 +34,22 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   double* SF = share.spill_force.data();
   double* SM = share.spill_torque.data();
 
-  double plate_N = 0, side_N = 0, bottom_N = 0;
+  // The walls and their sums in locals: the compiler keeps them out of the force arrays' way.
+  const int wall_count = ctx.walls.size();
+  AnalyticWall walls[kMaxAnalyticWalls];
+  std::copy(ctx.walls.walls.begin(), ctx.walls.walls.end(), walls);
+  std::array<double, kMaxAnalyticWalls> wall_N{};
+  std::array<int, kMaxAnalyticWalls> wall_touching{};
+  const std::vector<MeshWall>& meshes = ctx.meshes;
+  const int mesh_count = static_cast<int>(meshes.size());
+  share.mesh_force_N.assign(mesh_count, Vec3::Zero());
+  for (int t : share.touched) {
+    share.triangle_load_N[t] = 0;
+    share.triangle_contacts[t] = 0;
+  }
+  share.touched.clear();
   double max_omega2 = 0, max_speed2 = 0;
   const double look_ahead_s = ctx.look_ahead_s;
-  const BodyMotion still{Vec3::Zero(), Vec3::Zero()};
-  const BodyMotion plate_motion{Vec3(0, 0, ctx.plate.vz_m_per_s), Vec3::Zero()};
-  const bool plate_present = ctx.plate.present;
   // Drag: F = -1/2 rho_air C_d A |v| v (paper eq. 1's f_d).
   const double drag_factor = 0.5 * ctx.material.air_density_kg_per_m3 * ctx.material.drag_coefficient * M_PI;
   // Pairs in contact go through the contact law in batches of kLanes (contact_lanes.hpp: SIMD over
@@ -114,29 +124,73 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
     // Most particles touch no wall: the gap test comes first, without the contact's set-up.
     const PairParams& pw = T.wall[ci];
     constexpr int kHistory = contact_history_doubles(Effects);
-    double* wh = kHistory ? &ctx.wall_history[kHistory * kWallCount * static_cast<std::size_t>(i)] : nullptr;
+    double* wh = kHistory ? &ctx.wall_history[kHistory * wall_count * static_cast<std::size_t>(i)] : nullptr;
     auto no_wall_contact = [&](int w) {
       for (int k = 0; k < kHistory; ++k) wh[kHistory * w + k] = 0;
-      return 0.0;
     };
-    auto wall = [&](const ContactGeometry& g, const BodyMotion& wm, int w) -> double {
-      if (g.delta <= -pw.range_m) return no_wall_contact(w);
+    // The force a wall puts on the particle (zero without a contact).
+    auto wall_force = [&](const ContactGeometry& g, const BodyMotion& wm, double* history) -> Vec3 {
       const double v_n = (bi.v - wm.v).dot(g.n);  // < 0: closing
       max_omega2 = std::max(max_omega2, hcss_omega2(pw.hcss.k_shell, pw.hcss.k_mixed, pw.hcss.k_core, pw.hcss.first_flat_m,
                                                     pw.hcss.both_flat_m, pw.inv_m_eff_per_kg,
                                                     g.delta - look_ahead_s * std::min(v_n, 0.0)));
       ContactResult r;
-      if (!evaluate_contact<Effects>(pw, g, bi, wm, dt, wh ? wh + kHistory * w : nullptr, r)) return 0.0;
+      if (!evaluate_contact<Effects>(pw, g, bi, wm, dt, history, r)) return Vec3::Zero();
       fi += r.force_i;
       mi += r.torque_i;
-      return r.force_i.dot(g.n);
+      return r.force_i;
     };
-    bottom_N += wall(bottom_contact(xi, Ri), still, kBottomWall);
-    const double free_radius = ctx.flask.radius_m - Ri - pw.range_m;  // a centre inside it is off the cylinder
-    side_N += free_radius > 0 && xi.x() * xi.x() + xi.y() * xi.y() < free_radius * free_radius
-                  ? no_wall_contact(kCylinderWall)
-                  : wall(cylinder_contact(xi, Ri, ctx.flask), still, kCylinderWall);
-    if (plate_present) plate_N += wall(plate_contact(xi, Ri, ctx.plate), plate_motion, kPlateWall);
+    // The sums are touched only by contacts: a store on every particle's way through the walls
+    // would cost the step 4 %.
+    for (int w = 0; w < wall_count; ++w) {
+      const AnalyticWall& aw = walls[w];
+      if (!aw.present) continue;
+      ContactGeometry g;
+      if (aw.shape == AnalyticWall::Shape::kPlane) {
+        g = plane_contact(aw, xi, Ri);
+      } else {
+        const double free_radius = aw.radius_m - Ri - pw.range_m;  // a centre inside it is off the cylinder
+        if (free_radius > 0 && xi.x() * xi.x() + xi.y() * xi.y() < free_radius * free_radius) {
+          no_wall_contact(w);
+          continue;
+        }
+        g = cylinder_contact(aw, xi, Ri);
+      }
+      if (g.delta <= -pw.range_m) {
+        no_wall_contact(w);
+        continue;
+      }
+      const Vec3 f = wall_force(g, BodyMotion{aw.velocity_m_per_s, Vec3::Zero()}, wh ? wh + kHistory * w : nullptr);
+      wall_N[w] += f.dot(g.n);
+      wall_touching[w] += g.delta > 0;
+    }
+    if (mesh_count > 0) {
+      // All the particle's mesh contacts first: their springs are matched to them by normal.
+      constexpr int kMaxContacts = 2 * kMeshSlots;
+      MeshContact mc[kMaxContacts];
+      int mesh_of[kMaxContacts], slot_of[kMaxContacts];
+      int found = 0;
+      for (int m = 0; m < mesh_count && found < kMaxContacts; ++m) {
+        if (!meshes[m].present) continue;
+        const int got = meshes[m].contacts(xi, Ri + pw.range_m, mc + found, kMaxContacts - found);
+        std::fill(mesh_of + found, mesh_of + found + got, m);
+        found += got;
+      }
+      double* slots = kHistory ? &ctx.mesh_history[kMeshSlots * kMeshSlotDoubles * static_cast<std::size_t>(i)] : nullptr;
+      if (kHistory) match_mesh_slots(slots, mc, found, slot_of);
+      for (int c = 0; c < found; ++c) {
+        const MeshWall& mw = meshes[mesh_of[c]];
+        double unkept[3] = {0, 0, 0};  // a contact beyond the slots: a spring that starts anew
+        double* history = !kHistory ? nullptr : slot_of[c] >= 0 ? slots + kMeshSlotDoubles * slot_of[c] + 3 : unkept;
+        const ContactGeometry g{mc[c].normal, Ri - mc[c].distance_m, Ri, 0};
+        const Vec3 f = wall_force(g, BodyMotion{mw.velocity_m_per_s, Vec3::Zero()}, history);
+        share.mesh_force_N[mesh_of[c]] -= f;
+        const int t = mw.first_triangle + mc[c].triangle;
+        if (share.triangle_contacts[t] == 0 && share.triangle_load_N[t] == 0) share.touched.push_back(t);
+        share.triangle_contacts[t] += g.delta > 0;
+        share.triangle_load_N[t] += f.dot(g.n);
+      }
+    }
     if constexpr (Effects & kDrag) {
       const Vec3 v = P.v(i);
       fi -= (drag_factor * Ri * Ri * v.norm()) * v;
@@ -149,7 +203,10 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   }
   if (used > 0) flush();
   share.spill_end = spill_end;
-  share.loads = {plate_N, side_N, bottom_N};
+  share.loads = WallLoads{};
+  for (int w = 0; w < wall_count; ++w) share.loads.add(walls[w].role, wall_N[w]);
+  share.wall_load_N = wall_N;
+  share.wall_contacts = wall_touching;
   share.max_omega2 = max_omega2;
   share.max_speed2 = max_speed2;
 }

@@ -2,9 +2,11 @@
 // per-particle body forces other than gravity (drag). One loop body, instantiated for each set of
 // effects; select_force_kernel picks the instance once, when the run starts.
 #pragma once
+#include <array>
 #include <vector>
 
 #include "contact/contact_table.hpp"
+#include "step/mesh_wall.hpp"
 #include "step/neighbours.hpp"
 #include "step/particles.hpp"
 #include "step/walls.hpp"
@@ -15,10 +17,11 @@ struct ForceContext {
   Particles& particles;
   NeighbourList& neighbours;
   const ContactTable& table;
-  const Flask& flask;
-  const Plate& plate;
+  const WallTable& walls;
   const Material& material;
-  std::vector<double>& wall_history;  // 3 doubles x kWallCount per particle with friction, else empty
+  std::vector<double>& wall_history;  // 3 doubles per wall of the table per particle with friction, else empty
+  const std::vector<MeshWall>& meshes;
+  std::vector<double>& mesh_history;  // kMeshSlots x kMeshSlotDoubles per particle with friction and meshes, else empty
   double dt_s;
   double look_ahead_s;  // the adaptive step's look-ahead (step/time_step.hpp)
 };
@@ -41,6 +44,14 @@ struct ThreadShare {
   // touches in a step, so they can be integrated as soon as this thread's forces are done.
   int shared_end = 0;
   WallLoads loads;
+  // Each wall of the table's load (N, along its normal) and the elements touching it.
+  std::array<double, kMaxAnalyticWalls> wall_load_N{};
+  std::array<int, kMaxAnalyticWalls> wall_contacts{};
+  // The meshes' loads: the force on each mesh (N) and, per triangle (numbered across the meshes,
+  // MeshWall::first_triangle), the normal load (N) and the contacts; reset where `touched` says.
+  std::vector<Eigen::Vector3d> mesh_force_N;
+  std::vector<double> triangle_load_N;
+  std::vector<int> triangle_contacts, touched;
   // The largest omega^2 = k / m_eff of the slopes this share's contacts (pairs and walls) are on
   // within the look-ahead: what the adaptive step resolves (step/time_step.hpp).
   double max_omega2 = 0;

@@ -40,7 +40,7 @@ void check_state(const Particles& p, const Flask& flask, const Plate& plate, lon
       fail(p, i, step, time_s, "its velocity is not finite");
     const double R = p.radius[i];
     if (x[2] < -R) fail(p, i, step, time_s, "it is below the bottom (z < -R)");
-    if (std::hypot(x[0], x[1]) > flask.radius_m + R) fail(p, i, step, time_s, "it is outside the flask's side wall");
+    if (!inside_footprint(flask, x[0], x[1], -R)) fail(p, i, step, time_s, "it is outside the flask's side wall");
     if (plate.present && x[2] > plate.z_m + R) fail(p, i, step, time_s, "it is above the squeeze plate");
     if (x[2] > flask.height_m + R) fail(p, i, step, time_s, "it has left the flask over its top");
     const double speed2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
@@ -74,29 +74,33 @@ std::string core_interpenetration_message(const Particles& p, int i, int j, doub
   return m.str();
 }
 
-WallCoreDepth deepest_core_in_wall(const Particles& p, const Flask& flask, const Plate& plate) {
+WallCoreDepth deepest_core_in_wall(const Particles& p, const WallTable& walls, const std::vector<MeshWall>& meshes) {
   WallCoreDepth d;
-  const auto consider = [&](std::size_t i, const ContactGeometry& g, Wall w) {
-    // The centre is radius - delta from the wall; its core is inside by core_radius - that.
-    const double depth = (p.core_radius[i] - (p.radius[i] - g.delta)) / p.core_radius[i];
-    if (depth > d.depth) d = {depth, static_cast<int>(i), w};
-  };
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!(p.core_radius[i] > 0)) continue;
     const Eigen::Vector3d x = p.x(i);
-    consider(i, bottom_contact(x, p.radius[i]), kBottomWall);
-    consider(i, cylinder_contact(x, p.radius[i], flask), kCylinderWall);
-    if (plate.present) consider(i, plate_contact(x, p.radius[i], plate), kPlateWall);
+    // The core is inside by core_radius - the centre's distance from the wall.
+    const auto consider = [&](double distance_m, WallRole role) {
+      const double depth = (p.core_radius[i] - distance_m) / p.core_radius[i];
+      if (depth > d.depth) d = {depth, static_cast<int>(i), role};
+    };
+    for (const AnalyticWall& w : walls.walls)
+      if (w.present) consider(p.radius[i] - wall_contact(w, x, p.radius[i]).delta, w.role);
+    for (const MeshWall& m : meshes) {
+      if (!m.present) continue;
+      MeshContact c[kMeshSlots];
+      const int n = m.contacts(x, p.core_radius[i], c, kMeshSlots);
+      for (int k = 0; k < n; ++k) consider(c[k].distance_m, WallRole::kPattern);
+    }
   }
   return d;
 }
 
 std::string core_in_wall_message(const Particles& p, const WallCoreDepth& d, double limit, long step, double time_s) {
-  static const char* const kWallNames[kWallCount] = {"the bottom", "the flask's side wall", "the squeeze plate"};
   std::ostringstream m;
   m.precision(6);
   m << "a core passes into a wall at step " << step << ", t = " << time_s << " s: the core of ";
-  element(m, p, d.element, true) << " is " << d.depth << " of its radius inside " << kWallNames[d.wall]
+  element(m, p, d.element, true) << " is " << d.depth << " of its radius inside " << wall_role_name(d.wall)
                                  << ", more than guards.max_core_interpenetration = " << limit << ". " << kCoreAdvice;
   return m.str();
 }

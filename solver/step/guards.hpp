@@ -11,6 +11,7 @@
 
 #include "scene/scene.hpp"
 #include "step/particles.hpp"
+#include "step/mesh_wall.hpp"
 #include "step/walls.hpp"
 
 namespace gsdem {
@@ -39,9 +40,9 @@ std::string core_interpenetration_message(const Particles& p, int i, int j, doub
 struct WallCoreDepth {
   double depth = 0;  // (r_c - distance from the centre to the wall) / r_c, 0 if no core reaches one
   int element = -1;  // storage index
-  Wall wall = kBottomWall;
+  WallRole wall = WallRole::kBottom;
 };
-WallCoreDepth deepest_core_in_wall(const Particles& p, const Flask& flask, const Plate& plate);
+WallCoreDepth deepest_core_in_wall(const Particles& p, const WallTable& walls, const std::vector<MeshWall>& meshes = {});
 
 // The message for a core `d.depth` of its radius inside a wall.
 std::string core_in_wall_message(const Particles& p, const WallCoreDepth& d, double limit, long step, double time_s);

@@ -9,9 +9,10 @@
 
 namespace gsdem {
 
-// Fills `p` with the classes' elements between the bottom and height_m, seeded, reproducible.
-// Throws std::runtime_error naming the class when no free spot is found (the region is too full).
+// Fills `p` with the classes' elements between floor_m (the bottom, or above a pattern standing
+// on it) and height_m, seeded, reproducible. Throws std::runtime_error naming the class when no
+// free spot is found (the region is too full).
 void insert_random(Particles& p, const std::vector<ElementClass>& classes, double density_kg_per_m3,
-                   const Flask& flask, double height_m, unsigned seed);
+                   const Flask& flask, double height_m, unsigned seed, double floor_m = 0);
 
 }  // namespace gsdem

@@ -30,7 +30,8 @@ Simulation::Simulation(const Scene& scene) : Simulation(scene, [&] {
   Particles p;
   if (!scene.start_from.empty()) return read_start_packing(scene);
   if (scene.placed.empty()) {
-    insert_random(p, scene.classes, scene.material.density_kg_per_m3, scene.flask, scene.insertion_height_m, scene.seed);
+    insert_random(p, scene.classes, scene.material.density_kg_per_m3, scene.flask, scene.insertion_height_m, scene.seed,
+                  insertion_floor_m(scene));
   }
   for (const PlacedElement& e : scene.placed) {
     const ElementClass& c = scene.classes[e.element_class];
@@ -51,10 +52,24 @@ Simulation::Simulation(const Scene& scene, Particles particles, bool start)
       dt_now_s_(dt_.dt_s),
       neighbours_(scene.skin_m, pair_range(table_), contact_history_doubles(scene.effects)),
       kernel_(select_force_kernel(scene.effects)),
-      integrator_(scene.scheme, Eigen::Vector3d(0, 0, (scene.effects & kGravity) ? -scene.gravity_m_per_s2 : 0.0)) {
+      integrator_(scene.scheme, Eigen::Vector3d(0, 0, (scene.effects & kGravity) ? -scene.gravity_m_per_s2 : 0.0)),
+      walls_(flask_walls(scene.flask)) {
+  // The patterns' grids list the triangles within reach of the largest element with the walls'
+  // largest force range.
+  double reach_m = 0;
+  for (const ElementClass& c : scene.classes) reach_m = std::max(reach_m, c.diameter_m / 2);
+  double range_m = 0;
+  for (const PairParams& w : table_.wall) range_m = std::max(range_m, w.range_m);
+  for (const Pattern& pattern : scene.patterns) {
+    meshes_.emplace_back(pattern.mesh, reach_m + range_m);
+    meshes_.back().first_triangle = mesh_triangles_;
+    mesh_triangles_ += static_cast<int>(meshes_.back().triangles().size());
+  }
   if (!start) return;
   max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);
-  wall_history_.assign(contact_history_doubles(scene.effects) * kWallCount * particles_.size(), 0.0);
+  wall_history_.assign(contact_history_doubles(scene.effects) * walls_.size() * particles_.size(), 0.0);
+  if (contact_history_doubles(scene.effects) && !meshes_.empty())
+    mesh_history_.assign(kMeshSlots * kMeshSlotDoubles * particles_.size(), 0.0);
   // A start packing read from a file is checked like the state of a running step; its speeds
   // against the shortest step the run may take (the adaptive one shortens for fast elements:
   // the first step's is known only once the forces are).
@@ -72,7 +87,7 @@ Simulation::Simulation(const Scene& scene, Particles particles, bool start)
 // list build, and the shares fix the order of the force sums.
 template <class Self, class Archive>
 void Simulation::archive_state(Self& self, Archive& a) {
-  a(self.particles_, self.neighbours_, self.wall_history_, self.dt_now_s_, self.dt_previous_s_, self.plate_,
+  a(self.particles_, self.neighbours_, self.wall_history_, self.mesh_history_, self.dt_now_s_, self.dt_previous_s_, self.plate_,
     self.loads_, self.moved_beyond_skin_, self.time_s_, self.steps_, self.target_reached_,
     self.plate_pressure_filtered_Pa_, self.phases_done_, self.warnings_, self.guards_wall_s_);
 }
@@ -137,9 +152,16 @@ void Simulation::advance(bool integrate) {
     split_by_cost(particles_, neighbours_, threads, shares_);
     shares_build_ = neighbours_.builds();
   }
+  for (ThreadShare& s : shares_)
+    if (static_cast<int>(s.triangle_load_N.size()) != mesh_triangles_) {
+      s.triangle_load_N.assign(mesh_triangles_, 0.0);
+      s.triangle_contacts.assign(mesh_triangles_, 0);
+      s.touched.clear();
+    }
   const double dt = dt_now_s_, previous_dt = dt_previous_s_;
   // Looking ahead by the longest step: the next one may be longer than this one.
-  ForceContext ctx{particles_, neighbours_, table_, scene_.flask, plate_, scene_.material, wall_history_, dt,
+  place_walls();
+  ForceContext ctx{particles_, neighbours_, table_, walls_, scene_.material, wall_history_, meshes_, mesh_history_, dt,
                    kLookAheadSteps * dt_.max_dt_s};
   std::vector<char> moved(threads, 0);
   // The whole step in one parallel region: each thread integrates and computes its own share;
@@ -181,6 +203,10 @@ void Simulation::advance(bool integrate) {
     max_omega2 = std::max(max_omega2, s.max_omega2);
     max_speed2 = std::max(max_speed2, s.max_speed2);
   }
+  // A pattern the plate carries loads the plate: its servo and pressure see it.
+  for (std::size_t m = 0; m < meshes_.size(); ++m)
+    if (scene_.patterns[m].motion == Pattern::Motion::kWithPlate && meshes_[m].present)
+      for (const ThreadShare& s : shares_) loads_.plate_N += s.mesh_force_N[m].z();
   dt_now_s_ = next_dt_s(dt_, max_omega2, std::sqrt(max_speed2), max_travel_m_);
   moved_beyond_skin_ = false;
   for (char m : moved) moved_beyond_skin_ = moved_beyond_skin_ || m;
@@ -195,8 +221,68 @@ void Simulation::sort_in_space() {
   std::vector<int> new_of_old(old_of_new.size());
   for (std::size_t k = 0; k < old_of_new.size(); ++k) new_of_old[old_of_new[k]] = static_cast<int>(k);
   particles_.permute(old_of_new);
-  if (!wall_history_.empty()) Particles::permute_array(old_of_new, 3 * kWallCount, wall_history_);
+  if (!wall_history_.empty()) Particles::permute_array(old_of_new, 3 * walls_.size(), wall_history_);
+  if (!mesh_history_.empty()) Particles::permute_array(old_of_new, kMeshSlots * kMeshSlotDoubles, mesh_history_);
   neighbours_.renumber(new_of_old);
+}
+
+void Simulation::place_walls() {
+  walls_.follow(plate_);
+  for (std::size_t k = 0; k < meshes_.size(); ++k) {
+    MeshWall& m = meshes_[k];
+    const Pattern& p = scene_.patterns[k];
+    switch (p.motion) {
+      case Pattern::Motion::kFixed: break;
+      case Pattern::Motion::kWithPlate:
+        m.present = plate_.present;
+        m.offset_m = Eigen::Vector3d(0, 0, plate_.z_m);
+        m.velocity_m_per_s = Eigen::Vector3d(0, 0, plate_.vz_m_per_s);
+        break;
+      case Pattern::Motion::kVelocity:
+        m.offset_m = time_s_ * p.velocity_m_per_s;
+        m.velocity_m_per_s = p.velocity_m_per_s;
+        break;
+    }
+  }
+}
+
+double Simulation::pattern_volume_m3() const {
+  double v = 0;
+  for (std::size_t m = 0; m < meshes_.size(); ++m)
+    if (meshes_[m].present) v += scene_.patterns[m].volume_m3;
+  return v;
+}
+
+void Simulation::triangle_loads(std::vector<double>& load_N, std::vector<int>& contacts) const {
+  load_N.assign(mesh_triangles_, 0.0);
+  contacts.assign(mesh_triangles_, 0);
+  std::vector<char> seen;
+  for (const ThreadShare& s : shares_) {
+    seen.assign(mesh_triangles_, 0);
+    for (int t : s.touched)  // a triangle may be listed twice (its first contact had no load)
+      if (!seen[t]++) {
+        load_N[t] += s.triangle_load_N[t];
+        contacts[t] += s.triangle_contacts[t];
+      }
+  }
+}
+
+std::vector<Eigen::Vector3d> Simulation::mesh_forces_N() const {
+  std::vector<Eigen::Vector3d> f(meshes_.size(), Eigen::Vector3d::Zero());
+  for (const ThreadShare& s : shares_)
+    for (std::size_t m = 0; m < s.mesh_force_N.size(); ++m) f[m] += s.mesh_force_N[m];
+  return f;
+}
+
+void Simulation::analytic_wall_loads(std::array<double, kMaxAnalyticWalls>& load_N,
+                                     std::array<int, kMaxAnalyticWalls>& contacts) const {
+  load_N.fill(0);
+  contacts.fill(0);
+  for (const ThreadShare& s : shares_)
+    for (int w = 0; w < kMaxAnalyticWalls; ++w) {
+      load_N[w] += s.wall_load_N[w];
+      contacts[w] += s.wall_contacts[w];
+    }
 }
 
 const std::vector<int>& Simulation::coordination() const {
@@ -230,13 +316,13 @@ Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
   s.step = steps_;
   s.phase = phase;
   s.dt_s = dt_now_s_;
-  const double area = disc_area_m2(scene_.flask);
+  const double area = cross_section_m2(scene_.flask);
   const double height = plate_.present ? plate_.z_m : bed_top_m(particles_);
   s.plate_z_m = height;
   s.plate_pressure_Pa = plate_pressure_Pa();
-  s.side_pressure_Pa = loads_.side_N / (2 * M_PI * scene_.flask.radius_m * height);
+  s.side_pressure_Pa = loads_.side_N / (perimeter_m(scene_.flask) * height);
   s.bottom_pressure_Pa = loads_.bottom_N / area;
-  s.void_fraction = void_fraction(particles_, scene_.flask, height);
+  s.void_fraction = void_fraction(particles_, scene_.flask, height, pattern_volume_m3());
   s.kinetic_energy_J = kinetic_energy_J(particles_);
   double speed2 = 0;
   for (std::size_t k = 0; k < particles_.vel.size(); k += 3)
@@ -250,7 +336,9 @@ Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
     s.mean_coordination = particles_.size() ? 2.0 * s.contacts / particles_.size() : 0.0;
     s.max_overlap_over_shell = contact_stats_.max_overlap_over_shell;
     s.max_core_interpenetration = contact_stats_.max_core_interpenetration;
-    wall_core_ = deepest_core_in_wall(particles_, scene_.flask, plate_);
+    WallTable walls = walls_;  // as the plate is now (a phase's start may have moved it since the last step)
+    walls.follow(plate_);
+    wall_core_ = deepest_core_in_wall(particles_, walls, meshes_);
     s.max_core_in_wall = wall_core_.depth;
   }
   return s;
@@ -274,7 +362,7 @@ void Simulation::check_contacts(const Sample& s) {
 }
 
 double Simulation::plate_pressure_Pa() const {
-  return plate_.present ? loads_.plate_N / disc_area_m2(scene_.flask) : 0.0;
+  return plate_.present ? loads_.plate_N / cross_section_m2(scene_.flask) : 0.0;
 }
 
 void Simulation::run(RunObserver& obs) {

@@ -130,6 +130,17 @@ class Simulation {
   const NeighbourList& neighbours() const { return neighbours_; }
   const ContactTable& contact_table() const { return table_; }
   const Plate& plate() const { return plate_; }
+  const WallTable& walls() const { return walls_; }
+  // The patterns as walls, where they are now (the scene's patterns, in its order).
+  const std::vector<MeshWall>& meshes() const { return meshes_; }
+  double pattern_volume_m3() const;  // of the patterns in the flask now (a carried one: with the plate)
+  // The last step's loads on the patterns' triangles, numbered across the meshes
+  // (MeshWall::first_triangle): the normal load (N) and the elements touching each.
+  void triangle_loads(std::vector<double>& load_N, std::vector<int>& contacts) const;
+  // The last step's force on each pattern (N, what the elements push on it); and on each wall of
+  // the table (WallTable's order) its load (N, along its normal) and the elements touching it.
+  std::vector<Eigen::Vector3d> mesh_forces_N() const;
+  void analytic_wall_loads(std::array<double, kMaxAnalyticWalls>& load_N, std::array<int, kMaxAnalyticWalls>& contacts) const;
   Plate& plate() { return plate_; }
   const WallLoads& loads() const { return loads_; }
   const TimeStepInfo& time_step() const { return dt_; }
@@ -154,7 +165,8 @@ class Simulation {
  private:
   void advance(bool integrate);  // one step's forces (and integration), in one parallel region
   double plate_pressure_Pa() const;  // the instantaneous plate pressure, 0 without the plate
-  void sort_in_space();  // re-order the particles by cell, before each neighbour list build
+  void sort_in_space();
+  void place_walls();  // the plate's wall and the patterns where the plate and the clock say  // re-order the particles by cell, before each neighbour list build
   // The members the scene decides; with `start`, also the first neighbour list and forces (a
   // restore reads them instead).
   Simulation(const Scene& scene, Particles particles, bool start);
@@ -174,6 +186,10 @@ class Simulation {
   NeighbourList neighbours_;
   ForceKernel kernel_;
   Integrator integrator_;
+  WallTable walls_;  // the flask's and the plate's (the plate's wall follows plate_ at each step)
+  std::vector<MeshWall> meshes_;
+  std::vector<double> mesh_history_;  // the mesh contacts' springs (mesh_wall.hpp), with friction
+  int mesh_triangles_ = 0;
   Plate plate_;
   WallLoads loads_;
   std::vector<double> wall_history_;

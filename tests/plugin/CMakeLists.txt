@@ -12,6 +12,7 @@ add_executable(gsdem_plugin_tests
   test_coordination.cpp
   test_void_fraction.cpp
   test_layers.cpp
+  test_mold_hardness.cpp
   test_readers.cpp)
 target_link_libraries(gsdem_plugin_tests PRIVATE
   GreenSandVTK Catch2::Catch2

@@ -170,22 +170,27 @@ TEST_CASE("a core pressed into a wall: measured against each wall, and stopped o
     test::place(p, s, 2, V(0, 0, 0.1));
     plate.present = true;
     plate.z_m = 0.1 + 0.9 * rc;
-    WallCoreDepth d = deepest_core_in_wall(p, s.flask, plate);
+    WallTable walls = flask_walls(s.flask);
+    const auto deepest = [&] {
+      walls.follow(plate);
+      return deepest_core_in_wall(p, walls);
+    };
+    WallCoreDepth d = deepest();
     CHECK(d.depth == Approx(0.7));
     CHECK(d.element == 1);
-    CHECK(d.wall == kCylinderWall);
+    CHECK(d.wall == WallRole::kSide);
     p.pos[3 * 1] = 0;  // off the side: the bottom's 0.5 is the deepest
-    d = deepest_core_in_wall(p, s.flask, plate);
+    d = deepest();
     CHECK(d.depth == Approx(0.5));
-    CHECK(d.wall == kBottomWall);
+    CHECK(d.wall == WallRole::kBottom);
     plate.z_m = 0.1 + 0.2 * rc;
-    d = deepest_core_in_wall(p, s.flask, plate);
+    d = deepest();
     CHECK(d.depth == Approx(0.8));
-    CHECK(d.wall == kPlateWall);
+    CHECK(d.wall == WallRole::kPlate);
     // A shell pressed flat against a wall, the core just touching it: 0.
     p.pos[2] = rc;
     plate.present = false;
-    CHECK(deepest_core_in_wall(p, s.flask, plate).depth == Approx(0).margin(1e-12));
+    CHECK(deepest().depth == Approx(0).margin(1e-12));
     REQUIRE(R > rc);
   }
   struct Rows : RunObserver {

@@ -33,3 +33,28 @@ TEST_CASE("a region too small for the elements is an error that says what to do"
   Particles p;
   CHECK_THROWS_WITH(insert_random(p, classes, 2185, Flask{}, 0.03, 1), Catch::Contains("insertion.height_m"));
 }
+
+TEST_CASE("a box flask is filled inside its walls, above a floor when a pattern stands on the bottom", "[insertion]") {
+  const auto classes = *paper_table("650", 942);
+  Flask box;
+  box.shape = FlaskShape::kBox;
+  box.width_m = 0.06;
+  box.depth_m = 0.04;
+  const double floor_m = 0.02;
+  Particles p;
+  insert_random(p, classes, 2185, box, 0.17, 1, floor_m);
+  REQUIRE(p.size() == 942);
+  Eigen::Vector2d reach = Eigen::Vector2d::Zero();  // how near the sides the elements come
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = p.radius[i];
+    CHECK(std::abs(p.x(i).x()) <= 0.03 - r);
+    CHECK(std::abs(p.x(i).y()) <= 0.02 - r);
+    CHECK(p.x(i).z() >= floor_m + r);
+    CHECK(p.x(i).z() <= 0.17 - r);
+    reach = reach.cwiseMax(Eigen::Vector2d(std::abs(p.x(i).x()) + r, std::abs(p.x(i).y()) + r));
+    for (std::size_t j = i + 1; j < p.size(); ++j) CHECK((p.x(i) - p.x(j)).norm() >= r + p.radius[j]);
+  }
+  // Uniform over the footprint: the corners are reached, not only a disc in it.
+  CHECK(reach.x() > 0.029);
+  CHECK(reach.y() > 0.019);
+}

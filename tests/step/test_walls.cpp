@@ -78,3 +78,44 @@ TEST_CASE("a sphere sliding on the bottom carries mu F_n until it rolls at 5/7 o
   CHECK(sim.particles().v(0).x() == Approx(5.0 / 7.0 * v0).epsilon(5e-3));
   CHECK(sim.particles().w(0).y() * R == Approx(sim.particles().v(0).x()).epsilon(5e-3));
 }
+
+TEST_CASE("a box flask's walls: its cross-section, perimeter and footprint", "[walls]") {
+  Flask box;
+  box.shape = FlaskShape::kBox;
+  box.width_m = 0.1;
+  box.depth_m = 0.06;
+  CHECK(cross_section_m2(box) == Approx(0.006));
+  CHECK(perimeter_m(box) == Approx(0.32));
+  CHECK(inside_footprint(box, 0.049, -0.029, 0));
+  CHECK_FALSE(inside_footprint(box, 0.049, -0.029, 0.002));  // not 2 mm inside the +x side
+  CHECK(inside_footprint(box, 0.051, 0, -0.002));            // 1 mm outside: within 2 mm outside
+  const WallTable t = flask_walls(box);
+  REQUIRE(t.size() == 6);  // bottom, four sides, plate
+  CHECK(t.walls[0].role == WallRole::kBottom);
+  for (int w = 1; w <= 4; ++w) CHECK(t.walls[w].role == WallRole::kSide);
+  CHECK(t.plate == 5);
+  // Each side's plane: the gap of the centre from it.
+  const V x(0.03, -0.02, 0.05);
+  CHECK(plane_gap_m(t.walls[1], x) == Approx(0.08));  // x = -0.05
+  CHECK(plane_gap_m(t.walls[2], x) == Approx(0.02));  // x = +0.05
+  CHECK(plane_gap_m(t.walls[3], x) == Approx(0.01));  // y = -0.03
+  CHECK(plane_gap_m(t.walls[4], x) == Approx(0.05));  // y = +0.03
+  Flask cylinder;
+  CHECK(cross_section_m2(cylinder) == Approx(M_PI * 0.025 * 0.025));
+  CHECK(flask_walls(cylinder).size() == 3);
+}
+
+TEST_CASE("a sphere pushed against a box flask's side is pushed back along its normal", "[walls]") {
+  const Scene s = test::scene_from(test::base_scene("hcss", "flask: {shape: box, width_m: 0.1, depth_m: 0.06}\n"));
+  const double R = s.classes[2].diameter_m / 2, overlap = 5e-5;
+  Particles p;
+  test::place(p, s, 2, V(0.05 - R + overlap, 0.01, 0.05));
+  Simulation sim(s, p);
+  const V f(sim.particles().force.data());
+  CHECK(f.normalized().dot(V(-1, 0, 0)) == Approx(1.0).epsilon(1e-12));
+  CHECK(f.norm() == Approx(s.classes[2].shell_stiffness_N_per_m * overlap).epsilon(1e-9));
+  CHECK(sim.loads().side_N == Approx(f.norm()).epsilon(1e-12));
+  // The side pressure is over the box's perimeter up to the bed's top.
+  const Sample smp = sim.sample(PhaseType::kFill);
+  CHECK(smp.side_pressure_Pa == Approx(f.norm() / (0.32 * (0.05 + R))).epsilon(1e-12));
+}

@@ -1,6 +1,7 @@
 set(classes
   vtkGreenSandCoordination
   vtkGreenSandLayers
+  vtkGreenSandMoldHardness
   vtkGreenSandVoidFraction
   vtkGreenSandRunReader
   vtkLIGGGHTSDumpReader)

@@ -256,5 +256,82 @@
         <ShowInMenu category="Green Sand" />
       </Hints>
     </SourceProxy>
+    <!-- ================================================================== -->
+    <SourceProxy name="GreenSandMoldHardness" class="vtkGreenSandMoldHardness"
+                 label="Mold Hardness">
+      <Documentation short_help="Solid fraction of the sand in a layer next to a surface, per cell."
+                     long_help="The mold's hardness against a pattern: for each cell of a surface, the solid fraction (bulk density) of the spheres in a layer of given thickness next to it, on the side where the sand is.">
+        For each cell of the surface (by default the run's walls: flask, plate and the patterns'
+        triangles), the layer is the prism from the cell out to Layer Thickness along its
+        normal, on the side with more solid (the other is inside the pattern or behind the
+        wall); its solid fraction is the share of sample points, Sample Spacing apart, inside a
+        sphere. Adds cell data `solid_fraction`, `void_fraction` and, with a Grain Density,
+        `bulk_density_kg_per_m3`; NaN on the cells not measured (Wall: 3 measures the
+        patterns only). Colour the surface by `solid_fraction`: soft spots show light.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataObject" />
+        </DataTypeDomain>
+        <Documentation>A gsdem run (its particles and walls are found in it), or the particles.</Documentation>
+      </InputProperty>
+      <InputProperty name="Surface" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Hints>
+          <Optional />
+        </Hints>
+        <Documentation>The surface to paint (walls.pvd, or an STL); empty: the run's walls.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="RadiusArrayName" command="SetRadiusArrayName"
+                            number_of_elements="1" default_values="radius">
+        <Documentation>Point-data array with the sphere radii (m).</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="LayerThickness" command="SetLayerThickness"
+                            number_of_elements="1" default_values="0.005">
+        <DoubleRangeDomain name="range" min="1e-9" />
+        <Documentation>Thickness of the layer next to the surface (m): about one element.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SampleSpacing" command="SetSampleSpacing"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Distance between sample points (m); 0: a twelfth of the layer.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Wall" command="SetWall" number_of_elements="1" default_values="-1">
+        <EnumerationDomain name="enum">
+          <Entry value="-1" text="All cells" />
+          <Entry value="0" text="Bottom" />
+          <Entry value="1" text="Side" />
+          <Entry value="2" text="Plate" />
+          <Entry value="3" text="Patterns" />
+        </EnumerationDomain>
+        <Documentation>Only the cells whose cell data `wall` is this.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AveragingRadius" command="SetAveragingRadius"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Each cell's value averaged by area over the cells within this distance
+          (m) that face the same way: what a hardness tester's footprint reads. 0: each cell
+          alone.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GrainDensity" command="SetGrainDensity"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>The grains' density (kg/m^3, 2185 for the paper's sands) for
+          `bulk_density_kg_per_m3`; 0: not computed.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Green Sand" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

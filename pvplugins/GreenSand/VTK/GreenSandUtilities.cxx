@@ -1,5 +1,6 @@
 #include "GreenSandUtilities.h"
 
+#include "vtkCellData.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
@@ -50,6 +51,13 @@ vtkPolyData* FindWalls(vtkDataObject* input)
 {
   return FirstLeaf(input, [](vtkPolyData* pd) {
     return pd->GetFieldData() && pd->GetFieldData()->GetArray("plate_z_m") != nullptr;
+  });
+}
+
+vtkPolyData* FindWallSurface(vtkDataObject* input)
+{
+  return FirstLeaf(input, [](vtkPolyData* pd) {
+    return pd->GetNumberOfPolys() > 0 && pd->GetCellData()->GetArray("wall") != nullptr;
   });
 }
 

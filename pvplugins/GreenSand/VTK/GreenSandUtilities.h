@@ -16,8 +16,11 @@ namespace greensand
 // composite data set (the run reader's multiblock) that carries the radius array.
 vtkPolyData* FindParticles(vtkDataObject* input, const char* radiusName);
 
-// The first leaf with field data `plate_z_m` (the walls block), or nullptr.
+// The first leaf with field data `plate_z_m` (the walls block; the run reader's particles carry it
+// too), or nullptr.
 vtkPolyData* FindWalls(vtkDataObject* input);
+// The first leaf with polygons and cell data `wall` (the walls' surface), or nullptr.
+vtkPolyData* FindWallSurface(vtkDataObject* input);
 
 // A scalar read from field data, or `fallback` if the array is absent or empty.
 double FieldValue(vtkFieldData* fd, const char* name, double fallback);

@@ -322,6 +322,9 @@ struct vtkGreenSandRunReader::Internals
   }
   double FlaskRadius = std::numeric_limits<double>::quiet_NaN();
   double FlaskHeight = std::numeric_limits<double>::quiet_NaN();
+  double FlaskWidth = std::numeric_limits<double>::quiet_NaN(); // a box flask's, along x
+  double FlaskDepth = std::numeric_limits<double>::quiet_NaN(); // along y
+  double PatternVolume = 0;                                     // m^3 of the patterns in it
 
   // plate_z_m at time t, linear in history.csv's time_s (NaN without a history).
   double PlateZ(double t) const
@@ -428,6 +431,16 @@ int vtkGreenSandRunReader::RequestInformation(
     {
       I.FlaskHeight = flask["height_m"].asDouble();
     }
+    if (flask["width_m"].isNumeric() && flask["depth_m"].isNumeric())
+    {
+      I.FlaskWidth = flask["width_m"].asDouble();
+      I.FlaskDepth = flask["depth_m"].asDouble();
+    }
+  }
+  I.PatternVolume = 0;
+  for (const Json::Value& p : root["patterns"])
+  {
+    I.PatternVolume += p.get("volume_m3", 0.0).asDouble();
   }
   if (!ReadPVD(I.Dir + "/" + particles, I.Particles))
   {
@@ -488,6 +501,15 @@ int vtkGreenSandRunReader::RequestData(
   if (!std::isnan(I.FlaskHeight))
   {
     SetScalar(fd, "flask_height_m", I.FlaskHeight);
+  }
+  if (!std::isnan(I.FlaskWidth))
+  {
+    SetScalar(fd, "flask_width_m", I.FlaskWidth);
+    SetScalar(fd, "flask_depth_m", I.FlaskDepth);
+  }
+  if (I.PatternVolume > 0)
+  {
+    SetScalar(fd, "pattern_volume_m3", I.PatternVolume);
   }
   double plate = std::numeric_limits<double>::quiet_NaN();
   if (vtkDataArray* wz = walls->GetFieldData()->GetArray("plate_z_m"))

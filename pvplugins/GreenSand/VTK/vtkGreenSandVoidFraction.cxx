@@ -54,7 +54,8 @@ struct Region
   {
     return this->Cylinder ? M_PI * R * R : (B[1] - B[0]) * (B[3] - B[2]);
   }
-  double Volume() const { return this->Area() * (B[5] - B[4]); }
+  double Excluded = 0; // m^3 of the region that is not the bed's (the patterns in the flask)
+  double Volume() const { return this->Area() * (B[5] - B[4]) - this->Excluded; }
 };
 
 vtkSmartPointer<vtkDoubleArray> Scalar(const char* name, double v)
@@ -207,6 +208,9 @@ int vtkGreenSandVoidFraction::RequestData(
       flaskR = 0.5 * std::min(wb[1] - wb[0], wb[3] - wb[2]);
     }
   }
+  // A box flask (run.json's flask: shape box): its width along x and depth along y.
+  const double flaskW = greensand::FieldValue(particles->GetFieldData(), "flask_width_m", nan);
+  const double flaskD = greensand::FieldValue(particles->GetFieldData(), "flask_depth_m", nan);
   // No bed yet (the first outputs of a fill): up to the plate, else the flask's top.
   const double emptyTop = std::isnan(plateZ)
     ? greensand::FieldValue(particles->GetFieldData(), "flask_height_m", 0.0)
@@ -215,7 +219,12 @@ int vtkGreenSandVoidFraction::RequestData(
     n == 0 ? emptyTop : (std::isnan(plateZ) ? bedTop : std::min(plateZ, bedTop));
 
   Region region;
-  if (this->RegionMode == CYLINDER || (this->RegionMode == AUTO && !std::isnan(flaskR)))
+  if (this->RegionMode == AUTO && !std::isnan(flaskW) && !std::isnan(flaskD))
+  {
+    const double b[6] = { -flaskW / 2, flaskW / 2, -flaskD / 2, flaskD / 2, 0.0, autoTop };
+    std::copy(b, b + 6, region.B);
+  }
+  else if (this->RegionMode == CYLINDER || (this->RegionMode == AUTO && !std::isnan(flaskR)))
   {
     region.Cylinder = true;
     region.R = this->RegionMode == CYLINDER ? this->CylinderRadius : flaskR;
@@ -231,6 +240,11 @@ int vtkGreenSandVoidFraction::RequestData(
     const bool userBox = this->RegionMode == BOX && this->Bounds[1] > this->Bounds[0] &&
       this->Bounds[3] > this->Bounds[2] && this->Bounds[5] > this->Bounds[4];
     std::copy(userBox ? this->Bounds : ext, (userBox ? this->Bounds : ext) + 6, region.B);
+  }
+  if (this->RegionMode == AUTO)
+  {
+    // The patterns standing in the flask take their volume from it, as the solver counts.
+    region.Excluded = greensand::FieldValue(particles->GetFieldData(), "pattern_volume_m3", 0.0);
   }
   if (!(region.Volume() > 0))
   {

@@ -1,0 +1,31 @@
+// A surface read from a file (STL, ASCII or binary, or VTK's own .vtp/.vtk polydata): its
+// vertices merged where they coincide and its polygons as triangles, with the checks a mold's
+// pattern needs: no degenerate triangles, closed but where it lies on the flask.
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+#include <vector>
+
+namespace gsdem {
+
+struct SurfaceMesh {
+  std::vector<Eigen::Vector3d> vertices;   // m
+  std::vector<std::array<int, 3>> triangles;
+};
+
+// Reads `path` by its extension (.stl, .vtp, .vtk). Throws std::runtime_error naming the file
+// when it is missing, cannot be read, or holds no triangle.
+SurfaceMesh read_surface_mesh(const std::string& path);
+
+// The edges used by one triangle only (the mesh is open there), as vertex pairs.
+std::vector<std::array<int, 2>> open_edges(const SurfaceMesh& m);
+// The index of the first triangle whose area is below `min_area_m2`, or -1.
+int first_degenerate_triangle(const SurfaceMesh& m, double min_area_m2);
+// The volume the mesh encloses (divergence theorem; positive for outward-facing triangles). For an
+// open mesh standing on the bottom, the volume between it and z = 0 (the base's missing faces
+// add nothing there: z = 0 on them).
+double enclosed_volume_m3(const SurfaceMesh& m);
+
+}  // namespace gsdem

@@ -1,0 +1,251 @@
+// Mesh walls: a sphere meets the nearest feature of each triangle (face, edge, vertex) and each
+// contact counts once. The checks are against the analytic walls, which the mesh must reproduce
+// where it is the same surface: a triangulated plane is the bottom, a triangulated corner is the box's.
+#include <catch2/catch.hpp>
+
+#include "step/mesh_wall.hpp"
+#include "step/simulation.hpp"
+#include "support.hpp"
+
+using namespace gsdem;
+using V = Eigen::Vector3d;
+
+namespace {
+
+// A square of side `size` at height z, cut into n x n cells of two triangles each, the diagonals
+// alternating (so a vertex is shared by 4 or 8 triangles), facing +z.
+SurfaceMesh plane_grid(int n, double size, double z, const V& origin = V::Zero()) {
+  SurfaceMesh m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.vertices.push_back(origin + V(size * i / n, size * j / n, z));
+  const auto id = [&](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      if ((i + j) % 2 == 0) {
+        m.triangles.push_back({a, b, c});
+        m.triangles.push_back({a, c, d});
+      } else {
+        m.triangles.push_back({a, b, d});
+        m.triangles.push_back({b, c, d});
+      }
+    }
+  return m;
+}
+
+// Appends the triangles of `part` to `m` (vertices not shared).
+void append(SurfaceMesh& m, const SurfaceMesh& part) {
+  const int first = static_cast<int>(m.vertices.size());
+  m.vertices.insert(m.vertices.end(), part.vertices.begin(), part.vertices.end());
+  for (auto t : part.triangles) m.triangles.push_back({t[0] + first, t[1] + first, t[2] + first});
+}
+
+Pattern pattern_of(const SurfaceMesh& m) {
+  Pattern p;
+  p.name = "test";
+  p.mesh = m;
+  return p;
+}
+
+// The force and torque on one element, at t = 0 and after `steps` steps.
+struct Load {
+  V force, torque;
+};
+Load load_on(const Simulation& sim) {
+  return {V(sim.particles().force.data()), V(sim.particles().torque.data())};
+}
+
+void check_equal(const Load& mesh, const Load& analytic, double rel) {
+  REQUIRE(analytic.force.norm() > 0);
+  CHECK((mesh.force - analytic.force).norm() <= rel * analytic.force.norm());
+  CHECK((mesh.torque - analytic.torque).norm() <= rel * std::max(analytic.torque.norm(), 1e-300) + 1e-300);
+}
+
+const char* kContactEffects = "hcss, damping, friction, rolling";
+
+}  // namespace
+
+TEST_CASE("the closest point of a triangle is on its face, an edge or a vertex", "[mesh_wall]") {
+  MeshTriangle t;
+  t.a = V(0, 0, 0);
+  t.b = V(1, 0, 0);
+  t.c = V(0, 1, 0);
+  ClosestPoint q = closest_point_on_triangle(t, V(0.2, 0.3, 0.5));
+  CHECK(q.feature == MeshFeature::kFace);
+  CHECK((q.point - V(0.2, 0.3, 0)).norm() < 1e-15);
+  q = closest_point_on_triangle(t, V(0.5, -0.2, 0.1));  // beyond ab
+  CHECK(q.feature == MeshFeature::kEdge);
+  CHECK(q.index == 0);
+  CHECK((q.point - V(0.5, 0, 0)).norm() < 1e-15);
+  q = closest_point_on_triangle(t, V(0.7, 0.7, -0.3));  // beyond bc
+  CHECK(q.feature == MeshFeature::kEdge);
+  CHECK(q.index == 1);
+  CHECK((q.point - V(0.5, 0.5, 0)).norm() < 1e-15);
+  q = closest_point_on_triangle(t, V(-0.1, 0.5, 0));  // beyond ca
+  CHECK(q.feature == MeshFeature::kEdge);
+  CHECK(q.index == 2);
+  q = closest_point_on_triangle(t, V(-1, -1, 1));
+  CHECK(q.feature == MeshFeature::kVertex);
+  CHECK(q.index == 0);
+  q = closest_point_on_triangle(t, V(2, -0.1, 0));
+  CHECK(q.feature == MeshFeature::kVertex);
+  CHECK(q.index == 1);
+  q = closest_point_on_triangle(t, V(0.1, 3, 0));
+  CHECK(q.feature == MeshFeature::kVertex);
+  CHECK(q.index == 2);
+  // Over the edge itself (the projection on it, within round-off): the edge, not the face.
+  q = closest_point_on_triangle(t, V(0.5, 1e-17, 0.2));
+  CHECK(q.feature == MeshFeature::kEdge);
+}
+
+TEST_CASE("a sphere over a triangulated plane has one contact, at a face, an edge or a vertex", "[mesh_wall]") {
+  const MeshWall wall(plane_grid(4, 0.04, 0.0), 3e-3);
+  const double h = 1.5e-3;
+  struct Where {
+    V xy;
+    MeshFeature feature;
+  };
+  // Cells are 10 mm: a face, an axis edge, a diagonal, a vertex of 4 and of 8 triangles.
+  for (const Where& w : {Where{V(0.013, 0.016, 0), MeshFeature::kFace}, Where{V(0.015, 0.02, 0), MeshFeature::kEdge},
+                         Where{V(0.0125, 0.0125, 0), MeshFeature::kEdge}, Where{V(0.01, 0.02, 0), MeshFeature::kVertex},
+                         Where{V(0.02, 0.02, 0), MeshFeature::kVertex}}) {
+    MeshContact c[8];
+    const int n = wall.contacts(w.xy + V(0, 0, h), 3e-3, c, 8);
+    INFO("at " << w.xy.transpose());
+    REQUIRE(n == 1);
+    CHECK(c[0].feature == w.feature);
+    CHECK(c[0].distance_m == Approx(h).epsilon(1e-12));
+    CHECK((c[0].normal - V::UnitZ()).norm() < 1e-12);
+  }
+  MeshContact c[8];
+  CHECK(wall.contacts(V(0.02, 0.02, 3.1e-3), 3e-3, c, 8) == 0);   // beyond reach
+  CHECK(wall.contacts(V(0.2, 0.02, 1e-3), 3e-3, c, 8) == 0);      // off the grid
+}
+
+TEST_CASE("a sphere on a triangulated plane feels the analytic bottom's force at faces, edges and vertices", "[mesh_wall]") {
+  Scene plain = test::scene_from(test::base_scene(kContactEffects, "flask: {radius_m: 0.05}\n"));
+  Scene meshed = plain;
+  const double z0 = 0.03;  // the plane, well above the bottom
+  meshed.patterns.push_back(pattern_of(plane_grid(4, 0.04, z0, V(-0.02, -0.02, 0))));
+  const double R = plain.classes[2].diameter_m / 2, overlap = 4e-5;
+  const V v(0.05, -0.03, -0.02), w(3, -5, 2);
+  for (const V xy : {V(0.003, -0.004, 0), V(-0.005, 0, 0), V(0.005, 0.005, 0), V(0, 0.01, 0), V(0, 0, 0)}) {
+    INFO("at " << xy.transpose());
+    Particles a, b;
+    test::place(a, plain, 2, xy + V(0, 0, R - overlap), v);
+    test::place(b, meshed, 2, xy + V(0, 0, z0 + R - overlap), v);
+    a.w(0) = b.w(0) = w;
+    Simulation on_bottom(plain, a), on_mesh(meshed, b);
+    check_equal(load_on(on_mesh), load_on(on_bottom), 1e-12);
+    for (int k = 0; k < 5; ++k) {  // the tangential spring builds up the same (still in contact)
+      on_bottom.step();
+      on_mesh.step();
+    }
+    check_equal(load_on(on_mesh), load_on(on_bottom), 1e-12);
+  }
+}
+
+TEST_CASE("a sphere rolling across the shared edges of a triangulated plane feels no jump", "[mesh_wall][hard]") {
+  // The same roll on the analytic bottom and on a plane of 1 mm triangles: the element slides (its
+  // spring at the Coulomb limit) and then rolls across axis edges, diagonals and vertices; a spring
+  // that restarted at an edge would show there.
+  const std::string extra = "flask: {radius_m: 0.05}\n";
+  Scene plain = test::scene_from(test::base_scene("hcss, damping, friction, gravity", extra));
+  Scene meshed = plain;
+  const double z0 = 0.03;
+  meshed.patterns.push_back(pattern_of(plane_grid(40, 0.04, z0, V(-0.02, -0.02, 0))));
+  const double R = plain.classes[1].diameter_m / 2;
+  Particles a, b;
+  test::place(a, plain, 1, V(-0.01, -0.004, R - 1e-5));
+  test::place(b, meshed, 1, V(-0.01, -0.004, z0 + R - 1e-5));
+  Simulation on_bottom(plain, a), on_mesh(meshed, b);
+  for (int k = 0; k < 20000; ++k) {  // settle
+    on_bottom.step();
+    on_mesh.step();
+  }
+  on_bottom.particles().v(0) = on_mesh.particles().v(0) = V(0.3, 0.17, 0);
+  double worst = 0;
+  for (int k = 0; k < 4000; ++k) {
+    on_bottom.step();
+    on_mesh.step();
+    const Load lm = load_on(on_mesh), la = load_on(on_bottom);
+    worst = std::max(worst, (lm.force - la.force).norm() / la.force.norm());
+  }
+  const V travelled = on_mesh.particles().x(0) - V(-0.01, -0.004, 0);
+  CHECK(travelled.head<2>().norm() > 0.01);  // across some 20 edges
+  CHECK(worst < 1e-9);
+  CHECK((on_mesh.particles().x(0) - V(0, 0, z0) - on_bottom.particles().x(0)).norm() < 1e-12);
+  CHECK((on_mesh.particles().w(0) - on_bottom.particles().w(0)).norm() < 1e-9 * on_bottom.particles().w(0).norm());
+}
+
+TEST_CASE("an element in a corner of a triangulated box feels what it feels in the analytic box", "[mesh_wall]") {
+  Scene box = test::scene_from(test::base_scene(kContactEffects, "flask: {shape: box, width_m: 0.04, depth_m: 0.03}\n"));
+  Scene big = test::scene_from(test::base_scene(kContactEffects, "flask: {radius_m: 0.05}\n"));
+  // The corner of the box's bottom with its -x and -y sides, as 3 triangulated squares facing in,
+  // built at a corner point c in the middle of the wider flask.
+  const V c(-0.01, -0.012, 0.03);
+  SurfaceMesh corner = plane_grid(3, 0.02, 0, c);  // bottom, facing +z
+  // The sides: (u, v, 0) -> (0, u, v) and (u, 0, v). A triangle acts on both of its sides: which
+  // way it faces does not matter to the contact.
+  SurfaceMesh side_x = plane_grid(3, 0.02, 0);
+  for (V& x : side_x.vertices) x = c + V(0, x.x(), x.y());
+  SurfaceMesh side_y = plane_grid(3, 0.02, 0);
+  for (V& x : side_y.vertices) x = c + V(x.x(), 0, x.y());
+  append(corner, side_x);
+  append(corner, side_y);
+  big.patterns.push_back(pattern_of(corner));
+  const double R = box.classes[2].diameter_m / 2;
+  const V in_corner(R - 3e-5, R - 5e-5, R - 2e-5);  // from the corner: into all three walls
+  const V v(-0.02, 0.01, -0.05), w(1, 2, -3);
+  Particles a, b;
+  test::place(a, box, 2, V(-0.02, -0.015, 0) + in_corner, v);
+  test::place(b, big, 2, c + in_corner, v);
+  a.w(0) = b.w(0) = w;
+  Simulation analytic(box, a), meshed(big, b);
+  check_equal(load_on(meshed), load_on(analytic), 1e-12);
+  for (int k = 0; k < 5; ++k) {
+    analytic.step();
+    meshed.step();
+  }
+  check_equal(load_on(meshed), load_on(analytic), 1e-12);
+  // The loads land on the mesh: three triangles touched, their normal loads the three walls'.
+  std::vector<double> load_N;
+  std::vector<int> contacts;
+  meshed.triangle_loads(load_N, contacts);
+  int touched = 0;
+  double total = 0;
+  for (std::size_t t = 0; t < contacts.size(); ++t) touched += contacts[t], total += load_N[t];
+  CHECK(touched == 3);
+  const WallLoads& l = analytic.loads();
+  CHECK(total == Approx(l.bottom_N + l.side_N).epsilon(1e-12));
+}
+
+TEST_CASE("a pattern carried by the plate presses as the plate does, and loads it", "[mesh_wall]") {
+  // The pattern: a triangulated plane 10 mm below the plate's face, moving with it; against the
+  // analytic plate 10 mm lower, at the same speed.
+  Scene plain = test::scene_from(test::base_scene(kContactEffects, "flask: {radius_m: 0.05}\n"));
+  Scene carried = plain;
+  Pattern p = pattern_of(plane_grid(4, 0.04, -0.01, V(-0.02, -0.02, 0)));
+  p.motion = Pattern::Motion::kWithPlate;
+  carried.patterns.push_back(p);
+  const double R = plain.classes[2].diameter_m / 2, z = 0.05;
+  Particles a, b;
+  test::place(a, plain, 2, V(0.003, 0.001, z));
+  test::place(b, carried, 2, V(0.003, 0.001, z));
+  Simulation analytic(plain, a), meshed(carried, b);
+  analytic.plate().present = meshed.plate().present = true;
+  analytic.plate().vz_m_per_s = meshed.plate().vz_m_per_s = -0.05;
+  analytic.plate().z_m = z + R - 3e-5;
+  meshed.plate().z_m = analytic.plate().z_m + 0.01;
+  for (int k = 0; k < 3; ++k) {
+    analytic.step();
+    meshed.step();
+  }
+  check_equal(load_on(meshed), load_on(analytic), 1e-12);  // the dash-pot sees the plate's speed
+  CHECK(meshed.loads().plate_N == Approx(analytic.loads().plate_N).epsilon(1e-12));
+  CHECK(meshed.mesh_forces_N()[0].z() == Approx(analytic.loads().plate_N).epsilon(1e-12));
+  // Without the plate, the carried pattern is not there.
+  meshed.plate().present = false;
+  meshed.step();
+  CHECK(V(meshed.particles().force.data()).norm() == 0);
+}
