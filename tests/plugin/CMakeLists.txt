@@ -51,6 +51,12 @@ if(GSDEM_PVPYTHON)
               ${plugin} ${work_dir}/pv_first_look "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/gsdem"
               ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml)
     set_tests_properties(plugin.pv.first_look PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+    # A mold around a pattern: the coarse step squeeze, its walls, hardness map and picture.
+    add_test(NAME plugin.pv.molds
+      COMMAND ${with_xvfb} 166 ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pv_molds.py
+              ${plugin} ${work_dir}/pv_molds "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/gsdem"
+              ${PROJECT_SOURCE_DIR}/examples/pattern-step.yaml ${PROJECT_SOURCE_DIR}/pipelines)
+    set_tests_properties(plugin.pv.molds PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
     # The GUI itself: PV_PLUGIN_PATH auto-loads the plugin; the script leaves a marker file.
     find_program(GSDEM_PARAVIEW paraview)
     if(GSDEM_PARAVIEW)

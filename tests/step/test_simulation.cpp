@@ -163,6 +163,27 @@ TEST_CASE("a run restored from its saved state takes the uninterrupted run's ste
   omp_set_num_threads(threads_before);
 }
 
+TEST_CASE("a run with a pattern restored mid-squeeze ends as the uninterrupted one, bit for bit", "[run][hard]") {
+  // The mesh contacts' springs (kept by normal, not by triangle) are part of the state.
+  const Scene s = load_scene(test::example("pattern-step.yaml"),
+                             {"sand.elements=300", "phases.0.min_time_s=0.2", "phases.0.kinetic_energy_per_element_J=1e-6",
+                              "phases.1.speed_m_per_s=0.2", "phases.2.max_time_s=0.01"});
+  Simulation whole(s);
+  Recorder all;
+  whole.run(all);
+  Simulation first(s);
+  SaveAndStop save(static_cast<long>(0.7 * whole.steps()));
+  REQUIRE_THROWS_AS(first.run(save), Stopped);
+  StateReader saved(save.state.data(), save.state.size());
+  Simulation rest(s, saved);
+  Recorder after;
+  rest.resume(after);
+  CHECK(rest.steps() == whole.steps());
+  CHECK(rest.particles().pos == whole.particles().pos);
+  CHECK(rest.particles().omega == whole.particles().omega);
+  CHECK(after.samples.back().plate_pressure_Pa == all.samples.back().plate_pressure_Pa);
+}
+
 TEST_CASE("a restored run keeps the speed limit of its elements: the adaptive step shortens as before", "[run]") {
   // An element at 5 times the speed the cores' step resolves: the adaptive step shortens for it
   // (to half the limit per step). A restored run that lost the limit would take longer steps.
