@@ -249,3 +249,56 @@ TEST_CASE("a pattern carried by the plate presses as the plate does, and loads i
   meshed.step();
   CHECK(V(meshed.particles().force.data()).norm() == 0);
 }
+
+TEST_CASE("elastic elements bouncing on a pattern's faces, edges and corners conserve energy", "[mesh_wall][hard]") {
+  // Undamped and frictionless, velocity Verlet at t_c / 50: kinetic + gravitational + the elastic
+  // energy of every contact (the flask's walls and the pattern's, counted as the kernel counts
+  // them) must stay constant. A contact counted twice at an edge, or lost between two triangles,
+  // would put energy in or take it out at each crossing.
+  Scene s = test::scene_from(test::base_scene("hcss, gravity",
+      "flask: {shape: box, width_m: 0.1, depth_m: 0.06}\n"
+      "time_step: {integrator: velocity_verlet, adaptive: false, fraction_of_contact_time: 0.02}\n"));
+  s.patterns.push_back(pattern_of(read_surface_mesh(test::example("patterns/step.stl"))));
+  for (V& x : s.patterns[0].mesh.vertices) x *= 1e-3;  // mm
+  Particles p;
+  // Thrown at the upper step's ridge (x = 17.5 mm, z = 24 mm), its corner, the riser and a face.
+  test::place(p, s, 2, V(0.020, 0.0, 0.030), V(-0.2, 0.05, -0.3));
+  test::place(p, s, 3, V(0.016, 0.016, 0.032), V(0.1, 0.1, -0.2));
+  test::place(p, s, 1, V(0.030, -0.010, 0.020), V(-0.3, 0.0, 0.0));
+  test::place(p, s, 2, V(-0.005, 0.005, 0.035), V(0.0, -0.1, -0.4));
+  Simulation sim(s, p);
+  const double g = s.gravity_m_per_s2;
+  const auto energy = [&] {
+    const Particles& q = sim.particles();
+    const ContactTable& t = sim.contact_table();
+    double e = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const double R = q.radius[i];
+      const HcssPair& wall = t.wall[q.cls[i]].hcss;
+      e += 0.5 * q.mass[i] * q.v(i).squaredNorm() + 0.5 / q.inv_inertia[i] * q.w(i).squaredNorm() + q.mass[i] * g * q.x(i).z();
+      for (const AnalyticWall& w : sim.walls().walls)
+        if (w.present) e += hcss_energy(wall, wall_contact(w, q.x(i), R).delta);
+      MeshContact c[8];
+      const int n = sim.meshes()[0].contacts(q.x(i), R, c, 8);
+      for (int k = 0; k < n; ++k) e += hcss_energy(wall, R - c[k].distance_m);
+      for (std::size_t j = i + 1; j < q.size(); ++j)
+        e += hcss_energy(t.between(q.cls[i], q.cls[j]).hcss, R + q.radius[j] - (q.x(i) - q.x(j)).norm());
+    }
+    return e;
+  };
+  const double e0 = energy();
+  double worst = 0;
+  long on_pattern = 0;
+  std::vector<double> load_N;
+  std::vector<int> contacts;
+  for (long k = 0; k < 200000; ++k) {  // 0.2 s
+    sim.step();
+    if (k % 10 != 0) continue;
+    worst = std::max(worst, std::abs(energy() - e0) / e0);
+    sim.triangle_loads(load_N, contacts);
+    for (int c : contacts) on_pattern += c;
+  }
+  INFO("max relative energy error " << worst << ", " << on_pattern << " contacts with the pattern sampled");
+  REQUIRE(on_pattern > 100);  // they did hit the pattern, some 30 times
+  CHECK(worst < 1e-4);
+}
