@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <vector>
 
 namespace gsdem {
 
@@ -109,32 +110,33 @@ int MeshWall::contacts(const Eigen::Vector3d& x, double reach_m, MeshContact* ou
     cell[d] = static_cast<int>(c);
   }
   const std::size_t k = (static_cast<std::size_t>(cell[2]) * dims_[1] + cell[1]) * dims_[0] + cell[0];
-  // The candidates: every listed triangle's nearest feature within reach (a few at most).
-  constexpr int kMaxCandidates = 128;  // a fine mesh: ~40 triangles within an element's reach
-  MeshContact found[kMaxCandidates];
-  int n = 0;
-  for (int e = cell_start_[k]; e < cell_start_[k + 1] && n < kMaxCandidates; ++e) {
+  // The candidates: every listed triangle's nearest feature within reach (some 30 with 2.5 mm
+  // triangles and 5 mm elements; all of them, however fine the mesh: the rules below need every
+  // triangle around an edge). Per thread, reused: no allocation once grown.
+  thread_local std::vector<MeshContact> found, keep;
+  found.clear();
+  keep.clear();
+  for (int e = cell_start_[k]; e < cell_start_[k + 1]; ++e) {
     const int ti = cell_triangles_[e];
     const MeshTriangle& t = triangles_[ti];
     // Most triangles a cell lists are out of this centre's reach: a sphere test first.
     const double beyond = reach_m + t.bounding_radius_m;
     if ((p - t.centre).squaredNorm() >= beyond * beyond) continue;
     const ClosestPoint q = closest_point_on_triangle(t, p);
-    MeshContact& c = found[n];
     if (q.feature == MeshFeature::kFace) {
       // The face's own normal: the distance and direction without the round-off of the point.
       const double h = t.normal.dot(p - t.a);
       if (!(std::abs(h) < reach_m)) continue;
-      c = {ti, MeshFeature::kFace, ti, h >= 0 ? t.normal : Eigen::Vector3d(-t.normal), std::abs(h)};
+      found.push_back({ti, MeshFeature::kFace, ti, h >= 0 ? t.normal : Eigen::Vector3d(-t.normal), std::abs(h)});
     } else {
       const Eigen::Vector3d d = p - q.point;
       const double dist2 = d.squaredNorm();
       if (!(dist2 < reach_m * reach_m) || dist2 == 0) continue;
       const double dist = std::sqrt(dist2);
-      c = {ti, q.feature, q.feature == MeshFeature::kEdge ? t.edge[q.index] : t.vertex[q.index], d / dist, dist};
+      found.push_back({ti, q.feature, q.feature == MeshFeature::kEdge ? t.edge[q.index] : t.vertex[q.index], d / dist, dist});
     }
-    ++n;
   }
+  const int n = static_cast<int>(found.size());
   // Each contact once (the header's rules): an edge or a vertex is the sphere's contact only when
   // every triangle around it found it too (their nearest point is on it, not nearer elsewhere).
   const auto elsewhere_on_triangle_with = [&](const MeshContact& c, auto&& has_feature) {
@@ -144,8 +146,6 @@ int MeshWall::contacts(const Eigen::Vector3d& x, double reach_m, MeshContact* ou
     }
     return false;
   };
-  int kept = 0;
-  MeshContact keep[kMaxCandidates];
   for (int j = 0; j < n; ++j) {
     const MeshContact& c = found[j];
     if (c.feature == MeshFeature::kEdge &&
@@ -161,19 +161,21 @@ int MeshWall::contacts(const Eigen::Vector3d& x, double reach_m, MeshContact* ou
     // The same edge or vertex found by another triangle: keep the nearer.
     bool merged = false;
     if (c.feature != MeshFeature::kFace)
-      for (int m = 0; m < kept && !merged; ++m)
-        if (keep[m].feature == c.feature && keep[m].feature_id == c.feature_id) {
-          if (c.distance_m < keep[m].distance_m) keep[m] = c;
+      for (MeshContact& m : keep)
+        if (m.feature == c.feature && m.feature_id == c.feature_id) {
+          if (c.distance_m < m.distance_m) m = c;
           merged = true;
+          break;
         }
-    if (!merged) keep[kept++] = c;
+    if (!merged) keep.push_back(c);
   }
+  int kept = static_cast<int>(keep.size());
   if (kept > max_out) {
-    std::partial_sort(keep, keep + max_out, keep + kept,
+    std::partial_sort(keep.begin(), keep.begin() + max_out, keep.end(),
                       [](const MeshContact& l, const MeshContact& r) { return l.distance_m < r.distance_m; });
     kept = max_out;
   }
-  std::copy(keep, keep + kept, out);
+  std::copy(keep.begin(), keep.begin() + kept, out);
   return kept;
 }
 

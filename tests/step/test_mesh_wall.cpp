@@ -117,6 +117,14 @@ TEST_CASE("a sphere over a triangulated plane has one contact, at a face, an edg
     CHECK(c[0].distance_m == Approx(h).epsilon(1e-12));
     CHECK((c[0].normal - V::UnitZ()).norm() < 1e-12);
   }
+  // A fine mesh: 0.5 mm cells, some 200 triangles within reach of the centre; still one contact.
+  const MeshWall fine(plane_grid(80, 0.04, 0.0), 3e-3);
+  for (const V& xy : {V(0.0131, 0.0162, 0), V(0.0125, 0.0125, 0), V(0.02, 0.02, 0)}) {
+    MeshContact c[8];
+    INFO("fine mesh, at " << xy.transpose());
+    REQUIRE(fine.contacts(xy + V(0, 0, h), 3e-3, c, 8) == 1);
+    CHECK(c[0].distance_m == Approx(h).epsilon(1e-12));
+  }
   MeshContact c[8];
   CHECK(wall.contacts(V(0.02, 0.02, 3.1e-3), 3e-3, c, 8) == 0);   // beyond reach
   CHECK(wall.contacts(V(0.2, 0.02, 1e-3), 3e-3, c, 8) == 0);      // off the grid
