@@ -152,7 +152,7 @@ void print_check(const Scene& s) {
   // Per element: ~25 doubles of state, ~12 neighbour entries (an index and the contact history),
   // the walls' contact history, force/torque buffers per thread.
   const double history_bytes = 8.0 * contact_history_doubles(s.effects);
-  const double bytes = n * (25.0 * 8 + 12 * (4 + history_bytes) + flask_wall_count(s.flask) * history_bytes + omp_get_max_threads() * 48.0);
+  const double bytes = n * (25.0 * 8 + 12 * (4 + history_bytes) + flask_walls(s.flask).size() * history_bytes + omp_get_max_threads() * 48.0);
   std::printf("\nat most %.3g s simulated, %.3g steps, %.3g particle-steps; memory about %.1f MB\n", max_time, steps,
               steps * n, bytes / 1e6);
   std::printf("output: %s every %.3g s, history every %.3g s, ", s.output_dir.c_str(), s.output_every_s, s.history_every_s);

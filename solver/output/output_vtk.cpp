@@ -198,6 +198,7 @@ namespace {
 struct WallCell {
   WallRole role;
   int table_wall, pattern, triangle;
+  double side_length_m = 0;  // a side's: its wall's length around the flask (the pressure's area per height)
 };
 
 std::vector<WallCell> wall_cells(const Simulation& sim, const std::vector<Eigen::Vector2d>& outline) {
@@ -214,7 +215,11 @@ std::vector<WallCell> wall_cells(const Simulation& sim, const std::vector<Eigen:
       const double off = std::abs(wall_contact(a, Eigen::Vector3d(mid.x(), mid.y(), 0), 0).delta);
       if (off < nearest) nearest = off, best = w;
     }
-    cells.push_back({WallRole::kSide, best, -1, -1});
+    // The cylinder is one wall all round; a box's side is its own.
+    const double length = table.walls[best].shape == AnalyticWall::Shape::kCylinder
+                              ? perimeter_m(sim.scene().flask)
+                              : (outline[(k + 1) % outline.size()] - outline[k]).norm();
+    cells.push_back({WallRole::kSide, best, -1, -1, length});
   }
   if (sim.plate().present) cells.push_back({WallRole::kPlate, table.plate, -1, -1});
   for (std::size_t m = 0; m < sim.meshes().size(); ++m)
@@ -226,8 +231,8 @@ std::vector<WallCell> wall_cells(const Simulation& sim, const std::vector<Eigen:
 
 // Each cell's pressure (Pa: its wall's load over its area, a side over the bed's height) and the
 // elements touching it, from the last step's loads.
-void wall_cell_loads(const Simulation& sim, const Sample& s, const std::vector<WallCell>& cells,
-                     const std::vector<Eigen::Vector2d>& outline, vtkDoubleArray* pressure, vtkIntArray* contacts) {
+void wall_cell_loads(const Simulation& sim, const Sample& s, const std::vector<WallCell>& cells, vtkDoubleArray* pressure,
+                     vtkIntArray* contacts) {
   std::array<double, kMaxAnalyticWalls> load_N;
   std::array<int, kMaxAnalyticWalls> touching;
   sim.analytic_wall_loads(load_N, touching);
@@ -250,12 +255,7 @@ void wall_cell_loads(const Simulation& sim, const Sample& s, const std::vector<W
     } else {
       load = load_N[w.table_wall];
       touch = touching[w.table_wall];
-      if (w.role != WallRole::kSide) area = cross_section_m2(f);
-      else if (f.shape == FlaskShape::kCylinder) area = perimeter_m(f) * height;
-      else {  // the box side this quad is
-        const std::size_t k = c - 1;
-        area = (outline[(k + 1) % outline.size()] - outline[k]).norm() * height;
-      }
+      area = w.role == WallRole::kSide ? w.side_length_m * height : cross_section_m2(f);
     }
     pressure->SetValue(static_cast<vtkIdType>(c), area > 0 ? load / area : 0.0);
     contacts->SetValue(static_cast<vtkIdType>(c), touch);
@@ -300,7 +300,7 @@ bool update_walls_polydata(vtkPolyData* pd, const Simulation& sim, const Sample&
   wall_points(sim, outline, points);
   if (points->GetNumberOfPoints() != before) return false;  // the cells no longer match (cannot happen with equal cells)
   if (!update_sample_fields(pd->GetFieldData(), s)) return false;
-  wall_cell_loads(sim, s, cells, outline, pressure, contacts);
+  wall_cell_loads(sim, s, cells, pressure, contacts);
   pd->Modified();
   return true;
 }
@@ -346,7 +346,7 @@ vtkSmartPointer<vtkPolyData> walls_polydata(const Simulation& sim, const Sample&
   pressure->SetName("pressure_Pa");
   auto contacts = vtkSmartPointer<vtkIntArray>::New();
   contacts->SetName("contacts");
-  wall_cell_loads(sim, s, cells, outline, pressure, contacts);
+  wall_cell_loads(sim, s, cells, pressure, contacts);
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   pd->SetPoints(points);
   pd->SetPolys(polys);

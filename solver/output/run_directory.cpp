@@ -285,10 +285,13 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
   j["effects"] = effect_names(s.effects);
   j["elements"] = element_table_json(s.classes);
   j["element_count"] = sim.particles().size();
-  j["flask"] = s.flask.shape == FlaskShape::kCylinder
-                   ? nlohmann::json{{"shape", "cylinder"}, {"radius_m", s.flask.radius_m}, {"height_m", s.flask.height_m}}
-                   : nlohmann::json{{"shape", "box"}, {"width_m", s.flask.width_m}, {"depth_m", s.flask.depth_m},
-                                    {"height_m", s.flask.height_m}};
+  j["flask"] = {{"shape", flask_shape_name(s.flask.shape)}, {"height_m", s.flask.height_m}};
+  if (s.flask.shape == FlaskShape::kCylinder) {
+    j["flask"]["radius_m"] = s.flask.radius_m;
+  } else {
+    j["flask"]["width_m"] = s.flask.width_m;
+    j["flask"]["depth_m"] = s.flask.depth_m;
+  }
   for (const Pattern& p : s.patterns)
     j["patterns"].push_back({{"name", p.name}, {"file", p.file}, {"triangles", p.mesh.triangles.size()},
                              {"volume_m3", p.volume_m3}, {"motion", motion_name(p.motion)}});

@@ -100,10 +100,10 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
   for (const auto& c : s.classes) d_max = std::max(d_max, c.diameter_m);
   {
     MapReader r = top.section("flask");
-    const std::string shape = r.get<std::string>("shape", "cylinder");
-    if (shape != "cylinder" && shape != "box")
+    const std::string shape = r.get<std::string>("shape", flask_shape_name(FlaskShape::kCylinder));
+    if (shape != flask_shape_name(FlaskShape::kCylinder) && shape != flask_shape_name(FlaskShape::kBox))
       r.fail("flask.shape", "must be cylinder or box (a rectangular molding box), got '" + shape + "'");
-    s.flask.shape = shape == "box" ? FlaskShape::kBox : FlaskShape::kCylinder;
+    s.flask.shape = shape == flask_shape_name(FlaskShape::kBox) ? FlaskShape::kBox : FlaskShape::kCylinder;
     if (s.flask.shape == FlaskShape::kCylinder) {
       for (const char* key : {"width_m", "depth_m"})
         if (r.has(key)) r.fail(std::string("flask.") + key, "is a box's size: give flask.shape: box, or radius_m alone");

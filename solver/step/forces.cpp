@@ -203,8 +203,6 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   }
   if (used > 0) flush();
   share.spill_end = spill_end;
-  share.loads = WallLoads{};
-  for (int w = 0; w < wall_count; ++w) share.loads.add(walls[w].role, wall_N[w]);
   share.wall_load_N = wall_N;
   share.wall_contacts = wall_touching;
   share.max_omega2 = max_omega2;

@@ -43,12 +43,13 @@ struct ThreadShare {
   // get spills, and are read by those threads): the rest, [shared_end, end), no other thread
   // touches in a step, so they can be integrated as soon as this thread's forces are done.
   int shared_end = 0;
-  WallLoads loads;
-  // Each wall of the table's load (N, along its normal) and the elements touching it.
+  // Each wall of the table's load (N, along its normal) and the elements touching it: the run's
+  // WallLoads are their sums by role.
   std::array<double, kMaxAnalyticWalls> wall_load_N{};
   std::array<int, kMaxAnalyticWalls> wall_contacts{};
   // The meshes' loads: the force on each mesh (N) and, per triangle (numbered across the meshes,
-  // MeshWall::first_triangle), the normal load (N) and the contacts; reset where `touched` says.
+  // MeshWall::first_triangle), the normal load (N) and the contacts; reset at the next step where
+  // `touched` lists (a triangle may be listed twice: harmless).
   std::vector<Eigen::Vector3d> mesh_force_N;
   std::vector<double> triangle_load_N;
   std::vector<int> triangle_contacts, touched;

@@ -71,7 +71,6 @@ class MeshWall {
 
   const std::vector<MeshTriangle>& triangles() const { return triangles_; }
   int vertex_count() const { return vertex_count_; }
-  const std::vector<std::array<int, 2>>& edges() const { return edges_; }
   // Where the mesh is: its frame is the world's shifted by this (m); and its velocity (m/s).
   Eigen::Vector3d offset_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_m_per_s = Eigen::Vector3d::Zero();

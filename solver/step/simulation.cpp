@@ -194,19 +194,20 @@ void Simulation::advance(bool integrate) {
     }
     if (integrate) moved[t] = moved_here || neighbours_.needs_rebuild(particles_, share.shared_end, share.end);
   }
-  loads_ = WallLoads{};
   double max_omega2 = 0, max_speed2 = 0;  // maxima: the same for every thread count
   for (const ThreadShare& s : shares_) {
-    loads_.plate_N += s.loads.plate_N;
-    loads_.side_N += s.loads.side_N;
-    loads_.bottom_N += s.loads.bottom_N;
     max_omega2 = std::max(max_omega2, s.max_omega2);
     max_speed2 = std::max(max_speed2, s.max_speed2);
   }
+  std::array<double, kMaxAnalyticWalls> wall_N;
+  std::array<int, kMaxAnalyticWalls> touching;
+  analytic_wall_loads(wall_N, touching);
+  loads_ = WallLoads{};
+  for (int w = 0; w < walls_.size(); ++w) loads_.add(walls_.walls[w].role, wall_N[w]);
   // A pattern the plate carries loads the plate: its servo and pressure see it.
+  const std::vector<Eigen::Vector3d> mesh_N = mesh_forces_N();
   for (std::size_t m = 0; m < meshes_.size(); ++m)
-    if (scene_.patterns[m].motion == Pattern::Motion::kWithPlate && meshes_[m].present)
-      for (const ThreadShare& s : shares_) loads_.plate_N += s.mesh_force_N[m].z();
+    if (scene_.patterns[m].motion == Pattern::Motion::kWithPlate && meshes_[m].present) loads_.plate_N += mesh_N[m].z();
   dt_now_s_ = next_dt_s(dt_, max_omega2, std::sqrt(max_speed2), max_travel_m_);
   moved_beyond_skin_ = false;
   for (char m : moved) moved_beyond_skin_ = moved_beyond_skin_ || m;
@@ -256,15 +257,12 @@ double Simulation::pattern_volume_m3() const {
 void Simulation::triangle_loads(std::vector<double>& load_N, std::vector<int>& contacts) const {
   load_N.assign(mesh_triangles_, 0.0);
   contacts.assign(mesh_triangles_, 0);
-  std::vector<char> seen;
-  for (const ThreadShare& s : shares_) {
-    seen.assign(mesh_triangles_, 0);
-    for (int t : s.touched)  // a triangle may be listed twice (its first contact had no load)
-      if (!seen[t]++) {
-        load_N[t] += s.triangle_load_N[t];
-        contacts[t] += s.triangle_contacts[t];
-      }
-  }
+  // Each share's arrays are zero but where its elements touched (for output, not every step).
+  for (const ThreadShare& s : shares_)
+    for (int t = 0; t < mesh_triangles_; ++t) {
+      load_N[t] += s.triangle_load_N[t];
+      contacts[t] += s.triangle_contacts[t];
+    }
 }
 
 std::vector<Eigen::Vector3d> Simulation::mesh_forces_N() const {

@@ -165,8 +165,8 @@ class Simulation {
  private:
   void advance(bool integrate);  // one step's forces (and integration), in one parallel region
   double plate_pressure_Pa() const;  // the instantaneous plate pressure, 0 without the plate
-  void sort_in_space();
-  void place_walls();  // the plate's wall and the patterns where the plate and the clock say  // re-order the particles by cell, before each neighbour list build
+  void sort_in_space();  // re-order the particles by cell, before each neighbour list build
+  void place_walls();    // the plate's wall and the patterns where the plate and the clock say
   // The members the scene decides; with `start`, also the first neighbour list and forces (a
   // restore reads them instead).
   Simulation(const Scene& scene, Particles particles, bool start);

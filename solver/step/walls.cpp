@@ -4,6 +4,8 @@
 
 namespace gsdem {
 
+const char* flask_shape_name(FlaskShape s) { return s == FlaskShape::kBox ? "box" : "cylinder"; }
+
 double cross_section_m2(const Flask& f) {
   return f.shape == FlaskShape::kCylinder ? M_PI * f.radius_m * f.radius_m : f.width_m * f.depth_m;
 }
@@ -80,8 +82,6 @@ WallTable flask_walls(const Flask& f) {
   t.walls.push_back(plate);
   return t;
 }
-
-int flask_wall_count(const Flask& f) { return f.shape == FlaskShape::kCylinder ? 3 : 6; }
 
 void WallTable::follow(const Plate& p) {
   AnalyticWall& w = walls[plate];

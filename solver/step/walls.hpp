@@ -13,6 +13,7 @@
 namespace gsdem {
 
 enum class FlaskShape { kCylinder, kBox };
+const char* flask_shape_name(FlaskShape s);  // the scene's word: cylinder, box
 
 struct Flask {
   FlaskShape shape = FlaskShape::kCylinder;
@@ -70,8 +71,6 @@ struct WallTable {
   int size() const { return static_cast<int>(walls.size()); }
 };
 WallTable flask_walls(const Flask& f);
-// The number of walls flask_walls makes (for the memory estimate before a run).
-int flask_wall_count(const Flask& f);
 
 // Force sums on the walls, for pressures and the plate servo (N, positive: pushed outward).
 struct WallLoads {
