@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# A malformed scene must give a non-zero exit and a message naming the key (the fixture's
-# "# expect:" line), for both `gsdem check` and `gsdem run`, and `run` must write nothing.
+# A malformed scene must give exit code 2 (the README's promise for bad input) and a message naming
+# the key (the fixture's "# expect:" line), for both `gsdem check` and `gsdem run`, and `run` must
+# write nothing.
 set -u
 gsdem=$1 scene=$2
 expect=$(sed -n 's/^# expect: //p' "$scene" | head -n 1)
@@ -10,7 +11,7 @@ trap 'rm -rf "$out"' EXIT
 for cmd in check run; do
   if [ "$cmd" = run ]; then args=(run "$scene" -o "$out/run" --quiet); else args=(check "$scene"); fi
   msg=$("$gsdem" "${args[@]}" 2>&1 >/dev/null); rc=$?
-  if [ $rc -eq 0 ]; then echo "gsdem $cmd $scene: exit 0, expected an error"; exit 1; fi
+  if [ $rc -ne 2 ]; then echo "gsdem $cmd $scene: exit $rc, expected 2 (bad input): $msg"; exit 1; fi
   case "$msg" in
     *"$expect"*) echo "gsdem $cmd: exit $rc: $msg" ;;
     *) echo "gsdem $cmd $scene: message does not name '$expect': $msg"; exit 1 ;;

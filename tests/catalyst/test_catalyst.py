@@ -332,7 +332,7 @@ def case_write_vtp(work):
 def case_script_error(work):
     out = os.path.join(work, "error")
     p = run(out, [os.path.join(TEST_SCRIPTS, "raises.py")], expect_ok=False)
-    check(p.returncode != 0, "a failing script must stop the run with a non-zero exit")
+    check(p.returncode == 2, "a failing script must stop the run with exit code 2, got %d" % p.returncode)
     check("deliberate failure at step 50" in p.stderr, "the script's message is not reported")
     text = open(os.path.join(out, "run.json")).read()
     check('"failed"' in text and "deliberate failure" in text, "run.json does not record the failure")
@@ -348,7 +348,7 @@ def case_script_error(work):
 def case_load_error(work, script, words):
     out = os.path.join(work, os.path.basename(script))
     p = run(out, [os.path.join(TEST_SCRIPTS, script)], expect_ok=False)
-    check(p.returncode != 0, "a script that cannot load must fail the run")
+    check(p.returncode == 2, "a script that cannot load must fail the run with exit code 2, got %d" % p.returncode)
     for w in words:
         check(w in p.stderr, "%r not in the error" % w)
     print("%s: exit %d with %s" % (script, p.returncode, words))
