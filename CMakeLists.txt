@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-# C as well as CXX: ParaView's HDF5 lookup compiles C (DESIGN.md).
+# C as well as CXX: ParaView's HDF5 lookup compiles C (docs/architecture.md, build facts).
 project(gsdem VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -7,7 +7,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# Shared libraries, or paraview_add_plugin produces a static archive (DESIGN.md).
+# Shared libraries, or paraview_add_plugin produces a static archive (docs/architecture.md).
 set(BUILD_SHARED_LIBS ON)
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -17,20 +17,34 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # ParaView brings its bundled VTK (VTK:: targets); do not mix with libvtk9-dev.
 find_package(ParaView QUIET)
-option(GSDEM_WITH_CATALYST "Build the ParaView Catalyst adaptor" ${ParaView_FOUND})
-option(GSDEM_WITH_PLUGIN "Build the GreenSand ParaView plugin" ${ParaView_FOUND})
+# The core library (scene, contact, step) needs no VTK; the stages above it (reading surfaces and
+# packings, writing the run, studies, the program) do. OFF builds the core and its tests alone.
+option(GSDEM_WITH_VTK "Build the input and output stages, studies and the gsdem program (needs ParaView's VTK)" ON)
+if(GSDEM_WITH_VTK AND NOT ParaView_FOUND)
+  message(FATAL_ERROR "gsdem needs ParaView's VTK for its VTP output: run scripts/setup.sh "
+                      "(or configure with -DGSDEM_WITH_VTK=OFF for the core library and its tests alone)")
+endif()
+if(GSDEM_WITH_VTK)
+  set(gsdem_paraview_parts ON)
+else()
+  set(gsdem_paraview_parts OFF)
+endif()
+option(GSDEM_WITH_CATALYST "Build the ParaView Catalyst adaptor" ${gsdem_paraview_parts})
+option(GSDEM_WITH_PLUGIN "Build the GreenSand ParaView plugin" ${gsdem_paraview_parts})
+if(NOT GSDEM_WITH_VTK AND (GSDEM_WITH_CATALYST OR GSDEM_WITH_PLUGIN))
+  message(FATAL_ERROR "GSDEM_WITH_CATALYST and GSDEM_WITH_PLUGIN need GSDEM_WITH_VTK=ON")
+endif()
 option(GSDEM_BUILD_TESTS "Build the test suite" ON)
 option(GSDEM_NATIVE "Compile the solver for this machine's CPU (-march=native); OFF for binaries that run elsewhere" ON)
-if(NOT ParaView_FOUND)
-  message(FATAL_ERROR "gsdem needs ParaView's VTK for its VTP output: run scripts/setup.sh")
-endif()
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json REQUIRED)
-find_package(ZLIB REQUIRED)
+if(GSDEM_WITH_VTK)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+  find_package(ZLIB REQUIRED)
+endif()
 
 add_subdirectory(solver)
 if(GSDEM_WITH_PLUGIN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pvplugins/CMakeLists.txt)
@@ -41,7 +55,9 @@ if(GSDEM_WITH_CATALYST AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/catalyst/CMakeList
 endif()
 
 # The pipelines (pvpython) and the example scenes and studies, beside the program.
-install(DIRECTORY pipelines examples DESTINATION ${CMAKE_INSTALL_DATADIR}/gsdem PATTERN "__pycache__" EXCLUDE)
+if(GSDEM_WITH_VTK)
+  install(DIRECTORY pipelines examples DESTINATION ${CMAKE_INSTALL_DATADIR}/gsdem PATTERN "__pycache__" EXCLUDE)
+endif()
 
 if(GSDEM_BUILD_TESTS)
   enable_testing()

@@ -9,7 +9,7 @@ target_include_directories(gsdem_catalyst PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_options(gsdem_catalyst PRIVATE "LINKER:--no-as-needed")
 target_compile_options(gsdem_catalyst PRIVATE -Wall -Wextra)
 target_link_libraries(gsdem_catalyst
-  PUBLIC gsdem::solver Python3::Python
+  PUBLIC gsdem::io Python3::Python
   PRIVATE ParaView::Catalyst ParaView::PythonCatalyst VTK::PythonInterpreter)
 
 target_link_libraries(gsdem PRIVATE gsdem_catalyst)

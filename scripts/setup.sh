@@ -7,7 +7,7 @@ packages=(
   build-essential cmake git pkg-config
   # solver
   libeigen3-dev libcli11-dev catch2 libyaml-cpp-dev nlohmann-json3-dev libomp-dev
-  # ParaView (bundled VTK, Catalyst, pvpython) and what its CMake config searches for (DESIGN.md)
+  # ParaView (bundled VTK, Catalyst, pvpython) and what its CMake config searches for (docs/architecture.md)
   paraview paraview-dev python3-paraview
   qtbase5-dev libqt5opengl5-dev qttools5-dev libqt5svg5-dev qtxmlpatterns5-dev-tools libqt5x11extras5-dev
   libboost-dev libexpat1-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev

@@ -13,14 +13,15 @@
 #include <sstream>
 
 #include "contact/contact_table.hpp"
-#include "scene/effects.hpp"
-#include "scene/psd.hpp"
+#include "input/snapshot_reader.hpp"
+#include "input/surface_file.hpp"
 #include "output/checkpoint.hpp"
 #include "output/run_directory.hpp"
+#include "scene/effects.hpp"
+#include "scene/psd.hpp"
 #include "scene/sand_presets.hpp"
 #include "scene/scene.hpp"
 #include "step/simulation.hpp"
-#include "output/snapshot_reader.hpp"
 #include "study/calibration.hpp"
 #include "study/study.hpp"
 #include "study/study_aggregate.hpp"
@@ -240,7 +241,7 @@ int cmd_run(const std::string& scene_path, const std::string& out_dir, int threa
   }
   Continued run;
   if (restart_dir.empty()) {
-    run.sim = std::make_unique<Simulation>(scene);
+    run.sim = std::make_unique<Simulation>(scene, start_packing(scene));
     run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite);
   } else {
     run = continue_run(scene, scene.output_dir, quiet);
@@ -346,6 +347,7 @@ int cmd_calibrate(const std::string& scene_path, const std::vector<std::string>&
 }  // namespace
 
 int main(int argc, char** argv) {
+  use_surface_file_reader();  // the scenes' patterns read with VTK's readers
   CLI::App app{"gsdem: DEM simulation of green-sand squeeze molding (Hard-Core/Soft-Shell elements)"};
   app.require_subcommand(0, 1);
   app.set_version_flag("--version", std::string("gsdem ") + GSDEM_VERSION);

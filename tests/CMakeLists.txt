@@ -3,24 +3,68 @@ include(Catch)
 
 # One test file per solver source file, in the folder that mirrors solver/
 # (tests/contact/test_contact_hcss.cpp for solver/contact/contact_hcss.hpp), plus whole-run physics
-# tests (contact/test_impact.cpp, step/test_energy.cpp).
-set(solver_test_dirs scene contact step output study)
-list(TRANSFORM solver_test_dirs APPEND /test_*.cpp OUTPUT_VARIABLE solver_test_globs)
-list(TRANSFORM solver_test_globs PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-file(GLOB solver_tests CONFIGURE_DEPENDS ${solver_test_globs})
-add_executable(gsdem_tests catch_main.cpp ${solver_tests})
-target_include_directories(gsdem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gsdem_tests PRIVATE gsdem::solver Catch2::Catch2)
+# tests (contact/test_impact.cpp, step/test_energy.cpp). One test program per stage: the core's
+# (scene, contact, step) builds without VTK; with it, its main reads the patterns' surface files, and
+# the cases that need them (tag [surface_file]) run too.
+function(gsdem_test_program name)
+  list(TRANSFORM ARGN PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE dirs)
+  list(TRANSFORM dirs APPEND /test_*.cpp OUTPUT_VARIABLE globs)
+  file(GLOB sources CONFIGURE_DEPENDS ${globs})
+  add_executable(${name} catch_main.cpp ${sources})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE gsdem::core Catch2::Catch2)
+  if(GSDEM_WITH_VTK)
+    target_link_libraries(${name} PRIVATE gsdem::study)
+    target_compile_definitions(${name} PRIVATE GSDEM_TESTS_READ_SURFACE_FILES)
+  endif()
+endfunction()
+gsdem_test_program(gsdem_core_tests scene contact step)
+if(GSDEM_WITH_VTK)
+  gsdem_test_program(gsdem_tests input output study)
+  set(test_programs gsdem_core_tests gsdem_tests)
+  set(core_spec "")
+else()
+  set(test_programs gsdem_core_tests)
+  set(core_spec "~[surface_file]")
+endif()
+
 # Tests run in their own folder under the build tree (they write small files).
 set(test_work_dir ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${test_work_dir})
-set(test_env "GSDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};GSDEM_BIN=$<TARGET_FILE:gsdem>")
-catch_discover_tests(gsdem_tests TEST_SPEC "~[hard]" WORKING_DIRECTORY ${test_work_dir}
-  PROPERTIES ENVIRONMENT "${test_env}")
-# The hard cases (Catch tag [hard]): core-reaching impacts, unequal pairs, runs that must stay
-# stable. Part of every `ctest`; alone: `ctest --test-dir build -L hard`.
-catch_discover_tests(gsdem_tests TEST_SPEC "[hard]" TEST_PREFIX "hard: " WORKING_DIRECTORY ${test_work_dir}
-  PROPERTIES LABELS hard ENVIRONMENT "${test_env}")
+set(test_env "GSDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+if(GSDEM_WITH_VTK)
+  list(APPEND test_env "GSDEM_BIN=$<TARGET_FILE:gsdem>")
+endif()
+foreach(program ${test_programs})
+  set(spec "")
+  if(program STREQUAL gsdem_core_tests)
+    set(spec "${core_spec}")
+  endif()
+  catch_discover_tests(${program} TEST_SPEC "~[hard]${spec}" WORKING_DIRECTORY ${test_work_dir}
+    PROPERTIES ENVIRONMENT "${test_env}")
+  # The hard cases (Catch tag [hard]): core-reaching impacts, unequal pairs, runs that must stay
+  # stable. Part of every `ctest`; alone: `ctest --test-dir build -L hard`.
+  catch_discover_tests(${program} TEST_SPEC "[hard]${spec}" TEST_PREFIX "hard: " WORKING_DIRECTORY ${test_work_dir}
+    PROPERTIES LABELS hard ENVIRONMENT "${test_env}")
+endforeach()
+
+# Every #include runs down the stages, never up (solver/CMakeLists.txt, docs/architecture.md).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME architecture.stages COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_stages.py
+           ${PROJECT_SOURCE_DIR})
+endif()
+
+# Without VTK: the core's tests alone.
+if(NOT GSDEM_WITH_VTK)
+  return()
+endif()
+
+# And the other way round: the core and its tests built and passed in a tree of their own with
+# ParaView hidden from CMake (docs/architecture.md; a few minutes).
+add_test(NAME core.alone COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/core_alone.sh ${PROJECT_SOURCE_DIR}
+         ${CMAKE_BINARY_DIR}/core-alone)
+set_tests_properties(core.alone PROPERTIES LABELS core_alone TIMEOUT 1800)
 
 # The study figures (pipelines/figures/, matplotlib in pvpython) on a tiny study.
 find_program(GSDEM_PVPYTHON pvpython)
@@ -65,13 +109,12 @@ foreach(scene ${bad_scenes})
 endforeach()
 
 # The command line itself.
-add_test(NAME cli.missing_scene_file COMMAND $<TARGET_FILE:gsdem> check no_such_scene.yaml)
-set_tests_properties(cli.missing_scene_file PROPERTIES WILL_FAIL TRUE)
+set(expect_error ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh)
+add_test(NAME cli.missing_scene_file COMMAND ${expect_error} 2 "no_such_scene.yaml" $<TARGET_FILE:gsdem> check no_such_scene.yaml)
 add_test(NAME cli.psd_table2 COMMAND $<TARGET_FILE:gsdem> psd --sand 650 --elements 942 --csv)
 set_tests_properties(cli.psd_table2 PROPERTIES PASS_REGULAR_EXPRESSION
   "class,count,diameter_m,core_diameter_m,shell_m,core_stiffness_N_per_m,shell_stiffness_N_per_m,sieve_mm\n0,4,[^\n]*\n1,146,[^\n]*\n2,439,[^\n]*\n3,353,")
-add_test(NAME cli.psd_unknown_sand COMMAND $<TARGET_FILE:gsdem> psd --sand olivine)
-set_tests_properties(cli.psd_unknown_sand PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.psd_unknown_sand COMMAND ${expect_error} 2 "olivine" $<TARGET_FILE:gsdem> psd --sand olivine)
 add_test(NAME cli.check_main_job COMMAND $<TARGET_FILE:gsdem> check ${PROJECT_SOURCE_DIR}/examples/squeeze-650.yaml)
 set_tests_properties(cli.check_main_job PROPERTIES PASS_REGULAR_EXPRESSION "contact time")
 

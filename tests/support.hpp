@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "contact/contact_table.hpp"
@@ -23,6 +24,24 @@ inline std::string gsdem_program() {
   const char* bin = std::getenv("GSDEM_BIN");
   if (bin) return bin;
   return (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "gsdem").string();
+}
+
+// A YAML node as text with its maps' keys sorted, scalars as written: two echoes of a scene compare
+// equal when they hold the same keys and values, in whatever order.
+inline std::string canonical_yaml(const YAML::Node& n) {
+  if (n.IsMap()) {
+    std::map<std::string, std::string> sorted;
+    for (const auto& kv : n) sorted[kv.first.as<std::string>()] = canonical_yaml(kv.second);
+    std::string text = "{";
+    for (const auto& [key, value] : sorted) text += key + ": " + value + ", ";
+    return text + "}";
+  }
+  if (n.IsSequence()) {
+    std::string text = "[";
+    for (const auto& e : n) text += canonical_yaml(e) + ", ";
+    return text + "]";
+  }
+  return n.IsScalar() ? n.Scalar() : "~";
 }
 
 // A file under examples/.

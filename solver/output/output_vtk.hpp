@@ -1,4 +1,4 @@
-// VTK output of the contract (DESIGN.md): particles.pvd + particles/particles_NNNNNN.vtp and
+// VTK output of the contract (docs/output.md): particles.pvd + particles/particles_NNNNNN.vtp and
 // walls.pvd + walls/walls_NNNNNN.vtp, through VTK's XML writers (binary appended, zlib by default).
 // Each .pvd is rewritten through a temporary file and renamed after every snapshot, so an
 // interrupted run leaves a valid collection of the files written so far.

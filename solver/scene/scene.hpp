@@ -8,13 +8,13 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "step/integrator.hpp"
+#include "scene/flask.hpp"
+#include "scene/integration_scheme.hpp"
 #include "scene/material.hpp"
 #include "scene/psd.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/surface_mesh.hpp"
 #include "scene/yaml_reader.hpp"
-#include "step/walls.hpp"
 
 namespace gsdem {
 

@@ -1,6 +1,6 @@
-// A surface read from a file (STL, ASCII or binary, or VTK's own .vtp/.vtk polydata): its
-// vertices merged where they coincide and its polygons as triangles, with the checks a mold's
-// pattern needs: no degenerate triangles, closed but where it lies on the flask.
+// A surface (a pattern's, read from a file): its vertices merged where they coincide and its
+// polygons as triangles, with the checks a mold's pattern needs: no degenerate triangles, closed
+// but where it lies on the flask.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -15,8 +15,13 @@ struct SurfaceMesh {
   std::vector<std::array<int, 3>> triangles;
 };
 
-// Reads `path` by its extension (.stl, .vtp, .vtk). Throws std::runtime_error naming the file
-// when it is missing, cannot be read, or holds no triangle.
+// Reading the file is the input stage's (input/surface_file.hpp: STL, VTP and VTK files with VTK's
+// readers), so that the core needs no VTK: the scene reads its patterns through this hook, which a
+// program sets once as it starts (use_surface_file_reader()).
+using SurfaceFileReader = SurfaceMesh (*)(const std::string& path);
+SurfaceFileReader set_surface_file_reader(SurfaceFileReader reader);  // returns the one before
+// Reads `path` with the reader set. Throws std::runtime_error naming the file when it is missing,
+// cannot be read, holds no triangle, or no reader is set.
 SurfaceMesh read_surface_mesh(const std::string& path);
 
 // The edges used by one triangle only (the mesh is open there), as vertex pairs.

@@ -1,19 +1,6 @@
 #include "step/integrator.hpp"
 
-#include <stdexcept>
-
 namespace gsdem {
-
-Scheme parse_scheme(const std::string& name) {
-  if (name == "symplectic_euler") return Scheme::kSymplecticEuler;
-  if (name == "velocity_verlet") return Scheme::kVelocityVerlet;
-  throw std::invalid_argument("integrator: unknown scheme '" + name +
-                              "' (known: symplectic_euler, velocity_verlet)");
-}
-
-std::string scheme_name(Scheme s) {
-  return s == Scheme::kSymplecticEuler ? "symplectic_euler" : "velocity_verlet";
-}
 
 void Integrator::kick(Particles& p, double dt_s, int begin, int end) const {
   const double g[3] = {g_.x() * dt_s, g_.y() * dt_s, g_.z() * dt_s};

@@ -8,14 +8,10 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "scene/integration_scheme.hpp"
 #include "step/particles.hpp"
 
 namespace gsdem {
-
-enum class Scheme { kSymplecticEuler, kVelocityVerlet };
-
-Scheme parse_scheme(const std::string& name);  // "symplectic_euler" | "velocity_verlet"
-std::string scheme_name(Scheme s);
 
 class Integrator {
  public:

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include <omp.h>
 
@@ -13,7 +14,6 @@
 #include "scene/effects.hpp"
 #include "step/guards.hpp"
 #include "step/insertion.hpp"
-#include "output/snapshot_reader.hpp"
 #include "step/spatial_sort.hpp"
 
 namespace gsdem {
@@ -26,9 +26,11 @@ double pair_range(const ContactTable& t) {
 }
 }  // namespace
 
-Simulation::Simulation(const Scene& scene) : Simulation(scene, [&] {
+Particles initial_packing(const Scene& scene) {
+  if (!scene.start_from.empty())
+    throw std::logic_error("scene '" + scene.source + "' starts from the packing in " + scene.start_from +
+                           ": read it with start_packing (input/snapshot_reader.hpp)");
   Particles p;
-  if (!scene.start_from.empty()) return read_start_packing(scene);
   if (scene.placed.empty()) {
     insert_random(p, scene.classes, scene.material.density_kg_per_m3, scene.flask, scene.insertion_height_m, scene.seed,
                   insertion_floor_m(scene));
@@ -40,7 +42,9 @@ Simulation::Simulation(const Scene& scene) : Simulation(scene, [&] {
     p.v(p.size() - 1) = Eigen::Vector3d(e.velocity_m_per_s);
   }
   return p;
-}()) {}
+}
+
+Simulation::Simulation(const Scene& scene) : Simulation(scene, initial_packing(scene)) {}
 
 Simulation::Simulation(const Scene& scene, Particles particles) : Simulation(scene, std::move(particles), true) {}
 

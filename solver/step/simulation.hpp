@@ -105,11 +105,16 @@ struct RunPosition {
   double next_sample_s = 0, next_snapshot_s = 0;  // absolute multiples of the cadences
 };
 
+// The scene's elements where the run starts: placed by hand (insertion.particles) or at random
+// (insertion.hpp). A packing read from a file (insertion.from) is the input stage's:
+// start_packing (input/snapshot_reader.hpp) reads it; here such a scene is a std::logic_error.
+Particles initial_packing(const Scene& scene);
+
 class Simulation {
  public:
-  // Inserts the scene's elements at random (insertion.hpp).
+  // Starts from initial_packing(scene).
   explicit Simulation(const Scene& scene);
-  // Starts from the given particles instead (tests, insertion.from).
+  // Starts from the given particles instead (tests, insertion.from's packing).
   Simulation(const Scene& scene, Particles particles);
   // Continues from a saved state (save_state) of the same scene: every step after it is the one the
   // saved run would have taken, bit for bit, with the same thread count.

@@ -1,40 +1,17 @@
-// The flask (its bottom and side: a cylinder or a rectangular molding box) and the squeeze plate,
-// as a table of analytic walls. Each wall gives the contact geometry of a sphere against it; the
-// contact law is the particles' own (contact_model.hpp, with the class's wall row of the contact
-// table). The force loop walks the table and knows no wall by name; mesh walls (a pattern read
-// from STL) are apart, in mesh_wall.hpp.
+// The flask (its bottom and side: a cylinder or a rectangular molding box, scene/flask.hpp) and the
+// squeeze plate, as a table of analytic walls. Each wall gives the contact geometry of a sphere
+// against it; the contact law is the particles' own (contact_model.hpp, with the class's wall row
+// of the contact table). The force loop walks the table and knows no wall by name; mesh walls (a
+// pattern read from STL) are apart, in mesh_wall.hpp.
 #pragma once
 #include <Eigen/Core>
 #include <cmath>
 #include <vector>
 
 #include "contact/contact_model.hpp"
+#include "scene/flask.hpp"
 
 namespace gsdem {
-
-enum class FlaskShape { kCylinder, kBox };
-const char* flask_shape_name(FlaskShape s);  // the scene's word: cylinder, box
-
-struct Flask {
-  FlaskShape shape = FlaskShape::kCylinder;
-  double radius_m = 0.025;  // cylinder: inner radius (paper: phi 50 mm)
-  double width_m = 0.05;    // box: inner size along x, centred on the axis
-  double depth_m = 0.05;    // box: inner size along y
-  double height_m = 0.170;  // (paper: 170 mm)
-};
-
-// The flask's inner cross-section (m^2) and its perimeter (m): the plate's and the bottom's area,
-// and the side wall's area per height.
-double cross_section_m2(const Flask& f);
-double perimeter_m(const Flask& f);
-// Whether a point (x, y) is at least `margin` inside the side walls (a negative margin: at most
-// that far outside).
-bool inside_footprint(const Flask& f, double x, double y, double margin);
-// The half sizes of the smallest box around the footprint, centred on the axis (m).
-Eigen::Vector2d footprint_half_size_m(const Flask& f);
-// The footprint's outline, counter-clockwise: `cylinder_segments` points on the circle or the
-// box's four corners (for the walls' output).
-std::vector<Eigen::Vector2d> footprint_outline(const Flask& f, int cylinder_segments);
 
 struct Plate {
   bool present = false;   // lowered onto the bed when the squeeze starts

@@ -1,4 +1,4 @@
-// The output contract (DESIGN.md) read back through VTK, history.csv and run.json included.
+// The output contract (docs/output.md) read back through VTK, history.csv and run.json included.
 #include <catch2/catch.hpp>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -10,11 +10,13 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "output/output_vtk.hpp"
 #include "output/run_directory.hpp"
 #include "support.hpp"
 
 using namespace gsdem;
 namespace fs = std::filesystem;
+using V = Eigen::Vector3d;
 
 TEST_CASE("a run directory holds the contract's files with the contract's arrays", "[output]") {
   Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, gravity",
@@ -198,4 +200,45 @@ TEST_CASE("snapshots compressed with zlib, lz4 or none read back the same arrays
   CHECK(bytes["zlib"] < bytes["lz4"]);
   CHECK(bytes["lz4"] < bytes["none"]);
   CHECK_THROWS_WITH(PvdSeries("test_pvd_bad", "particles", "gzip"), Catch::Contains("zlib, lz4 or none"));
+}
+
+TEST_CASE("the step pattern squeezed, coarse: no element inside it, and it carries the sand's load", "[output][hard]") {
+  // examples/pattern-step.yaml with 300 elements (the same solid: larger ones) and a fast plate.
+  const Scene s = load_scene(test::example("pattern-step.yaml"),
+                             {"sand.elements=300", "phases.0.min_time_s=0.2", "phases.0.kinetic_energy_per_element_J=1e-6",
+                              "phases.1.speed_m_per_s=0.2", "phases.2.max_time_s=0.01"});
+  Simulation sim(s);
+  RunObserver none;
+  sim.run(none);
+  REQUIRE(sim.target_reached());
+  // The step's solid: |y| < 20 mm and (|x| < 35 mm below 12 mm, or |x| < 17.5 mm below 24 mm).
+  const auto inside_step = [](const V& x) {
+    return std::abs(x.y()) < 0.02 && ((std::abs(x.x()) < 0.035 && x.z() < 0.012) || (std::abs(x.x()) < 0.0175 && x.z() < 0.024));
+  };
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) CHECK_FALSE(inside_step(sim.particles().x(i)));
+  // The pattern carries part of the plate's load; its top faces are touched.
+  const V f = sim.mesh_forces_N().at(0);
+  CHECK(-f.z() > 0.05 * sim.loads().plate_N);  // pushed down
+  std::vector<double> load_N;
+  std::vector<int> contacts;
+  sim.triangle_loads(load_N, contacts);
+  double top_load = 0;
+  int top_contacts = 0;
+  const std::vector<MeshTriangle>& tris = sim.meshes()[0].triangles();
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    if (tris[t].normal.z() > 0.99) top_load += load_N[t], top_contacts += contacts[t];
+  CHECK(top_contacts > 0);
+  CHECK(top_load > 0);
+  // The walls' output paints it: cell data pressure_Pa and contacts on the pattern's triangles.
+  const auto pd = walls_polydata(sim, sim.sample(PhaseType::kHold));
+  auto* wall = pd->GetCellData()->GetArray("wall");
+  auto* pressure = pd->GetCellData()->GetArray("pressure_Pa");
+  REQUIRE(wall);
+  REQUIRE(pressure);
+  int pattern_cells = 0;
+  double painted = 0;
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+    if (wall->GetTuple1(c) == 3) ++pattern_cells, painted += pressure->GetTuple1(c) > 0;
+  CHECK(pattern_cells == static_cast<int>(tris.size()));
+  CHECK(painted >= 4);
 }

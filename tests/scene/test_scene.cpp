@@ -4,7 +4,6 @@
 
 #include <filesystem>
 
-#include "output/run_directory.hpp"
 #include "scene/effects.hpp"
 #include "support.hpp"
 
@@ -65,7 +64,7 @@ TEST_CASE("the resolved scene echoes every default and parses back to the same s
   CHECK(s.resolved_yaml["walls"]["friction"].as<double>() == 0.3);
 }
 
-TEST_CASE("the echo of every example scene is a fixed point: it parses back to itself", "[scene]") {
+TEST_CASE("the echo of every example scene is a fixed point: it parses back to itself", "[scene][surface_file]") {
   // The echo is what the readers recorded as they read; read again it must record the same, or a
   // run's scene.yaml would not be the run it describes.
   for (const auto& entry : std::filesystem::directory_iterator(test::source_file("examples"))) {
@@ -73,7 +72,7 @@ TEST_CASE("the echo of every example scene is a fixed point: it parses back to i
     INFO(entry.path().string());
     const Scene s = load_scene(entry.path().string());
     const Scene again = parse_scene(s.resolved_yaml, "echo");
-    CHECK(yaml_to_json(again.resolved_yaml) == yaml_to_json(s.resolved_yaml));
+    CHECK(test::canonical_yaml(again.resolved_yaml) == test::canonical_yaml(s.resolved_yaml));
     CHECK(total_count(again.classes) == total_count(s.classes));
     CHECK(again.phases.size() == s.phases.size());
   }

@@ -1,16 +1,11 @@
 // The scene's patterns: a surface file placed in the flask (scaled, moved), fixed, carried by the
-// plate or moving; refused when it pokes out of the flask or is open where sand would get in; and
-// the example step pattern squeezed, coarse.
+// plate or moving; refused when it pokes out of the flask or is open where sand would get in. (The
+// example step pattern squeezed, coarse: tests/output/test_output_vtk.cpp, which draws its walls.)
 #include <catch2/catch.hpp>
 
-#include "output/output_vtk.hpp"
 #include "scene/scene.hpp"
 #include "step/simulation.hpp"
 #include "support.hpp"
-
-#include <vtkCellData.h>
-#include <vtkDataArray.h>
-#include <vtkPolyData.h>
 
 using namespace gsdem;
 using V = Eigen::Vector3d;
@@ -22,7 +17,7 @@ std::string box_scene(const std::string& patterns, const std::string& more = "")
 const std::string kStep = test::example("patterns/step.stl");
 }  // namespace
 
-TEST_CASE("a pattern is read, scaled and moved into the flask", "[scene_patterns]") {
+TEST_CASE("a pattern is read, scaled and moved into the flask", "[scene_patterns][surface_file]") {
   const Scene s = test::scene_from(box_scene("[{file: " + kStep + ", scale: 0.001, translate_m: [0.005, 0, 0]}]"));
   REQUIRE(s.patterns.size() == 1);
   const Pattern& p = s.patterns[0];
@@ -36,7 +31,7 @@ TEST_CASE("a pattern is read, scaled and moved into the flask", "[scene_patterns
   CHECK(insertion_floor_m(s) == Approx(0.024));
 }
 
-TEST_CASE("a pattern that pokes out of the flask, is open off it, or moves without a velocity is refused by key", "[scene_patterns]") {
+TEST_CASE("a pattern that pokes out of the flask, is open off it, or moves without a velocity is refused by key", "[scene_patterns][surface_file]") {
   CHECK_THROWS_WITH(test::scene_from(box_scene("[{file: " + kStep + "}]")),  // in mm, read as m: 70 m long
                     Catch::Contains("patterns.0.file") && Catch::Contains("intersects the flask"));
   // Lifted off the bottom it is still closed (its base is a face): a pattern in mid-air.
@@ -53,45 +48,4 @@ TEST_CASE("a pattern that pokes out of the flask, is open off it, or moves witho
   CHECK(insertion_floor_m(hanging) == 0);
   CHECK_THROWS_WITH(test::scene_from(box_scene("[{file: " + kStep + ", scale: 0.001}]", "insertion: {height_m: 0.02}\n")),
                     Catch::Contains("insertion.height_m") && Catch::Contains("above the patterns' top"));
-}
-
-TEST_CASE("the step pattern squeezed, coarse: no element inside it, and it carries the sand's load", "[scene_patterns][hard]") {
-  // examples/pattern-step.yaml with 300 elements (the same solid: larger ones) and a fast plate.
-  const Scene s = load_scene(test::example("pattern-step.yaml"),
-                             {"sand.elements=300", "phases.0.min_time_s=0.2", "phases.0.kinetic_energy_per_element_J=1e-6",
-                              "phases.1.speed_m_per_s=0.2", "phases.2.max_time_s=0.01"});
-  Simulation sim(s);
-  RunObserver none;
-  sim.run(none);
-  REQUIRE(sim.target_reached());
-  // The step's solid: |y| < 20 mm and (|x| < 35 mm below 12 mm, or |x| < 17.5 mm below 24 mm).
-  const auto inside_step = [](const V& x) {
-    return std::abs(x.y()) < 0.02 && ((std::abs(x.x()) < 0.035 && x.z() < 0.012) || (std::abs(x.x()) < 0.0175 && x.z() < 0.024));
-  };
-  for (std::size_t i = 0; i < sim.particles().size(); ++i) CHECK_FALSE(inside_step(sim.particles().x(i)));
-  // The pattern carries part of the plate's load; its top faces are touched.
-  const V f = sim.mesh_forces_N().at(0);
-  CHECK(-f.z() > 0.05 * sim.loads().plate_N);  // pushed down
-  std::vector<double> load_N;
-  std::vector<int> contacts;
-  sim.triangle_loads(load_N, contacts);
-  double top_load = 0;
-  int top_contacts = 0;
-  const std::vector<MeshTriangle>& tris = sim.meshes()[0].triangles();
-  for (std::size_t t = 0; t < tris.size(); ++t)
-    if (tris[t].normal.z() > 0.99) top_load += load_N[t], top_contacts += contacts[t];
-  CHECK(top_contacts > 0);
-  CHECK(top_load > 0);
-  // The walls' output paints it: cell data pressure_Pa and contacts on the pattern's triangles.
-  const auto pd = walls_polydata(sim, sim.sample(PhaseType::kHold));
-  auto* wall = pd->GetCellData()->GetArray("wall");
-  auto* pressure = pd->GetCellData()->GetArray("pressure_Pa");
-  REQUIRE(wall);
-  REQUIRE(pressure);
-  int pattern_cells = 0;
-  double painted = 0;
-  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
-    if (wall->GetTuple1(c) == 3) ++pattern_cells, painted += pressure->GetTuple1(c) > 0;
-  CHECK(pattern_cells == static_cast<int>(tris.size()));
-  CHECK(painted >= 4);
 }

@@ -4,7 +4,6 @@
 
 #include <filesystem>
 
-#include "output/run_directory.hpp"
 #include "support.hpp"
 
 using namespace gsdem;
@@ -39,7 +38,7 @@ TEST_CASE("a sieve-file sand: its file found beside the scene, its solid volume,
   CHECK(s.resolved_yaml["sand"]["solid_volume_m3"].as<double>() == 1.0e-5);
   const Scene again = parse_scene(s.resolved_yaml, "echo");
   CHECK(again.classes[1].count == s.classes[1].count);
-  CHECK(yaml_to_json(again.resolved_yaml) == yaml_to_json(s.resolved_yaml));
+  CHECK(test::canonical_yaml(again.resolved_yaml) == test::canonical_yaml(s.resolved_yaml));
 }
 
 TEST_CASE("stiffness per diameter from a reference table: Table 4's diameters with Table 2's k/d", "[scene]") {

@@ -1,78 +1,56 @@
-// Surfaces read from files: STL (ASCII and binary) and VTK polydata, points merged so that the
-// triangles share their edges, and the volume a closed surface encloses.
+// A surface as the scene holds it (scene/surface_mesh.hpp): its open edges, degenerate triangles and
+// enclosed volume on a hand-made tetrahedron, and the reader the scene reads its files through.
+// (Files read by VTK: tests/input/test_surface_file.cpp.)
 #include <catch2/catch.hpp>
 
-#include <filesystem>
-#include <fstream>
-
-#include <vtkPolyData.h>
-#include <vtkSTLReader.h>
-#include <vtkSTLWriter.h>
-#include <vtkSmartPointer.h>
-#include <vtkXMLPolyDataWriter.h>
-
 #include "scene/surface_mesh.hpp"
-#include "support.hpp"
 
 using namespace gsdem;
 
-TEST_CASE("the example step pattern is read closed, with the volume of its profile", "[surface_mesh]") {
-  const SurfaceMesh m = read_surface_mesh(test::example("patterns/step.stl"));  // binary STL
-  CHECK(m.triangles.size() == 3272);
-  // Closed: the points each triangle repeats in the file are merged, so the triangles share edges
-  // (a closed triangulated surface of genus 0 has V - E + F = 2, E = 3F / 2).
-  CHECK(open_edges(m).empty());
-  CHECK(static_cast<double>(m.vertices.size()) == m.triangles.size() / 2.0 + 2);
-  CHECK(first_degenerate_triangle(m, 1e-12) == -1);
-  // 70 x 12 + 35 x 12 mm^2 of profile, 40 mm long; the facets face out: positive.
-  CHECK(enclosed_volume_m3(m) == Approx((70 * 12 + 35 * 12) * 40.0).epsilon(1e-12));
-}
-
-TEST_CASE("ASCII STL and VTK polydata read as the binary STL does", "[surface_mesh]") {
-  const std::string binary = test::example("patterns/pocket.stl");
-  const SurfaceMesh a = read_surface_mesh(binary);
-  auto reader = vtkSmartPointer<vtkSTLReader>::New();
-  reader->SetFileName(binary.c_str());
-  auto ascii = vtkSmartPointer<vtkSTLWriter>::New();
-  ascii->SetInputConnection(reader->GetOutputPort());
-  ascii->SetFileTypeToASCII();
-  ascii->SetFileName("pocket_ascii.stl");
-  REQUIRE(ascii->Write() == 1);
-  auto vtp = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-  vtp->SetInputConnection(reader->GetOutputPort());
-  vtp->SetFileName("pocket.vtp");
-  REQUIRE(vtp->Write() == 1);
-  for (const char* file : {"pocket_ascii.stl", "pocket.vtp"}) {
-    const SurfaceMesh b = read_surface_mesh(file);
-    INFO(file);
-    CHECK(b.triangles.size() == a.triangles.size());
-    CHECK(b.vertices.size() == a.vertices.size());
-    CHECK(open_edges(b).empty());
-    CHECK(enclosed_volume_m3(b) == Approx(enclosed_volume_m3(a)).epsilon(1e-6));  // ASCII: 6 digits
-  }
-  CHECK(enclosed_volume_m3(a) == Approx((60 * 36 - 12 * 30) * 40.0).epsilon(1e-12));
-}
-
-TEST_CASE("an open surface shows its open edges; a missing or foreign file is an error naming it", "[surface_mesh]") {
-  const SurfaceMesh m = read_surface_mesh(test::source_file("tests/fixtures/patterns/open_cube.stl"));
-  CHECK(m.triangles.size() == 10);
-  CHECK(open_edges(m).size() == 4);  // the missing top's four edges
-  // Open at its top, the divergence theorem gives the volume up to a cap through the origin's
-  // plane: not the cube's, which is why the scene refuses open patterns off the bottom.
-  CHECK_THROWS_WITH(read_surface_mesh("no_such.stl"), Catch::Contains("no such file: no_such.stl"));
-  {
-    std::ofstream("not_a_mesh.txt") << "hello\n";
-  }
-  CHECK_THROWS_WITH(read_surface_mesh("not_a_mesh.txt"), Catch::Contains("not a surface file gsdem reads"));
-  {
-    std::ofstream("empty.stl") << "solid empty\nendsolid empty\n";
-  }
-  CHECK_THROWS_WITH(read_surface_mesh("empty.stl"), Catch::Contains("no triangles"));
-}
-
-TEST_CASE("a sliver triangle is found by its area", "[surface_mesh]") {
+namespace {
+// The corner tetrahedron 0, a e_x, a e_y, a e_z, its faces facing out.
+SurfaceMesh tetrahedron(double a) {
   SurfaceMesh m;
-  m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}};
-  m.triangles = {{0, 1, 2}, {0, 1, 3}};  // the second is a line
-  CHECK(first_degenerate_triangle(m, 1e-12) == 1);
+  m.vertices = {{0, 0, 0}, {a, 0, 0}, {0, a, 0}, {0, 0, a}};
+  m.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  return m;
+}
+}  // namespace
+
+TEST_CASE("a closed tetrahedron: no open edge, its volume a^3/6; without a face, three open edges", "[surface_mesh]") {
+  SurfaceMesh m = tetrahedron(0.02);
+  CHECK(open_edges(m).empty());
+  CHECK(enclosed_volume_m3(m) == Approx(0.02 * 0.02 * 0.02 / 6).epsilon(1e-12));
+  CHECK(first_degenerate_triangle(m, 1e-12) == -1);
+  // Open at its base (z = 0): the volume down to z = 0 is still the whole (the base adds nothing).
+  m.triangles.erase(m.triangles.begin());
+  CHECK(open_edges(m).size() == 3);
+  CHECK(enclosed_volume_m3(m) == Approx(0.02 * 0.02 * 0.02 / 6).epsilon(1e-12));
+  // Turned inside out, the volume is negative.
+  SurfaceMesh inside_out = tetrahedron(0.02);
+  for (auto& t : inside_out.triangles) std::swap(t[1], t[2]);
+  CHECK(enclosed_volume_m3(inside_out) == Approx(-0.02 * 0.02 * 0.02 / 6).epsilon(1e-12));
+}
+
+TEST_CASE("a triangle smaller than the bound is found degenerate", "[surface_mesh]") {
+  SurfaceMesh m = tetrahedron(0.02);
+  m.vertices.push_back({0.02, 1e-9, 0});  // a sliver: area 1e-11 m^2 with vertices 0 and 1
+  m.triangles.push_back({0, 1, 4});
+  CHECK(first_degenerate_triangle(m, 1e-10) == 4);
+  CHECK(first_degenerate_triangle(m, 1e-12) == -1);
+}
+
+TEST_CASE("the scene reads surface files through the reader set, and says so when none is", "[surface_mesh]") {
+  static int calls = 0;
+  const SurfaceFileReader fake = [](const std::string&) {
+    ++calls;
+    return tetrahedron(0.01);
+  };
+  const SurfaceFileReader before = set_surface_file_reader(fake);
+  CHECK(read_surface_mesh("any.stl").triangles.size() == 4);
+  CHECK(calls == 1);
+  set_surface_file_reader(nullptr);
+  CHECK_THROWS_WITH(read_surface_mesh("pattern.stl"),
+                    Catch::Contains("pattern.stl") && Catch::Contains("reads no surface files"));
+  set_surface_file_reader(before);  // what the test program's main set (VTK's readers, where built)
 }

@@ -58,7 +58,6 @@ TEST_CASE("only the given share of particles is integrated", "[integrator]") {
   euler.after_forces(p, 1e-3, 1e-3, 1, 2);
   CHECK(p.vel[2] == 0);
   CHECK(p.vel[5] == Approx(-1e-2));
-  CHECK_THROWS_WITH(parse_scheme("rk4"), Catch::Contains("symplectic_euler, velocity_verlet"));
 }
 
 TEST_CASE("symplectic Euler with a step that changes with the state keeps an oscillator's energy",

@@ -258,7 +258,7 @@ TEST_CASE("a pattern carried by the plate presses as the plate does, and loads i
   CHECK(V(meshed.particles().force.data()).norm() == 0);
 }
 
-TEST_CASE("elastic elements bouncing on a pattern's faces, edges and corners conserve energy", "[mesh_wall][hard]") {
+TEST_CASE("elastic elements bouncing on a pattern's faces, edges and corners conserve energy", "[mesh_wall][hard][surface_file]") {
   // Undamped and frictionless, velocity Verlet at t_c / 50: kinetic + gravitational + the elastic
   // energy of every contact (the flask's walls and the pattern's, counted as the kernel counts
   // them) must stay constant. A contact counted twice at an edge, or lost between two triangles,

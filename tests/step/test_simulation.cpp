@@ -163,7 +163,7 @@ TEST_CASE("a run restored from its saved state takes the uninterrupted run's ste
   omp_set_num_threads(threads_before);
 }
 
-TEST_CASE("a run with a pattern restored mid-squeeze ends as the uninterrupted one, bit for bit", "[run][hard]") {
+TEST_CASE("a run with a pattern restored mid-squeeze ends as the uninterrupted one, bit for bit", "[run][hard][surface_file]") {
   // The mesh contacts' springs (kept by normal, not by triangle) are part of the state.
   const Scene s = load_scene(test::example("pattern-step.yaml"),
                              {"sand.elements=300", "phases.0.min_time_s=0.2", "phases.0.kinetic_energy_per_element_J=1e-6",
@@ -227,8 +227,11 @@ TEST_CASE("a saved state cut short does not read back; whole, it gives the same 
 TEST_CASE("the adaptive step squeezes the coarse bed as the fixed one does, in fewer steps", "[run][hard]") {
   // The same fraction (t_c / 20) of the contact time of the stiffest slope in reach: the shells'
   // longer steps while no core is near, the cores' once one is. The squeeze reaches the target and
-  // ends near the fixed step's void fraction (two runs of one seed differ by their chaos: 0.01),
-  // its kinetic energy after the fill no higher, the cores no deeper.
+  // ends near the fixed step's void fraction, its kinetic energy after the fill no higher, the cores
+  // no deeper. "Near" is this coarse bed's chaos: over seeds 1-4 its final void is 0.285 +- 0.011
+  // (sd) with the fixed step and 0.291 +- 0.004 with the adaptive one (one AVX2 machine; seed 1
+  // differs by 0.014 there, by less than 0.01 on another), so two runs of one seed differ by up to
+  // about 0.02 by chaos alone. The step's bias is measured over seeds in docs/accuracy.md.
   struct Run : RunObserver {
     double energy_J = 0, core = 0, shortest_dt_s = 1, longest_dt_s = 0;
     double fill_dt_s = 0;  // the longest step of the fill
@@ -251,7 +254,7 @@ TEST_CASE("the adaptive step squeezes the coarse bed as the fixed one does, in f
   Run fixed, adaptive;
   const auto [fixed_steps, fixed_void, fixed_dt] = squeeze(false, fixed);
   const auto [adaptive_steps, adaptive_void, adaptive_dt] = squeeze(true, adaptive);
-  CHECK(adaptive_void == Approx(fixed_void).margin(0.01));
+  CHECK(adaptive_void == Approx(fixed_void).margin(0.025));
   CHECK(adaptive.energy_J < 2 * fixed.energy_J);
   CHECK(adaptive.core < 1.5 * fixed.core + 0.01);
   CHECK(adaptive_steps < 0.8 * fixed_steps);

@@ -79,16 +79,11 @@ TEST_CASE("a sphere sliding on the bottom carries mu F_n until it rolls at 5/7 o
   CHECK(sim.particles().w(0).y() * R == Approx(sim.particles().v(0).x()).epsilon(5e-3));
 }
 
-TEST_CASE("a box flask's walls: its cross-section, perimeter and footprint", "[walls]") {
+TEST_CASE("a box flask's walls: bottom, four sides, plate (its footprint: tests/scene/test_flask.cpp)", "[walls]") {
   Flask box;
   box.shape = FlaskShape::kBox;
   box.width_m = 0.1;
   box.depth_m = 0.06;
-  CHECK(cross_section_m2(box) == Approx(0.006));
-  CHECK(perimeter_m(box) == Approx(0.32));
-  CHECK(inside_footprint(box, 0.049, -0.029, 0));
-  CHECK_FALSE(inside_footprint(box, 0.049, -0.029, 0.002));  // not 2 mm inside the +x side
-  CHECK(inside_footprint(box, 0.051, 0, -0.002));            // 1 mm outside: within 2 mm outside
   const WallTable t = flask_walls(box);
   REQUIRE(t.size() == 6);  // bottom, four sides, plate
   CHECK(t.walls[0].role == WallRole::kBottom);
@@ -101,7 +96,6 @@ TEST_CASE("a box flask's walls: its cross-section, perimeter and footprint", "[w
   CHECK(plane_gap_m(t.walls[3], x) == Approx(0.01));  // y = -0.03
   CHECK(plane_gap_m(t.walls[4], x) == Approx(0.05));  // y = +0.03
   Flask cylinder;
-  CHECK(cross_section_m2(cylinder) == Approx(M_PI * 0.025 * 0.025));
   CHECK(flask_walls(cylinder).size() == 3);
 }
 

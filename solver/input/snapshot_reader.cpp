@@ -1,4 +1,4 @@
-#include "output/snapshot_reader.hpp"
+#include "input/snapshot_reader.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -14,6 +14,7 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include "contact/contact_table.hpp"
+#include "step/simulation.hpp"
 
 namespace gsdem {
 
@@ -89,6 +90,10 @@ Particles read_start_packing(const Scene& scene) {
   } catch (const std::runtime_error& e) {
     throw SceneError("scene '" + scene.source + "': insertion.from: " + e.what());
   }
+}
+
+Particles start_packing(const Scene& scene) {
+  return scene.start_from.empty() ? initial_packing(scene) : read_start_packing(scene);
 }
 
 }  // namespace gsdem

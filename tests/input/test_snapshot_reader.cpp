@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "output/run_directory.hpp"
-#include "output/snapshot_reader.hpp"
+#include "input/snapshot_reader.hpp"
 #include "support.hpp"
 
 using namespace gsdem;
@@ -57,7 +57,9 @@ TEST_CASE("a run starts from a saved packing and goes on from it", "[snapshot]")
   const Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, gravity",
       "insertion: {from: " + fs::absolute(dir).string() + "}\n"
       "phases: [{type: squeeze, max_time_s: 0.001}]\n"));
-  Simulation sim(s);
+  // The core starts from no file: such a scene's packing is read here, by start_packing.
+  CHECK_THROWS_WITH(Simulation(s), Catch::Contains("start_packing"));
+  Simulation sim(s, start_packing(s));
   // The same elements at the same places (the run re-sorts them in space: compare by id).
   const auto by_id = [](const Particles& p) {
     std::vector<double> x(p.pos.size());

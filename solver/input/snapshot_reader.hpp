@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "step/particles.hpp"
 #include "scene/psd.hpp"
 #include "scene/scene.hpp"
+#include "step/particles.hpp"
 
 namespace gsdem {
 
@@ -25,5 +25,7 @@ Particles read_particles_snapshot(const std::string& path, const std::vector<Ele
 // The packing a scene's insertion.from names, for that scene's element table and density; a
 // failure is a SceneError naming the scene and the key.
 Particles read_start_packing(const Scene& scene);
+// Where a run of the scene starts: insertion.from's packing, or the core's initial_packing.
+Particles start_packing(const Scene& scene);
 
 }  // namespace gsdem
