@@ -332,9 +332,10 @@ int cmd_calibrate(const std::string& scene_path, const std::vector<std::string>&
   if (jobs <= 0) jobs = std::max<long>(1, sysconf(_SC_NPROCESSORS_ONLN));
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   const Calibration c = calibrate_cohesion(scene_path, overrides, target, out_dir, jobs, self, std::cout);
-  std::printf("%s: material.cohesion_strength_N_per_m: %.4g gives a fill void fraction of %.4f +- %.4f over %s "
+  std::printf("%s: %s: %.4g gives a fill void fraction of %.4f +- %.4f over %s "
               "(target %.3f, residual %+.4f); every strength tried: %s\n",
-              c.converged ? "calibrated" : "NOT within the tolerance", c.best.strength_N_per_m, c.best.mean,
+              c.converged ? "calibrated" : "NOT within the tolerance",
+              strength_key(load_scene(scene_path, overrides)).c_str(), c.best.strength, c.best.mean,
               c.best.sd, seeds_text(c.best.seeds).c_str(), target.fill_void, c.best.mean - target.fill_void,
               (fs::absolute(out_dir) / "calibration.json").c_str());
   if (!write_path.empty()) {

@@ -74,9 +74,10 @@ inline std::string base_scene(const std::string& effects, const std::string& ext
 struct ContactSetup {
   Scene scene;
   ContactTable table;
-  explicit ContactSetup(const std::string& effects)
-      : scene(scene_from(base_scene(effects, "material: {restitution: 0.5, friction: 0.5, "
-                                             "cohesion_strength_N_per_m: 100, rolling_friction: 0.1}\n"))),
+  explicit ContactSetup(const std::string& effects,
+                        const std::string& material = "{restitution: 0.5, friction: 0.5, "
+                                                      "cohesion_strength_N_per_m: 100, rolling_friction: 0.1}")
+      : scene(scene_from(base_scene(effects, "material: " + material + "\n"))),
         table(build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects)) {}
   const PairParams& pair() const { return table.between(2, 2); }  // two class-2 (5.07 mm) elements
 };

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "contact/contact_damping.hpp"
+#include "contact/contact_sjkr.hpp"
 #include "scene/effects.hpp"
 
 namespace gsdem {
@@ -32,8 +33,10 @@ PairParams make_pair(const HcssPair& hcss, double shell_range, double m_eff, dou
   p.ct_per_cn = std::sqrt(m.tangential_stiffness_ratio);
   p.friction = (effects & kFriction) ? friction : 0.0;
   if ((effects & kCohesion) && cohesion) {
-    p.cohesion = {m.cohesion_strength_N_per_m * r_eff, m.cohesion_rupture_ratio * shell_range};
-    p.range_m = p.cohesion.rupture_gap_m;
+    p.cohesion = m.cohesion_law == CohesionLaw::kSjkr
+                     ? sjkr_pair(m.cohesion_energy_density_J_per_m3)
+                     : bridge_pair(m.cohesion_strength_N_per_m, m.cohesion_rupture_ratio, r_eff, shell_range);
+    p.range_m = p.cohesion.range_m;
   }
   p.rolling_arm_m = (effects & kRolling) ? m.rolling_friction * r_eff : 0.0;
   return p;

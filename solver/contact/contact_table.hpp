@@ -20,9 +20,9 @@ struct PairParams {
   double kt_per_kn;                  // k_t / k of the slope in use (the material's ratio)
   double ct_per_cn;                  // c_t / c of the slope in use: sqrt(k_t / k), the same zeta
   double friction;                   // mu
-  CohesionParams cohesion;           // zero pull without the 'cohesion' effect
+  CohesionPair cohesion;             // the scene's cohesion law's (zero without the 'cohesion' effect)
   double rolling_arm_m;              // mu_r R_eff
-  double range_m;                    // largest gap at which a force acts (the rupture gap or 0)
+  double range_m;                    // largest gap at which a force acts (the cohesion's, or 0)
 };
 
 struct ContactTable {
@@ -36,11 +36,6 @@ double element_mass_kg(const ElementClass& c, double density_kg_per_m3);
 
 ContactTable build_contact_table(const std::vector<ElementClass>& classes, const Material& m,
                                  const WallMaterial& w, unsigned effects);
-
-// The slopes' own values of one contact, for the dash-pot and the tangential spring.
-inline double damping_at(const PairParams& p, double delta) {
-  return hcss_by_slope(p.hcss, delta, p.damp_shell, p.damp_mixed, p.damp_core);
-}
 
 // Collision time of the stiffest contact, pi sqrt(m_eff / k_core), over all pairs and walls (s).
 double min_contact_time_s(const ContactTable& t);

@@ -20,7 +20,7 @@ struct TangentialParams {
 };
 
 // One step of the spring, on plain doubles so that the SIMD lanes (contact_lanes.hpp) and the
-// wall contacts (contact_model.hpp) run this same code: every decision is a select, no branch.
+// wall contacts (contact_law.hpp) run this same code: every decision is a select, no branch.
 // In: the unit normal n (from j to i), the tangential relative velocity t (m/s, in the tangent
 // plane), k_t dt (N/m s), c_t (N s/m) and mu F_n (N). In and out: the spring force h (N on body i).
 // Out: the tangential force f on body i (N): h - c_t t, at most mu F_n.

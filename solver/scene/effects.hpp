@@ -21,7 +21,12 @@ enum Effect : unsigned {
   kRolling = 1u << 4,   // rolling resistance torque
   kGravity = 1u << 5,   // body force m g
   kDrag = 1u << 6,      // air drag f_d of paper eq. 1 (zero for squeeze molding)
+  // Not an effect of its own: the cohesion's law when it is sjkr (material.cohesion_law,
+  // material.hpp), a bit so that the force kernel is compiled for it. Set with kCohesion.
+  kSjkr = 1u << 7,
 };
+// The bits of the cohesion laws other than the default (material.hpp's kCohesionLaws).
+inline constexpr unsigned kCohesionLawBits = kSjkr;
 
 struct EffectInfo {
   Effect effect;
@@ -51,7 +56,7 @@ constexpr unsigned effects_where(bool EffectInfo::*flag) {
     if (row.*flag) e |= row.effect;
   return e;
 }
-inline constexpr unsigned kForceKernelEffects = effects_where(&EffectInfo::shapes_force_kernel);
+inline constexpr unsigned kForceKernelEffects = effects_where(&EffectInfo::shapes_force_kernel) | kCohesionLawBits;
 inline constexpr unsigned kAcrossGapEffects = effects_where(&EffectInfo::acts_across_gap);
 
 // Doubles of history per contact for a set of effects.
@@ -65,6 +70,8 @@ constexpr int contact_history_doubles(unsigned effects) {
 // Whether every effect of the set has what it requires (hcss included).
 constexpr bool runnable(unsigned effects) {
   if (!(effects & kHcss)) return false;
+  const unsigned laws = effects & kCohesionLawBits;
+  if (laws && (!(effects & kCohesion) || (laws & (laws - 1)))) return false;  // no cohesion, or two laws
   for (const auto& row : kEffects)
     if ((effects & row.effect) && (effects & row.requires) != row.requires) return false;
   return true;

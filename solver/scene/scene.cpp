@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "scene/effects.hpp"
 #include "scene/sand_presets.hpp"
@@ -38,6 +39,67 @@ void set_output_directory(Scene& s, const std::string& dir) {
   s.resolved_yaml["output"]["directory"] = s.output_dir;
 }
 
+namespace {
+// material.cohesion_law and its own keys; another law's key is refused, naming its law.
+void read_cohesion_law(MapReader& r, Material& m) {
+  const std::string name = r.get<std::string>("cohesion_law", cohesion_law_info(m.cohesion_law).name);
+  const CohesionLawInfo* law = nullptr;
+  std::string known;
+  for (const auto& row : kCohesionLaws) {
+    if (name == row.name) law = &row;
+    known += (known.empty() ? "" : " or ") + std::string(row.name);
+  }
+  if (!law) r.fail("material.cohesion_law", "must be " + known + ", got '" + name + "'");
+  m.cohesion_law = law->law;
+  const auto refuse = [&](const char* key, const CohesionLawInfo& owner) {
+    if (r.has(key))
+      r.fail(std::string("material.") + key, std::string("belongs to the cohesion law '") + owner.name +
+                                                  "', and material.cohesion_law is '" + law->name + "'");
+  };
+  const CohesionLawInfo& bridge = cohesion_law_info(CohesionLaw::kBridge);
+  const CohesionLawInfo& sjkr = cohesion_law_info(CohesionLaw::kSjkr);
+  if (m.cohesion_law == CohesionLaw::kBridge) {
+    refuse(sjkr.strength_key, sjkr);
+    m.cohesion_strength_N_per_m = r.non_negative(bridge.strength_key, m.cohesion_strength_N_per_m);
+    m.cohesion_rupture_ratio = r.positive("cohesion_rupture_ratio", m.cohesion_rupture_ratio);
+    // A bridge that reaches across many shells would make every element every other's neighbour.
+    if (m.cohesion_rupture_ratio > 10)
+      r.fail("material.cohesion_rupture_ratio", "must be at most 10 (the rupture gap in shell thicknesses), got " +
+                                                    MapReader::num(m.cohesion_rupture_ratio));
+  } else {
+    refuse(bridge.strength_key, bridge);
+    refuse("cohesion_rupture_ratio", bridge);
+    m.cohesion_energy_density_J_per_m3 = r.non_negative(sjkr.strength_key, m.cohesion_energy_density_J_per_m3);
+  }
+}
+
+// sjkr pulls k pi a^2 ~ 2 pi k R_eff delta at an overlap delta: at or above the shells' own
+// stiffness no overlap in the shell range holds two elements apart, and they fall into their cores.
+void check_sjkr_below_shells(MapReader& top, const Scene& s) {
+  const double k = s.material.cohesion_energy_density_J_per_m3;
+  double limit = std::numeric_limits<double>::infinity();
+  const ElementClass* weakest = nullptr;
+  for (const auto& a : s.classes)
+    for (const auto& b : s.classes) {
+      const double ra = a.diameter_m / 2, rb = b.diameter_m / 2;
+      const double k_shell = a.shell_stiffness_N_per_m * b.shell_stiffness_N_per_m /
+                             (a.shell_stiffness_N_per_m + b.shell_stiffness_N_per_m);
+      const double k_max = k_shell / (2 * M_PI * ra * rb / (ra + rb));
+      if (k_max < limit) limit = k_max, weakest = &a;
+    }
+  if (s.wall_material.cohesion)  // a rigid wall: the element's own shell and radius
+    for (const auto& a : s.classes) {
+      const double k_max = a.shell_stiffness_N_per_m / (2 * M_PI * a.diameter_m / 2);
+      if (k_max < limit) limit = k_max, weakest = &a;
+    }
+  if (weakest && !(k < limit))
+    top.fail("material.cohesion_energy_density_J_per_m3",
+             MapReader::num(k) + " J/m^3 pulls elements together harder than their shells push them apart (2 pi k "
+             "R_eff reaches the shells' stiffness, for the " + MapReader::num(weakest->diameter_m * 1e3) +
+             " mm elements): give less than " + MapReader::num(limit) + " J/m^3");
+}
+}  // namespace
+
 Scene parse_scene(const YAML::Node& root, const std::string& source) {
   Scene s;
   s.source = source;
@@ -55,12 +117,7 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     m.friction = r.non_negative("friction", m.friction);
     m.tangential_stiffness_ratio = r.positive("tangential_stiffness_ratio", m.tangential_stiffness_ratio);
     m.rolling_friction = r.non_negative("rolling_friction", m.rolling_friction);
-    m.cohesion_strength_N_per_m = r.non_negative("cohesion_strength_N_per_m", m.cohesion_strength_N_per_m);
-    m.cohesion_rupture_ratio = r.positive("cohesion_rupture_ratio", m.cohesion_rupture_ratio);
-    // A bridge that reaches across many shells would make every element every other's neighbour.
-    if (m.cohesion_rupture_ratio > 10)
-      r.fail("material.cohesion_rupture_ratio", "must be at most 10 (the rupture gap in shell thicknesses), got " +
-                                                    MapReader::num(m.cohesion_rupture_ratio));
+    read_cohesion_law(r, m);
     m.drag_coefficient = r.non_negative("drag_coefficient", m.drag_coefficient);
     m.air_density_kg_per_m3 = r.non_negative("air_density_kg_per_m3", m.air_density_kg_per_m3);
     r.check_all_used();
@@ -92,8 +149,13 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     };
     check_restitution(s.material.restitution, "material.restitution");
     check_restitution(s.wall_material.restitution, "walls.restitution");
-    if ((s.effects & kCohesion) && s.material.cohesion_strength_N_per_m <= 0)
-      top.fail("material.cohesion_strength_N_per_m", "must be positive when 'cohesion' is an effect");
+    if (s.effects & kCohesion) {
+      const CohesionLawInfo& law = cohesion_law_info(s.material.cohesion_law);
+      if (!(cohesion_strength(s.material) > 0))
+        top.fail(std::string("material.") + law.strength_key, "must be positive when 'cohesion' is an effect");
+      s.effects |= law.kernel_bit;
+      if (s.material.cohesion_law == CohesionLaw::kSjkr) check_sjkr_below_shells(top, s);
+    }
   }
   s.gravity_m_per_s2 = top.non_negative("gravity_m_per_s2", s.gravity_m_per_s2);
   double d_max = 0;

@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "contact/contact_lanes.hpp"
-#include "contact/contact_model.hpp"
+#include "contact/contact_law.hpp"
 #include "scene/effects.hpp"
 
 namespace gsdem {
@@ -112,7 +112,8 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
       // The pair takes a lane of the batch (the lanes find its normal and overlap).
       const int l = used;
       double* spring = (Effects & kFriction) ? L.history(k) : nullptr;
-      lanes.set(l, pp, d, dist2, Ri, P.radius[j], bi.v - P.v(j), bi.w, P.w(j), spring);
+      const Vec3 dv = bi.v - P.v(j);
+      lanes.set(l, pp, d.data(), dist2, Ri, P.radius[j], dv.data(), bi.w.data(), P.w(j).data(), spring);
       lane_history[l] = spring;
       lane_i[l] = i;
       lane_j[l] = j;
@@ -130,12 +131,8 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
     };
     // The force a wall puts on the particle (zero without a contact).
     auto wall_force = [&](const ContactGeometry& g, const BodyMotion& wm, double* history) -> Vec3 {
-      const double v_n = (bi.v - wm.v).dot(g.n);  // < 0: closing
-      max_omega2 = std::max(max_omega2, hcss_omega2(pw.hcss.k_shell, pw.hcss.k_mixed, pw.hcss.k_core, pw.hcss.first_flat_m,
-                                                    pw.hcss.both_flat_m, pw.inv_m_eff_per_kg,
-                                                    g.delta - look_ahead_s * std::min(v_n, 0.0)));
-      ContactResult r;
-      if (!evaluate_contact<Effects>(pw, g, bi, wm, dt, history, r)) return Vec3::Zero();
+      const ContactResult r = evaluate_contact<Effects>(pw, g, bi, wm, dt, history, look_ahead_s);
+      max_omega2 = std::max(max_omega2, r.omega2);
       fi += r.force_i;
       mi += r.torque_i;
       return r.force_i;

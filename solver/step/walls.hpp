@@ -1,6 +1,6 @@
 // The flask (its bottom and side: a cylinder or a rectangular molding box, scene/flask.hpp) and the
 // squeeze plate, as a table of analytic walls. Each wall gives the contact geometry of a sphere
-// against it; the contact law is the particles' own (contact_model.hpp, with the class's wall row
+// against it; the contact law is the particles' own (contact_law.hpp, with the class's wall row
 // of the contact table). The force loop walks the table and knows no wall by name; mesh walls (a
 // pattern read from STL) are apart, in mesh_wall.hpp.
 #pragma once
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "contact/contact_model.hpp"
+#include "contact/contact_law.hpp"
 #include "scene/flask.hpp"
 
 namespace gsdem {

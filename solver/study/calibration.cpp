@@ -35,10 +35,10 @@ std::string num(double x) {
   return b;
 }
 
-void say(std::ostream& progress, const CalibrationPoint& p) {
-  char line[96];
-  std::snprintf(line, sizeof line, "  cohesion %s N/m: fill void %.4f +- %.4f (", num(p.strength_N_per_m).c_str(), p.mean,
-                p.sd);
+void say(std::ostream& progress, const CalibrationPoint& p, const CohesionLawInfo& law) {
+  char line[128];
+  std::snprintf(line, sizeof line, "  cohesion %s %s: fill void %.4f +- %.4f (", num(p.strength).c_str(),
+                law.strength_unit, p.mean, p.sd);
   progress << line;
   for (std::size_t k = 0; k < p.fill_voids.size(); ++k) {
     std::snprintf(line, sizeof line, "%s%.3f", k ? " " : "", p.fill_voids[k]);
@@ -49,6 +49,10 @@ void say(std::ostream& progress, const CalibrationPoint& p) {
 
 }  // namespace
 
+std::string strength_key(const Scene& scene) {
+  return std::string("material.") + cohesion_law_info(scene.material.cohesion_law).strength_key;
+}
+
 std::string seeds_text(const std::vector<int>& seeds) {
   bool from_one = true;
   for (std::size_t k = 0; k < seeds.size(); ++k) from_one = from_one && seeds[k] == static_cast<int>(k + 1);
@@ -58,16 +62,17 @@ std::string seeds_text(const std::vector<int>& seeds) {
   return t;
 }
 
-Calibration search_strength(const std::function<CalibrationPoint(double)>& evaluate, double start_N_per_m,
-                            const CalibrationTarget& target, std::ostream& progress) {
+Calibration search_strength(const std::function<CalibrationPoint(double)>& evaluate, double start,
+                            const CalibrationTarget& target, const CohesionLawInfo& law, std::ostream& progress) {
+  const std::string unit = std::string(" ") + law.strength_unit;
   Calibration c;
   auto tried = [&](double s) -> const CalibrationPoint& {
     s = round3(s);
     for (const CalibrationPoint& p : c.points)
-      if (p.strength_N_per_m == s) return p;
+      if (p.strength == s) return p;
     CalibrationPoint p = evaluate(s);
-    p.strength_N_per_m = s;
-    say(progress, p);
+    p.strength = s;
+    say(progress, p, law);
     c.points.push_back(p);
     if (c.points.size() == 1 || std::abs(p.mean - target.fill_void) < std::abs(c.best.mean - target.fill_void))
       c.best = p;
@@ -75,7 +80,7 @@ Calibration search_strength(const std::function<CalibrationPoint(double)>& evalu
     return c.points.back();
   };
   // Bracket: [lo, hi] in log strength with the miss f = mean - target of opposite signs.
-  double lo = std::log(round3(start_N_per_m)), f_lo = tried(start_N_per_m).mean - target.fill_void;
+  double lo = std::log(round3(start)), f_lo = tried(start).mean - target.fill_void;
   if (c.converged) return c;
   const double step = f_lo < 0 ? std::log(2.0) : -std::log(2.0);
   double hi = lo, f_hi = f_lo;
@@ -90,8 +95,8 @@ Calibration search_strength(const std::function<CalibrationPoint(double)>& evalu
   if (f_hi * f_lo > 0) {
     const CalibrationPoint &first = c.points.front(), &last = c.points.back();
     throw std::runtime_error("the fill void fraction goes from " + num(first.mean) + " at a cohesion of " +
-                             num(first.strength_N_per_m) + " N/m to " + num(last.mean) + " at " +
-                             num(last.strength_N_per_m) + " N/m: cohesion alone does not reach " +
+                             num(first.strength) + unit + " to " + num(last.mean) + " at " +
+                             num(last.strength) + unit + ": cohesion alone does not reach " +
                              num(target.fill_void) + " (see docs/calibration.md)");
   }
   // Regula falsi, Illinois: the end kept twice in a row has its miss halved.
@@ -114,7 +119,7 @@ Calibration search_strength(const std::function<CalibrationPoint(double)>& evalu
   return c;
 }
 
-Study fill_runs(const Scene& scene, const std::vector<std::string>& overrides, double strength_N_per_m, int seeds,
+Study fill_runs(const Scene& scene, const std::vector<std::string>& overrides, double strength_value, int seeds,
                 const std::string& dir) {
   const std::string& scene_path = scene.source;
   if (!(scene.effects & kCohesion))
@@ -128,7 +133,7 @@ Study fill_runs(const Scene& scene, const std::vector<std::string>& overrides, d
   study.source = scene_path;
   study.name = "calibration of " + scene.name;
   study.directory = dir;
-  const std::string strength = num(strength_N_per_m);
+  const std::string strength = num(strength_value);
   for (int seed = 1; seed <= seeds; ++seed) {
     StudyRun run;
     run.group = "strength-" + strength;
@@ -138,7 +143,7 @@ Study fill_runs(const Scene& scene, const std::vector<std::string>& overrides, d
     run.overrides = overrides;
     for (const std::string& o : {"phases=" + std::string(fill.c_str()), std::string("output.particles=false"),
                                  std::string("output.walls=false"),
-                                 "material.cohesion_strength_N_per_m=" + strength, "seed=" + std::to_string(seed)})
+                                 strength_key(scene) + "=" + strength, "seed=" + std::to_string(seed)})
       run.overrides.push_back(o);
     run.elements = total_count(scene.classes);
     study.runs.push_back(run);
@@ -150,8 +155,9 @@ Calibration calibrate_cohesion(const std::string& scene_path, const std::vector<
                                const CalibrationTarget& target, const std::string& dir, int jobs,
                                const std::string& gsdem, std::ostream& progress) {
   const Scene scene = load_scene(scene_path, overrides);
-  double start = scene.material.cohesion_strength_N_per_m;
-  if (!(start > 0)) start = 100;
+  const CohesionLawInfo& law = cohesion_law_info(scene.material.cohesion_law);
+  double start = cohesion_strength(scene.material);
+  if (!(start > 0)) start = law.law == CohesionLaw::kSjkr ? 1e4 : 100;
   fill_runs(scene, overrides, start, target.seeds, dir);  // the scene's own errors, before any run
   progress << "calibrating the cohesion of " << scene.name << " to a fill void fraction of " << target.fill_void
            << " +- " << target.tolerance << " (the mean of seeds 1-" << target.seeds << "), runs in " << dir
@@ -176,12 +182,13 @@ Calibration calibrate_cohesion(const std::string& scene_path, const std::vector<
       p.fill_voids.push_back(j["void_fraction_after_fill"]);
     }
     if (p.fill_voids.empty())
-      throw std::runtime_error("no fill finished at a cohesion of " + num(strength) + " N/m (the runs' logs: " +
+      throw std::runtime_error("no fill finished at a cohesion of " + num(strength) + " " + law.strength_unit +
+                               " (the runs' logs: " +
                                dir + "/strength-" + num(strength) + "/seed-*.log)");
     const MeanSd s = mean_and_sd(p.fill_voids);
     p.mean = s.mean;
     p.sd = p.fill_voids.size() > 1 ? s.sd : 0.0;  // one seed: no spread to report
-    record["tried"].push_back({{"cohesion_strength_N_per_m", round3(strength)},
+    record["tried"].push_back({{law.strength_key, round3(strength)},
                                {"seeds", p.seeds},
                                {"fill_voids", p.fill_voids},
                                {"mean", p.mean},
@@ -189,8 +196,8 @@ Calibration calibrate_cohesion(const std::string& scene_path, const std::vector<
     write_file_atomically(record_path, record.dump(2) + "\n");
     return p;
   };
-  const Calibration c = search_strength(evaluate, start, target, progress);
-  record["cohesion_strength_N_per_m"] = c.best.strength_N_per_m;
+  const Calibration c = search_strength(evaluate, start, target, law, progress);
+  record[law.strength_key] = c.best.strength;
   record["fill_void_mean"] = c.best.mean;
   record["fill_void_sd"] = c.best.sd;
   record["residual"] = c.best.mean - target.fill_void;
@@ -203,11 +210,12 @@ void write_calibrated_scene(const std::string& scene_path, const std::vector<std
                             const Calibration& c, const CalibrationTarget& target, const std::string& path) {
   YAML::Node root = load_yaml_file(scene_path, "scene");
   for (const auto& o : overrides) apply_override(root, o);
-  apply_override(root, "material.cohesion_strength_N_per_m=" + num(c.best.strength_N_per_m));
+  const std::string key = strength_key(load_scene(scene_path, overrides));
+  apply_override(root, key + "=" + num(c.best.strength));
   YAML::Emitter out;
   out << root;
   std::ostringstream text;
-  text << "# " << scene_path << " with material.cohesion_strength_N_per_m calibrated by gsdem calibrate: fill void\n"
+  text << "# " << scene_path << " with " << key << " calibrated by gsdem calibrate: fill void\n"
        << "# fraction " << num(c.best.mean) << " +- " << num(c.best.sd) << " over " << seeds_text(c.best.seeds)
        << " (target " << num(target.fill_void) << " +- " << num(target.tolerance) << ")\n"
        << out.c_str() << "\n";

@@ -20,7 +20,7 @@ struct CalibrationTarget {
 };
 
 struct CalibrationPoint {
-  double strength_N_per_m = 0;
+  double strength = 0;             // in the cohesion law's unit (scene/material.hpp)
   std::vector<int> seeds;          // the seeds whose fill finished
   std::vector<double> fill_voids;  // one per finished seed
   double mean = 0, sd = 0;         // over them (sd: sample standard deviation)
@@ -37,16 +37,19 @@ struct Calibration {
 
 // The search on any `evaluate`, at most target.max_evaluations strengths. The fill void grows with
 // the strength and saturates, so the target is bracketed by doubling or halving from
-// `start_N_per_m` (at most 6 times: a target beyond the reach of cohesion is an error that says how
+// `start` (at most 6 times: a target beyond the reach of cohesion is an error that says how
 // far it got), then closed in on by regula falsi in log(strength) (the Illinois variant, which
 // keeps both ends moving).
-Calibration search_strength(const std::function<CalibrationPoint(double)>& evaluate, double start_N_per_m,
-                            const CalibrationTarget& target, std::ostream& progress);
+Calibration search_strength(const std::function<CalibrationPoint(double)>& evaluate, double start,
+                            const CalibrationTarget& target, const CohesionLawInfo& law, std::ostream& progress);
+
+// The scene's cohesion law's strength key, "material.cohesion_strength_N_per_m" for the bridge.
+std::string strength_key(const Scene& scene);
 
 // The fill runs of one strength: seeds 1..N of the scene (loaded from scene_path with the
 // overrides) with only its first phase (a fill), no snapshots, as a study whose runs are
 // DIR/strength-S/seed-K. Throws when the scene has no cohesion or does not start with a fill.
-Study fill_runs(const Scene& scene, const std::vector<std::string>& overrides, double strength_N_per_m, int seeds,
+Study fill_runs(const Scene& scene, const std::vector<std::string>& overrides, double strength, int seeds,
                 const std::string& dir);
 
 // The whole calibration: the runs (`jobs` at once, `gsdem` the program), the search, and

@@ -1,12 +1,14 @@
-// The batched contact law gives, lane by lane, what evaluate_contact gives for the same pair: on
-// random contacts in the shell and core ranges, cohesive gaps, springs that stick, slip, turn,
-// are new or are reset, for each set of effects that shapes the law.
+// The pairs' batches give, lane by lane, what one contact at a time gives (the walls' way through
+// the same law, contact_law.hpp) for the same pair, its normal and overlap found from x_i - x_j:
+// on random contacts in the shell and core ranges, cohesive gaps, springs that stick, slip, turn,
+// are new or are reset, for each set of effects that shapes the law. The law itself is checked
+// piece by piece against closed forms in test_contact_law.cpp and the pieces' own tests.
 #include <catch2/catch.hpp>
 
 #include <random>
 
 #include "contact/contact_lanes.hpp"
-#include "contact/contact_model.hpp"
+#include "contact/contact_law.hpp"
 #include "support.hpp"
 
 using namespace gsdem;
@@ -29,7 +31,6 @@ void compare_on_random_contacts(const ContactTable& table, int classes) {
       bool interacts;
       ContactResult r;
       V spring;
-      double omega2;
     } expected[kLanes];
     for (int l = 0; l < kLanes; ++l) {
       const int ci = round % classes, cj = (round / classes + l) % classes;
@@ -49,18 +50,16 @@ void compare_on_random_contacts(const ContactTable& table, int classes) {
       const ContactGeometry g{d * inv_dist, arm_i + arm_j - d.squaredNorm() * inv_dist, arm_i, arm_j};
       Expected& e = expected[l];
       e.spring = spring;
-      // The slope in reach (step/time_step.hpp): the overlap look_ahead_s ahead at the approach speed.
-      e.omega2 = hcss_omega2(p.hcss.k_shell, p.hcss.k_mixed, p.hcss.k_core, p.hcss.first_flat_m, p.hcss.both_flat_m,
-                             1 / p.m_eff_kg, g.delta + look_ahead_s * std::max(-(bi.v - bj.v).dot(g.n), 0.0));
-      e.interacts = evaluate_contact<E>(p, g, bi, bj, dt, (E & kFriction) ? e.spring.data() : nullptr, e.r);
-      if (!e.interacts) e.r = ContactResult{};
+      e.r = evaluate_contact<E>(p, g, bi, bj, dt, (E & kFriction) ? e.spring.data() : nullptr, look_ahead_s);
+      e.interacts = e.r.force_i.norm() > 0;
       touching += delta > 0;
       gaps += delta <= 0 && e.interacts;
       slipping += (E & kFriction) && delta > 0 &&
-                  (e.r.force_i - e.r.normal_force * n + cohesion_pull(p.cohesion, delta) * n).norm() >=
+                  (e.r.force_i - e.r.normal_force * n + cohesion_pull(p.cohesion.strength, p.cohesion.range_m, delta) * n).norm() >=
                       0.999999 * p.friction * e.r.normal_force;
 
-      lanes.set(l, p, d, d.squaredNorm(), arm_i, arm_j, V(bi.v - bj.v), bi.w, bj.w, spring.data());
+      const V dv = bi.v - bj.v;
+      lanes.set(l, p, d.data(), d.squaredNorm(), arm_i, arm_j, dv.data(), bi.w.data(), bj.w.data(), spring.data());
     }
     evaluate_lanes<E>(lanes, dt, TangentialRatios{table.pair[0].kt_per_kn, table.pair[0].ct_per_cn}, look_ahead_s);
     for (int l = 0; l < kLanes; ++l) {
@@ -70,12 +69,13 @@ void compare_on_random_contacts(const ContactTable& table, int classes) {
       CHECK(rel_diff(V(lanes.tix[l], lanes.tiy[l], lanes.tiz[l]), e.r.torque_i) < 1e-12);
       CHECK(rel_diff(V(lanes.tjx[l], lanes.tjy[l], lanes.tjz[l]), e.r.torque_j) < 1e-12);
       if constexpr ((E & kFriction) != 0) CHECK(rel_diff(V(lanes.hx[l], lanes.hy[l], lanes.hz[l]), e.spring) < 1e-12);
-      CHECK(lanes.omega2[l] == Approx(e.omega2).epsilon(1e-12));
+      CHECK(lanes.omega2[l] == Approx(e.r.omega2).epsilon(1e-12));
+      CHECK(lanes.normal_force[l] == Approx(e.r.normal_force).epsilon(1e-12));
     }
   }
   // The random contacts covered what they are meant to.
   CHECK(touching > 600);
-  if constexpr ((E & kCohesion) != 0) CHECK(gaps > 100);
+  if constexpr ((E & kCohesion) != 0 && (E & kSjkr) == 0) CHECK(gaps > 100);  // sjkr: no pull across a gap
   if constexpr ((E & kFriction) != 0) CHECK(slipping > 100);
 }
 
@@ -83,17 +83,23 @@ using Setup = test::ContactSetup;
 
 }  // namespace
 
-TEST_CASE("lanes = evaluate_contact: the #650 squeeze's law (HCSS, dash-pot, friction, cohesion)", "[contact]") {
+TEST_CASE("lanes = one contact at a time: the #650 squeeze's law (HCSS, dash-pot, friction, cohesion)", "[contact]") {
   const Setup s("hcss, damping, friction, cohesion");
   compare_on_random_contacts<kHcss | kDamping | kFriction | kCohesion>(s.table, s.table.classes);
 }
 
-TEST_CASE("lanes = evaluate_contact: with rolling resistance", "[contact]") {
+TEST_CASE("lanes = one contact at a time: cohesion by the simplified JKR law", "[contact]") {
+  const Setup s("hcss, damping, friction, cohesion",
+                "{restitution: 0.5, friction: 0.5, cohesion_law: sjkr, cohesion_energy_density_J_per_m3: 2.0e5}");
+  compare_on_random_contacts<kHcss | kDamping | kFriction | kCohesion | kSjkr>(s.table, s.table.classes);
+}
+
+TEST_CASE("lanes = one contact at a time: with rolling resistance", "[contact]") {
   const Setup s("hcss, damping, friction, cohesion, rolling");
   compare_on_random_contacts<kHcss | kDamping | kFriction | kCohesion | kRolling>(s.table, s.table.classes);
 }
 
-TEST_CASE("lanes = evaluate_contact: elastic only, and without damping", "[contact]") {
+TEST_CASE("lanes = one contact at a time: elastic only, and without damping", "[contact]") {
   const Setup a("hcss");
   compare_on_random_contacts<kHcss>(a.table, a.table.classes);
   const Setup b("hcss, friction");

@@ -24,6 +24,11 @@ TEST_CASE("the effects table says what each effect needs", "[effects]") {
   CHECK(runnable(kHcss | kFriction | kRolling));
   CHECK_FALSE(runnable(kHcss | kRolling));
   CHECK_FALSE(runnable(kDamping));
+  // A cohesion law's bit (material.cohesion_law) shapes the kernel, and only with its effect.
+  CHECK((kForceKernelEffects & kSjkr) != 0);
+  CHECK(runnable(kHcss | kCohesion | kSjkr));
+  CHECK_FALSE(runnable(kHcss | kSjkr));
+  CHECK(effect_names(kHcss | kCohesion | kSjkr) == std::vector<std::string>{"hcss", "cohesion"});
   CHECK_THROWS_WITH(parse_effects({"hcss", "rolling"}),
                     Catch::Contains("'rolling' needs 'friction'") && Catch::Contains("rolling contacts"));
   CHECK_THROWS_WITH(parse_effects({"damping"}), Catch::Contains("'hcss'"));

@@ -99,3 +99,32 @@ TEST_CASE("relative paths: beside the scene file when written in it, in the curr
   const Scene s = load_scene(scene_file, {"output.directory=runs/b"});
   CHECK(parse_scene(s.resolved_yaml, "/elsewhere/scene.yaml").output_dir == s.output_dir);
 }
+
+TEST_CASE("material.cohesion_law: the bridge by default, sjkr with its own key, each refusing the other's", "[scene]") {
+  using Catch::Contains;
+  const auto scene = [](const std::string& material) {
+    return test::scene_from(test::base_scene("hcss, damping, friction, cohesion", "material: " + material + "\n"));
+  };
+  const Scene bridge = scene("{cohesion_strength_N_per_m: 160}");
+  CHECK(bridge.material.cohesion_law == CohesionLaw::kBridge);
+  CHECK(bridge.effects == (kHcss | kDamping | kFriction | kCohesion));
+  CHECK(bridge.resolved_yaml["material"]["cohesion_law"].as<std::string>() == "bridge");
+  const Scene sjkr = scene("{cohesion_law: sjkr, cohesion_energy_density_J_per_m3: 2.0e5}");
+  CHECK(sjkr.material.cohesion_law == CohesionLaw::kSjkr);
+  CHECK(sjkr.effects == (kHcss | kDamping | kFriction | kCohesion | kSjkr));
+  CHECK(cohesion_strength(sjkr.material) == 2.0e5);
+  CHECK(sjkr.resolved_yaml["material"]["cohesion_energy_density_J_per_m3"].as<double>() == 2.0e5);
+  CHECK_FALSE(sjkr.resolved_yaml["material"]["cohesion_strength_N_per_m"]);
+  // The echo reads back to the same scene.
+  CHECK(test::scene_from(YAML::Dump(sjkr.resolved_yaml)).effects == sjkr.effects);
+  CHECK_THROWS_WITH(scene("{cohesion_law: jkr}"), Contains("material.cohesion_law") && Contains("bridge or sjkr"));
+  CHECK_THROWS_WITH(scene("{cohesion_law: sjkr, cohesion_strength_N_per_m: 160}"),
+                    Contains("material.cohesion_strength_N_per_m") && Contains("belongs to the cohesion law 'bridge'"));
+  CHECK_THROWS_WITH(scene("{cohesion_energy_density_J_per_m3: 2.0e5}"),
+                    Contains("material.cohesion_energy_density_J_per_m3") && Contains("'sjkr'"));
+  CHECK_THROWS_WITH(scene("{cohesion_law: sjkr}"),
+                    Contains("material.cohesion_energy_density_J_per_m3") && Contains("must be positive"));
+  // Stronger than the shells: 2 pi k R_eff >= k_shell would pull every contact into the cores.
+  CHECK_THROWS_WITH(scene("{cohesion_law: sjkr, cohesion_energy_density_J_per_m3: 1.0e12}"),
+                    Contains("material.cohesion_energy_density_J_per_m3") && Contains("give less than"));
+}

@@ -10,6 +10,9 @@ TEST_CASE("each set of effects gets its own compiled kernel; others are ignored"
   CHECK(select_force_kernel(kHcss) != select_force_kernel(kHcss | kFriction));
   CHECK(select_force_kernel(kHcss | kFriction) != select_force_kernel(kHcss | kFriction | kCohesion));
   CHECK(select_force_kernel(kHcss) == select_force_kernel(kHcss | kGravity));  // gravity is not a contact effect
+  // Each cohesion law its own kernel.
+  CHECK(select_force_kernel(kHcss | kCohesion | kSjkr) != select_force_kernel(kHcss | kCohesion));
+  CHECK_THROWS(select_force_kernel(kHcss | kSjkr));
 }
 
 TEST_CASE("contact_stats counts touching pairs only and measures the deepest overlaps", "[forces]") {

@@ -27,8 +27,8 @@ struct Watch : RunObserver {
 
   explicit Watch(const Simulation& sim) {
     for (const PairParams& p : sim.contact_table().pair) {
-      pull_N = std::max(pull_N, p.cohesion.pull_N);
-      gap_m = std::max(gap_m, p.cohesion.rupture_gap_m);
+      pull_N = std::max(pull_N, p.cohesion.strength);
+      gap_m = std::max(gap_m, p.cohesion.range_m);
       shells_m = std::max(shells_m, p.hcss.both_flat_m);
     }
   }

@@ -26,6 +26,7 @@ CalibrationPoint curve(double s) {
   p.fill_voids = {p.mean};
   return p;
 }
+const CohesionLawInfo& bridge = cohesion_law_info(CohesionLaw::kBridge);
 }  // namespace
 
 TEST_CASE("the search brackets the target from either side and closes in on it", "[study]") {
@@ -34,27 +35,27 @@ TEST_CASE("the search brackets the target from either side and closes in on it",
   t.tolerance = 1e-4;
   int runs = 0;
   auto counted = [&](double s) { ++runs; return curve(s); };
-  Calibration up = search_strength(counted, 160, t, progress);  // 0.586 at 160: doubles first
+  Calibration up = search_strength(counted, 160, t, bridge, progress);  // 0.586 at 160: doubles first
   CHECK(up.converged);
   CHECK(std::abs(up.best.mean - 0.60) <= 1e-4);
-  CHECK(up.best.strength_N_per_m == Approx(100 * std::log(12.0)).epsilon(0.01));
-  CHECK(up.points[1].strength_N_per_m == 320);
+  CHECK(up.best.strength == Approx(100 * std::log(12.0)).epsilon(0.01));
+  CHECK(up.points[1].strength == 320);
   CHECK(runs == static_cast<int>(up.points.size()));
   CHECK(runs <= t.max_evaluations);
   CHECK_THAT(progress.str(), Contains("cohesion 160 N/m: fill void 0.5858"));
 
   t.fill_void = 0.55;  // at 100 ln 2 = 69.3 N/m: halves from 2000
-  Calibration down = search_strength(curve, 2000, t, progress);
+  Calibration down = search_strength(curve, 2000, t, bridge, progress);
   CHECK(down.converged);
-  CHECK(down.best.strength_N_per_m == Approx(100 * std::log(2.0)).epsilon(0.01));
-  CHECK(down.points[1].strength_N_per_m == 1000);
+  CHECK(down.best.strength == Approx(100 * std::log(2.0)).epsilon(0.01));
+  CHECK(down.points[1].strength == 1000);
 }
 
 TEST_CASE("a target cohesion cannot reach is an error that says how far it got", "[study]") {
   std::ostringstream progress;
   CalibrationTarget t;
   t.fill_void = 0.65;
-  CHECK_THROWS_WITH(search_strength(curve, 160, t, progress),
+  CHECK_THROWS_WITH(search_strength(curve, 160, t, bridge, progress),
                     Contains("goes from 0.5858 at a cohesion of 160 N/m to 0.61 at 1.02e+04 N/m") &&
                         Contains("does not reach 0.65"));
 }
@@ -64,14 +65,14 @@ TEST_CASE("a tolerance no strength meets: the search stops at its budget with th
   CalibrationTarget t;
   t.tolerance = 1e-9;  // never met by three-digit strengths
   t.max_evaluations = 6;
-  const Calibration c = search_strength(curve, 160, t, progress);
+  const Calibration c = search_strength(curve, 160, t, bridge, progress);
   CHECK_FALSE(c.converged);
   CHECK(c.points.size() <= 6);
   for (const CalibrationPoint& p : c.points) CHECK(std::abs(c.best.mean - 0.6) <= std::abs(p.mean - 0.6));
   // The bracketing counts against the budget too: two tries from far below stop unbracketed.
   t.max_evaluations = 2;
   t.tolerance = 0.005;
-  const Calibration short_of = search_strength(curve, 1, t, progress);
+  const Calibration short_of = search_strength(curve, 1, t, bridge, progress);
   CHECK(short_of.points.size() == 2);
   CHECK_FALSE(short_of.converged);
 }
@@ -103,6 +104,20 @@ TEST_CASE("the fill runs: the scene's fill alone, no snapshots, one run per seed
                     Contains("phases") && Contains("fill"));
 }
 
+TEST_CASE("the fill runs of a scene with the sjkr cohesion vary its own key, the energy density", "[study]") {
+  const std::vector<std::string> set{
+      "sand.elements=200",
+      "material={restitution: 0.5, friction: 0.5, cohesion_law: sjkr, cohesion_energy_density_J_per_m3: 1.0e5}"};
+  const Scene scene = load_scene(test::example("tiny-squeeze.yaml"), set);
+  CHECK(strength_key(scene) == "material.cohesion_energy_density_J_per_m3");
+  const Study s = fill_runs(scene, set, 3.2e5, 2, "cal");
+  REQUIRE(s.runs.size() == 2);
+  const Scene run = load_scene(s.runs[0].scene_path, s.runs[0].overrides);
+  CHECK(run.material.cohesion_law == CohesionLaw::kSjkr);
+  CHECK(run.material.cohesion_energy_density_J_per_m3 == 3.2e5);
+  CHECK(strength_key(load_scene(test::example("tiny-squeeze.yaml"))) == "material.cohesion_strength_N_per_m");
+}
+
 TEST_CASE("calibrating the tiny squeeze's fill: runs, calibration.json, the calibrated scene", "[study][hard]") {
   fs::remove_all("calibrate_tiny");
   CalibrationTarget t;
@@ -123,7 +138,7 @@ TEST_CASE("calibrating the tiny squeeze's fill: runs, calibration.json, the cali
   for (int seed : {1, 2}) {
     std::ifstream in("calibrate_tiny/strength-" + [&] {
       std::ostringstream s;
-      s << c.best.strength_N_per_m;
+      s << c.best.strength;
       return s.str();
     }() + "/seed-" + std::to_string(seed) + "/run.json");
     REQUIRE(in);
@@ -132,24 +147,24 @@ TEST_CASE("calibrating the tiny squeeze's fill: runs, calibration.json, the cali
   CHECK(c.best.mean == Approx(mean).epsilon(1e-12));
   std::ifstream cal("calibrate_tiny/calibration.json");
   const nlohmann::json j = nlohmann::json::parse(cal);
-  CHECK(j["cohesion_strength_N_per_m"].get<double>() == c.best.strength_N_per_m);
+  CHECK(j["cohesion_strength_N_per_m"].get<double>() == c.best.strength);
   CHECK(j["tried"].size() == c.points.size());
   CHECK(j["tried"][0]["seeds"] == nlohmann::json::array({1, 2}));
   // A second calibration runs nothing again: every strength it tries has finished runs.
-  const fs::path first_run = "calibrate_tiny/strength-" + std::to_string(static_cast<int>(c.points[0].strength_N_per_m)) +
+  const fs::path first_run = "calibrate_tiny/strength-" + std::to_string(static_cast<int>(c.points[0].strength)) +
                              "/seed-1/run.json";
   REQUIRE(fs::exists(first_run));
   const auto written = fs::last_write_time(first_run);
   std::ostringstream again;
   const Calibration c2 = calibrate_cohesion(test::example("tiny-squeeze.yaml"), set, t, "calibrate_tiny", 2,
                                             test::gsdem_program(), again);
-  CHECK(c2.best.strength_N_per_m == c.best.strength_N_per_m);
+  CHECK(c2.best.strength == c.best.strength);
   CHECK(c2.best.mean == c.best.mean);
   CHECK(fs::last_write_time(first_run) == written);
   // The calibrated scene loads, with the strength and the overrides in it.
   write_calibrated_scene(test::example("tiny-squeeze.yaml"), set, c, t, "calibrate_tiny/calibrated.yaml");
   const Scene s = load_scene("calibrate_tiny/calibrated.yaml");
-  CHECK(s.material.cohesion_strength_N_per_m == Approx(c.best.strength_N_per_m).epsilon(1e-3));
+  CHECK(s.material.cohesion_strength_N_per_m == Approx(c.best.strength).epsilon(1e-3));
   CHECK(total_count(s.classes) == 150);
   CHECK(s.phases.size() == 3);
 }

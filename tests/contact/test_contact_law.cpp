@@ -1,7 +1,8 @@
-// Each effect changes exactly its own part of a contact, and nothing when it is off.
+// The contact law (contact_law.hpp), piece by piece, through one contact: each effect changes exactly
+// its own part of a contact, and nothing when it is off.
 #include <catch2/catch.hpp>
 
-#include "contact/contact_model.hpp"
+#include "contact/contact_law.hpp"
 #include "support.hpp"
 
 using namespace gsdem;
@@ -11,11 +12,13 @@ namespace {
 using Setup = test::ContactSetup;
 
 // Two 5.07 mm elements overlapping by delta along x; i moves with v_i, j at rest.
+// Whether the bodies interact: a force or a torque.
 template <unsigned E>
 bool contact(const PairParams& p, double delta, const V& v_i, const V& w_i, double* hist, ContactResult& r) {
   const double R = 5.07e-3 / 2;
   const ContactGeometry g{V(1, 0, 0), delta, R, R};
-  return evaluate_contact<E>(p, g, BodyMotion{v_i, w_i}, BodyMotion{V::Zero(), V::Zero()}, 1e-6, hist, r);
+  r = evaluate_contact<E>(p, g, BodyMotion{v_i, w_i}, BodyMotion{V::Zero(), V::Zero()}, 1e-6, hist);
+  return r.force_i.norm() > 0 || r.torque_i.norm() > 0 || r.torque_j.norm() > 0;
 }
 }  // namespace
 
@@ -67,17 +70,17 @@ TEST_CASE("cohesion: pull in contact and across the rupture gap, none without it
   constexpr unsigned E = kHcss | kCohesion;
   const PairParams& p = s.pair();
   const double R_eff = 5.07e-3 / 4;
-  CHECK(p.cohesion.pull_N == Approx(100 * R_eff));
-  CHECK(p.cohesion.rupture_gap_m == Approx(0.5 * 2 * s.scene.classes[2].shell_m));
+  CHECK(p.cohesion.strength == Approx(100 * R_eff));
+  CHECK(p.cohesion.range_m == Approx(0.5 * 2 * s.scene.classes[2].shell_m));
   ContactResult r;
   REQUIRE(contact<E>(p, 1e-4, V::Zero(), V::Zero(), nullptr, r));
-  CHECK(r.force_i.x() == Approx(p.hcss.k_shell * 1e-4 - p.cohesion.pull_N));
-  REQUIRE(contact<E>(p, -0.5 * p.cohesion.rupture_gap_m, V::Zero(), V::Zero(), nullptr, r));
-  CHECK(r.force_i.x() == Approx(-0.5 * p.cohesion.pull_N));
-  CHECK_FALSE(contact<E>(p, -1.01 * p.cohesion.rupture_gap_m, V::Zero(), V::Zero(), nullptr, r));
+  CHECK(r.force_i.x() == Approx(p.hcss.k_shell * 1e-4 - p.cohesion.strength));
+  REQUIRE(contact<E>(p, -0.5 * p.cohesion.range_m, V::Zero(), V::Zero(), nullptr, r));
+  CHECK(r.force_i.x() == Approx(-0.5 * p.cohesion.strength));
+  CHECK_FALSE(contact<E>(p, -1.01 * p.cohesion.range_m, V::Zero(), V::Zero(), nullptr, r));
   const Setup off("hcss");
   CHECK(off.pair().range_m == 0);
-  CHECK_FALSE(contact<kHcss>(off.pair(), -0.5 * p.cohesion.rupture_gap_m, V::Zero(), V::Zero(), nullptr, r));
+  CHECK_FALSE(contact<kHcss>(off.pair(), -0.5 * p.cohesion.range_m, V::Zero(), V::Zero(), nullptr, r));
 }
 
 TEST_CASE("rolling resistance: a torque against the relative spin, only with the effect", "[contact]") {
