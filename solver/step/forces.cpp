@@ -16,12 +16,26 @@ namespace gsdem {
 
 namespace {
 
+// The particle whose contacts the loop is at.
+struct Body {
+  int i;
+  Vec3 x;
+  double radius_m;
+  int cls;
+  BodyMotion motion;
+};
+
+// One thread's share of the particles, in passes per particle: its pairs (into the SIMD batch),
+// the flask's walls and the plate, the patterns, the body forces; then its wall, pattern and drag
+// forces are added to it. The passes run particle by particle in one sweep, not one sweep each: the
+// particle's state is read once. They are lambdas on the kernel's locals, not a class's members:
+// kept in locals, the sums and the batch stay out of the force arrays' way (as members of one
+// object the same loop ran 7-10 % slower).
 template <unsigned Effects>
 GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   Particles& P = ctx.particles;
-  NeighbourList& L = ctx.neighbours;
+  const NeighbourList& L = ctx.neighbours;
   const ContactTable& T = ctx.table;
-  const double dt = ctx.dt_s;
   const int begin = share.begin, end = share.end;
   double* F = P.force.data();
   double* M = P.torque.data();
@@ -33,34 +47,31 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   int spill_end = end;
   double* SF = share.spill_force.data();
   double* SM = share.spill_torque.data();
-
   // The walls and their sums in locals: the compiler keeps them out of the force arrays' way.
   const int wall_count = ctx.walls.size();
   AnalyticWall walls[kMaxAnalyticWalls];
   std::copy(ctx.walls.walls.begin(), ctx.walls.walls.end(), walls);
   std::array<double, kMaxAnalyticWalls> wall_N{};
   std::array<int, kMaxAnalyticWalls> wall_touching{};
-  const std::vector<MeshWall>& meshes = ctx.meshes;
-  const int mesh_count = static_cast<int>(meshes.size());
-  share.mesh_force_N.assign(mesh_count, Vec3::Zero());
+  share.mesh_force_N.assign(ctx.meshes.size(), Vec3::Zero());
   for (int t : share.touched) {
     share.triangle_load_N[t] = 0;
     share.triangle_contacts[t] = 0;
   }
   share.touched.clear();
   double max_omega2 = 0, max_speed2 = 0;
-  const double look_ahead_s = ctx.look_ahead_s;
-  // Drag: F = -1/2 rho_air C_d A |v| v (paper eq. 1's f_d).
-  const double drag_factor = 0.5 * ctx.material.air_density_kg_per_m3 * ctx.material.drag_coefficient * M_PI;
-  // Pairs in contact go through the contact law in batches of kLanes (contact_lanes.hpp: SIMD over
-  // the pairs), then their forces are added to both bodies, here, one pair at a time.
+  constexpr int kHistory = contact_history_doubles(Effects);
+
+  // The pairs: a batch of kLanes through the contact law (contact_lanes.hpp: SIMD over the pairs),
+  // then each pair's force added to both bodies, one pair at a time (a particle can be in several
+  // lanes); a partner beyond the share goes to the spills.
   PairLanes lanes{};
-  const TangentialRatios tangential{ctx.table.pair.front().kt_per_kn, ctx.table.pair.front().ct_per_cn};
+  const TangentialRatios tangential{T.pair.front().kt_per_kn, T.pair.front().ct_per_cn};
   int lane_i[kLanes], lane_j[kLanes];
   double* lane_history[kLanes];
   int used = 0;
   auto flush = [&] {
-    evaluate_lanes<Effects>(lanes, dt, tangential, look_ahead_s);
+    evaluate_lanes<Effects>(lanes, ctx.dt_s, tangential, ctx.look_ahead_s);
     for (int l = 0; l < used; ++l) {
       const int i = lane_i[l], j = lane_j[l];
       max_omega2 = std::max(max_omega2, lanes.omega2[l]);
@@ -88,114 +99,126 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
     }
     used = 0;
   };
-  for (int i = begin; i < end; ++i) {
-    const Vec3 xi = P.x(i);
-    const double Ri = P.radius[i];
-    const int ci = P.cls[i];
-    const BodyMotion bi{P.v(i), P.w(i)};
-    max_speed2 = std::max(max_speed2, bi.v.squaredNorm());
-    Vec3 fi = Vec3::Zero(), mi = Vec3::Zero();
-
-    for (int k = L.begin(i); k < L.end(i); ++k) {
+  // The particle's pairs from the neighbour list take lanes of the batch (the lanes find their
+  // normal and overlap).
+  auto add_pairs = [&](const Body& b) {
+    for (int k = L.begin(b.i); k < L.end(b.i); ++k) {
       const int j = L.partner(k);
-      const PairParams& pp = T.between(ci, P.cls[j]);
-      const Vec3 d = xi - P.x(j);
-      const double reach = Ri + P.radius[j] + ((Effects & kAcrossGapEffects) ? pp.range_m : 0.0);
+      const PairParams& pp = T.between(b.cls, P.cls[j]);
+      const Vec3 d = b.x - P.x(j);
+      const double reach = b.radius_m + P.radius[j] + ((Effects & kAcrossGapEffects) ? pp.range_m : 0.0);
       const double dist2 = d.squaredNorm();
       if (dist2 >= reach * reach) {  // within the skin, not (or no longer) interacting
         if constexpr (Effects & kFriction) {
-          double* h = L.history(k);
+          double* h = ctx.neighbours.history(k);
           h[0] = h[1] = h[2] = 0;
         }
         continue;
       }
-      // The pair takes a lane of the batch (the lanes find its normal and overlap).
       const int l = used;
-      double* spring = (Effects & kFriction) ? L.history(k) : nullptr;
-      const Vec3 dv = bi.v - P.v(j);
-      lanes.set(l, pp, d.data(), dist2, Ri, P.radius[j], dv.data(), bi.w.data(), P.w(j).data(), spring);
+      double* spring = (Effects & kFriction) ? ctx.neighbours.history(k) : nullptr;
+      const Vec3 dv = b.motion.v - P.v(j);
+      lanes.set(l, pp, d.data(), dist2, b.radius_m, P.radius[j], dv.data(), b.motion.w.data(), P.w(j).data(), spring);
       lane_history[l] = spring;
-      lane_i[l] = i;
+      lane_i[l] = b.i;
       lane_j[l] = j;
       if (++used == kLanes) flush();
     }
+  };
 
-    // Walls: the class's wall row of the table, body j is the wall. Each returns its load, what the
-    // particle pushes on the wall: the reaction to the force it receives, along the wall's normal.
-    // Most particles touch no wall: the gap test comes first, without the contact's set-up.
-    const PairParams& pw = T.wall[ci];
-    constexpr int kHistory = contact_history_doubles(Effects);
-    double* wh = kHistory ? &ctx.wall_history[kHistory * wall_count * static_cast<std::size_t>(i)] : nullptr;
-    auto no_wall_contact = [&](int w) {
+  // The force a wall (moving at wall_v) puts on the particle, added to its sums f and m (zero
+  // without a contact): the class's wall row of the contact table, body j is the wall.
+  auto wall_force = [&](const Body& b, const ContactGeometry& g, const Vec3& wall_v, double* history, Vec3& f,
+                        Vec3& m) -> Vec3 {
+    const ContactResult r = evaluate_contact<Effects>(T.wall[b.cls], g, b.motion, BodyMotion{wall_v, Vec3::Zero()},
+                                                      ctx.dt_s, history, ctx.look_ahead_s);
+    max_omega2 = std::max(max_omega2, r.omega2);
+    f += r.force_i;
+    m += r.torque_i;
+    return r.force_i;
+  };
+  // The flask's bottom and side and the plate (the wall table). Each wall's load is what the
+  // particle pushes on it, the reaction to the force it receives, along the wall's normal. Most
+  // particles touch no wall: the gap test comes first, without the contact's set-up; the sums are
+  // touched only by contacts (a store on every particle's way through the walls would cost the
+  // step 4 %).
+  auto add_walls = [&](const Body& b, Vec3& f, Vec3& m) {
+    const double range_m = T.wall[b.cls].range_m;
+    double* wh = kHistory ? &ctx.wall_history[kHistory * wall_count * static_cast<std::size_t>(b.i)] : nullptr;
+    auto forget = [&](int w) {
       for (int k = 0; k < kHistory; ++k) wh[kHistory * w + k] = 0;
     };
-    // The force a wall puts on the particle (zero without a contact).
-    auto wall_force = [&](const ContactGeometry& g, const BodyMotion& wm, double* history) -> Vec3 {
-      const ContactResult r = evaluate_contact<Effects>(pw, g, bi, wm, dt, history, look_ahead_s);
-      max_omega2 = std::max(max_omega2, r.omega2);
-      fi += r.force_i;
-      mi += r.torque_i;
-      return r.force_i;
-    };
-    // The sums are touched only by contacts: a store on every particle's way through the walls
-    // would cost the step 4 %.
     for (int w = 0; w < wall_count; ++w) {
       const AnalyticWall& aw = walls[w];
       if (!aw.present) continue;
       ContactGeometry g;
       if (aw.shape == AnalyticWall::Shape::kPlane) {
-        g = plane_contact(aw, xi, Ri);
+        g = plane_contact(aw, b.x, b.radius_m);
       } else {
-        const double free_radius = aw.radius_m - Ri - pw.range_m;  // a centre inside it is off the cylinder
-        if (free_radius > 0 && xi.x() * xi.x() + xi.y() * xi.y() < free_radius * free_radius) {
-          no_wall_contact(w);
+        const double free_radius = aw.radius_m - b.radius_m - range_m;  // a centre inside it is off the cylinder
+        if (free_radius > 0 && b.x.x() * b.x.x() + b.x.y() * b.x.y() < free_radius * free_radius) {
+          forget(w);
           continue;
         }
-        g = cylinder_contact(aw, xi, Ri);
+        g = cylinder_contact(aw, b.x, b.radius_m);
       }
-      if (g.delta <= -pw.range_m) {
-        no_wall_contact(w);
+      if (g.delta <= -range_m) {
+        forget(w);
         continue;
       }
-      const Vec3 f = wall_force(g, BodyMotion{aw.velocity_m_per_s, Vec3::Zero()}, wh ? wh + kHistory * w : nullptr);
-      wall_N[w] += f.dot(g.n);
+      const Vec3 fw = wall_force(b, g, aw.velocity_m_per_s, wh ? wh + kHistory * w : nullptr, f, m);
+      wall_N[w] += fw.dot(g.n);
       wall_touching[w] += g.delta > 0;
     }
-    if (mesh_count > 0) {
-      // All the particle's mesh contacts first: their springs are matched to them by normal.
-      constexpr int kMaxContacts = 2 * kMeshSlots;
-      MeshContact mc[kMaxContacts];
-      int mesh_of[kMaxContacts], slot_of[kMaxContacts];
-      int found = 0;
-      for (int m = 0; m < mesh_count && found < kMaxContacts; ++m) {
-        if (!meshes[m].present) continue;
-        const int got = meshes[m].contacts(xi, Ri + pw.range_m, mc + found, kMaxContacts - found);
-        std::fill(mesh_of + found, mesh_of + found + got, m);
-        found += got;
-      }
-      double* slots = kHistory ? &ctx.mesh_history[kMeshSlots * kMeshSlotDoubles * static_cast<std::size_t>(i)] : nullptr;
-      if (kHistory) match_mesh_slots(slots, mc, found, slot_of);
-      for (int c = 0; c < found; ++c) {
-        const MeshWall& mw = meshes[mesh_of[c]];
-        double unkept[3] = {0, 0, 0};  // a contact beyond the slots: a spring that starts anew
-        double* history = !kHistory ? nullptr : slot_of[c] >= 0 ? slots + kMeshSlotDoubles * slot_of[c] + 3 : unkept;
-        const ContactGeometry g{mc[c].normal, Ri - mc[c].distance_m, Ri, 0};
-        const Vec3 f = wall_force(g, BodyMotion{mw.velocity_m_per_s, Vec3::Zero()}, history);
-        share.mesh_force_N[mesh_of[c]] -= f;
-        const int t = mw.first_triangle + mc[c].triangle;
-        if (share.triangle_contacts[t] == 0 && share.triangle_load_N[t] == 0) share.touched.push_back(t);
-        share.triangle_contacts[t] += g.delta > 0;
-        share.triangle_load_N[t] += f.dot(g.n);
-      }
+  };
+  // The patterns' triangles within reach: all the particle's mesh contacts first, as their springs
+  // are matched to them by normal (mesh_wall.hpp); each triangle's load for the load maps.
+  const std::vector<MeshWall>& meshes = ctx.meshes;
+  const int mesh_count = static_cast<int>(meshes.size());
+  auto add_meshes = [&](const Body& b, Vec3& f, Vec3& m) {
+    constexpr int kMaxContacts = 2 * kMeshSlots;
+    MeshContact mc[kMaxContacts];
+    int mesh_of[kMaxContacts], slot_of[kMaxContacts];
+    int found = 0;
+    for (int k = 0; k < mesh_count && found < kMaxContacts; ++k) {
+      if (!meshes[k].present) continue;
+      const int got = meshes[k].contacts(b.x, b.radius_m + T.wall[b.cls].range_m, mc + found, kMaxContacts - found);
+      std::fill(mesh_of + found, mesh_of + found + got, k);
+      found += got;
     }
-    if constexpr (Effects & kDrag) {
-      const Vec3 v = P.v(i);
-      fi -= (drag_factor * Ri * Ri * v.norm()) * v;
+    double* slots = kHistory ? &ctx.mesh_history[kMeshSlots * kMeshSlotDoubles * static_cast<std::size_t>(b.i)] : nullptr;
+    if (kHistory) match_mesh_slots(slots, mc, found, slot_of);
+    for (int c = 0; c < found; ++c) {
+      const MeshWall& mw = meshes[mesh_of[c]];
+      double unkept[3] = {0, 0, 0};  // a contact beyond the slots: a spring that starts anew
+      double* history = !kHistory ? nullptr : slot_of[c] >= 0 ? slots + kMeshSlotDoubles * slot_of[c] + 3 : unkept;
+      const ContactGeometry g{mc[c].normal, b.radius_m - mc[c].distance_m, b.radius_m, 0};
+      const Vec3 fw = wall_force(b, g, mw.velocity_m_per_s, history, f, m);
+      share.mesh_force_N[mesh_of[c]] -= fw;
+      const int t = mw.first_triangle + mc[c].triangle;
+      if (share.triangle_contacts[t] == 0 && share.triangle_load_N[t] == 0) share.touched.push_back(t);
+      share.triangle_contacts[t] += g.delta > 0;
+      share.triangle_load_N[t] += fw.dot(g.n);
     }
+  };
+  // Per-particle forces other than gravity (the integrator's): air drag,
+  // F = -1/2 rho_air C_d A |v| v (paper eq. 1's f_d).
+  const double drag_factor = 0.5 * ctx.material.air_density_kg_per_m3 * ctx.material.drag_coefficient * M_PI;
+  auto add_body_forces = [&](const Body& b, Vec3& f) {
+    if constexpr (Effects & kDrag) f -= (drag_factor * b.radius_m * b.radius_m * b.motion.v.norm()) * b.motion.v;
+  };
 
+  for (int i = begin; i < end; ++i) {
+    const Body b{i, P.x(i), P.radius[i], P.cls[i], BodyMotion{P.v(i), P.w(i)}};
+    max_speed2 = std::max(max_speed2, b.motion.v.squaredNorm());
+    add_pairs(b);
+    Vec3 f = Vec3::Zero(), m = Vec3::Zero();  // from the walls, the patterns, the body forces
+    add_walls(b, f, m);
+    if (mesh_count > 0) add_meshes(b, f, m);
+    add_body_forces(b, f);
     for (int a = 0; a < 3; ++a) {
-      F[3 * i + a] += fi[a];
-      M[3 * i + a] += mi[a];
+      F[3 * i + a] += f[a];
+      M[3 * i + a] += m[a];
     }
   }
   if (used > 0) flush();

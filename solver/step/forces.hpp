@@ -1,6 +1,7 @@
-// The force loop: particle-particle contacts from the neighbour list, particle-wall contacts, and
-// per-particle body forces other than gravity (drag). One loop body, instantiated for each set of
-// effects; select_force_kernel picks the instance once, when the run starts.
+// The force loop: one sweep over a thread's particles, in passes per particle (forces.cpp): its
+// pairs from the neighbour list (in SIMD batches), the flask's walls and the plate, the patterns'
+// triangles, the body forces other than gravity (drag), then the walls' loads. Instantiated for
+// each set of effects; select_force_kernel picks the instance once, when the run starts.
 #pragma once
 #include <array>
 #include <vector>
