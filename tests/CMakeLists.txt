@@ -138,3 +138,9 @@ add_test(NAME output.kill_restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output/kil
 add_test(NAME output.full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output/full_disk.sh $<TARGET_FILE:gsdem>
          ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml)
 set_tests_properties(output.full_disk PROPERTIES SKIP_RETURN_CODE 77)
+# The output contract (docs/output.md's table) against a run's files and the names the plugin, the
+# Catalyst adaptor and the pipelines use.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME output.contract COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/output/test_output_contract.py
+           ${PROJECT_SOURCE_DIR} $<TARGET_FILE:gsdem> ${test_work_dir})
+endif()
