@@ -177,7 +177,8 @@ Calibration calibrate_cohesion(const std::string& scene_path, const std::vector<
     CalibrationPoint p;
     for (std::size_t k = 0; k < study.runs.size(); ++k) {
       const nlohmann::json j = read_run_json(study.runs[k].directory);
-      if (j.value("status", "") != "finished" || !j.contains("void_fraction_after_fill")) continue;
+      // No run.json at all: the run stopped before it began (the scene refused; its log says why).
+      if (!j.is_object() || j.value("status", "") != "finished" || !j.contains("void_fraction_after_fill")) continue;
       p.seeds.push_back(static_cast<int>(k + 1));
       p.fill_voids.push_back(j["void_fraction_after_fill"]);
     }

@@ -118,6 +118,24 @@ TEST_CASE("the fill runs of a scene with the sjkr cohesion vary its own key, the
   CHECK(strength_key(load_scene(test::example("tiny-squeeze.yaml"))) == "material.cohesion_strength_N_per_m");
 }
 
+TEST_CASE("a strength the scene refuses stops the calibration with the runs' reason", "[study]") {
+  // sjkr's energy density has a ceiling (2.3e6 J/m^3 for #650: above it the pull would take the
+  // elements into their cores), and the fill stays near 0.48 below it: doubling from 1.5e6 to
+  // reach 0.60 asks for 3e6, which every run refuses.
+  fs::remove_all("calibrate_refused");
+  CalibrationTarget t;
+  t.seeds = 2;
+  std::ostringstream progress;
+  const std::vector<std::string> set{
+      "sand.elements=150",
+      "material={restitution: 0.5, friction: 0.5, cohesion_law: sjkr, cohesion_energy_density_J_per_m3: 1.5e6}"};
+  CHECK_THROWS_WITH(calibrate_cohesion(test::example("tiny-squeeze.yaml"), set, t, "calibrate_refused", 2,
+                                       test::gsdem_program(), progress),
+                    Contains("no fill finished at a cohesion of 3e+06 J/m^3"));
+  CHECK_THAT(progress.str(), Contains("cohesion 1.5e+06 J/m^3: fill void") && Contains("failed:") &&
+                                 Contains("give less than"));
+}
+
 TEST_CASE("calibrating the tiny squeeze's fill: runs, calibration.json, the calibrated scene", "[study][hard]") {
   fs::remove_all("calibrate_tiny");
   CalibrationTarget t;
