@@ -4,7 +4,7 @@
 #     scene/     the scene file, sands and their size distribution, the effects, the flask
 #     contact/   the contact pieces (normal law, damping, friction, rolling, cohesion), the per-pair
 #                table and the SIMD lanes
-#     step/      one time step: particles, neighbours, forces, integrator, walls, guards, simulation
+#     step/      one time step: particles, neighbours, forces, integrator, walls, guards, phases, simulation
 #   gsdem_io     what a run reads and leaves, with VTK:
 #     input/     surface files (a pattern's STL), a saved packing to start from
 #     output/    VTP series, history.csv, the run directory, checkpoints
@@ -16,7 +16,8 @@ add_library(gsdem_core
   scene/integration_scheme.cpp
   contact/contact_damping.cpp contact/contact_table.cpp
   step/neighbours.cpp step/spatial_sort.cpp step/insertion.cpp step/forces.cpp step/integrator.cpp
-  step/diagnostics.cpp step/guards.cpp step/time_step.cpp step/simulation.cpp step/walls.cpp step/mesh_wall.cpp)
+  step/diagnostics.cpp step/guards.cpp step/time_step.cpp step/simulation.cpp step/phases.cpp step/walls.cpp
+  step/mesh_wall.cpp)
 add_library(gsdem::core ALIAS gsdem_core)
 target_include_directories(gsdem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gsdem_core PUBLIC GSDEM_VERSION="${PROJECT_VERSION}")

@@ -1,60 +1,88 @@
 // The scene's phases: a fill, then squeezes, holds and releases, each ending at its target or
-// its time limit.
+// its time limit. Each type is a row of kPhaseTypes: its name, its own keys (read, checked and
+// echoed), which phase it may follow; what it does to a run is its class in step/phases.cpp.
+#include <algorithm>
+
 #include "scene/scene_sections.hpp"
 
 namespace gsdem {
 
-const char* phase_name(PhaseType t) {
-  switch (t) {
-    case PhaseType::kFill: return "fill";
-    case PhaseType::kSqueeze: return "squeeze";
-    case PhaseType::kHold: return "hold";
-    case PhaseType::kRelease: return "release";
-  }
-  return "?";
-}
-
 namespace {
 
-PhaseType parse_phase_type(MapReader& r, const std::string& type) {
-  if (type == "fill") return PhaseType::kFill;
-  if (type == "squeeze") return PhaseType::kSqueeze;
-  if (type == "hold") return PhaseType::kHold;
-  if (type == "release") return PhaseType::kRelease;
-  r.fail(r.key("type"), "unknown phase '" + type + "' (known: fill, squeeze, hold, release)");
+void read_fill(MapReader& r, Phase& p) {
+  p.min_time_s = r.non_negative("min_time_s", 0.2);
+  p.kinetic_energy_per_element_J = r.positive("kinetic_energy_per_element_J", p.kinetic_energy_per_element_J);
+}
+void read_squeeze(MapReader& r, Phase& p) {
+  p.speed_m_per_s = r.positive("speed_m_per_s", p.speed_m_per_s);
+  p.target_pressure_Pa = r.positive("target_pressure_Pa", p.target_pressure_Pa);
+  p.start_gap_m = r.non_negative("start_gap_m", p.start_gap_m);
+  p.pressure_filter_s = r.non_negative("pressure_filter_s", p.pressure_filter_s);
+}
+void read_hold(MapReader& r, Phase& p) {
+  p.target_pressure_Pa = r.positive("target_pressure_Pa", p.target_pressure_Pa);
+  p.servo_speed_m_per_s = r.positive("servo_speed_m_per_s", p.servo_speed_m_per_s);
+  p.pressure_filter_s = r.non_negative("pressure_filter_s", p.pressure_filter_s);
+}
+void read_release(MapReader& r, Phase& p) { p.speed_m_per_s = r.positive("speed_m_per_s", p.speed_m_per_s); }
+
+struct PhaseTypeInfo {
+  PhaseType type;
+  const char* name;
+  double default_max_time_s;
+  void (*read)(MapReader&, Phase&);  // its own keys
+  // The types it may follow (none: it must be first), and what the refusal says.
+  std::vector<PhaseType> follows;
+  const char* order_rule;
+};
+
+const std::vector<PhaseTypeInfo>& phase_types() {
+  static const std::vector<PhaseTypeInfo> types = {
+      {PhaseType::kFill, "fill", 0.6, read_fill, {}, "fill must be the first phase"},
+      {PhaseType::kSqueeze, "squeeze", 2.0, read_squeeze,
+       {PhaseType::kFill, PhaseType::kSqueeze, PhaseType::kHold, PhaseType::kRelease}, ""},
+      {PhaseType::kHold, "hold", 0.05, read_hold, {PhaseType::kSqueeze, PhaseType::kHold}, "hold must follow a squeeze"},
+      {PhaseType::kRelease, "release", 0.05, read_release,
+       {PhaseType::kSqueeze, PhaseType::kHold, PhaseType::kRelease}, "release must follow a squeeze or hold"},
+  };
+  return types;
+}
+
+const PhaseTypeInfo& info(PhaseType t) {
+  for (const auto& row : phase_types())
+    if (row.type == t) return row;
+  return phase_types().front();
 }
 
 }  // namespace
 
+const char* phase_name(PhaseType t) { return info(t).name; }
+
 void read_phases(MapReader& top, Scene& s) {
+  std::string known;
+  for (const auto& row : phase_types()) known += (known.empty() ? "" : ", ") + std::string(row.name);
   const YAML::Node ph = top.child("phases");
-  if (!ph || ph.IsNull() || !ph.IsSequence() || ph.size() == 0) top.fail("phases", "required: a list of phases (fill, squeeze, hold, release)");
+  if (!ph || ph.IsNull() || !ph.IsSequence() || ph.size() == 0) top.fail("phases", "required: a list of phases (" + known + ")");
   for (size_t k = 0; k < ph.size(); ++k) {
     MapReader r = top.element("phases", k);
+    if (!r.has("type")) r.fail(r.key("type"), "required (" + known + ")");
+    const std::string name = r.get<std::string>("type", "");
+    const PhaseTypeInfo* type = nullptr;
+    for (const auto& row : phase_types())
+      if (name == row.name) type = &row;
+    if (!type) r.fail(r.key("type"), "unknown phase '" + name + "' (known: " + known + ")");
     Phase p;
-    if (!r.has("type")) r.fail(r.key("type"), "required (fill, squeeze, hold or release)");
-    p.type = parse_phase_type(r, r.get<std::string>("type", ""));
-    p.max_time_s = r.positive("max_time_s", p.type == PhaseType::kFill ? 0.6 : p.type == PhaseType::kSqueeze ? 2.0 : 0.05);
-    if (p.type == PhaseType::kFill) {
-      p.min_time_s = r.non_negative("min_time_s", 0.2);
-      p.kinetic_energy_per_element_J = r.positive("kinetic_energy_per_element_J", p.kinetic_energy_per_element_J);
-    }
-    if (p.type == PhaseType::kSqueeze || p.type == PhaseType::kRelease)
-      p.speed_m_per_s = r.positive("speed_m_per_s", p.speed_m_per_s);
-    if (p.type == PhaseType::kSqueeze || p.type == PhaseType::kHold)
-      p.target_pressure_Pa = r.positive("target_pressure_Pa", p.target_pressure_Pa);
-    if (p.type == PhaseType::kSqueeze) p.start_gap_m = r.non_negative("start_gap_m", p.start_gap_m);
-    if (p.type == PhaseType::kHold) p.servo_speed_m_per_s = r.positive("servo_speed_m_per_s", p.servo_speed_m_per_s);
-    if (p.type == PhaseType::kSqueeze || p.type == PhaseType::kHold)
-      p.pressure_filter_s = r.non_negative("pressure_filter_s", p.pressure_filter_s);
+    p.type = type->type;
+    p.max_time_s = r.positive("max_time_s", type->default_max_time_s);
+    type->read(r, p);
     r.check_all_used();
-    if (p.type == PhaseType::kFill && k != 0) r.fail(r.key("type"), "fill must be the first phase");
-    if (p.type != PhaseType::kFill && k == 0 && s.start_from.empty())
-      r.fail(r.key("type"), "the first phase must be a fill (or start from a saved packing: insertion.from)");
-    if (p.type == PhaseType::kHold && s.phases.back().type != PhaseType::kSqueeze && s.phases.back().type != PhaseType::kHold)
-      r.fail(r.key("type"), "hold must follow a squeeze");
-    if (p.type == PhaseType::kRelease && s.phases.back().type == PhaseType::kFill)
-      r.fail(r.key("type"), "release must follow a squeeze or hold");
+    if (k == 0) {
+      if (p.type != PhaseType::kFill && s.start_from.empty())
+        r.fail(r.key("type"), "the first phase must be a fill (or start from a saved packing: insertion.from)");
+    } else {
+      const auto& may = type->follows;
+      if (std::find(may.begin(), may.end(), s.phases.back().type) == may.end()) r.fail(r.key("type"), type->order_rule);
+    }
     s.phases.push_back(p);
   }
 }

@@ -14,6 +14,7 @@
 #include "scene/effects.hpp"
 #include "step/guards.hpp"
 #include "step/insertion.hpp"
+#include "step/phases.hpp"
 #include "step/spatial_sort.hpp"
 
 namespace gsdem {
@@ -387,6 +388,8 @@ void Simulation::resume(RunObserver& obs) {
 
 void Simulation::run_phase(const Phase& ph, RunObserver& obs) {
   RunPosition& at = position_;
+  const PhaseKind& kind = phase_kind(ph.type);
+  PhaseView view{ph, plate_, particles_, scene_, time_s_, at.phase_start_s, plate_pressure_filtered_Pa_};
   if (!at.phase_started) {
     at.phase_started = true;
     at.phase_start_s = time_s_;
@@ -394,18 +397,7 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs) {
     at.phase_wall_before_s = 0;
     at.peak_energy_per_element_J = 0;
     phase_clock_ = std::chrono::steady_clock::now();
-    switch (ph.type) {
-      case PhaseType::kFill: plate_.present = false; break;
-      case PhaseType::kSqueeze:
-        if (!plate_.present) {
-          plate_.present = true;
-          plate_.z_m = std::min(bed_top_m(particles_) + ph.start_gap_m, scene_.flask.height_m);
-        }
-        plate_.vz_m_per_s = -ph.speed_m_per_s;
-        break;
-      case PhaseType::kHold: break;
-      case PhaseType::kRelease: plate_.vz_m_per_s = ph.speed_m_per_s; break;
-    }
+    kind.start(view);
   }
   const double t0 = at.phase_start_s;
   const double n = static_cast<double>(std::max<std::size_t>(1, particles_.size()));
@@ -418,49 +410,36 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs) {
     return ph.pressure_filter_s > 0 ? -std::expm1(-dt / ph.pressure_filter_s) : 1.0;
   };
   while (time_s_ - t0 < ph.max_time_s - eps) {
-    if (ph.type == PhaseType::kHold) {
-      // Servo: plate speed proportional to the relative pressure error, limited to the servo speed.
-      const double error = (ph.target_pressure_Pa - plate_pressure_filtered_Pa_) / ph.target_pressure_Pa;
-      plate_.vz_m_per_s = -ph.servo_speed_m_per_s * std::clamp(4 * error, -1.0, 1.0);
-    }
+    kind.before_step(view);
     step();
     plate_pressure_filtered_Pa_ += filter_weight(dt_previous_s_) * (plate_pressure_Pa() - plate_pressure_filtered_Pa_);
     obs.on_step(*this, ph.type);
-    bool settled = false;
     std::optional<Sample> sampled;  // this step's, which a snapshot at the same step reuses
+    std::optional<PhaseSample> energy;
     if (time_s_ >= at.next_sample_s - eps) {
       const Sample& s = sampled.emplace(sample(ph.type));
       obs.on_sample(*this, s);
       check_contacts(s);
       at.next_sample_s += scene_.history_every_s;
-      // A fill has settled when the kinetic energy, having risen in the fall, is down again below
-      // the threshold (elements inserted at rest start below it, which is not "settled").
       at.peak_energy_per_element_J = std::max(at.peak_energy_per_element_J, s.kinetic_energy_J / n);
-      settled = ph.type == PhaseType::kFill && time_s_ - t0 >= ph.min_time_s &&
-                s.kinetic_energy_J / n < ph.kinetic_energy_per_element_J &&
-                at.peak_energy_per_element_J > ph.kinetic_energy_per_element_J;
+      energy = PhaseSample{s.kinetic_energy_J / n, at.peak_energy_per_element_J};
     }
-    const bool target = ph.type == PhaseType::kSqueeze && plate_pressure_filtered_Pa_ >= ph.target_pressure_Pa;
-    const bool last_step = settled || target || time_s_ - t0 >= ph.max_time_s - eps;
+    const char* why = kind.ended(view, energy ? &*energy : nullptr);
+    const bool last_step = why || time_s_ - t0 >= ph.max_time_s - eps;
     if (time_s_ >= at.next_snapshot_s - eps) {
       // A phase's last step is written by on_phase_end, once the phase's end is applied (the
       // fill's layers): written here, it would say layer -1 at the settled fill's time.
       if (!last_step) obs.on_snapshot(*this, sampled ? *sampled : sample(ph.type));
       at.next_snapshot_s += scene_.output_every_s;
     }
-    if (settled) {
-      ended_by = "settled";
-      break;
-    }
-    if (target) {
-      target_reached_ = true;
-      ended_by = "target pressure";
+    if (why) {
+      ended_by = why;
+      target_reached_ = target_reached_ || kind.reaches_target();
       break;
     }
     if (!last_step) obs.on_resumable(*this);
   }
-  if (ph.type == PhaseType::kFill) assign_layers(particles_, scene_.layers);
-  if (ph.type == PhaseType::kSqueeze || ph.type == PhaseType::kRelease) plate_.vz_m_per_s = 0;
+  kind.end(view);
   phases_done_.push_back({ph.type, t0, time_s_, ended_by, steps_ - at.phase_start_step,
                           at.phase_wall_before_s +
                               std::chrono::duration<double>(std::chrono::steady_clock::now() - phase_clock_).count()});
