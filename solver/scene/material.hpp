@@ -14,16 +14,15 @@ struct CohesionLawInfo {
   const char* strength_key;  // its material key: what `gsdem calibrate` searches
   const char* strength_unit;
   unsigned kernel_bit;       // the bit the force kernel is compiled for (effects.hpp), 0: the default law
-  const char* what;          // for messages and docs
 };
 
 inline constexpr CohesionLawInfo kCohesionLaws[] = {
-    {CohesionLaw::kBridge, "bridge", "cohesion_strength_N_per_m", "N/m", 0,
-     "a liquid bridge: F_coh = strength R_eff while touching, falling to zero at the rupture gap "
-     "(contact/contact_cohesion.hpp)"},
-    {CohesionLaw::kSjkr, "sjkr", "cohesion_energy_density_J_per_m3", "J/m^3", kSjkr,
-     "LIGGGHTS's simplified JKR: F = k A, the energy density k times the contact area, while touching "
-     "(contact/contact_sjkr.hpp)"},
+    // A liquid bridge: F_coh = strength R_eff while touching, falling to zero at the rupture gap
+    // (contact/contact_cohesion.hpp).
+    {CohesionLaw::kBridge, "bridge", "cohesion_strength_N_per_m", "N/m", 0},
+    // LIGGGHTS's simplified JKR: F = k A, the energy density times the contact area, while touching
+    // (contact/contact_sjkr.hpp).
+    {CohesionLaw::kSjkr, "sjkr", "cohesion_energy_density_J_per_m3", "J/m^3", kSjkr},
 };
 
 inline const CohesionLawInfo& cohesion_law_info(CohesionLaw law) {
