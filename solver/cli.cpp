@@ -335,7 +335,7 @@ int cmd_calibrate(const std::string& scene_path, const std::vector<std::string>&
   std::printf("%s: %s: %.4g gives a fill void fraction of %.4f +- %.4f over %s "
               "(target %.3f, residual %+.4f); every strength tried: %s\n",
               c.converged ? "calibrated" : "NOT within the tolerance",
-              strength_key(load_scene(scene_path, overrides)).c_str(), c.best.strength, c.best.mean,
+              c.strength_key.c_str(), c.best.strength, c.best.mean,
               c.best.sd, seeds_text(c.best.seeds).c_str(), target.fill_void, c.best.mean - target.fill_void,
               (fs::absolute(out_dir) / "calibration.json").c_str());
   if (!write_path.empty()) {

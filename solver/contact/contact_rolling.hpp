@@ -1,7 +1,6 @@
 // Rolling resistance, constant directional torque (Zhou et al., Physica A 269 (1999) 536, model A
 // in Ai et al., Powder Technology 206 (2011) 269): M_r = -mu_r R_eff F_n w_r / |w_r|.
 #pragma once
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 
@@ -19,13 +18,6 @@ GSDEM_INLINE void rolling_torque(double mu_r_times_radius_m, double normal_force
   mx = c * wx;
   my = c * wy;
   mz = c * wz;
-}
-
-GSDEM_INLINE Eigen::Vector3d rolling_torque(double mu_r_times_radius_m, double normal_force,
-                                            const Eigen::Vector3d& w_r) {
-  Eigen::Vector3d m;
-  rolling_torque(mu_r_times_radius_m, normal_force, w_r.x(), w_r.y(), w_r.z(), m.x(), m.y(), m.z());
-  return m;
 }
 
 }  // namespace gsdem

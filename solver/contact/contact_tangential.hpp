@@ -5,7 +5,6 @@
 // shell goes flat) the stored force carries over unchanged and only later increments are stiffer;
 // a spring stored as a displacement and multiplied by the current k_t would jump by k_c / k_s.
 #pragma once
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 
@@ -13,14 +12,8 @@
 
 namespace gsdem {
 
-struct TangentialParams {
-  double stiffness;  // N/m, k_t (a fixed ratio of the normal slope in use)
-  double damping;    // N s/m, c_t
-  double friction;   // mu, |F_t| <= mu F_n
-};
-
-// One step of the spring, on plain doubles so that the SIMD lanes (contact_lanes.hpp) and the
-// wall contacts (contact_law.hpp) run this same code: every decision is a select, no branch.
+// One step of the spring, on plain doubles for the contact law (contact_law.hpp), which the SIMD
+// lanes of the pairs and the walls' contacts run alike: every decision is a select, no branch.
 // In: the unit normal n (from j to i), the tangential relative velocity t (m/s, in the tangent
 // plane), k_t dt (N/m s), c_t (N s/m) and mu F_n (N). In and out: the spring force h (N on body i).
 // Out: the tangential force f on body i (N): h - c_t t, at most mu F_n.
@@ -60,17 +53,6 @@ GSDEM_INLINE void tangential_step(double nx, double ny, double nz, double tx, do
   hx = slip ? fx : hx;
   hy = slip ? fy : hy;
   hz = slip ? fz : hz;
-}
-
-// The same step on Eigen vectors: updates the spring force f_s (N on body i, the contact's history)
-// with the tangential relative velocity v_t and returns the tangential force on body i (N).
-GSDEM_INLINE Eigen::Vector3d tangential_force(const TangentialParams& p, const Eigen::Vector3d& n,
-                                              const Eigen::Vector3d& v_t, double normal_force, double dt,
-                                              Eigen::Vector3d& f_s) {
-  Eigen::Vector3d f;
-  tangential_step(n.x(), n.y(), n.z(), v_t.x(), v_t.y(), v_t.z(), p.stiffness * dt, p.damping,
-                  p.friction * normal_force, f_s.x(), f_s.y(), f_s.z(), f.x(), f.y(), f.z());
-  return f;
 }
 
 }  // namespace gsdem

@@ -1,5 +1,5 @@
 // The scene's phases: a fill, then squeezes, holds and releases, each ending at its target or
-// its time limit. Each type is a row of kPhaseTypes: its name, its own keys (read, checked and
+// its time limit. Each type is a row of phase_types(): its name, its own keys (read, checked and
 // echoed), which phase it may follow; what it does to a run is its class in step/phases.cpp.
 #include <algorithm>
 

@@ -34,7 +34,7 @@ struct Body {
 template <unsigned Effects>
 GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   Particles& P = ctx.particles;
-  const NeighbourList& L = ctx.neighbours;
+  NeighbourList& L = ctx.neighbours;
   const ContactTable& T = ctx.table;
   const int begin = share.begin, end = share.end;
   double* F = P.force.data();
@@ -110,13 +110,13 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
       const double dist2 = d.squaredNorm();
       if (dist2 >= reach * reach) {  // within the skin, not (or no longer) interacting
         if constexpr (Effects & kFriction) {
-          double* h = ctx.neighbours.history(k);
+          double* h = L.history(k);
           h[0] = h[1] = h[2] = 0;
         }
         continue;
       }
       const int l = used;
-      double* spring = (Effects & kFriction) ? ctx.neighbours.history(k) : nullptr;
+      double* spring = (Effects & kFriction) ? L.history(k) : nullptr;
       const Vec3 dv = b.motion.v - P.v(j);
       lanes.set(l, pp, d.data(), dist2, b.radius_m, P.radius[j], dv.data(), b.motion.w.data(), P.w(j).data(), spring);
       lane_history[l] = spring;

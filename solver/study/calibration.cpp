@@ -66,6 +66,7 @@ Calibration search_strength(const std::function<CalibrationPoint(double)>& evalu
                             const CalibrationTarget& target, const CohesionLawInfo& law, std::ostream& progress) {
   const std::string unit = std::string(" ") + law.strength_unit;
   Calibration c;
+  c.strength_key = std::string("material.") + law.strength_key;
   auto tried = [&](double s) -> const CalibrationPoint& {
     s = round3(s);
     for (const CalibrationPoint& p : c.points)
@@ -211,12 +212,11 @@ void write_calibrated_scene(const std::string& scene_path, const std::vector<std
                             const Calibration& c, const CalibrationTarget& target, const std::string& path) {
   YAML::Node root = load_yaml_file(scene_path, "scene");
   for (const auto& o : overrides) apply_override(root, o);
-  const std::string key = strength_key(load_scene(scene_path, overrides));
-  apply_override(root, key + "=" + num(c.best.strength));
+  apply_override(root, c.strength_key + "=" + num(c.best.strength));
   YAML::Emitter out;
   out << root;
   std::ostringstream text;
-  text << "# " << scene_path << " with " << key << " calibrated by gsdem calibrate: fill void\n"
+  text << "# " << scene_path << " with " << c.strength_key << " calibrated by gsdem calibrate: fill void\n"
        << "# fraction " << num(c.best.mean) << " +- " << num(c.best.sd) << " over " << seeds_text(c.best.seeds)
        << " (target " << num(target.fill_void) << " +- " << num(target.tolerance) << ")\n"
        << out.c_str() << "\n";

@@ -33,6 +33,7 @@ struct Calibration {
   std::vector<CalibrationPoint> points;  // in the order tried
   CalibrationPoint best;                 // the one closest to the target
   bool converged = false;                // |best.mean - target| <= tolerance
+  std::string strength_key;              // the scene key searched, "material.cohesion_strength_N_per_m" for the bridge
 };
 
 // The search on any `evaluate`, at most target.max_evaluations strengths. The fill void grows with

@@ -1,10 +1,28 @@
 // Cundall-Strack tangential spring (incremental: its history is its force), dash-pot and slider.
 #include <catch2/catch.hpp>
 
+#include <Eigen/Core>
+
 #include "contact/contact_tangential.hpp"
 
 using namespace gsdem;
 using V = Eigen::Vector3d;
+
+namespace {
+struct TangentialParams {
+  double stiffness;  // N/m, k_t
+  double damping;    // N s/m, c_t
+  double friction;   // mu
+};
+// One step of tangential_step on Eigen vectors: updates the spring force f_s with the tangential
+// relative velocity v_t and returns the tangential force on body i (N).
+V tangential_force(const TangentialParams& p, const V& n, const V& v_t, double normal_force, double dt, V& f_s) {
+  V f;
+  tangential_step(n.x(), n.y(), n.z(), v_t.x(), v_t.y(), v_t.z(), p.stiffness * dt, p.damping,
+                  p.friction * normal_force, f_s.x(), f_s.y(), f_s.z(), f.x(), f.y(), f.z());
+  return f;
+}
+}  // namespace
 
 TEST_CASE("the spring force grows by -k_t v_t dt", "[tangential]") {
   const TangentialParams p{1000, 0, 0.5};

@@ -36,6 +36,7 @@ TEST_CASE("the search brackets the target from either side and closes in on it",
   int runs = 0;
   auto counted = [&](double s) { ++runs; return curve(s); };
   Calibration up = search_strength(counted, 160, t, bridge, progress);  // 0.586 at 160: doubles first
+  CHECK(up.strength_key == "material.cohesion_strength_N_per_m");
   CHECK(up.converged);
   CHECK(std::abs(up.best.mean - 0.60) <= 1e-4);
   CHECK(up.best.strength == Approx(100 * std::log(12.0)).epsilon(0.01));
