@@ -1,6 +1,7 @@
 // Contact constants per pair of element classes and per class against a wall, derived once from
 // the element table and the material. The kernel indexes it by class; it is small and stays in cache.
 #pragma once
+#include <algorithm>
 #include <vector>
 
 #include "contact/contact_cohesion.hpp"
@@ -30,6 +31,12 @@ struct ContactTable {
   std::vector<PairParams> pair;  // [a * classes + b]
   std::vector<PairParams> wall;  // [a]
   const PairParams& between(int a, int b) const { return pair[a * classes + b]; }
+  // How far apart the surfaces of a pair may be and still pull (m): the cohesion's longest range.
+  double max_range_m() const {
+    double r = 0;
+    for (const PairParams& p : pair) r = std::max(r, p.range_m);
+    return r;
+  }
 };
 
 double element_mass_kg(const ElementClass& c, double density_kg_per_m3);

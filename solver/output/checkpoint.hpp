@@ -19,7 +19,7 @@ namespace gsdem {
 struct Scene;
 
 // Raised with the version's layout changes: an older checkpoint is refused, not misread.
-constexpr std::uint32_t kCheckpointVersion = 1;
+constexpr std::uint32_t kCheckpointVersion = 2;
 
 class CheckpointError : public std::runtime_error {
  public:

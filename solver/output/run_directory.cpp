@@ -327,15 +327,24 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
   // the force loop spent on pairs within the skin that do not touch.
   j["neighbour_pairs_per_particle"] = sim.particles().size() ? double(sim.neighbours().size()) / sim.particles().size() : 0.0;
   nlohmann::json phases = nlohmann::json::array();
-  for (const auto& p : sim.phases_done())
-    phases.push_back({{"type", phase_name(p.type)},
-                      {"start_s", p.start_s},
-                      {"end_s", p.end_s},
-                      {"ended_by", p.ended_by},
-                      {"steps", p.steps},
-                      {"mean_dt_s", p.steps ? (p.end_s - p.start_s) / p.steps : 0.0},
-                      {"wall_s", p.wall_s},
-                      {"particle_steps_per_s", p.wall_s > 0 ? sim.particles().size() * static_cast<double>(p.steps) / p.wall_s : 0.0}});
+  for (const auto& p : sim.phases_done()) {
+    nlohmann::json row = {{"type", phase_name(p.type)},
+                          {"start_s", p.start_s},
+                          {"end_s", p.end_s},
+                          {"ended_by", p.ended_by},
+                          {"steps", p.steps},
+                          {"mean_dt_s", p.steps ? (p.end_s - p.start_s) / p.steps : 0.0},
+                          {"wall_s", p.wall_s},
+                          {"particle_steps_per_s", p.wall_s > 0 ? sim.particles().size() * static_cast<double>(p.steps) / p.wall_s : 0.0}};
+    if (p.type == PhaseType::kRam) {
+      // The foundry's compactability: the share of the loose height the drops took away.
+      const PhaseRecord& r = p.record;
+      row["bed_height_before_m"] = r.bed_height_before_m;
+      row["drop_heights_m"] = r.drop_heights_m;
+      if (!r.drop_heights_m.empty()) row["compactability"] = 1 - r.drop_heights_m.back() / r.bed_height_before_m;
+    }
+    phases.push_back(row);
+  }
   j["phases"] = phases;
   j["target_pressure_reached"] = sim.target_reached();
   j["final"] = {{"time_s", record_.last.time_s}, {"phase", phase_name(record_.last.phase)}};

@@ -38,12 +38,20 @@ struct Phase {
   // squeeze / release: plate speed (down / up); squeeze ends at the target pressure
   double speed_m_per_s = 0.05;
   double target_pressure_Pa = 0.98e6;
-  double start_gap_m = 0.5e-3;      // squeeze: plate starts this far above the bed
+  double start_gap_m = 0.5e-3;      // squeeze, ram: plate (rammer) starts this far above the bed
   // hold: servo gain, plate speed per relative pressure error (m/s)
   double servo_speed_m_per_s = 0.05;
   // squeeze / hold: the plate pressure that ends the squeeze and drives the servo is low-pass
   // filtered with this time constant, so that one step's spike (a dash-pot's kick) does not count
   double pressure_filter_s = 2e-4;
+  // ram: the standard rammer of the foundry's sand tests (AFS; a 2 in specimen: 3 drops of 14 lb
+  // from 2 in), a free body of rammer_mass_kg whose face is the plate, dropped `drops` times from
+  // drop_height_m above the bed; a drop ends when the rammer rests on the bed (slower than
+  // rest_speed_m_per_s, the bed's load within 25 % of its weight), the bed's height taken then.
+  double rammer_mass_kg = 6.35;
+  double drop_height_m = 0.0508;
+  int drops = 3;
+  double rest_speed_m_per_s = 0.01;
 };
 
 // An element placed by hand (physics scenes: a two-sphere impact, a sphere on the bottom).

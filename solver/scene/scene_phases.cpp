@@ -1,5 +1,5 @@
-// The scene's phases: a fill, then squeezes, holds and releases, each ending at its target or
-// its time limit. Each type is a row of phase_types(): its name, its own keys (read, checked and
+// The scene's phases: a fill, then squeezes, holds, releases and rams, each ending at its target
+// or its time limit. Each type is a row of phase_types(): its name, its own keys (read, checked and
 // echoed), which phase it may follow; what it does to a run is its class in step/phases.cpp.
 #include <algorithm>
 
@@ -25,6 +25,19 @@ void read_hold(MapReader& r, Phase& p) {
   p.pressure_filter_s = r.non_negative("pressure_filter_s", p.pressure_filter_s);
 }
 void read_release(MapReader& r, Phase& p) { p.speed_m_per_s = r.positive("speed_m_per_s", p.speed_m_per_s); }
+void read_ram(MapReader& r, Phase& p) {
+  p.rammer_mass_kg = r.positive("rammer_mass_kg", p.rammer_mass_kg);
+  p.drop_height_m = r.positive("drop_height_m", p.drop_height_m);
+  p.drops = r.get<int>("drops", p.drops);
+  if (p.drops < 1) r.fail(r.key("drops"), "must be at least 1, got " + std::to_string(p.drops));
+  p.rest_speed_m_per_s = r.positive("rest_speed_m_per_s", p.rest_speed_m_per_s);
+  p.start_gap_m = r.non_negative("start_gap_m", p.start_gap_m);
+  // The rammer is released start_gap_m above the bed with the speed of its fall from
+  // drop_height_m: the rest of the fall, through air, is a closed form.
+  if (!(p.start_gap_m < p.drop_height_m))
+    r.fail(r.key("start_gap_m"), "must be below drop_height_m (" + MapReader::num(p.drop_height_m) + " m), got " +
+                                     MapReader::num(p.start_gap_m));
+}
 
 struct PhaseTypeInfo {
   PhaseType type;
@@ -36,14 +49,18 @@ struct PhaseTypeInfo {
   const char* order_rule;
 };
 
+constexpr PhaseType kAnyPhase[] = {PhaseType::kFill, PhaseType::kSqueeze, PhaseType::kHold, PhaseType::kRelease,
+                                    PhaseType::kRam};
+
 const std::vector<PhaseTypeInfo>& phase_types() {
   static const std::vector<PhaseTypeInfo> types = {
       {PhaseType::kFill, "fill", 0.6, read_fill, {}, "fill must be the first phase"},
-      {PhaseType::kSqueeze, "squeeze", 2.0, read_squeeze,
-       {PhaseType::kFill, PhaseType::kSqueeze, PhaseType::kHold, PhaseType::kRelease}, ""},
+      {PhaseType::kSqueeze, "squeeze", 2.0, read_squeeze, {std::begin(kAnyPhase), std::end(kAnyPhase)}, ""},
       {PhaseType::kHold, "hold", 0.05, read_hold, {PhaseType::kSqueeze, PhaseType::kHold}, "hold must follow a squeeze"},
       {PhaseType::kRelease, "release", 0.05, read_release,
-       {PhaseType::kSqueeze, PhaseType::kHold, PhaseType::kRelease}, "release must follow a squeeze or hold"},
+       {PhaseType::kSqueeze, PhaseType::kHold, PhaseType::kRelease, PhaseType::kRam},
+       "release must follow a squeeze, hold or ram"},
+      {PhaseType::kRam, "ram", 1.0, read_ram, {std::begin(kAnyPhase), std::end(kAnyPhase)}, ""},
   };
   return types;
 }
@@ -76,6 +93,8 @@ void read_phases(MapReader& top, Scene& s) {
     p.max_time_s = r.positive("max_time_s", type->default_max_time_s);
     type->read(r, p);
     r.check_all_used();
+    if (p.type == PhaseType::kRam && !(s.effects & kGravity))
+      r.fail(r.key("type"), "a ram needs the gravity effect: the rammer falls by it (effects: [..., gravity])");
     if (k == 0) {
       if (p.type != PhaseType::kFill && s.start_from.empty())
         r.fail(r.key("type"), "the first phase must be a fill (or start from a saved packing: insertion.from)");

@@ -1,6 +1,7 @@
 #include "step/phases.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "step/diagnostics.hpp"
 
@@ -60,6 +61,58 @@ class Release : public PhaseKind {
   void end(PhaseView& v) const override { v.plate.vz_m_per_s = 0; }
 };
 
+// The rammer: a free body of rammer_mass_kg whose lower face is the plate, under gravity and the
+// bed's load, dropped `drops` times. Each drop releases it start_gap_m above the bed at the speed
+// of a free fall from drop_height_m, v = sqrt(2 g (h - gap)); the bed, elastic, throws it back
+// and it bounces until it rests on the bed (at_rest). Then the bed's height (the resting rammer's
+// face) is recorded and the rammer released again. Its motion is symplectic Euler,
+// v += (F/m - g) dt then z += v dt (Simulation::step): with the elements' kicks of the same
+// force, the momentum of rammer and bed is conserved over an impact (exactly at a fixed step).
+class Ram : public PhaseKind {
+ public:
+  void start(PhaseView& v) const override {
+    v.record.bed_height_before_m = bed_top_m(v.particles);
+    release(v);
+  }
+  void before_step(PhaseView& v) const override {
+    if (at_rest(v)) {
+      v.record.drop_heights_m.push_back(v.plate.z_m);
+      release(v);
+    }
+    // The last step's load belongs to where the plate was before the rammer was released.
+    if (v.time_s == v.record.event_start_s) return;
+    v.plate.vz_m_per_s += (v.plate_load_N / v.phase.rammer_mass_kg - v.scene.gravity_m_per_s2) * v.dt_s;
+  }
+  const char* ended(const PhaseView& v, const PhaseSample*) const override {
+    const bool last = static_cast<int>(v.record.drop_heights_m.size()) + 1 >= v.phase.drops;
+    return last && at_rest(v) ? "rammed" : nullptr;
+  }
+  void end(PhaseView& v) const override {
+    // Cut short by max_time_s, the drop under way is not a drop done.
+    if (at_rest(v)) v.record.drop_heights_m.push_back(v.plate.z_m);
+    v.plate.vz_m_per_s = 0;
+  }
+
+ private:
+  // Resting on the bed: slower than rest_speed_m_per_s and carried by it, the bed's load within
+  // 25 % of the rammer's weight (at the deepest point of an impact it is slow too, but the load
+  // is many times the weight; at the top of a bounce the load is 0). The bed's dash-pots, sized
+  // by the elements' masses, damp a heavy rammer's ringing on it slowly: the bounds say when the
+  // ringing is small enough to read the height to about 0.1 mm.
+  static bool at_rest(const PhaseView& v) {
+    const double weight_N = v.phase.rammer_mass_kg * v.scene.gravity_m_per_s2;
+    return v.time_s > v.record.event_start_s && std::abs(v.plate.vz_m_per_s) < v.phase.rest_speed_m_per_s &&
+           std::abs(v.plate_load_N - weight_N) <= 0.25 * weight_N;
+  }
+  static void release(PhaseView& v) {
+    const Phase& ph = v.phase;
+    v.plate.present = true;
+    v.plate.z_m = std::min(bed_top_m(v.particles) + ph.start_gap_m, v.scene.flask.height_m);
+    v.plate.vz_m_per_s = -std::sqrt(2 * v.scene.gravity_m_per_s2 * (ph.drop_height_m - ph.start_gap_m));
+    v.record.event_start_s = v.time_s;
+  }
+};
+
 }  // namespace
 
 const PhaseKind& phase_kind(PhaseType type) {
@@ -67,11 +120,13 @@ const PhaseKind& phase_kind(PhaseType type) {
   static const Squeeze squeeze;
   static const Hold hold;
   static const Release release;
+  static const Ram ram;
   switch (type) {
     case PhaseType::kFill: return fill;
     case PhaseType::kSqueeze: return squeeze;
     case PhaseType::kHold: return hold;
     case PhaseType::kRelease: return release;
+    case PhaseType::kRam: return ram;
   }
   return fill;
 }

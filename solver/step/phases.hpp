@@ -5,6 +5,7 @@
 // reads each type's keys in scene/scene_phases.cpp.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "scene/scene.hpp"
 #include "step/particles.hpp"
@@ -12,15 +13,30 @@
 
 namespace gsdem {
 
+// What a phase keeps of itself from step to step and reports at its end (run.json's row of the
+// phase); saved with the run. Begun anew at each phase's start.
+struct PhaseRecord {
+  double event_start_s = 0;            // ram: when the current drop began
+  double bed_height_before_m = 0;      // ram: the bed's height before the first drop
+  std::vector<double> drop_heights_m;  // ram: the bed's height after each drop
+  template <class Archive>
+  void archive(Archive& a) {
+    a(event_start_s, bed_height_before_m, drop_heights_m);
+  }
+};
+
 // What a phase sees of the run and may move.
 struct PhaseView {
   const Phase& phase;
   Plate& plate;
   Particles& particles;
   const Scene& scene;
+  PhaseRecord& record;
   const double& time_s;                      // now
   const double& phase_start_s;
   const double& plate_pressure_filtered_Pa;  // the plate pressure low-pass filtered with the phase's filter
+  const double& plate_load_N;                // the last step's upward force of the bed on the plate
+  const double& dt_s;                        // the next step's
 };
 
 // At a history sample: the kinetic energy per element now and its peak over the phase so far.

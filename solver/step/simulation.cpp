@@ -19,14 +19,6 @@
 
 namespace gsdem {
 
-namespace {
-double pair_range(const ContactTable& t) {
-  double r = 0;
-  for (const auto& p : t.pair) r = std::max(r, p.range_m);
-  return r;
-}
-}  // namespace
-
 Particles initial_packing(const Scene& scene) {
   if (!scene.start_from.empty())
     throw std::logic_error("scene '" + scene.source + "' starts from the packing in " + scene.start_from +
@@ -55,7 +47,7 @@ Simulation::Simulation(const Scene& scene, Particles particles, bool start)
       table_(build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects)),
       dt_(resolve_time_step(scene, table_)),
       dt_now_s_(dt_.dt_s),
-      neighbours_(scene.skin_m, pair_range(table_), contact_history_doubles(scene.effects)),
+      neighbours_(scene.skin_m, table_.max_range_m(), contact_history_doubles(scene.effects)),
       kernel_(select_force_kernel(scene.effects)),
       integrator_(scene.scheme, Eigen::Vector3d(0, 0, (scene.effects & kGravity) ? -scene.gravity_m_per_s2 : 0.0)),
       walls_(flask_walls(scene.flask)) {
@@ -94,7 +86,7 @@ template <class Self, class Archive>
 void Simulation::archive_state(Self& self, Archive& a) {
   a(self.particles_, self.neighbours_, self.wall_history_, self.mesh_history_, self.dt_now_s_, self.dt_previous_s_, self.plate_,
     self.loads_, self.moved_beyond_skin_, self.time_s_, self.steps_, self.target_reached_,
-    self.plate_pressure_filtered_Pa_, self.phases_done_, self.warnings_, self.guards_wall_s_);
+    self.plate_pressure_filtered_Pa_, self.phase_record_, self.phases_done_, self.warnings_, self.guards_wall_s_);
 }
 
 void Simulation::save_state(StateWriter& out) const {
@@ -310,7 +302,9 @@ std::vector<std::pair<const char*, double>> sample_quantities(const Sample& s) {
           {"max_core_interpenetration", s.max_core_interpenetration},
           {"max_speed_m_per_s", s.max_speed_m_per_s},
           {"max_core_in_wall", s.max_core_in_wall},
-          {"dt_s", s.dt_s}};
+          {"dt_s", s.dt_s},
+          {"plate_speed_m_per_s", s.plate_speed_m_per_s},
+          {"rammed_height_m", s.rammed_height_m}};
 }
 
 Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
@@ -322,6 +316,8 @@ Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
   const double area = cross_section_m2(scene_.flask);
   const double height = plate_.present ? plate_.z_m : bed_top_m(particles_);
   s.plate_z_m = height;
+  s.plate_speed_m_per_s = plate_.present ? plate_.vz_m_per_s : 0.0;
+  s.rammed_height_m = phase_record_.drop_heights_m.empty() ? 0.0 : phase_record_.drop_heights_m.back();
   s.plate_pressure_Pa = plate_pressure_Pa();
   s.side_pressure_Pa = loads_.side_N / (perimeter_m(scene_.flask) * height);
   s.bottom_pressure_Pa = loads_.bottom_N / area;
@@ -389,8 +385,10 @@ void Simulation::resume(RunObserver& obs) {
 void Simulation::run_phase(const Phase& ph, RunObserver& obs) {
   RunPosition& at = position_;
   const PhaseKind& kind = phase_kind(ph.type);
-  PhaseView view{ph, plate_, particles_, scene_, time_s_, at.phase_start_s, plate_pressure_filtered_Pa_};
+  PhaseView view{ph, plate_, particles_, scene_, phase_record_, time_s_, at.phase_start_s, plate_pressure_filtered_Pa_,
+                 loads_.plate_N, dt_now_s_};
   if (!at.phase_started) {
+    phase_record_ = PhaseRecord{};
     at.phase_started = true;
     at.phase_start_s = time_s_;
     at.phase_start_step = steps_;
@@ -442,7 +440,8 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs) {
   kind.end(view);
   phases_done_.push_back({ph.type, t0, time_s_, ended_by, steps_ - at.phase_start_step,
                           at.phase_wall_before_s +
-                              std::chrono::duration<double>(std::chrono::steady_clock::now() - phase_clock_).count()});
+                              std::chrono::duration<double>(std::chrono::steady_clock::now() - phase_clock_).count(),
+                          phase_record_});
   obs.on_phase_end(*this, sample(ph.type));
 }
 

@@ -13,6 +13,7 @@
 #include "step/guards.hpp"
 #include "step/integrator.hpp"
 #include "step/neighbours.hpp"
+#include "step/phases.hpp"
 #include "step/time_step.hpp"
 #include "step/particles.hpp"
 #include "step/state_archive.hpp"
@@ -26,6 +27,8 @@ struct Sample {
   long step = 0;
   PhaseType phase = PhaseType::kFill;
   double plate_z_m = 0;  // plate height, or the bed height before the squeeze
+  double plate_speed_m_per_s = 0;  // the plate's (the rammer's) vertical velocity, negative down; 0 without it
+  double rammed_height_m = 0;      // in a ram: the bed's height after its last drop so far (0 before the first)
   double plate_pressure_Pa = 0, side_pressure_Pa = 0, bottom_pressure_Pa = 0;
   double void_fraction = 0;
   double kinetic_energy_J = 0;
@@ -88,9 +91,10 @@ struct PhaseSummary {
   std::string ended_by;  // e.g. "target pressure", "settled", "max_time_s"
   long steps = 0;
   double wall_s = 0;     // wall-clock time of the phase, for per-phase throughput (bench/)
+  PhaseRecord record;    // what the phase recorded of itself (a ram: the bed's height after each drop)
   template <class Archive>
   void archive(Archive& a) {
-    a(type, start_s, end_s, ended_by, steps, wall_s);
+    a(type, start_s, end_s, ended_by, steps, wall_s, record);
   }
 };
 
@@ -208,6 +212,7 @@ class Simulation {
   // The plate pressure low-pass filtered with the phase's pressure_filter_s (Pa): what ends a
   // squeeze and what the hold's servo holds.
   double plate_pressure_filtered_Pa_ = 0;
+  PhaseRecord phase_record_;  // the current phase's
   std::vector<PhaseSummary> phases_done_;
   RunPosition position_;
   std::chrono::steady_clock::time_point phase_clock_;  // when this process started the phase

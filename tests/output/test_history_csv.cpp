@@ -18,16 +18,19 @@ TEST_CASE("one row per sample under the contract's header, flushed at once", "[h
   s.max_core_interpenetration = 0.05;
   s.max_speed_m_per_s = 1.5;
   s.dt_s = 2.5e-6;
+  s.plate_speed_m_per_s = -0.05;
   h.write(s);
   std::ifstream in(path);  // readable while the writer is still open
   std::string header, row;
   std::getline(in, header);
   std::getline(in, row);
-  // The output contract's columns, in its order, then the guards' quantities and the time step.
+  // The output contract's columns, in its order: the guards' quantities, the time step, then the
+  // plate's motion (columns added later come last, so a reader by position keeps working).
   CHECK(header ==
         "time_s,phase,plate_z_m,plate_pressure_Pa,side_pressure_Pa,bottom_pressure_Pa,void_fraction,"
-        "kinetic_energy_J,contacts,mean_coordination,max_overlap_over_shell,max_core_interpenetration,max_speed_m_per_s,max_core_in_wall,dt_s");
-  CHECK(row == "0.25,squeeze,0,980000,0,0,0,0,12,0,0,0.05,1.5,0,2.5e-06");
+        "kinetic_energy_J,contacts,mean_coordination,max_overlap_over_shell,max_core_interpenetration,max_speed_m_per_s,max_core_in_wall,dt_s,"
+        "plate_speed_m_per_s,rammed_height_m");
+  CHECK(row == "0.25,squeeze,0,980000,0,0,0,0,12,0,0,0.05,1.5,0,2.5e-06,-0.05,0");
 }
 
 TEST_CASE("a continued history keeps the rows up to the checkpoint and appends after them", "[history]") {

@@ -72,7 +72,8 @@ TEST_CASE("a run directory holds the contract's files with the contract's arrays
   std::string header, row;
   std::getline(h, header);
   CHECK(header == "time_s,phase,plate_z_m,plate_pressure_Pa,side_pressure_Pa,bottom_pressure_Pa,void_fraction,"
-                  "kinetic_energy_J,contacts,mean_coordination,max_overlap_over_shell,max_core_interpenetration,max_speed_m_per_s,max_core_in_wall,dt_s");
+                  "kinetic_energy_J,contacts,mean_coordination,max_overlap_over_shell,max_core_interpenetration,max_speed_m_per_s,max_core_in_wall,dt_s,"
+                  "plate_speed_m_per_s,rammed_height_m");
   int rows = 0;
   while (std::getline(h, row)) ++rows;
   CHECK(rows == 7);  // t = 0 .. 6 ms every 1 ms

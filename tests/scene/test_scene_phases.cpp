@@ -44,3 +44,31 @@ TEST_CASE("phases come in an order that makes sense, and a key of another type i
   CHECK_THROWS_WITH(test::scene_from(with("[{type: fill}, {type: squish}]")),
                     Contains("phases.1.type") && Contains("unknown phase 'squish'"));
 }
+
+TEST_CASE("ram: the standard rammer by default, its keys checked, gravity required, followed by a squeeze or release", "[scene]") {
+  const auto with = [](const std::string& phases, const std::string& effects = "hcss, damping, gravity") {
+    return test::base_scene(effects, "phases: " + phases + "\n");
+  };
+  const Scene s = test::scene_from(with("[{type: fill}, {type: ram}, {type: ram, drops: 1}, {type: squeeze}, {type: release}]"));
+  const Phase& ram = s.phases[1];
+  CHECK(ram.rammer_mass_kg == 6.35);  // 14 lb
+  CHECK(ram.drop_height_m == 0.0508);  // 2 in
+  CHECK(ram.drops == 3);
+  CHECK(ram.rest_speed_m_per_s == 0.01);
+  CHECK(ram.max_time_s == 1.0);
+  CHECK(s.phases[2].drops == 1);
+  const YAML::Node echo = s.resolved_yaml["phases"][1];
+  CHECK(echo["rammer_mass_kg"].as<double>() == 6.35);
+  CHECK(echo["start_gap_m"].as<double>() == 0.5e-3);
+  CHECK_FALSE(echo["speed_m_per_s"]);
+  CHECK_THROWS_WITH(test::scene_from(with("[{type: fill}, {type: ram, drops: 0}]")),
+                    Contains("phases.1.drops") && Contains("at least 1"));
+  CHECK_THROWS_WITH(test::scene_from(with("[{type: fill}, {type: ram, rammer_mass_kg: -1}]")),
+                    Contains("phases.1.rammer_mass_kg") && Contains("positive"));
+  CHECK_THROWS_WITH(test::scene_from(with("[{type: fill}, {type: ram, drop_height_m: 0.01, start_gap_m: 0.02}]")),
+                    Contains("phases.1.start_gap_m") && Contains("below drop_height_m"));
+  CHECK_THROWS_WITH(test::scene_from(with("[{type: fill}, {type: ram}]", "hcss, damping")),
+                    Contains("phases.1.type") && Contains("gravity"));
+  CHECK_THROWS_WITH(test::scene_from(with("[{type: fill}, {type: ram}, {type: hold}]")),
+                    Contains("phases.2.type") && Contains("hold must follow a squeeze"));
+}

@@ -184,6 +184,33 @@ TEST_CASE("a run with a pattern restored mid-squeeze ends as the uninterrupted o
   CHECK(after.samples.back().plate_pressure_Pa == all.samples.back().plate_pressure_Pa);
 }
 
+TEST_CASE("a ram restored between drops ends as the uninterrupted one, bit for bit", "[run]") {
+  // The rammer's state (its speed, the drop under way, the heights so far) is part of the state.
+  const Scene s = load_scene(test::example("tiny-squeeze.yaml"),
+                             {"phases=[{type: fill, min_time_s: 0.15, max_time_s: 0.3, kinetic_energy_per_element_J: 1.0e-6},"
+                              " {type: ram, rammer_mass_kg: 0.5, drop_height_m: 0.01, drops: 2, rest_speed_m_per_s: 0.05}]"});
+  Simulation whole(s);
+  Recorder all;
+  whole.run(all);
+  REQUIRE(whole.phases_done().back().ended_by == "rammed");
+  const std::vector<double>& heights = whole.phases_done().back().record.drop_heights_m;
+  REQUIRE(heights.size() == 2);
+  CHECK(heights[1] <= heights[0] + 1e-4);  // a second drop packs the bed no looser
+  const long fill_steps = whole.phases_done()[0].steps;
+  Simulation first(s);
+  SaveAndStop save(fill_steps + (whole.steps() - fill_steps) * 3 / 4);
+  REQUIRE_THROWS_AS(first.run(save), Stopped);
+  StateReader saved(save.state.data(), save.state.size());
+  Simulation rest(s, saved);
+  Recorder after;
+  rest.resume(after);
+  CHECK(rest.steps() == whole.steps());
+  CHECK(rest.particles().pos == whole.particles().pos);
+  CHECK(rest.plate().z_m == whole.plate().z_m);
+  CHECK(rest.phases_done().back().record.drop_heights_m == heights);
+  CHECK(same_sample(after.samples.back(), all.samples.back()));
+}
+
 TEST_CASE("a restored run keeps the speed limit of its elements: the adaptive step shortens as before", "[run]") {
   // An element at 5 times the speed the cores' step resolves: the adaptive step shortens for it
   // (to half the limit per step). A restored run that lost the limit would take longer steps.
