@@ -5,6 +5,7 @@
 #     contact/   the contact pieces (normal law, damping, friction, rolling, cohesion), the per-pair
 #                table and the SIMD lanes
 #     step/      one time step: particles, neighbours, forces, integrator, walls, guards, phases, simulation
+#     parallel/  a run on several ranks: the flask's columns, one per rank, and their ghosts
 #   gsdem_io     what a run reads and leaves, with VTK:
 #     input/     surface files (a pattern's STL), a saved packing to start from
 #     output/    VTP series, history.csv, the run directory, checkpoints
@@ -17,7 +18,8 @@ add_library(gsdem_core
   contact/contact_damping.cpp contact/contact_table.cpp
   step/neighbours.cpp step/spatial_sort.cpp step/insertion.cpp step/forces.cpp step/integrator.cpp
   step/diagnostics.cpp step/guards.cpp step/time_step.cpp step/simulation.cpp step/phases.cpp step/walls.cpp
-  step/mesh_wall.cpp)
+  step/mesh_wall.cpp
+  parallel/columns.cpp)
 add_library(gsdem::core ALIAS gsdem_core)
 target_include_directories(gsdem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gsdem_core PUBLIC GSDEM_VERSION="${PROJECT_VERSION}")
@@ -49,7 +51,8 @@ target_link_libraries(gsdem_io
   PRIVATE ZLIB::ZLIB)
 
 add_library(gsdem_study
-  study/study.cpp study/study_runner.cpp study/study_aggregate.cpp study/study_accuracy.cpp study/calibration.cpp)
+  study/study.cpp study/study_runner.cpp study/study_slurm.cpp study/study_aggregate.cpp study/study_accuracy.cpp
+  study/calibration.cpp)
 add_library(gsdem::study ALIAS gsdem_study)
 target_compile_options(gsdem_study PRIVATE ${gsdem_warnings})
 target_link_libraries(gsdem_study PUBLIC gsdem::io)

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -17,15 +18,18 @@
 #include "input/surface_file.hpp"
 #include "output/checkpoint.hpp"
 #include "output/run_directory.hpp"
+#include "parallel/columns.hpp"
 #include "scene/effects.hpp"
 #include "scene/psd.hpp"
 #include "scene/sand_presets.hpp"
 #include "scene/scene.hpp"
+#include "step/diagnostics.hpp"
 #include "step/simulation.hpp"
 #include "study/calibration.hpp"
 #include "study/study.hpp"
 #include "study/study_aggregate.hpp"
 #include "study/study_runner.hpp"
+#include "study/study_slurm.hpp"
 #ifdef GSDEM_HAVE_CATALYST
 #include "catalyst_adaptor.hpp"
 #endif
@@ -101,7 +105,43 @@ int cmd_psd(const std::string& sand, const std::string& sieve_file, int elements
   return 0;
 }
 
-void print_check(const Scene& s) {
+std::string bound_mm(double x_m) {
+  if (std::isinf(x_m)) return x_m < 0 ? "-inf" : "inf";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", x_m * 1e3);
+  return b;
+}
+
+// The columns `ranks` ranks would step (parallel/columns.hpp), cut from the run's first packing.
+void print_ranks(const Scene& s, const ContactTable& t, const Particles& packing, int ranks) {
+  const Columns columns(packing.pos, packing.id, ranks);
+  const double reach_m = ghost_reach_m(s, t);
+  const std::vector<RankLoad> loads = rank_loads(columns, packing.pos, reach_m);
+  std::printf("on %d ranks: columns by recursive bisection of the element counts, ghosts within %.4g mm (the largest "
+              "pair reach)\n", ranks, reach_m * 1e3);
+  RankLoad most{0, 0};
+  double most_share = 0;
+  for (int r = 0; r < ranks; ++r) {
+    const RankLoad& l = loads[r];
+    const double share = l.elements ? double(l.ghosts) / l.elements : 0.0;
+    most = {std::max(most.elements, l.elements), std::max(most.ghosts, l.ghosts)};
+    most_share = std::max(most_share, share);
+    if (ranks <= 16) {
+      const Column& c = columns.column(r);
+      std::printf("  rank %d: %d elements, %d ghosts (%.0f %%), x %s..%s mm, y %s..%s mm\n", r, l.elements, l.ghosts,
+                  100 * share, bound_mm(c.x_lo).c_str(), bound_mm(c.x_hi).c_str(), bound_mm(c.y_lo).c_str(),
+                  bound_mm(c.y_hi).c_str());
+    }
+  }
+  std::printf("  at most %d elements and %d ghosts on a rank (ghosts %.0f %% of the elements at most)\n", most.elements,
+              most.ghosts, 100 * most_share);
+  if (most_share > 0.5)
+    std::printf("  a bed this small gains little on %d ranks: each would step more than half its elements again as "
+                "ghosts\n", ranks);
+  std::printf("  (how a run on %d ranks would be cut; this gsdem steps on one process)\n", ranks);
+}
+
+void print_check(const Scene& s, int ranks) {
   const ContactTable t = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
   const TimeStepInfo dt = resolve_time_step(s, t);
   std::printf("scene %s (%s)\n", s.name.c_str(), s.source.c_str());
@@ -153,12 +193,23 @@ void print_check(const Scene& s) {
   // Per element: ~25 doubles of state, ~12 neighbour entries (an index and the contact history),
   // the walls' contact history, force/torque buffers per thread.
   const double history_bytes = 8.0 * contact_history_doubles(s.effects);
-  const double bytes = n * (25.0 * 8 + 12 * (4 + history_bytes) + flask_walls(s.flask).size() * history_bytes + omp_get_max_threads() * 48.0);
-  std::printf("\nat most %.3g s simulated, %.3g steps, %.3g particle-steps; memory about %.1f MB\n", max_time, steps,
+  double bytes = n * (25.0 * 8 + 12 * (4 + history_bytes) + flask_walls(s.flask).size() * history_bytes + omp_get_max_threads() * 48.0);
+  // The grids: the bed surface's probes (a double each, at a quarter of the smallest radius), the
+  // neighbour cells (a few ints per element); the patterns' triangles (vertices, normals, their
+  // grid: about 300 bytes each).
+  double d_min = INFINITY;
+  for (const ElementClass& c : s.classes) d_min = std::min(d_min, c.diameter_m);
+  const double probe_m = probe_grid_spacing_m(s.flask, d_min / 8);
+  const Eigen::Vector2d half = footprint_half_size_m(s.flask);
+  bytes += 8 * 4 * half.x() * half.y() / (probe_m * probe_m) + 4 * (8.0 * n + 4096);
+  for (const Pattern& p : s.patterns) bytes += 300.0 * p.mesh.triangles.size();
+  std::printf("\nat most %.3g s simulated, %.3g steps, %.3g particle-steps; memory about %.1f MB (beyond the "
+              "libraries' 220 MB)\n", max_time, steps,
               steps * n, bytes / 1e6);
   std::printf("output: %s every %.3g s, history every %.3g s, ", s.output_dir.c_str(), s.output_every_s, s.history_every_s);
   if (s.checkpoint_every_s > 0) std::printf("checkpoints every %.3g s (gsdem run --restart)\n", s.checkpoint_every_s);
   else std::printf("checkpoints only when stopped by a signal\n");
+  if (ranks > 1) print_ranks(s, t, s.start_from.empty() ? initial_packing(s) : read_start_packing(s), ranks);
 }
 
 // The threads meet at every step (a few tens of microseconds apart): on a machine whose cores are
@@ -296,19 +347,46 @@ int cmd_run(const std::string& scene_path, const std::string& out_dir, int threa
   return 0;
 }
 
-// gsdem study [plan|collect] STUDY.yaml: run what is left and collect, print the runs' commands, or
-// collect what has finished.
-int cmd_study(const std::vector<std::string>& args, const std::string& out_dir, int jobs) {
-  const bool plan = args[0] == "plan", collect = args[0] == "collect";
-  if ((plan || collect) != (args.size() == 2) || args.size() > 2)
-    throw std::invalid_argument("usage: gsdem study [plan|collect] STUDY.yaml [-o DIR] [--jobs N]");
-  const Study study = load_study(args.back(), out_dir);
+// gsdem study [plan|collect|task] STUDY.yaml [K]: run what is left and collect; print the runs'
+// commands (or write them as a Slurm job array); collect what has finished; run the study's run K
+// alone (a Slurm array task).
+int cmd_study(const std::vector<std::string>& args, const std::string& out_dir, int jobs, bool slurm) {
+  const std::string& verb = args[0];
+  const bool plan = verb == "plan", collect = verb == "collect", task = verb == "task";
+  const std::size_t expected = task ? 3 : plan || collect ? 2 : 1;
+  if (args.size() != expected || (slurm && !plan))
+    throw std::invalid_argument("usage: gsdem study [plan [--slurm]|collect] STUDY.yaml [-o DIR] [--jobs N], or gsdem "
+                                "study task STUDY.yaml K [-o DIR]");
+  const Study study = load_study(task ? args[1] : args.back(), out_dir);
   namespace fs = std::filesystem;
   const std::string self = fs::read_symlink("/proc/self/exe").string();
+  if (plan && slurm) {
+    const std::string path = write_slurm_script(study, self);
+    std::printf("wrote %s: a Slurm job array of %zu tasks, one per run (%d core%s each)\n", path.c_str(),
+                study.runs.size(), study.threads_per_run, study.threads_per_run > 1 ? "s" : "");
+    std::printf("submit it with: sbatch %s\nthen aggregate: gsdem study collect %s -o %s\n", shell_line({path}).c_str(),
+                shell_line({study.source}).c_str(), shell_line({study.directory}).c_str());
+    return 0;
+  }
   if (plan) {
     // One line per run, for a batch scheduler; "gsdem" as installed or built (this program).
     for (const StudyRun& r : study.runs) std::printf("%s\n", shell_line(run_command(r, study.threads_per_run, self)).c_str());
     return 0;
+  }
+  if (task) {
+    std::size_t used = 0;
+    long k = -1;
+    try {
+      k = std::stol(args[2], &used);
+    } catch (const std::exception&) {
+    }
+    if (used != args[2].size() || k < 0 || k >= static_cast<long>(study.runs.size()))
+      throw std::invalid_argument("study " + study.name + ": no run '" + args[2] + "': its runs are 0 to " +
+                                  std::to_string(study.runs.size() - 1));
+    Study one = study;
+    one.runs = {study.runs[k]};
+    const StudyOutcome outcome = run_study(one, 1, self, std::cout);
+    return outcome.failed.empty() ? 0 : 1;
   }
   StudyOutcome outcome;
   if (!collect) {
@@ -347,6 +425,18 @@ int cmd_calibrate(const std::string& scene_path, const std::vector<std::string>&
 
 }  // namespace
 
+// A positive number, said so (CLI's own check prints its range up to the largest double).
+const CLI::Validator kPositive(
+    [](std::string& text) {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      return end != text.c_str() && *end == 0 && v > 0 && std::isfinite(v) ? std::string()
+                                                                           : "must be a positive number, got " + text;
+    },
+    "POSITIVE");
+// A count of threads or runs at once.
+const CLI::Range kCount(1, 100000);
+
 int main(int argc, char** argv) {
   use_surface_file_reader();  // the scenes' patterns read with VTK's readers
   CLI::App app{"gsdem: DEM simulation of green-sand squeeze molding (Hard-Core/Soft-Shell elements)"};
@@ -361,9 +451,9 @@ int main(int argc, char** argv) {
   psd->add_option("--sand", sand, "a sand of Table 1: silica, M650, M950, 650, 950 (default 650)");
   psd->add_option("--sieve", sieve, "a sieve analysis CSV with columns sieve_mm, mass_percent")->check(CLI::ExistingFile);
   psd->add_option("--elements", elements, "total number of elements")->check(CLI::Range(1, 1000000000));
-  psd->add_option("--solid-volume", solid_volume, "solid volume of the sample to conserve (m^3)")->check(CLI::PositiveNumber);
-  psd->add_option("--mass", mass, "sample mass (kg), with --density")->check(CLI::PositiveNumber);
-  psd->add_option("--density", density, "particle density (kg/m^3), with --mass")->check(CLI::PositiveNumber);
+  psd->add_option("--solid-volume", solid_volume, "solid volume of the sample to conserve (m^3)")->check(kPositive);
+  psd->add_option("--mass", mass, "sample mass (kg), with --density")->check(kPositive);
+  psd->add_option("--density", density, "particle density (kg/m^3), with --mass")->check(kPositive);
   psd->add_option("--table", table, "identified (by eq. 4-6) or paper (the paper's own table)")
       ->check(CLI::IsMember({"identified", "paper"}));
   psd->add_flag("--csv", csv, "CSV with a header row");
@@ -373,6 +463,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   check->add_option("scene", scene_path, "scene file (YAML)")->required();
   check->add_option("--set", overrides, "override a scene key: key=value (dotted keys, e.g. material.friction=0.3)");
+  int check_ranks = 1;
+  check->add_option("--ranks", check_ranks, "also say what each of R ranks (MPI) would hold: its column, elements and ghosts")
+      ->check(CLI::Range(1, 100000));
 
   auto* run = app.add_subcommand("run", "run a scene");
   std::string out_dir;
@@ -380,7 +473,7 @@ int main(int argc, char** argv) {
   bool quiet = false;
   run->add_option("scene", scene_path, "scene file (YAML)")->required();
   run->add_option("-o,--output", out_dir, "run directory (default: the scene's output.directory)");
-  run->add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")->check(CLI::PositiveNumber);
+  run->add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")->check(kCount);
   run->add_option("--set", overrides, "override a scene key: key=value (dotted keys, e.g. seed=3)");
   run->add_flag("-q,--quiet", quiet, "no progress line");
   bool overwrite = false;
@@ -394,13 +487,17 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
 
   auto* study = app.add_subcommand("study", "run a study (scenes x sweeps x seeds) and aggregate it: gsdem study "
-                                            "STUDY.yaml; gsdem study plan STUDY.yaml prints one gsdem run per run; "
-                                            "gsdem study collect STUDY.yaml aggregates what has finished");
+                                            "STUDY.yaml; gsdem study plan STUDY.yaml prints one gsdem run per run (--slurm: "
+                                            "writes a Slurm job array); gsdem study collect STUDY.yaml aggregates what "
+                                            "has finished; gsdem study task STUDY.yaml K runs run K alone");
   std::vector<std::string> study_args;
   int jobs = 0;
-  study->add_option("args", study_args, "[plan|collect] STUDY.yaml")->required()->expected(1, 2);
+  study->add_option("args", study_args, "[plan|collect] STUDY.yaml, or task STUDY.yaml K")->required()->expected(1, 3);
+  bool study_slurm = false;
+  study->add_flag("--slurm", study_slurm,
+                  "with plan: write the study's directory/slurm.sh, a Slurm job array of one task per run");
   study->add_option("-o,--output", out_dir, "the study's directory (default: its output.directory)");
-  study->add_option("--jobs", jobs, "runs at once (default: cores / threads_per_run)")->check(CLI::PositiveNumber);
+  study->add_option("--jobs", jobs, "runs at once (default: cores / threads_per_run)")->check(kCount);
 
   auto* calibrate = app.add_subcommand(
       "calibrate", "find the cohesion strength that gives a scene's fill a target void fraction (runs of the fill "
@@ -412,27 +509,28 @@ int main(int argc, char** argv) {
   calibrate->add_option("--target-fill-void", target.fill_void, "the fill's void fraction to reach (default 0.60)")
       ->check(CLI::Range(0.01, 0.99));
   calibrate->add_option("--tolerance", target.tolerance, "on the mean over the seeds (default 0.005)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   calibrate->add_option("--seeds", target.seeds, "seeds 1..N per strength (default 3)")->check(CLI::Range(1, 100));
   calibrate->add_option("--max-tries", target.max_evaluations, "strengths tried at most (default 10)")
       ->check(CLI::Range(2, 100));
   calibrate->add_option("-o,--output", out_dir, "where the fill runs go (default out/calibrate/NAME)");
-  calibrate->add_option("--jobs", jobs, "runs at once (default: cores)")->check(CLI::PositiveNumber);
+  calibrate->add_option("--jobs", jobs, "runs at once (default: cores)")->check(kCount);
   calibrate->add_option("--write", write_path, "write the scene with the calibrated strength to this file");
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are 0; a bad option or value is bad input, 2 as for a bad scene.
+    return app.exit(e) == 0 ? 0 : 2;
   }
   try {
     if (*psd) return cmd_psd(sand, sieve, elements, solid_volume, mass, density, table, csv);
     if (*check) {
-      print_check(load_scene(scene_path, overrides));
+      print_check(load_scene(scene_path, overrides), check_ranks);
       return 0;
     }
     if (*run) return cmd_run(scene_path, out_dir, threads, overrides, catalyst_scripts, quiet, overwrite, restart_dir);
-    if (*study) return cmd_study(study_args, out_dir, jobs);
+    if (*study) return cmd_study(study_args, out_dir, jobs, study_slurm);
     if (*calibrate) return cmd_calibrate(scene_path, overrides, target, out_dir, jobs, write_path);
     std::printf("%s", app.help().c_str());  // gsdem alone: what it can do
     return 0;

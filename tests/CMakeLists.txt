@@ -18,7 +18,7 @@ function(gsdem_test_program name)
     target_compile_definitions(${name} PRIVATE GSDEM_TESTS_READ_SURFACE_FILES)
   endif()
 endfunction()
-gsdem_test_program(gsdem_core_tests scene contact step)
+gsdem_test_program(gsdem_core_tests scene contact step parallel)
 if(GSDEM_WITH_VTK)
   gsdem_test_program(gsdem_tests input output study)
   set(test_programs gsdem_core_tests gsdem_tests)
@@ -117,6 +117,10 @@ set_tests_properties(cli.psd_table2 PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli.psd_unknown_sand COMMAND ${expect_error} 2 "olivine" $<TARGET_FILE:gsdem> psd --sand olivine)
 add_test(NAME cli.check_main_job COMMAND $<TARGET_FILE:gsdem> check ${PROJECT_SOURCE_DIR}/examples/squeeze-650.yaml)
 set_tests_properties(cli.check_main_job PROPERTIES PASS_REGULAR_EXPRESSION "contact time")
+# What two ranks would hold of the paper's bed: 471 elements each, ghosts within its 11.17 mm reach.
+add_test(NAME cli.check_ranks COMMAND $<TARGET_FILE:gsdem> check ${PROJECT_SOURCE_DIR}/examples/squeeze-650.yaml --ranks 2)
+set_tests_properties(cli.check_ranks PROPERTIES PASS_REGULAR_EXPRESSION
+  "ghosts within 11.17 mm[^\n]*\n  rank 0: 471 elements, [0-9]+ ghosts[^\n]*\n  rank 1: 471 elements")
 
 if(TARGET gsdem_catalyst AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/catalyst/CMakeLists.txt)
   add_subdirectory(catalyst)

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """The solver's stages: every #include runs down the stages, never up or across to a later one, and
-the core (scene, contact, step) and its tests include nothing of VTK. A test may include any
+the core (scene, contact, step, parallel) and its tests include nothing of VTK. A test may include any
 stage up to its own, and a test of the core any of the core's (a scene's test runs a simulation).
 
-    scene < contact < step      the core library (gsdem_core, no VTK)
+    scene < contact < step < parallel   the core library (gsdem_core, no VTK)
     input, output               the input and output stage (gsdem_io)
     study, catalyst             many runs; the in-situ adaptor
     cli.cpp                     the program
@@ -13,8 +13,9 @@ import pathlib
 import re
 import sys
 
-RANK = {"scene": 0, "contact": 1, "step": 2, "input": 3, "output": 3, "study": 4, "catalyst": 4, "program": 5}
-CORE = RANK["step"]
+RANK = {"scene": 0, "contact": 1, "step": 2, "parallel": 3, "input": 4, "output": 4, "study": 5, "catalyst": 5,
+        "program": 6}
+CORE = RANK["parallel"]
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 
 
@@ -32,7 +33,7 @@ def main(src):
     src = pathlib.Path(src)
     broken = []
     files = []  # (path, its stage, the highest stage it may include)
-    for stage in ("scene", "contact", "step", "input", "output", "study"):
+    for stage in ("scene", "contact", "step", "parallel", "input", "output", "study"):
         files += [(f, stage, RANK[stage]) for f in sorted((src / "solver" / stage).glob("*.[ch]pp"))]
         files += [(f, stage, max(RANK[stage], CORE)) for f in sorted((src / "tests" / stage).glob("*.cpp"))]
     files += [(f, "catalyst", RANK["catalyst"]) for f in sorted((src / "catalyst").glob("*.[ch]pp"))]

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -237,7 +238,9 @@ void RunDirectory::on_resumable(const Simulation& sim) {
   }
   const double every = sim.scene().checkpoint_every_s;
   if (every > 0 && sim.time_s() >= record_.next_checkpoint_s) {
-    while (record_.next_checkpoint_s <= sim.time_s()) record_.next_checkpoint_s += every;
+    // The next multiple of `every` after now (adding `every` until past now would not end when it
+    // is below the clock's resolution).
+    record_.next_checkpoint_s = (std::floor(sim.time_s() / every) + 1) * every;
     checkpoint(sim);
   }
 }

@@ -113,6 +113,12 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     MapReader r = top.section("material");
     Material& m = s.material;
     m.density_kg_per_m3 = r.positive("density_kg_per_m3", default_density);
+    // The densest solid, osmium, is 22 590 kg/m^3: far above it is a typo, whose masses and energies
+    // would overflow (a run of 1e308 ended in NaN).
+    if (m.density_kg_per_m3 > kMaxDensity_kg_per_m3)
+      r.fail("material.density_kg_per_m3", "must be at most " + MapReader::num(kMaxDensity_kg_per_m3) +
+                                               " kg/m^3 (no solid is denser than 22 590), got " +
+                                               MapReader::num(m.density_kg_per_m3));
     m.restitution = r.get<double>("restitution", m.restitution);
     m.friction = r.non_negative("friction", m.friction);
     m.tangential_stiffness_ratio = r.positive("tangential_stiffness_ratio", m.tangential_stiffness_ratio);
@@ -177,6 +183,13 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     }
     s.flask.height_m = r.positive("height_m", s.flask.height_m);
     r.check_all_used();
+    // A flask is metres at most: a larger size is a slip of units (25 for 0.025), whose grids of
+    // cells would not fit in memory.
+    for (const auto& [key, size_m] : {std::pair{"radius_m", s.flask.radius_m}, {"width_m", s.flask.width_m},
+                                      {"depth_m", s.flask.depth_m}, {"height_m", s.flask.height_m}})
+      if (r.has(key) && size_m > kMaxFlaskSize_m)
+        r.fail(std::string("flask.") + key, "must be at most " + MapReader::num(kMaxFlaskSize_m) + " m, got " +
+                                                MapReader::num(size_m) + " m (sizes are in metres)");
     const Eigen::Vector2d half = footprint_half_size_m(s.flask);
     if (d_max >= 2 * half.minCoeff())
       r.fail(s.flask.shape == FlaskShape::kCylinder ? "flask.radius_m" : half.x() <= half.y() ? "flask.width_m" : "flask.depth_m",

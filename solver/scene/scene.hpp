@@ -24,9 +24,12 @@ constexpr int kMaxElements = 100'000'000;
 constexpr double kMaxSteps = 1e9;
 constexpr double kMaxSnapshots = 1e5;
 constexpr double kMaxHistoryRows = 1e8;
+constexpr double kMaxCheckpoints = 1e5;
+constexpr double kMaxDensity_kg_per_m3 = 1e5;
+constexpr double kMaxFlaskSize_m = 100;
 
 
-enum class PhaseType { kFill, kSqueeze, kHold, kRelease };
+enum class PhaseType { kFill, kSqueeze, kHold, kRelease, kRam };
 const char* phase_name(PhaseType t);
 
 struct Phase {

@@ -1,5 +1,6 @@
 #include "scene/yaml_reader.hpp"
 
+#include <filesystem>
 #include <fstream>
 
 namespace gsdem {
@@ -75,6 +76,16 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
 
 YAML::Node load_yaml_file(const std::string& path, const char* kind) {
   const std::string what = std::string(kind) + " '" + path + "'";
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st))
+    throw SceneError(what + (fs::is_directory(st) ? ": is a directory, not a file" : ": is not a regular file"));
+  // A scene or study is a page of text; megabytes are a wrong file (yaml-cpp would take GBs for it).
+  constexpr std::uintmax_t kMaxBytes = 1 << 20;
+  if (fs::is_regular_file(st) && fs::file_size(path, ec) > kMaxBytes)
+    throw SceneError(what + ": " + std::to_string(fs::file_size(path, ec)) + " bytes, more than the 1 MB a " + kind +
+                     " file may be");
   std::ifstream in(path);
   if (!in) throw SceneError(what + ": cannot open file");
   YAML::Node root;

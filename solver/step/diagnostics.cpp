@@ -19,11 +19,18 @@ double bed_top_m(const Particles& p) {
   return top;
 }
 
+double probe_grid_spacing_m(const Flask& f, double probe_spacing_m) {
+  // At most kMaxProbes points (80 MB): a flask of square metres is probed more coarsely.
+  constexpr double kMaxProbes = 1e7;
+  const Eigen::Vector2d half_size = footprint_half_size_m(f);
+  return std::max(probe_spacing_m, std::sqrt(4 * half_size.x() * half_size.y() / kMaxProbes));
+}
+
 double bed_surface_m(const Particles& p, const Flask& f, double probe_spacing_m) {
   // Probe points at the centres of the cells of a grid centred on the axis, kept when inside the
   // flask; each element raises the points under it to the top of its sphere there.
-  const double h = probe_spacing_m;
   const Eigen::Vector2d half_size = footprint_half_size_m(f);
+  const double h = probe_grid_spacing_m(f, probe_spacing_m);
   const int half_x = static_cast<int>(std::ceil(half_size.x() / h)), half_y = static_cast<int>(std::ceil(half_size.y() / h));
   const int side_x = 2 * half_x, side_y = 2 * half_y;
   auto coord = [&](int k, int half) { return (k - half + 0.5) * h; };

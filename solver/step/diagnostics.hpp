@@ -14,6 +14,9 @@ double bed_top_m(const Particles& p);  // highest point of any element (max z + 
 // averaged over the grid (0 where it reaches the bottom). What a profilometer reads off a filled
 // flask; unlike bed_top_m it does not follow one element standing proud of the surface.
 double bed_surface_m(const Particles& p, const Flask& f, double probe_spacing_m);
+// The spacing bed_surface_m probes at: probe_spacing_m, coarser where the flask would need more
+// than 10^7 points.
+double probe_grid_spacing_m(const Flask& f, double probe_spacing_m);
 // The probe spacing bed_surface_m uses for a run: a quarter of the smallest element radius.
 double surface_probe_spacing_m(const Particles& p);
 // Global void fraction 1 - V_solid / (pi R^2 h) of the paper, h the plate height during the squeeze,

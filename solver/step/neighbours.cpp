@@ -90,7 +90,12 @@ void NeighbourList::build(const Particles& p) {
     }
     r_max = std::max(r_max, p.radius[i]);
   }
-  const double cell = 2 * r_max + extra_range_m_ + skin_m_;
+  // Cells of at least the longest pair cutoff, and no more than a few per particle: elements
+  // strewn over a wide flask would otherwise ask for a grid of gigabytes. The list is the same for
+  // any cell size (each row's partners are sorted).
+  const double cutoff = 2 * r_max + extra_range_m_ + skin_m_;
+  const double volume = (hi[0] - lo[0] + cutoff) * (hi[1] - lo[1] + cutoff) * (hi[2] - lo[2] + cutoff);
+  const double cell = std::max(cutoff, std::cbrt(volume / (8.0 * n + 4096)));
   int dims[3];
   for (int k = 0; k < 3; ++k) dims[k] = std::max(1, std::min(1024, static_cast<int>((hi[k] - lo[k]) / cell) + 1));
   const int cells = dims[0] * dims[1] * dims[2];

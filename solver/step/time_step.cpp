@@ -60,6 +60,8 @@ TimeStepInfo resolve_time_step(const Scene& s, const ContactTable& t) {
   bound(max_time_s / info.dt_s, kMaxSteps, "time_step", "time steps of " + num(info.dt_s) + " s");
   bound(max_time_s / s.output_every_s, kMaxSnapshots, "output.every_s", "snapshots");
   bound(max_time_s / s.history_every_s, kMaxHistoryRows, "output.history_every_s", "history rows");
+  if (s.checkpoint_every_s > 0)
+    bound(max_time_s / s.checkpoint_every_s, kMaxCheckpoints, "output.checkpoint_every_s", "checkpoints");
   return info;
 }
 

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 #include "scene/scene.hpp"
 #include "scene/yaml_reader.hpp"
@@ -91,6 +92,8 @@ std::vector<Sweep> read_sweeps(MapReader& top) {
   for (const auto& kv : sweep) {
     const std::string key = kv.first.Scalar();
     if (!kv.second.IsSequence() || kv.second.size() == 0) top.fail("sweep." + key, "must be a non-empty list of values");
+    for (const Sweep& earlier : sweeps)
+      if (earlier.key == key) top.fail("sweep." + key, "given twice (a key takes one list of values)");
     Sweep w{key, {}};
     for (const auto& v : kv.second) w.values.push_back(as_text(v));
     sweeps.push_back(w);
@@ -110,8 +113,9 @@ std::vector<Case> read_cases(MapReader& top, const std::string& default_scene, c
     MapReader c(list[k], "cases." + std::to_string(k), source, "study");
     Case one{c.get<std::string>("name", ""), c.get<std::string>("scene", default_scene), assignments(c, "set", source)};
     if (one.name.empty()) c.fail(c.key("name"), "every case needs a name (its directory in the study)");
-    if (for_path(one.name) != one.name)
-      c.fail(c.key("name"), "'" + one.name + "': letters, digits, '.', '-' and '_' only (it names a directory)");
+    if (for_path(one.name) != one.name || one.name.find_first_not_of('.') == std::string::npos)
+      c.fail(c.key("name"), "'" + one.name + "': letters, digits, '.', '-' and '_' only, not dots alone (it names a "
+                            "directory in the study's)");
     for (const Case& earlier : cases)
       if (earlier.name == one.name) c.fail(c.key("name"), "'" + one.name + "' names two cases");
     if (one.scene.empty()) c.fail(c.key("scene"), "no scene: give one here or at the top of the study");
@@ -145,6 +149,29 @@ StudyRun run_of(const Case& c, const std::vector<std::string>& common, const std
   return run;
 }
 
+// sbatch options: names of letters, digits and '-', scalar values; those the script sets from the
+// study itself are refused.
+std::vector<std::pair<std::string, std::string>> read_slurm_options(MapReader& top) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const YAML::Node slurm = top.child("slurm");
+  if (!given(slurm)) return out;
+  if (!slurm.IsMap()) top.fail("slurm", "must be a mapping of sbatch options to values (e.g. {time: \"02:00:00\"})");
+  for (const auto& kv : slurm) {
+    const std::string option = kv.first.Scalar();
+    const std::string key = "slurm." + option;
+    if (option.empty() || option[0] == '-' ||
+        option.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-") != std::string::npos)
+      top.fail(key, "an sbatch option's long name without the dashes (time, partition, account, mem)");
+    for (const char* set : {"array", "ntasks", "cpus-per-task", "output"})
+      if (option == set)
+        top.fail(key, "set by gsdem from the study (one array task per run, threads_per_run cores each, logs in the "
+                      "study's directory)");
+    if (!kv.second.IsScalar()) top.fail(key, "must be a single value");
+    out.emplace_back(option, kv.second.Scalar());
+  }
+  return out;
+}
+
 }  // namespace
 
 Study load_study(const std::string& path, const std::string& out_dir) {
@@ -168,19 +195,31 @@ Study load_study(const std::string& path, const std::string& out_dir) {
   if (!out_dir.empty()) s.directory = out_dir;
   s.pressures_Pa = read_grid(top);
   s.reference = top.get<std::string>("reference", "");
+  s.slurm_options = read_slurm_options(top);
   const std::vector<Sweep> sweeps = read_sweeps(top);
   const std::vector<Case> cases = read_cases(top, default_scene, s.source);
   top.check_all_used();
 
   // Scenes are named relative to the study file.
   const fs::path here = fs::path(path).parent_path();
+  // Counted before any is made (each run's scene is loaded below): a sweep's product can be
+  // beyond reason, or beyond a 64-bit count.
   std::size_t combinations = 1;
-  for (const Sweep& w : sweeps) combinations *= w.values.size();
+  for (const Sweep& w : sweeps) {
+    if (w.values.size() > kMaxStudyRuns / combinations / cases.size())
+      top.fail("sweep", "its lists make more than the " + std::to_string(kMaxStudyRuns) +
+                            " runs a study may have (cases x the product of the lists' lengths)");
+    combinations *= w.values.size();
+  }
+  std::set<std::string> directories;  // each run its own
   for (const Case& c : cases)
     for (std::size_t index = 0; index < combinations; ++index) {
       StudyRun run = run_of(c, common, sweeps, index);
       run.scene_path = fs::path(c.scene).is_absolute() ? c.scene : (here / c.scene).lexically_normal().string();
       run.directory = (fs::path(s.directory) / run.label).string();
+      if (!directories.insert(run.directory).second)
+        top.fail("sweep", "two runs would share the directory " + run.directory + " (a value given twice, or two that "
+                          "name the same directory)");
       // The run's scene must load: refused here, before any run starts.
       try {
         run.elements = total_count(load_scene(run.scene_path, run.overrides).classes);

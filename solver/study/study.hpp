@@ -15,11 +15,17 @@
 //   pressures_Pa: [2.0e4, 5.0e4, ...]     # where void fraction is reported (default: a log grid)
 //   reference: fine                        # optional: a group every group is measured against
 //                                          # (accuracy.csv: study_accuracy.hpp)
+//   slurm: {time: "02:00:00", partition: x} # optional: sbatch options of `study plan --slurm`
 #pragma once
+#include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gsdem {
+
+// A study of more runs is a typo (lists multiplied beyond reason): load_study refuses it.
+constexpr std::size_t kMaxStudyRuns = 10000;
 
 struct StudyRun {
   std::string group;                   // the case and its swept values but the seed ("mu-0.3")
@@ -37,6 +43,8 @@ struct Study {
   int threads_per_run = 1;
   std::vector<double> pressures_Pa;  // plate pressures at which the void fraction is reported
   std::string reference;             // the group the others' accuracy is measured against, or empty
+  // sbatch options for each run's array task (study_slurm.hpp): name without "--", value.
+  std::vector<std::pair<std::string, std::string>> slurm_options;
   std::vector<StudyRun> runs;
 };
 

@@ -32,6 +32,17 @@ TEST_CASE("mean surface: the mean of a sphere's cap over the flask's cross-secti
   CHECK(bed_top_m(p) == Approx(z + r));
 }
 
+TEST_CASE("mean surface: a flask of square metres is probed more coarsely, at most 10^7 points", "[diagnostics]") {
+  Flask paper;  // phi 50 mm: probed at the spacing asked for
+  paper.radius_m = 0.025;
+  CHECK(probe_grid_spacing_m(paper, 0.3e-3) == 0.3e-3);
+  Flask wide = paper;  // 30 m (a slip of units): 10^7 points over its 60 m square
+  wide.radius_m = 30;
+  const double h = probe_grid_spacing_m(wide, 0.3e-3);
+  CHECK(h == Approx(std::sqrt(60.0 * 60.0 / 1e7)));
+  CHECK(std::pow(60 / h, 2) == Approx(1e7));
+}
+
 TEST_CASE("mean surface: a flat layer reads its mean, not one element standing proud", "[diagnostics]") {
   // A square layer of touching spheres (spacing 2R) covering the flask reads the cap average of the
   // square cell: (pi/4)(z + 2R/3) + (1 - pi/4) 0; one more sphere on top lifts the highest point by

@@ -45,6 +45,27 @@ TEST_CASE("the cell grid finds exactly the brute-force pairs (size ratio 5:1)", 
   }
 }
 
+TEST_CASE("elements strewn over 20 m: coarser cells, the same pairs", "[neighbours]") {
+  // Pairs of touching elements 1 m apart over a 20 x 20 x 20 m region: cells of the pair cutoff
+  // would be 10^10; the grid keeps a few per element and finds the same pairs.
+  Particles p;
+  int id = 0;
+  for (int x = 0; x < 20; ++x)
+    for (int y = 0; y < 20; y += 4)
+      for (int z = 0; z < 20; z += 10) {
+        const Eigen::Vector3d at(x, y, z);
+        p.add(id, 0, 2e-3, 1.8e-3, 1e-4, at);
+        ++id;
+        p.add(id, 0, 2e-3, 1.8e-3, 1e-4, at + Eigen::Vector3d(3.9e-3, 0, 0));
+        ++id;
+      }
+  NeighbourList l(0.5e-3, 0, 0);
+  l.build(p);
+  const auto expect = brute_force_pairs(p, 0);
+  CHECK(expect.size() == p.size() / 2);
+  CHECK(list_pairs(p, l, 0) == std::set<std::pair<int, int>>(expect.begin(), expect.end()));
+}
+
 TEST_CASE("the list stays valid until a particle moves half the skin", "[neighbours]") {
   Particles p = random_cloud(500, 7);
   NeighbourList l(0.5e-3, 0, 0);

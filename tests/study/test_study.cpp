@@ -2,6 +2,7 @@
 // a study that cannot run is refused before any run, naming the key.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <fstream>
 
 #include "study/study.hpp"
@@ -62,4 +63,34 @@ TEST_CASE("a study that cannot run stops before any run, naming the key", "[stud
   CHECK_THROWS_WITH(load_study(study_file("bad7", "cases:\n  - {name: a/b}\n")), Contains("cases.0.name") && Contains("directory"));
   CHECK_THROWS_WITH(load_study(study_file("bad8", "pressures_Pa: [1e5, 5e4]\n")), Contains("pressures_Pa: must increase"));
   CHECK_THROWS_WITH(load_study("no_such_study.yaml"), Contains("study 'no_such_study.yaml': cannot open file"));
+}
+
+TEST_CASE("a study whose runs would share a directory, leave the study's or be beyond count is refused", "[study]") {
+  // A value given twice, or two values that name one directory ('1' and 1; a/b and a_b).
+  CHECK_THROWS_WITH(load_study(study_file("dup1", "sweep: {seed: [1, 1]}\n")),
+                    Contains("sweep") && Contains("share the directory") && Contains("seed-1"));
+  CHECK_THROWS_WITH(load_study(study_file("dup2", "sweep: {seed: [1, '1']}\n")), Contains("share the directory"));
+  CHECK_THROWS_WITH(load_study(study_file("dup3", "sweep: {name: [a/b, a_b]}\n")), Contains("share the directory"));
+  CHECK_THROWS_WITH(load_study(study_file("dup4", "sweep: {seed: [1], seed: [2]}\n")),
+                    Contains("sweep.seed") && Contains("given twice"));
+  // A case named for no directory of its own, or for the study's parent.
+  for (const char* name : {"..", "."})
+    CHECK_THROWS_WITH(load_study(study_file("dots", std::string("cases:\n  - {name: '") + name + "'}\n")),
+                      Contains("cases.0.name") && Contains("not dots alone"));
+  // 1000 x 1000 runs, and seven lists of 1000 (10^21: past a 64-bit count), refused before any
+  // scene is loaded.
+  std::string thousand = "[";
+  for (int k = 0; k < 1000; ++k) thousand += (k ? ", " : "") + std::to_string(k + 1);
+  thousand += "]";
+  CHECK_THROWS_WITH(load_study(study_file("huge", "sweep: {seed: " + thousand + ", material.friction: " + thousand + "}\n")),
+                    Contains("sweep") && Contains("more than the 10000 runs"));
+  std::string seven = "sweep: {";
+  for (const char* key : {"seed", "a", "b", "c", "d", "e", "f"}) seven += std::string(key) + ": " + thousand + ", ";
+  seven += "}\n";
+  CHECK_THROWS_WITH(load_study(study_file("overflow", seven)), Contains("more than the 10000 runs"));
+  // A study file that is a directory, or megabytes.
+  std::filesystem::create_directories("study_dir.yaml");
+  CHECK_THROWS_WITH(load_study("study_dir.yaml"), Contains("study 'study_dir.yaml': is a directory"));
+  std::ofstream("study_big.yaml") << "scene: x\n#" << std::string(2 << 20, 'x') << "\n";
+  CHECK_THROWS_WITH(load_study("study_big.yaml"), Contains("study 'study_big.yaml'") && Contains("more than the 1 MB"));
 }
