@@ -1,10 +1,18 @@
 #include "input/surface_file.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include <vtkCellArray.h>
+#include <vtkLogger.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkCleanPolyData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
@@ -15,6 +23,8 @@
 
 namespace gsdem {
 
+namespace fs = std::filesystem;
+
 namespace {
 template <class Reader>
 vtkSmartPointer<vtkAlgorithm> reader_for(const std::string& path) {
@@ -22,27 +32,181 @@ vtkSmartPointer<vtkAlgorithm> reader_for(const std::string& path) {
   r->SetFileName(path.c_str());
   return r;
 }
+
+// VTK's text of an error is "ERROR: In FILE, line N\nCLASS (ADDRESS): what went wrong\n\n": the what.
+std::string what_went_wrong(std::string text) {
+  if (const auto line = text.find('\n'); line != std::string::npos) text = text.substr(line + 1);
+  if (const auto what = text.find("): "); what != std::string::npos) text = text.substr(what + 3);
+  text = text.substr(0, text.find('\n'));
+  return text.empty() ? "an error in VTK's reader" : text;
+}
+
+// While a file is read, VTK's messages (its readers', and those of the parsers and pipelines
+// under them) are kept, not printed: the first error becomes the message of gsdem's own.
+class KeptMessages : public vtkOutputWindow {
+ public:
+  static KeptMessages* New();
+  vtkTypeMacro(KeptMessages, vtkOutputWindow);
+  void DisplayText(const char*) override {}
+  void DisplayErrorText(const char* text) override {
+    if (first_error.empty() && text) first_error = what_went_wrong(text);
+  }
+  void DisplayWarningText(const char*) override {}
+  void DisplayGenericWarningText(const char*) override {}
+  std::string first_error;
+};
+vtkStandardNewMacro(KeptMessages);
+
+// VTK's messages kept for as long as it lives, then printed as before.
+class KeepingMessages {
+ public:
+  // VTK's error macros also write to its log, which prints to stderr: quiet while reading.
+  KeepingMessages()
+      : before_(vtkOutputWindow::GetInstance()),
+        kept_(vtkSmartPointer<KeptMessages>::New()),
+        log_before_(vtkLogger::GetCurrentVerbosityCutoff()) {
+    vtkOutputWindow::SetInstance(kept_);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  }
+  ~KeepingMessages() {
+    vtkLogger::SetStderrVerbosity(log_before_);
+    vtkOutputWindow::SetInstance(before_);
+  }
+  KeepingMessages(const KeepingMessages&) = delete;
+  KeepingMessages& operator=(const KeepingMessages&) = delete;
+  const std::string& first_error() const { return kept_->first_error; }
+
+ private:
+  vtkSmartPointer<vtkOutputWindow> before_;
+  vtkSmartPointer<KeptMessages> kept_;
+  vtkLogger::Verbosity log_before_;
+};
+
+// Whether an STL file is binary: as VTK's reader tells, by bytes no text has in its first 256 (a
+// binary file's header may begin with "solid" too).
+bool stl_is_binary(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[256];
+  in.read(head, sizeof head);
+  for (std::streamsize k = 0; k < in.gcount(); ++k) {
+    const unsigned char c = static_cast<unsigned char>(head[k]);
+    if (c > 127 || (c < 32 && c != '\n' && c != '\r' && c != '\t')) return true;
+  }
+  return false;
+}
+
+// The triangles an STL file holds. A binary one counts them after its 80-byte header, 50 bytes
+// each: a count beyond the file's size is a damaged file, for which VTK's reader would allocate
+// (it reads to the end of the file, past a count below it). An ASCII one has a "facet" each.
+std::uint64_t stl_triangles(const std::string& path, std::uintmax_t bytes) {
+  std::ifstream in(path, std::ios::binary);
+  if (stl_is_binary(path)) {
+    char head[84] = {};
+    in.read(head, sizeof head);
+    std::uint32_t count = 0;
+    std::memcpy(&count, head + 80, sizeof count);
+    if (bytes < 84 || 84 + 50ull * count > bytes)
+      throw std::runtime_error(path + ": a binary STL whose header counts " + std::to_string(count) + " triangles (" +
+                               std::to_string(84 + 50ull * count) + " bytes), but the file has " +
+                               std::to_string(bytes) + " bytes: cut short or damaged");
+    return (bytes - 84) / 50;
+  }
+  std::uint64_t facets = 0;
+  for (std::string word; in >> word;) {
+    std::transform(word.begin(), word.end(), word.begin(), [](unsigned char c) { return std::tolower(c); });
+    facets += word == "facet";
+  }
+  return facets;
+}
+
+// A legacy .vtk file names its point count (a line "POINTS n type" after its "DATASET" line)
+// before the points: more than its bytes can hold is a damaged file, which VTK's reader would
+// allocate for (or spin on).
+void check_legacy_vtk(const std::string& path, std::uintmax_t bytes) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  bool dataset = false;
+  for (int k = 0; k < 32 && std::getline(in, line); ++k) {
+    std::istringstream words(line);
+    std::string word;
+    words >> word;
+    dataset = dataset || word == "DATASET";
+    if (!dataset || word != "POINTS") continue;
+    double count = -1;
+    words >> count;
+    // At least 6 bytes a point ("0 0 0\n"); binary floats take 12.
+    if (!(count >= 0) || count * 6 > static_cast<double>(bytes)) {
+      std::ostringstream m;
+      m << path << ": declares " << count << " points, more than its " << bytes << " bytes can hold: damaged";
+      throw std::runtime_error(m.str());
+    }
+    return;
+  }
+}
+
+// Every cell names points the data has: a damaged file may not (VTK reads it, then filters and
+// lookups would run off the point array).
+void check_point_ids(const std::string& path, vtkPolyData* pd) {
+  const vtkIdType points = pd->GetNumberOfPoints();
+  for (vtkCellArray* cells : {pd->GetVerts(), pd->GetLines(), pd->GetPolys(), pd->GetStrips()}) {
+    const vtkIdType* ids = nullptr;
+    vtkIdType n = 0, cell = 0;
+    for (cells->InitTraversal(); cells->GetNextCell(n, ids); ++cell)
+      for (vtkIdType k = 0; k < n; ++k)
+        if (ids[k] < 0 || ids[k] >= points)
+          throw std::runtime_error(path + ": cell " + std::to_string(cell) + " names point " + std::to_string(ids[k]) +
+                                   ", but the file has " + std::to_string(points) + " points: damaged");
+  }
+}
 }  // namespace
 
 SurfaceMesh read_surface_file(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("no such file: " + path);
-  std::string ext = std::filesystem::path(path).extension().string();
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) throw std::runtime_error("no such file: " + path + (ec ? " (" + ec.message() + ")" : ""));
+  if (!fs::is_regular_file(status))
+    throw std::runtime_error(path + (fs::is_directory(status) ? ": is a directory" : ": is not a regular file") +
+                             ", not a surface file");
+  const std::uintmax_t bytes = fs::file_size(path, ec);
+  std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   vtkSmartPointer<vtkAlgorithm> reader;
-  if (ext == ".stl") reader = reader_for<vtkSTLReader>(path);
-  else if (ext == ".vtp") reader = reader_for<vtkXMLPolyDataReader>(path);
-  else if (ext == ".vtk") reader = reader_for<vtkPolyDataReader>(path);
-  else throw std::runtime_error(path + ": not a surface file gsdem reads (.stl, .vtp or .vtk)");
+  std::int64_t stl_count = -1;  // the triangles an STL file holds (its reader drops those without area)
+  if (ext == ".stl") {
+    stl_count = static_cast<std::int64_t>(stl_triangles(path, bytes));
+    reader = reader_for<vtkSTLReader>(path);
+  } else if (ext == ".vtp") {
+    reader = reader_for<vtkXMLPolyDataReader>(path);
+  } else if (ext == ".vtk") {
+    check_legacy_vtk(path, bytes);
+    reader = reader_for<vtkPolyDataReader>(path);
+  } else {
+    throw std::runtime_error(path + ": not a surface file gsdem reads (.stl, .vtp or .vtk)");
+  }
+  const KeepingMessages messages;
+  reader->Update();
+  if (!messages.first_error().empty()) throw std::runtime_error(path + ": not readable: " + messages.first_error());
+  vtkPolyData* read = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!read) throw std::runtime_error(path + ": not readable as polygons");
+  check_point_ids(path, read);
   // Polygons as triangles; points that coincide merged (an STL repeats each vertex per triangle),
   // so that the triangles share their edges.
   auto triangles = vtkSmartPointer<vtkTriangleFilter>::New();
-  triangles->SetInputConnection(reader->GetOutputPort());
+  triangles->SetInputData(read);
+  triangles->Update();
+  const vtkIdType before_merge = triangles->GetOutput()->GetNumberOfPolys();
   auto clean = vtkSmartPointer<vtkCleanPolyData>::New();
   clean->SetInputConnection(triangles->GetOutputPort());
   clean->PointMergingOn();
   clean->SetTolerance(0.0);
   clean->Update();
   vtkPolyData* pd = clean->GetOutput();
+  // Merging the points turns a triangle with two equal corners into a line, which would vanish
+  // from the surface unsaid (the STL reader drops it as it reads).
+  const vtkIdType held = stl_count >= 0 ? static_cast<vtkIdType>(stl_count) : before_merge;
+  if (pd->GetNumberOfPolys() < held)
+    throw std::runtime_error(path + ": " + std::to_string(held - pd->GetNumberOfPolys()) +
+                             " triangles have two equal corners (no area)");
   SurfaceMesh m;
   for (vtkIdType k = 0; k < pd->GetNumberOfPoints(); ++k) {
     double x[3];

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -163,6 +164,10 @@ Checkpoint read_checkpoint(const std::string& path) {
   std::uint32_t stored = 0;
   std::memcpy(&stored, bytes.data() + kHead + state_bytes, sizeof stored);
   if (crc32_of(bytes.data(), kHead + state_bytes) != stored) throw refuse("is damaged (its checksum does not match)");
+  // Whole, but with a header no run writes (a file made by hand, or by another program).
+  if (!(h.step >= 0 && std::isfinite(h.time_s) && h.time_s >= 0 && h.threads >= 1))
+    throw refuse("has a header no run writes (step " + std::to_string(h.step) + ", time " + std::to_string(h.time_s) +
+                 " s, " + std::to_string(h.threads) + " threads)");
   c.state = bytes.substr(kHead, state_bytes);
   return c;
 }

@@ -90,6 +90,8 @@ std::string checked_run_directory(const std::string& dir, bool overwrite) {
     if (fs::exists(dir, ec)) throw std::runtime_error("output directory " + dir + " is a file, not a directory");
     return dir;
   }
+  // A run still going there says so (with its pid), not that the directory holds an earlier run.
+  if (fs::exists(fs::path(dir) / ".gsdem.lock", ec)) DirectoryLock{dir, false};
   std::vector<std::string> names;  // a run's file first, the one the message names
   bool a_run = false;
   for (const auto& e : fs::directory_iterator(dir)) {
@@ -344,7 +346,8 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
       const PhaseRecord& r = p.record;
       row["bed_height_before_m"] = r.bed_height_before_m;
       row["drop_heights_m"] = r.drop_heights_m;
-      if (!r.drop_heights_m.empty()) row["compactability"] = 1 - r.drop_heights_m.back() / r.bed_height_before_m;
+      if (!r.drop_heights_m.empty() && r.bed_height_before_m > 0)
+        row["compactability"] = 1 - r.drop_heights_m.back() / r.bed_height_before_m;
     }
     phases.push_back(row);
   }

@@ -2,7 +2,8 @@
 // several ranks (MPI) steps in (docs/scale.md). A column spans the flask's whole height, so it keeps
 // the same elements from the fill to the hold (they fall and are squeezed vertically, and move
 // sideways by a few diameters); the columns are rectangles in x and y found by recursive bisection
-// of the element counts, so each holds as many elements as the others, to one.
+// of the element counts, so each holds as many elements as the others, to one (unless elements
+// share the coordinate of a cut: a column owns by position, and those all go to the upper side).
 //
 // Each rank also needs ghosts: copies of the other columns' elements within the largest pair reach
 // of its column (its faces, and its corners' diagonal neighbours), for the pairs that cross a face.

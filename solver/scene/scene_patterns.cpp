@@ -80,6 +80,15 @@ Pattern read_pattern(MapReader& e, const Scene& s) {
       e.fail(e.key("file"), "the pattern " + p.name + " is not closed: its edge from " + point(a) + " to " + point(b) +
                                 " belongs to one triangle only, and does not lie on the flask (sand would run inside)");
   }
+  if (const BadEdge bad = first_bad_edge(p.mesh); bad.triangles > 0) {
+    const std::string edge = "its edge from " + point(p.mesh.vertices[bad.edge[0]]) + " to " +
+                             point(p.mesh.vertices[bad.edge[1]]);
+    e.fail(e.key("file"), "the pattern " + p.name + " is not one surface: " + edge +
+                              (bad.triangles > 2 ? " belongs to " + std::to_string(bad.triangles) +
+                                                       " triangles (a triangle given twice, or surfaces touching there)"
+                                                 : " is run the same way by both its triangles (one of them faces "
+                                                   "inward: the surface is partly inside out)"));
+  }
   p.volume_m3 = std::abs(enclosed_volume_m3(p.mesh));
   return p;
 }
@@ -109,7 +118,14 @@ void read_patterns(MapReader& top, Scene& s) {
   if (!list.IsSequence()) top.fail("patterns", "must be a list of {file, scale, translate_m, motion}");
   for (std::size_t k = 0; k < list.size(); ++k) {
     MapReader e = top.element("patterns", k);
-    s.patterns.push_back(read_pattern(e, s));
+    Pattern p = read_pattern(e, s);
+    // The same surface twice, in the same place: two walls where one is meant (twice the
+    // stiffness, twice the volume left out of the bed).
+    for (std::size_t j = 0; j < s.patterns.size(); ++j)
+      if (s.patterns[j].mesh.vertices == p.mesh.vertices && s.patterns[j].mesh.triangles == p.mesh.triangles &&
+          s.patterns[j].motion == p.motion && s.patterns[j].velocity_m_per_s == p.velocity_m_per_s)
+        e.fail(e.key("file"), "the pattern " + p.name + " is patterns." + std::to_string(j) + " again, in the same place");
+    s.patterns.push_back(std::move(p));
   }
 }
 

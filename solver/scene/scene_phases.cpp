@@ -93,8 +93,9 @@ void read_phases(MapReader& top, Scene& s) {
     p.max_time_s = r.positive("max_time_s", type->default_max_time_s);
     type->read(r, p);
     r.check_all_used();
-    if (p.type == PhaseType::kRam && !(s.effects & kGravity))
-      r.fail(r.key("type"), "a ram needs the gravity effect: the rammer falls by it (effects: [..., gravity])");
+    if (p.type == PhaseType::kRam && (!(s.effects & kGravity) || !(s.gravity_m_per_s2 > 0)))
+      r.fail(r.key("type"), "a ram needs the gravity effect and gravity_m_per_s2 > 0: the rammer falls by it and "
+                            "rests by its weight");
     if (k == 0) {
       if (p.type != PhaseType::kFill && s.start_from.empty())
         r.fail(r.key("type"), "the first phase must be a fill (or start from a saved packing: insertion.from)");

@@ -33,6 +33,20 @@ std::vector<std::array<int, 2>> open_edges(const SurfaceMesh& m) {
   return open;
 }
 
+BadEdge first_bad_edge(const SurfaceMesh& m) {
+  // Each edge's uses in either direction: a consistently oriented surface runs each of its
+  // edges once each way.
+  std::map<std::array<int, 2>, std::array<int, 2>> uses;  // (low, high) -> {low to high, high to low}
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      ++uses[{std::min(a, b), std::max(a, b)}][a < b ? 0 : 1];
+    }
+  for (const auto& [edge, way] : uses)
+    if (way[0] + way[1] > 2 || way[0] == 2 || way[1] == 2) return {edge, way[0] + way[1]};
+  return {};
+}
+
 int first_degenerate_triangle(const SurfaceMesh& m, double min_area_m2) {
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
     const auto& v = m.triangles[t];

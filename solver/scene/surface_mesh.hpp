@@ -26,6 +26,14 @@ SurfaceMesh read_surface_mesh(const std::string& path);
 
 // The edges used by one triangle only (the mesh is open there), as vertex pairs.
 std::vector<std::array<int, 2>> open_edges(const SurfaceMesh& m);
+// An edge a closed surface facing one way cannot have: used by more than two triangles (a triangle
+// given twice, two surfaces touching along it), or by two that run along it the same way (one of
+// them faces the other way: the surface is partly inside out). triangles == 0: none.
+struct BadEdge {
+  std::array<int, 2> edge{};  // its vertices
+  int triangles = 0;          // how many triangles use it
+};
+BadEdge first_bad_edge(const SurfaceMesh& m);
 // The index of the first triangle whose area is below `min_area_m2`, or -1.
 int first_degenerate_triangle(const SurfaceMesh& m, double min_area_m2);
 // The volume the mesh encloses (divergence theorem; positive for outward-facing triangles). For an

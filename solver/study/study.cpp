@@ -167,6 +167,9 @@ std::vector<std::pair<std::string, std::string>> read_slurm_options(MapReader& t
         top.fail(key, "set by gsdem from the study (one array task per run, threads_per_run cores each, logs in the "
                       "study's directory)");
     if (!kv.second.IsScalar()) top.fail(key, "must be a single value");
+    // sbatch reads #SBATCH lines without a shell: no quoting there.
+    if (kv.second.Scalar().find_first_of(" \t\n'\"\\") != std::string::npos)
+      top.fail(key, "cannot hold spaces or quotes (an #SBATCH line is not read by a shell)");
     out.emplace_back(option, kv.second.Scalar());
   }
   return out;
@@ -204,6 +207,9 @@ Study load_study(const std::string& path, const std::string& out_dir) {
   const fs::path here = fs::path(path).parent_path();
   // Counted before any is made (each run's scene is loaded below): a sweep's product can be
   // beyond reason, or beyond a 64-bit count.
+  if (cases.size() > kMaxStudyRuns)
+    top.fail("cases", std::to_string(cases.size()) + " cases, more than the " + std::to_string(kMaxStudyRuns) +
+                          " runs a study may have");
   std::size_t combinations = 1;
   for (const Sweep& w : sweeps) {
     if (w.values.size() > kMaxStudyRuns / combinations / cases.size())

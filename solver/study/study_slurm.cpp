@@ -11,6 +11,16 @@ namespace gsdem {
 
 namespace fs = std::filesystem;
 
+namespace {
+// sbatch reads its #SBATCH lines without a shell: a value there cannot be quoted.
+std::string directive(const std::string& value, const std::string& what) {
+  if (value.find_first_of(" \t\n'\"\\") != std::string::npos)
+    throw std::invalid_argument("a Slurm script's #SBATCH lines cannot hold spaces or quotes, as " + what + " '" +
+                                value + "' does: give the study a directory (-o) and name without them");
+  return value;
+}
+}  // namespace
+
 std::string slurm_script(const Study& study, const std::string& gsdem) {
   const std::string source = fs::absolute(study.source).lexically_normal().string();
   const std::string directory = fs::absolute(study.directory).lexically_normal().string();
@@ -21,12 +31,12 @@ std::string slurm_script(const Study& study, const std::string& gsdem) {
     << "# stopped or killed from its checkpoint: submit again after a time limit or a failure.\n"
     << "#   submit:    sbatch " << shell_line({directory + "/slurm.sh"}) << "\n"
     << "#   aggregate: " << shell_line({"gsdem", "study", "collect", source, "-o", directory}) << "\n"
-    << "#SBATCH --job-name=" << shell_line({"gsdem-" + study.name}) << "\n"
+    << "#SBATCH --job-name=" << directive("gsdem-" + study.name, "the job's name") << "\n"
     << "#SBATCH --array=0-" << study.runs.size() - 1 << "\n"
     << "#SBATCH --ntasks=1\n"
     << "#SBATCH --cpus-per-task=" << study.threads_per_run << "\n"
-    << "#SBATCH --output=" << shell_line({directory + "/slurm-%A_%a.log"}) << "\n";
-  for (const auto& [option, value] : study.slurm_options) s << "#SBATCH --" << option << "=" << shell_line({value}) << "\n";
+    << "#SBATCH --output=" << directive(directory + "/slurm-%A_%a.log", "the log's path") << "\n";
+  for (const auto& [option, value] : study.slurm_options) s << "#SBATCH --" << option << "=" << value << "\n";
   s << "# Task K runs the study's run K:\n";
   for (std::size_t k = 0; k < study.runs.size(); ++k) s << "#   " << k << "  " << study.runs[k].label << "\n";
   s << "set -eu\n"

@@ -2,8 +2,10 @@
 // points merged so that the triangles share their edges, and the volume a closed surface encloses.
 #include <catch2/catch.hpp>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <vtkPolyData.h>
 #include <vtkSTLReader.h>
@@ -68,6 +70,50 @@ TEST_CASE("an open surface shows its open edges; a missing or foreign file is an
     std::ofstream("empty.stl") << "solid empty\nendsolid empty\n";
   }
   CHECK_THROWS_WITH(read_surface_file("empty.stl"), Catch::Contains("no triangles"));
+}
+
+TEST_CASE("a damaged surface file is refused with what is wrong, before VTK reads it", "[surface_file]") {
+  const std::string step = test::example("patterns/step.stl");  // binary, 3272 triangles
+  std::string bytes;
+  {
+    std::ifstream in(step, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto write = [](const std::string& name, const std::string& data) {
+    std::ofstream(name, std::ios::binary) << data;
+    return name;
+  };
+  const auto with_count = [&](std::uint32_t count, std::string header) {
+    std::string b = bytes;
+    header.resize(80, ' ');
+    b.replace(0, 80, header);
+    std::memcpy(&b[80], &count, 4);
+    return b;
+  };
+  // A count beyond the file: refused, also behind a header that begins with "solid".
+  CHECK_THROWS_WITH(read_surface_file(write("count_high.stl", with_count(2147483647u, "binary"))),
+                    Catch::Contains("header counts 2147483647 triangles") && Catch::Contains("cut short or damaged"));
+  CHECK_THROWS_WITH(read_surface_file(write("count_high_solid.stl", with_count(4000, "solid exported by CAD"))),
+                    Catch::Contains("header counts 4000 triangles"));
+  // A count below it (files in the wild say 0): read to the end, as VTK does.
+  CHECK(read_surface_file(write("count_zero.stl", with_count(0, "solid exported by CAD"))).triangles.size() == 3272);
+  CHECK_THROWS_WITH(read_surface_file(write("cut_short.stl", bytes.substr(0, bytes.size() - 20))),
+                    Catch::Contains("cut short or damaged"));
+  // VTK's complaint in one line, without its banner.
+  try {
+    read_surface_file(write("not_xml.vtp", "hello\n"));
+    FAIL("read");
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    CHECK_THAT(what, Catch::StartsWith("not_xml.vtp: not readable: "));
+    CHECK_THAT(what, !Catch::Contains("ERROR: In") && !Catch::Contains("\n"));
+  }
+  // ASCII keywords in capitals count their facets too: a triangle with two equal corners is found.
+  const std::string capitals =
+      "SOLID T\nFACET NORMAL 0 0 1\nOUTER LOOP\nVERTEX 0 0 0\nVERTEX 1 0 0\nVERTEX 0 1 0\nENDLOOP\nENDFACET\n"
+      "FACET NORMAL 0 0 1\nOUTER LOOP\nVERTEX 0 0 0\nVERTEX 0 0 0\nVERTEX 0 1 0\nENDLOOP\nENDFACET\nENDSOLID T\n";
+  CHECK_THROWS_WITH(read_surface_file(write("capitals.stl", capitals)), Catch::Contains("1 triangles have two equal corners"));
+  CHECK_THROWS_WITH(read_surface_file("."), Catch::Contains(".: is a directory"));
 }
 
 TEST_CASE("a sliver triangle is found by its area", "[surface_file]") {

@@ -80,6 +80,14 @@ TEST_CASE("a damaged, cut-short, foreign or other-version file is refused, namin
   CHECK_THROWS_WITH(read_checkpoint(path), Catch::Contains(path) && Catch::Contains("format version"));
   write_bytes(path, good);
   CHECK(read_checkpoint(path).state == std::string(1000, 'x'));
+  // Whole, its checksum right, but a header no run writes.
+  for (const auto& [step, time_s] : {std::pair<std::int64_t, double>{-5, 0.1}, {10, std::nan("")}, {10, -1.0}}) {
+    CheckpointHeader h = header_at(10);
+    h.step = step;
+    h.time_s = time_s;
+    const std::string forged = write_checkpoint(fresh_dir("test_checkpoint_damaged"), h, std::string(1000, 'x'));
+    CHECK_THROWS_WITH(read_checkpoint(forged), Catch::Contains(forged) && Catch::Contains("a header no run writes"));
+  }
 }
 
 TEST_CASE("the newest good checkpoint is found past a damaged newer one; another scene's is refused", "[checkpoint]") {

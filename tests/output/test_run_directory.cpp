@@ -1,5 +1,6 @@
 // run.json pieces: the scene as JSON, a failed run's status.
 #include <catch2/catch.hpp>
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 
@@ -42,6 +43,10 @@ TEST_CASE("a run directory is locked while a run writes it: a second run into it
     // The second would truncate the first's history.csv: refused before it opens a file.
     CHECK_THROWS_WITH(RunDirectory(dir, sim, true, true), Catch::Contains("is in use by another gsdem run") &&
                                                         Catch::Contains("another -o"));
+    // Without --overwrite too: the directory holds the running one's files, and is said to be in
+    // use (with the pid), not to hold an earlier run.
+    CHECK_THROWS_WITH(RunDirectory(dir, sim, true, false),
+                      Catch::Contains("is in use by another gsdem run (pid " + std::to_string(::getpid()) + ")"));
     first.finish(sim);
     std::ifstream in(std::filesystem::path(dir) / "history.csv");
     std::string header;

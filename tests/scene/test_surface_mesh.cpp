@@ -32,6 +32,29 @@ TEST_CASE("a closed tetrahedron: no open edge, its volume a^3/6; without a face,
   CHECK(enclosed_volume_m3(inside_out) == Approx(-0.02 * 0.02 * 0.02 / 6).epsilon(1e-12));
 }
 
+TEST_CASE("an edge of three triangles, or run the same way by both, is not one outward surface", "[surface_mesh]") {
+  CHECK(first_bad_edge(tetrahedron(0.02)).triangles == 0);
+  // A face given twice: its edges belong to three triangles each.
+  SurfaceMesh twice = tetrahedron(0.02);
+  twice.triangles.push_back(twice.triangles[3]);
+  const BadEdge doubled = first_bad_edge(twice);
+  CHECK(doubled.triangles == 3);
+  CHECK((doubled.edge == std::array<int, 2>{1, 2} || doubled.edge == std::array<int, 2>{1, 3} ||
+         doubled.edge == std::array<int, 2>{2, 3}));
+  // One face turned inward: closed, no edge of three, but the volume is no longer the
+  // tetrahedron's; its edges are run the same way by both of their triangles.
+  SurfaceMesh flipped = tetrahedron(0.02);
+  std::swap(flipped.triangles[3][1], flipped.triangles[3][2]);
+  CHECK(open_edges(flipped).empty());
+  CHECK(enclosed_volume_m3(flipped) != Approx(0.02 * 0.02 * 0.02 / 6));
+  const BadEdge inward = first_bad_edge(flipped);
+  CHECK(inward.triangles == 2);
+  // Open (a base left out): an edge of one triangle is not wrong here (the scene decides).
+  SurfaceMesh open = tetrahedron(0.02);
+  open.triangles.erase(open.triangles.begin());
+  CHECK(first_bad_edge(open).triangles == 0);
+}
+
 TEST_CASE("a triangle smaller than the bound is found degenerate", "[surface_mesh]") {
   SurfaceMesh m = tetrahedron(0.02);
   m.vertices.push_back({0.02, 1e-9, 0});  // a sliver: area 1e-11 m^2 with vertices 0 and 1

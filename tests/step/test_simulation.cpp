@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <tuple>
 #include <omp.h>
 
@@ -44,6 +45,21 @@ bool same_sample(const Sample& a, const Sample& b) {
     if (std::memcmp(&qa[k].second, &qb[k].second, sizeof(double)) != 0) return false;  // bits, not values
   return true;
 }
+
+// A run of `s` stopped at its n-th resumable point, and the rest of it from the state saved there.
+struct Continued {
+  SaveAndStop first;
+  std::unique_ptr<Simulation> rest;
+  Recorder after;
+  Continued(const Scene& s, long n) : first(n) {
+    Simulation run(s);
+    REQUIRE_THROWS_AS(run.run(first), Stopped);
+    StateReader saved(first.state.data(), first.state.size());
+    rest = std::make_unique<Simulation>(s, saved);
+    REQUIRE(saved.at_end());
+    rest->resume(after);
+  }
+};
 
 }  // namespace
 
@@ -171,17 +187,11 @@ TEST_CASE("a run with a pattern restored mid-squeeze ends as the uninterrupted o
   Simulation whole(s);
   Recorder all;
   whole.run(all);
-  Simulation first(s);
-  SaveAndStop save(static_cast<long>(0.7 * whole.steps()));
-  REQUIRE_THROWS_AS(first.run(save), Stopped);
-  StateReader saved(save.state.data(), save.state.size());
-  Simulation rest(s, saved);
-  Recorder after;
-  rest.resume(after);
-  CHECK(rest.steps() == whole.steps());
-  CHECK(rest.particles().pos == whole.particles().pos);
-  CHECK(rest.particles().omega == whole.particles().omega);
-  CHECK(after.samples.back().plate_pressure_Pa == all.samples.back().plate_pressure_Pa);
+  const Continued c(s, static_cast<long>(0.7 * whole.steps()));
+  CHECK(c.rest->steps() == whole.steps());
+  CHECK(c.rest->particles().pos == whole.particles().pos);
+  CHECK(c.rest->particles().omega == whole.particles().omega);
+  CHECK(c.after.samples.back().plate_pressure_Pa == all.samples.back().plate_pressure_Pa);
 }
 
 TEST_CASE("a ram restored between drops ends as the uninterrupted one, bit for bit", "[run]") {
@@ -197,18 +207,12 @@ TEST_CASE("a ram restored between drops ends as the uninterrupted one, bit for b
   REQUIRE(heights.size() == 2);
   CHECK(heights[1] <= heights[0] + 1e-4);  // a second drop packs the bed no looser
   const long fill_steps = whole.phases_done()[0].steps;
-  Simulation first(s);
-  SaveAndStop save(fill_steps + (whole.steps() - fill_steps) * 3 / 4);
-  REQUIRE_THROWS_AS(first.run(save), Stopped);
-  StateReader saved(save.state.data(), save.state.size());
-  Simulation rest(s, saved);
-  Recorder after;
-  rest.resume(after);
-  CHECK(rest.steps() == whole.steps());
-  CHECK(rest.particles().pos == whole.particles().pos);
-  CHECK(rest.plate().z_m == whole.plate().z_m);
-  CHECK(rest.phases_done().back().record.drop_heights_m == heights);
-  CHECK(same_sample(after.samples.back(), all.samples.back()));
+  const Continued c(s, fill_steps + (whole.steps() - fill_steps) * 3 / 4);
+  CHECK(c.rest->steps() == whole.steps());
+  CHECK(c.rest->particles().pos == whole.particles().pos);
+  CHECK(c.rest->plate().z_m == whole.plate().z_m);
+  CHECK(c.rest->phases_done().back().record.drop_heights_m == heights);
+  CHECK(same_sample(c.after.samples.back(), all.samples.back()));
 }
 
 TEST_CASE("a restored run keeps the speed limit of its elements: the adaptive step shortens as before", "[run]") {
