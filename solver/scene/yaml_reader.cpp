@@ -1,5 +1,7 @@
 #include "scene/yaml_reader.hpp"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -20,6 +22,40 @@ YAML::Node without_marks(const YAML::Node& n) {
   }
   return out;
 }
+// yaml-cpp's reason for refusing a text, in the words of someone who writes scenes (its own
+// are a parser's: "end of map not found", "illegal map value").
+std::string plain_yaml_error(const std::string& msg) {
+  static const std::pair<const char*, const char*> kPlain[] = {
+      {YAML::ErrorMsg::END_OF_MAP_FLOW, "a '{' without its closing '}'"},
+      {YAML::ErrorMsg::END_OF_MAP, "a mapping that does not end where it should (check the indentation)"},
+      {YAML::ErrorMsg::END_OF_SEQ_FLOW, "a '[' without its closing ']'"},
+      {YAML::ErrorMsg::END_OF_SEQ, "a list that does not end where it should (check the indentation)"},
+      {YAML::ErrorMsg::MAP_VALUE, "a ':' where no value can begin (put a text holding ': ' in quotes)"},
+      {YAML::ErrorMsg::MAP_KEY, "a key where none can be (check the indentation)"},
+      {YAML::ErrorMsg::BLOCK_ENTRY, "a '- ' list entry where none can be (check the indentation)"},
+      {YAML::ErrorMsg::FLOW_END, "a closing ']' or '}' without its opening one"},
+      {YAML::ErrorMsg::INVALID_ESCAPE,
+       "an unknown escape in a double-quoted text (write \\\\ for a backslash, or use single quotes):"},
+      {YAML::ErrorMsg::EOF_IN_SCALAR, "a quoted text without its closing quote"},
+      {YAML::ErrorMsg::DOC_IN_SCALAR, "'---' or '...' inside a text"},
+      {YAML::ErrorMsg::CHAR_IN_SCALAR, "a character that cannot stand in a text here (put it in quotes)"},
+      {YAML::ErrorMsg::UNKNOWN_TOKEN, "a character that cannot stand here (put the text in quotes)"},
+      {YAML::ErrorMsg::TAB_IN_INDENTATION, "a tab in the indentation (indent with spaces)"},
+      {YAML::ErrorMsg::ALIAS_NOT_FOUND, "a '*' with no name after it"},
+      {YAML::ErrorMsg::ANCHOR_NOT_FOUND, "a '&' with no name after it"},
+      {YAML::ErrorMsg::UNKNOWN_ANCHOR, "a '*name' with no '&name' before it"},
+      {YAML::ErrorMsg::MULTIPLE_ANCHORS, "two '&' names on one value"},
+      {YAML::ErrorMsg::MULTIPLE_TAGS, "two '!' tags on one value"},
+      {YAML::ErrorMsg::CHAR_IN_BLOCK, "a character that cannot begin a '|' or '>' text block"},
+  };
+  for (const auto& [words, plain] : kPlain)
+    if (msg.rfind(words, 0) == 0) {
+      const std::string rest = msg.substr(std::string(words).size());  // the escape character, say
+      return plain + (rest.empty() ? std::string() : " " + rest);
+    }
+  return "not valid YAML here";  // a rarer fault: said without the parser's words
+}
+
 }  // namespace
 
 void apply_override(YAML::Node& root, const std::string& assignment) {
@@ -34,7 +70,8 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
   try {
     value_node = without_marks(YAML::Load(value));
   } catch (const YAML::Exception& e) {
-    throw SceneError("--set " + key + ": value '" + value + "' is not valid YAML");
+    throw SceneError("--set " + key + ": value '" + MapReader::shown(value) + "' is not valid YAML: " +
+                     plain_yaml_error(e.msg));
   }
   // Walk with fresh handles: assigning to a yaml-cpp handle would rebind, not descend.
   std::vector<YAML::Node> chain{root};
@@ -91,8 +128,11 @@ YAML::Node load_yaml_file(const std::string& path, const char* kind) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
+  } catch (const YAML::DeepRecursion& e) {
+    throw SceneError(what + " line " + std::to_string(e.mark.line + 1) + ": nested " + std::to_string(e.depth()) +
+                     " deep, deeper than a " + kind + " can be");
   } catch (const YAML::ParserException& e) {
-    throw SceneError(what + " line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    throw SceneError(what + " line " + std::to_string(e.mark.line + 1) + ": " + plain_yaml_error(e.msg));
   }
   if (!root || root.IsNull()) throw SceneError(what + ": empty file");
   return root;

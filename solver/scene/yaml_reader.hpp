@@ -170,6 +170,10 @@ class MapReader {
     }
   }
 
+  // A value as a message shows it: whole up to 60 characters, else its start and its length.
+  static std::string shown(const std::string& v) {
+    return v.size() <= 60 ? v : v.substr(0, 40) + "... (" + std::to_string(v.size()) + " characters)";
+  }
   static std::string num(double v) {
     std::ostringstream s;
     s << v;
@@ -200,7 +204,7 @@ class MapReader {
   }
   std::string scalar(const std::string& name) const {
     const YAML::Node n = node_[name];
-    if (n.IsScalar()) return n.Scalar();
+    if (n.IsScalar()) return shown(n.Scalar());
     return n.IsSequence() ? "a list" : "a mapping";
   }
   template <class T>

@@ -1,6 +1,8 @@
 // The YAML reading shared by scene and study files: keys used, refused by name and line.
 #include <catch2/catch.hpp>
 
+#include <fstream>
+
 #include "scene/yaml_reader.hpp"
 
 using namespace gsdem;
@@ -76,4 +78,31 @@ TEST_CASE("the record: what was read, defaults included, sections and list eleme
   CHECK(r["missing"]["d"].as<double>() == 0.5);
   REQUIRE(r["list"].size() == 2);
   CHECK(r["list"][1]["c"].as<int>() == 2);
+}
+
+TEST_CASE("a text that is not YAML is refused in a writer's words, with its line; a long value shown short", "[yaml_reader]") {
+  const auto refusal = [](const std::string& text) {
+    std::ofstream("bad_yaml.yaml") << text;
+    try {
+      load_yaml_file("bad_yaml.yaml", "scene");
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  CHECK_THAT(refusal("a: {b: 1\nc: 2\n"), Contains("line") && Contains("a '{' without its closing '}'"));
+  CHECK_THAT(refusal("a: [1, 2\n"), Contains("a '[' without its closing ']'"));
+  CHECK_THAT(refusal("a: \"x\\q\"\n"), Contains("line 1") && Contains("unknown escape") && Contains("q"));
+  CHECK_THAT(refusal("a: b: c\n"), Contains("line 1") && Contains("a ':' where no value can begin"));
+  CHECK_THAT(refusal("a: *nothing\n"), Contains("'*name' with no '&name'"));
+  // Nested 1000 deep.
+  CHECK_THAT(refusal("a: " + std::string(1000, '[') + std::string(1000, ']') + "\n"),
+             Contains("line 1: nested") && Contains("deeper than a scene can be"));
+  // None of yaml-cpp's own words.
+  for (const std::string& text : {"a: {b: 1\nc: 2\n", "a: [1, 2\n", "a: b: c\n"})
+    CHECK_THAT(refusal(text), !Contains("not found") && !Contains("illegal") && !Contains("flow"));
+  // A value 100 KB long is shown by its start and its length.
+  const YAML::Node root = YAML::Load("a: " + std::string(100000, 'x') + "\n");
+  MapReader r(root, "", "f.yaml");
+  CHECK_THROWS_WITH(r.get<double>("a", 0), Contains("got 'xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx... (100000 characters)'"));
 }
