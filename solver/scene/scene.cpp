@@ -242,6 +242,7 @@ Scene parse_scene(const YAML::Node& root, const std::string& source) {
     r.check_all_used();
   }
   read_phases(top, s);
+  check_moving_patterns(top, s);
   {
     MapReader r = top.section("output");
     // Written in the scene, the directory is beside the scene file, as every path a scene names; the

@@ -154,6 +154,9 @@ struct Scene {
 // The lowest height elements are inserted at: above the patterns standing in the flask at the
 // start (those carried by the plate come with it, later).
 double insertion_floor_m(const Scene& s);
+// How far the patterns the plate carries reach below its face (m, 0 without one): a plate lowered
+// onto the bed starts this much higher, so that they start above the bed too.
+double carried_depth_m(const Scene& s);
 
 // Relative paths a scene file names are relative to the scene file; relative paths of --set
 // assignments are relative to the current directory, as every path typed in a shell.

@@ -112,6 +112,32 @@ double insertion_floor_m(const Scene& s) {
   return floor_m;
 }
 
+void check_moving_patterns(MapReader& top, const Scene& s) {
+  double end_s = 0;
+  for (const Phase& p : s.phases) end_s += p.max_time_s;
+  for (std::size_t k = 0; k < s.patterns.size(); ++k) {
+    const Pattern& p = s.patterns[k];
+    if (p.motion != Pattern::Motion::kVelocity) continue;
+    // Inside at the start and at the end is inside all along: it moves on a line, the flask is
+    // convex.
+    for (const Eigen::Vector3d& x0 : p.mesh.vertices) {
+      const Eigen::Vector3d x = x0 + end_s * p.velocity_m_per_s;
+      if (x.z() < -kOnWall_m || x.z() > s.flask.height_m + kOnWall_m || !inside_footprint(s.flask, x.x(), x.y(), -kOnWall_m))
+        top.fail("patterns." + std::to_string(k) + ".velocity_m_per_s",
+                 "the pattern " + p.name + " would leave the flask before the phases end (" + MapReader::num(end_s) +
+                     " s of max_time_s): its vertex at " + point(x0) + " reaches " + point(x));
+    }
+  }
+}
+
+double carried_depth_m(const Scene& s) {
+  double depth_m = 0;
+  for (const Pattern& p : s.patterns)
+    if (p.motion == Pattern::Motion::kWithPlate)
+      for (const Eigen::Vector3d& x : p.mesh.vertices) depth_m = std::max(depth_m, -x.z());
+  return depth_m;
+}
+
 void read_patterns(MapReader& top, Scene& s) {
   const YAML::Node list = top.child("patterns");
   if (!list || list.IsNull()) return;

@@ -23,6 +23,9 @@ void check_placed_cores(MapReader& top, const Scene& s);
 // patterns: surfaces read from STL files, fixed, carried by the plate or moving, checked to be
 // inside the flask and closed where they do not lie on it (scene_patterns.cpp). Needs the flask.
 void read_patterns(MapReader& top, Scene& s);
+// A pattern moving at its velocity stays in the flask until the phases' end (their max_time_s):
+// refused otherwise, with where it leaves. (Read once the phases are.)
+void check_moving_patterns(MapReader& top, const Scene& s);
 // phases: fill, squeeze, hold, release, in an order that makes sense (scene_phases.cpp).
 void read_phases(MapReader& top, Scene& s);
 

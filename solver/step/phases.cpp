@@ -25,6 +25,12 @@ class Fill : public PhaseKind {
   void end(PhaseView& v) const override { assign_layers(v.particles, v.scene.layers); }
 };
 
+// Where a plate lowered onto the bed starts: start_gap_m above it, and the patterns it carries
+// too (they hang below its face), but no higher than the flask.
+double plate_start_m(const PhaseView& v) {
+  return std::min(bed_top_m(v.particles) + v.phase.start_gap_m + carried_depth_m(v.scene), v.scene.flask.height_m);
+}
+
 // The plate lowered to start_gap_m above the bed (unless it is down already) and moving down at
 // speed_m_per_s until the filtered plate pressure reaches the target.
 class Squeeze : public PhaseKind {
@@ -32,7 +38,7 @@ class Squeeze : public PhaseKind {
   void start(PhaseView& v) const override {
     if (!v.plate.present) {
       v.plate.present = true;
-      v.plate.z_m = std::min(bed_top_m(v.particles) + v.phase.start_gap_m, v.scene.flask.height_m);
+      v.plate.z_m = plate_start_m(v);
     }
     v.plate.vz_m_per_s = -v.phase.speed_m_per_s;
   }
@@ -107,7 +113,7 @@ class Ram : public PhaseKind {
   static void release(PhaseView& v) {
     const Phase& ph = v.phase;
     v.plate.present = true;
-    v.plate.z_m = std::min(bed_top_m(v.particles) + ph.start_gap_m, v.scene.flask.height_m);
+    v.plate.z_m = plate_start_m(v);
     v.plate.vz_m_per_s = -std::sqrt(2 * v.scene.gravity_m_per_s2 * (ph.drop_height_m - ph.start_gap_m));
     v.record.event_start_s = v.time_s;
   }

@@ -46,6 +46,14 @@ TEST_CASE("a pattern that pokes out of the flask, is open off it, or moves witho
   const Scene hanging = test::scene_from(box_scene("[{file: " + kStep + ", scale: 0.001, translate_m: [0, 0, -0.024], motion: plate}]"));
   CHECK(hanging.patterns[0].motion == Pattern::Motion::kWithPlate);
   CHECK(insertion_floor_m(hanging) == 0);
+  CHECK(carried_depth_m(hanging) == Approx(0.024));  // a plate lowered onto the bed starts this much higher
+  CHECK(carried_depth_m(test::scene_from(box_scene("[{file: " + kStep + ", scale: 0.001}]"))) == 0);
+  // Moving at its velocity, it must stay in the flask until the phases end (base_scene: a fill of
+  // 0.01 s): 2 m/s sideways takes it 20 mm, past the box's wall 10 mm away; 0.5 m/s (5 mm) does not.
+  const std::string moving = ", scale: 0.001, translate_m: [0.005, 0, 0.01], motion: velocity, velocity_m_per_s: ";
+  CHECK_THROWS_WITH(test::scene_from(box_scene("[{file: " + kStep + moving + "[2.0, 0, 0]}]")),
+                    Catch::Contains("patterns.0.velocity_m_per_s") && Catch::Contains("would leave the flask"));
+  CHECK_NOTHROW(test::scene_from(box_scene("[{file: " + kStep + moving + "[0.5, 0, 0]}]")));
   CHECK_THROWS_WITH(test::scene_from(box_scene("[{file: " + kStep + ", scale: 0.001}]", "insertion: {height_m: 0.02}\n")),
                     Catch::Contains("insertion.height_m") && Catch::Contains("above the patterns' top"));
 }

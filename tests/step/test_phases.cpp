@@ -78,6 +78,15 @@ TEST_CASE("squeeze: the plate start_gap_m above the bed, moving down, until the 
   p.start_gap_m = 1.0;
   squeeze.start(v);
   CHECK(b.plate.z_m == b.scene.flask.height_m);
+  // A pattern the plate carries, reaching 20 mm below its face, starts above the bed too.
+  Pattern hanging;
+  hanging.motion = Pattern::Motion::kWithPlate;
+  hanging.mesh.vertices = {{0, 0, -0.02}, {0.01, 0, 0}, {0, 0.01, 0}};
+  b.scene.patterns.push_back(hanging);
+  b.plate.present = false;
+  p.start_gap_m = 1e-3;
+  squeeze.start(v);
+  CHECK(b.plate.z_m == Approx(bed_top_m(b.particles) + 1e-3 + 0.02));
 }
 
 TEST_CASE("hold: the servo's speed is 4 x the relative pressure error times servo_speed_m_per_s, limited to it", "[phases]") {
