@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "contact/contact_table.hpp"
@@ -157,10 +158,11 @@ void print_check(const Scene& s, int ranks) {
   for (const Pattern& p : s.patterns)
     std::printf("pattern %s: %zu triangles, %.4g m^3, motion %s (%s)\n", p.name.c_str(), p.mesh.triangles.size(),
                 p.volume_m3, motion_name(p.motion), p.file.c_str());
+  std::optional<Particles> start;  // insertion.from's packing
   if (!s.start_from.empty()) {
     // Read it now: a packing of another element table is refused by check, not after the start.
-    const Particles p = read_start_packing(s);
-    std::printf("starts from the packing in %s: %zu elements\n", snapshot_file(s.start_from).c_str(), p.size());
+    start = read_start_packing(s);
+    std::printf("starts from the packing in %s: %zu elements\n", snapshot_file(s.start_from).c_str(), start->size());
   }
   if (dt.adaptive)
     std::printf("time step: adaptive, %.4g of the contact time of the stiffest slope in reach: from %.4e s (a core in "
@@ -182,12 +184,9 @@ void print_check(const Scene& s, int ranks) {
     std::printf("%s %s %.3g/%.3g", k ? "," : "", pair.c_str(), dt.dt_s / c.shell_s, dt.dt_s / c.core_s);
   }
   std::printf("\n");
-  double max_time = 0;
   std::printf("phases:");
-  for (const auto& p : s.phases) {
-    std::printf(" %s (<= %.3g s)", phase_name(p.type), p.max_time_s);
-    max_time += p.max_time_s;
-  }
+  for (const auto& p : s.phases) std::printf(" %s (<= %.3g s)", phase_name(p.type), p.max_time_s);
+  const double max_time = phases_max_time_s(s);
   const double steps = max_time / dt.dt_s;  // adaptive: at most
   const int n = total_count(s.classes);
   // Per element: ~25 doubles of state, ~12 neighbour entries (an index and the contact history),
@@ -209,7 +208,7 @@ void print_check(const Scene& s, int ranks) {
   std::printf("output: %s every %.3g s, history every %.3g s, ", s.output_dir.c_str(), s.output_every_s, s.history_every_s);
   if (s.checkpoint_every_s > 0) std::printf("checkpoints every %.3g s (gsdem run --restart)\n", s.checkpoint_every_s);
   else std::printf("checkpoints only when stopped by a signal\n");
-  if (ranks > 1) print_ranks(s, t, s.start_from.empty() ? initial_packing(s) : read_start_packing(s), ranks);
+  if (ranks > 1) print_ranks(s, t, start ? *start : initial_packing(s), ranks);
 }
 
 // The threads meet at every step (a few tens of microseconds apart): on a machine whose cores are

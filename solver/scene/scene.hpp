@@ -154,6 +154,8 @@ struct Scene {
 // The lowest height elements are inserted at: above the patterns standing in the flask at the
 // start (those carried by the plate come with it, later).
 double insertion_floor_m(const Scene& s);
+// The longest a run of the scene can simulate: its phases' max_time_s, summed (s).
+double phases_max_time_s(const Scene& s);
 // How far the patterns the plate carries reach below its face (m, 0 without one): a plate lowered
 // onto the bed starts this much higher, so that they start above the bed too.
 double carried_depth_m(const Scene& s);

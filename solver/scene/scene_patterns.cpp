@@ -113,8 +113,7 @@ double insertion_floor_m(const Scene& s) {
 }
 
 void check_moving_patterns(MapReader& top, const Scene& s) {
-  double end_s = 0;
-  for (const Phase& p : s.phases) end_s += p.max_time_s;
+  const double end_s = phases_max_time_s(s);
   for (std::size_t k = 0; k < s.patterns.size(); ++k) {
     const Pattern& p = s.patterns[k];
     if (p.motion != Pattern::Motion::kVelocity) continue;

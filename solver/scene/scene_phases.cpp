@@ -75,6 +75,12 @@ const PhaseTypeInfo& info(PhaseType t) {
 
 const char* phase_name(PhaseType t) { return info(t).name; }
 
+double phases_max_time_s(const Scene& s) {
+  double t = 0;
+  for (const Phase& p : s.phases) t += p.max_time_s;
+  return t;
+}
+
 void read_phases(MapReader& top, Scene& s) {
   std::string known;
   for (const auto& row : phase_types()) known += (known.empty() ? "" : ", ") + std::string(row.name);

@@ -47,8 +47,7 @@ TimeStepInfo resolve_time_step(const Scene& s, const ContactTable& t) {
   if (!(info.dt_s > 0))
     throw SceneError("scene '" + s.source + "': time_step: dt = " + num(info.dt_s) + " s (contact time " +
                      num(info.contact_time_s) + " s): must be positive");
-  double max_time_s = 0;
-  for (const Phase& p : s.phases) max_time_s += p.max_time_s;
+  const double max_time_s = phases_max_time_s(s);
   const auto bound = [&](double count, double limit, const std::string& key, const std::string& what) {
     if (!(count <= limit)) {
       std::ostringstream m;

@@ -9,6 +9,7 @@
 
 #include "scene/scene.hpp"
 #include "scene/yaml_reader.hpp"
+#include "study/study_slurm.hpp"
 
 namespace gsdem {
 
@@ -167,8 +168,7 @@ std::vector<std::pair<std::string, std::string>> read_slurm_options(MapReader& t
         top.fail(key, "set by gsdem from the study (one array task per run, threads_per_run cores each, logs in the "
                       "study's directory)");
     if (!kv.second.IsScalar()) top.fail(key, "must be a single value");
-    // sbatch reads #SBATCH lines without a shell: no quoting there.
-    if (kv.second.Scalar().find_first_of(" \t\n'\"\\") != std::string::npos)
+    if (!fits_sbatch_line(kv.second.Scalar()))
       top.fail(key, "cannot hold spaces or quotes (an #SBATCH line is not read by a shell)");
     out.emplace_back(option, kv.second.Scalar());
   }

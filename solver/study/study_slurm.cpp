@@ -11,10 +11,11 @@ namespace gsdem {
 
 namespace fs = std::filesystem;
 
+bool fits_sbatch_line(const std::string& value) { return value.find_first_of(" \t\n'\"\\") == std::string::npos; }
+
 namespace {
-// sbatch reads its #SBATCH lines without a shell: a value there cannot be quoted.
 std::string directive(const std::string& value, const std::string& what) {
-  if (value.find_first_of(" \t\n'\"\\") != std::string::npos)
+  if (!fits_sbatch_line(value))
     throw std::invalid_argument("a Slurm script's #SBATCH lines cannot hold spaces or quotes, as " + what + " '" +
                                 value + "' does: give the study a directory (-o) and name without them");
   return value;

@@ -10,6 +10,10 @@
 
 namespace gsdem {
 
+// Whether a value can stand in an #SBATCH line: sbatch reads those without a shell, so a value
+// there can hold no spaces or quotes.
+bool fits_sbatch_line(const std::string& value);
+
 // The batch script's text; `gsdem` is the program the tasks run (this one, as installed or built).
 std::string slurm_script(const Study& study, const std::string& gsdem);
 // Writes it to the study's directory as slurm.sh (whole or not at all) and returns its path.
