@@ -38,6 +38,13 @@ option(GSDEM_BUILD_TESTS "Build the test suite" ON)
 option(GSDEM_NATIVE "Compile the solver for this machine's CPU (-march=native); OFF for binaries that run elsewhere" ON)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# MPI (Open MPI, scripts/setup.sh): the ranks of a run on several machines (solver/parallel/).
+# Without it gsdem is the one-process program; with it too, unless started by mpirun.
+find_package(MPI COMPONENTS C)
+option(GSDEM_WITH_MPI "Build the solver's MPI communication (mpirun -np R gsdem ...)" ${MPI_C_FOUND})
+if(GSDEM_WITH_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "GSDEM_WITH_MPI needs MPI: run scripts/setup.sh (or configure with -DGSDEM_WITH_MPI=OFF)")
+endif()
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 if(GSDEM_WITH_VTK)

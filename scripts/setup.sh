@@ -7,6 +7,8 @@ packages=(
   build-essential cmake git pkg-config
   # solver
   libeigen3-dev libcli11-dev catch2 libyaml-cpp-dev nlohmann-json3-dev libomp-dev
+  # a run on several ranks (mpirun) and its tests
+  libopenmpi-dev openmpi-bin
   # ParaView (bundled VTK, Catalyst, pvpython) and what its CMake config searches for (docs/architecture.md)
   paraview paraview-dev python3-paraview
   qtbase5-dev libqt5opengl5-dev qttools5-dev libqt5svg5-dev qtxmlpatterns5-dev-tools libqt5x11extras5-dev

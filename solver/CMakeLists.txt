@@ -5,7 +5,8 @@
 #     contact/   the contact pieces (normal law, damping, friction, rolling, cohesion), the per-pair
 #                table and the SIMD lanes
 #     step/      one time step: particles, neighbours, forces, integrator, walls, guards, phases, simulation
-#     parallel/  a run on several ranks: the flask's columns, one per rank, and their ghosts
+#     parallel/  a run on several ranks: the flask's columns, one per rank, their ghosts, and the
+#                communicator the ranks exchange them through (MPI, when built with it)
 #   gsdem_io     what a run reads and leaves, with VTK:
 #     input/     surface files (a pattern's STL), a saved packing to start from
 #     output/    VTP series, history.csv, the run directory, checkpoints
@@ -19,7 +20,7 @@ add_library(gsdem_core
   step/neighbours.cpp step/spatial_sort.cpp step/insertion.cpp step/forces.cpp step/integrator.cpp
   step/diagnostics.cpp step/guards.cpp step/time_step.cpp step/simulation.cpp step/phases.cpp step/walls.cpp
   step/mesh_wall.cpp
-  parallel/columns.cpp)
+  parallel/columns.cpp parallel/communicator.cpp parallel/migration.cpp parallel/ghosts.cpp)
 add_library(gsdem::core ALIAS gsdem_core)
 target_include_directories(gsdem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gsdem_core PUBLIC GSDEM_VERSION="${PROJECT_VERSION}")
@@ -32,6 +33,11 @@ if(GSDEM_NATIVE)
   target_compile_options(gsdem_core PUBLIC -march=native)
 endif()
 target_link_libraries(gsdem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp)
+if(GSDEM_WITH_MPI)
+  # Only the communicator calls MPI (parallel/communicator.cpp): nothing else sees its headers.
+  set_property(SOURCE parallel/communicator.cpp APPEND PROPERTY COMPILE_DEFINITIONS GSDEM_MPI)
+  target_link_libraries(gsdem_core PRIVATE MPI::MPI_C)
+endif()
 install(TARGETS gsdem_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 # The stages above the core need VTK (ParaView's); without it only the core and its tests build.

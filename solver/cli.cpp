@@ -20,6 +20,7 @@
 #include "output/checkpoint.hpp"
 #include "output/run_directory.hpp"
 #include "parallel/columns.hpp"
+#include "parallel/communicator.hpp"
 #include "scene/effects.hpp"
 #include "scene/psd.hpp"
 #include "scene/sand_presets.hpp"
@@ -436,11 +437,26 @@ const CLI::Validator kPositive(
 // A count of threads or runs at once.
 const CLI::Range kCount(1, 100000);
 
+// Started by mpirun on several ranks: `check` says (on the first rank) what the ranks would hold;
+// the rest is refused on every rank, before anything is read or written.
+int on_several_ranks(const Communicator& world, bool is_check) {
+  if (is_check) return 0;
+  if (world.is_root())
+    std::fprintf(stderr,
+                 "gsdem: error: started on %d ranks: this gsdem steps a run in one process (mpirun -np 1, or no "
+                 "mpirun; --threads sets its cores). What %d ranks would hold: gsdem check SCENE --ranks %d; a "
+                 "study's runs on a cluster: gsdem study plan STUDY --slurm\n",
+                 world.size(), world.size(), world.size());
+  return 2;
+}
+
 int main(int argc, char** argv) {
+  const MpiSession mpi(argc, argv);  // only when started by mpirun
+  const Communicator world = Communicator::world();
   use_surface_file_reader();  // the scenes' patterns read with VTK's readers
   CLI::App app{"gsdem: DEM simulation of green-sand squeeze molding (Hard-Core/Soft-Shell elements)"};
   app.require_subcommand(0, 1);
-  app.set_version_flag("--version", std::string("gsdem ") + GSDEM_VERSION);
+  app.set_version_flag("--version", std::string("gsdem ") + GSDEM_VERSION + (built_with_mpi() ? " (with MPI)" : ""));
 
   auto* psd = app.add_subcommand("psd", "element classes from a sieve analysis (paper eq. 4-6, Tables 1-8)");
   std::string sand, sieve, table = "identified";
@@ -521,6 +537,11 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // --help and --version are 0; a bad option or value is bad input, 2 as for a bad scene.
     return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (world.size() > 1) {
+    if (const int refused = on_several_ranks(world, static_cast<bool>(*check))) return refused;
+    if (!world.is_root()) return 0;  // the first rank speaks for all
+    check_ranks = check->count("--ranks") ? check_ranks : world.size();
   }
   try {
     if (*psd) return cmd_psd(sand, sieve, elements, solid_volume, mass, density, table, csv);

@@ -48,6 +48,21 @@ foreach(program ${test_programs})
     PROPERTIES LABELS hard ENVIRONMENT "${test_env}")
 endforeach()
 
+# The collective cases (Catch tag [mpi]: the communicator, the migration, the ghosts) on 2, 3 and 4
+# ranks; on one rank they run with the others above. Alone: ctest --test-dir build -L mpi.
+if(GSDEM_WITH_MPI)
+  set(mpirun ${MPIEXEC_EXECUTABLE} --oversubscribe)
+  execute_process(COMMAND id -u OUTPUT_VARIABLE gsdem_uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(gsdem_uid STREQUAL "0")
+    list(APPEND mpirun --allow-run-as-root)  # CI builds as root; Open MPI refuses it otherwise
+  endif()
+  foreach(ranks 2 3 4)
+    add_test(NAME mpi.core_tests.${ranks}_ranks COMMAND ${mpirun} -np ${ranks} $<TARGET_FILE:gsdem_core_tests> [mpi]
+             WORKING_DIRECTORY ${test_work_dir})
+    set_tests_properties(mpi.core_tests.${ranks}_ranks PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
+  endforeach()
+endif()
+
 # Every #include runs down the stages, never up (solver/CMakeLists.txt, docs/architecture.md).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
@@ -121,6 +136,20 @@ set_tests_properties(cli.check_main_job PROPERTIES PASS_REGULAR_EXPRESSION "cont
 add_test(NAME cli.check_ranks COMMAND $<TARGET_FILE:gsdem> check ${PROJECT_SOURCE_DIR}/examples/squeeze-650.yaml --ranks 2)
 set_tests_properties(cli.check_ranks PROPERTIES PASS_REGULAR_EXPRESSION
   "ghosts within 11.17 mm[^\n]*\n  rank 0: 471 elements, [0-9]+ ghosts[^\n]*\n  rank 1: 471 elements")
+
+# The program under mpirun: one rank is the program started by hand, byte for byte; several ranks
+# are refused for a run (before anything is written) and answered by `check` with their columns.
+if(GSDEM_WITH_MPI)
+  add_test(NAME mpi.run_one_rank COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/one_rank_run.sh ${mpirun} --
+           $<TARGET_FILE:gsdem> ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml ${test_work_dir}/mpi_one_rank)
+  add_test(NAME mpi.run_two_ranks_refused COMMAND ${expect_error} 2 "started on 2 ranks" ${mpirun} -np 2
+           $<TARGET_FILE:gsdem> run ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml -o ${test_work_dir}/mpi_refused)
+  add_test(NAME mpi.check_two_ranks COMMAND ${mpirun} -np 2 $<TARGET_FILE:gsdem> check
+           ${PROJECT_SOURCE_DIR}/examples/squeeze-650.yaml)
+  set_tests_properties(mpi.check_two_ranks PROPERTIES PASS_REGULAR_EXPRESSION
+    "on 2 ranks: [^\n]*\n  rank 0: 471 elements, [0-9]+ ghosts[^\n]*\n  rank 1: 471 elements")
+  set_tests_properties(mpi.run_one_rank mpi.run_two_ranks_refused mpi.check_two_ranks PROPERTIES LABELS mpi TIMEOUT 300)
+endif()
 
 if(TARGET gsdem_catalyst AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/catalyst/CMakeLists.txt)
   add_subdirectory(catalyst)

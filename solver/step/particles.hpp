@@ -4,6 +4,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace gsdem {
@@ -41,17 +42,62 @@ struct Particles {
     layer.push_back(-1);
   }
 
-  // Every array, for a checkpoint (step/state_archive.hpp).
+  // Every array, for a checkpoint (step/state_archive.hpp) and for a particle's row (append_row).
   template <class Archive>
-  void archive(Archive& a) {
+  void archive(Archive&& a) {
     a(id, cls, radius, core_radius, mass, inv_mass, inv_inertia, pos, vel, omega, force, torque, initial_pos, layer);
   }
 
-  // Re-orders every array: new index k holds the particle that was at old_of_new[k].
+  // Re-orders every array: new index k holds the particle that was at old_of_new[k] (a shorter
+  // old_of_new keeps only the particles it lists).
   void permute(const std::vector<int>& old_of_new) {
     permute_each(old_of_new, 1, id, cls, layer);
     permute_each(old_of_new, 1, radius, core_radius, mass, inv_mass, inv_inertia);
     permute_each(old_of_new, 3, pos, vel, omega, force, torque, initial_pos);
+  }
+
+  // Keeps the first n particles (a rank's own, before the ghosts appended after them).
+  void keep_first(std::size_t n) {
+    const std::size_t old = size();
+    if (n >= old) return;
+    archive([&](auto&... arrays) { (arrays.resize(arrays.size() / old * n), ...); });
+  }
+
+  // One particle's whole state (every array of archive(), in its order) as a row of doubles, what
+  // moves with it to another rank (parallel/); add_row appends a particle from such a row and
+  // returns the index after it. Ids and classes are integers below 2^53: exact as doubles.
+  static std::size_t row_doubles() {
+    std::size_t n = 0;
+    one().archive([&](auto&... arrays) { ((n += arrays.size()), ...); });
+    return n;
+  }
+  void append_row(std::size_t i, std::vector<double>& row) {
+    archive([&](auto&... arrays) {
+      const std::size_t n = size();
+      ((row.insert(row.end(), arrays.begin() + arrays.size() / n * i, arrays.begin() + arrays.size() / n * (i + 1))), ...);
+    });
+  }
+  std::size_t add_row(const std::vector<double>& row, std::size_t at) {
+    Particles& width = one();
+    auto take = [&](auto& array, const auto& of_one) {
+      using T = typename std::decay_t<decltype(array)>::value_type;
+      for (std::size_t c = 0; c < of_one.size(); ++c) array.push_back(static_cast<T>(row[at++]));
+    };
+    // Walks the arrays and a one-particle state's side by side: the latter gives their widths.
+    archive([&](auto&... arrays) {
+      width.archive([&](auto&... ones) { (take(arrays, ones), ...); });
+    });
+    return at;
+  }
+
+  // A state of one particle: each array's width (1 or 3 entries per particle).
+  static Particles& one() {
+    static Particles p = [] {
+      Particles q;
+      q.add(0, 0, 1, 1, 1, Eigen::Vector3d::Zero());
+      return q;
+    }();
+    return p;
   }
 
   template <class... Arrays>
@@ -60,7 +106,7 @@ struct Particles {
   }
   template <class T>
   static void permute_array(const std::vector<int>& old_of_new, int width, std::vector<T>& a) {
-    std::vector<T> out(a.size());
+    std::vector<T> out(old_of_new.size() * width);
     for (std::size_t k = 0; k < old_of_new.size(); ++k)
       for (int c = 0; c < width; ++c) out[width * k + c] = a[width * static_cast<std::size_t>(old_of_new[k]) + c];
     a.swap(out);

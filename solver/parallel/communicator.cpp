@@ -1,0 +1,140 @@
+#include "parallel/communicator.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <numeric>
+#include <stdexcept>
+
+#ifdef GSDEM_MPI
+// MPI's C interface alone (its deprecated C++ bindings are another library).
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
+#include <mpi.h>
+#endif
+
+namespace gsdem {
+
+bool started_by_mpi_launcher() {
+  // Open MPI's mpirun, any PMIx launcher (Open MPI 5, srun --mpi=pmix), MPICH's Hydra and srun's PMI.
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+#ifdef GSDEM_MPI
+
+bool built_with_mpi() { return true; }
+
+namespace {
+bool mpi_running() {
+  int initialized = 0, finalized = 0;
+  MPI_Initialized(&initialized);
+  MPI_Finalized(&finalized);
+  return initialized && !finalized;
+}
+}  // namespace
+
+Communicator Communicator::world() {
+  if (!mpi_running()) return Communicator();
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  return Communicator(rank, size);
+}
+
+std::vector<double> Communicator::gather_all(double value) const {
+  std::vector<double> all(size_, value);
+  if (size_ > 1) MPI_Allgather(&value, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, MPI_COMM_WORLD);
+  return all;
+}
+
+double Communicator::max(double value) const {
+  if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return value;
+}
+
+double Communicator::min(double value) const {
+  if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+  return value;
+}
+
+long Communicator::sum(long value) const {
+  if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+  return value;
+}
+
+bool Communicator::any(bool value) const {
+  int v = value;
+  if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
+  return v != 0;
+}
+
+std::vector<std::vector<double>> Communicator::exchange(const std::vector<std::vector<double>>& to_rank) const {
+  if (static_cast<int>(to_rank.size()) != size_)
+    throw std::logic_error("Communicator::exchange: one message per rank is needed");
+  if (size_ == 1) return to_rank;
+  // The counts first (one each way per pair of ranks), then the data in one all-to-all.
+  std::vector<int> send_count(size_), recv_count(size_), send_at(size_, 0), recv_at(size_, 0);
+  for (int r = 0; r < size_; ++r) send_count[r] = static_cast<int>(to_rank[r].size());
+  MPI_Alltoall(send_count.data(), 1, MPI_INT, recv_count.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  std::partial_sum(send_count.begin(), send_count.end() - 1, send_at.begin() + 1);
+  std::partial_sum(recv_count.begin(), recv_count.end() - 1, recv_at.begin() + 1);
+  std::vector<double> send(static_cast<std::size_t>(send_at.back()) + send_count.back());
+  for (int r = 0; r < size_; ++r) std::copy(to_rank[r].begin(), to_rank[r].end(), send.begin() + send_at[r]);
+  std::vector<double> recv(static_cast<std::size_t>(recv_at.back()) + recv_count.back());
+  MPI_Alltoallv(send.data(), send_count.data(), send_at.data(), MPI_DOUBLE, recv.data(), recv_count.data(),
+                recv_at.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  std::vector<std::vector<double>> from_rank(size_);
+  for (int r = 0; r < size_; ++r)
+    from_rank[r].assign(recv.begin() + recv_at[r], recv.begin() + recv_at[r] + recv_count[r]);
+  return from_rank;
+}
+
+void Communicator::barrier() const {
+  if (size_ > 1) MPI_Barrier(MPI_COMM_WORLD);
+}
+
+void Communicator::abort(int exit_code) const {
+  if (mpi_running()) MPI_Abort(MPI_COMM_WORLD, exit_code);
+  std::exit(exit_code);
+}
+
+MpiSession::MpiSession(int& argc, char**& argv) {
+  if (!started_by_mpi_launcher() || mpi_running()) return;
+  // The threads of a rank (OpenMP) never call MPI: the main thread does, between the steps.
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  active_ = true;
+}
+
+MpiSession::~MpiSession() {
+  if (active_ && mpi_running()) MPI_Finalize();
+}
+
+#else  // built without MPI: one rank alone
+
+bool built_with_mpi() { return false; }
+Communicator Communicator::world() { return Communicator(); }
+std::vector<double> Communicator::gather_all(double value) const { return {value}; }
+double Communicator::max(double value) const { return value; }
+double Communicator::min(double value) const { return value; }
+long Communicator::sum(long value) const { return value; }
+bool Communicator::any(bool value) const { return value; }
+std::vector<std::vector<double>> Communicator::exchange(const std::vector<std::vector<double>>& to_rank) const {
+  if (to_rank.size() != 1) throw std::logic_error("Communicator::exchange: one message per rank is needed");
+  return to_rank;
+}
+void Communicator::barrier() const {}
+void Communicator::abort(int exit_code) const { std::exit(exit_code); }
+MpiSession::MpiSession(int&, char**&) {}
+MpiSession::~MpiSession() = default;
+
+#endif
+
+double Communicator::sum(double value) const {
+  // In rank order, the same on every rank and in every run (MPI_SUM may add in any order).
+  const std::vector<double> all = gather_all(value);
+  return std::accumulate(all.begin(), all.end(), 0.0);
+}
+
+}  // namespace gsdem

@@ -1,0 +1,65 @@
+// The ranks a run steps on: MPI's world when gsdem was started by mpirun (or srun) and built with
+// MPI (GSDEM_WITH_MPI), one rank alone otherwise. Everything a rank says to the others goes through
+// here, so the rest of the solver names no MPI call and builds without it.
+//
+// The reductions give every rank the same result. Sums are taken in rank order (gathered, then
+// added), not in the order the network delivers, so a run on R ranks is the same run each time.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gsdem {
+
+// Whether this process was started by an MPI launcher (mpirun, mpiexec, srun): its variables are set.
+bool started_by_mpi_launcher();
+// Whether this gsdem was built with MPI.
+bool built_with_mpi();
+
+class Communicator {
+ public:
+  // One rank alone: what a run without MPI steps on.
+  Communicator() = default;
+  // MPI's world once an MpiSession has started it; one rank alone otherwise.
+  static Communicator world();
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool is_root() const { return rank_ == 0; }
+
+  // Every rank's value, by rank.
+  std::vector<double> gather_all(double value) const;
+  // Reductions: every rank gets the result.
+  double sum(double value) const;
+  double max(double value) const;
+  double min(double value) const;
+  long sum(long value) const;
+  bool any(bool value) const;
+  // Each rank sends to_rank[r] to rank r (to_rank has size() entries, empty ones too) and gets what
+  // each rank sent it, by rank.
+  std::vector<std::vector<double>> exchange(const std::vector<std::vector<double>>& to_rank) const;
+  void barrier() const;
+  // Ends every rank of the job at once, with this exit code (a rank that fails alone would leave the
+  // others waiting in their next exchange).
+  [[noreturn]] void abort(int exit_code) const;
+
+ private:
+  Communicator(int rank, int size) : rank_(rank), size_(size) {}
+  int rank_ = 0, size_ = 1;
+};
+
+// MPI for the life of the program, when it was started by an MPI launcher and built with MPI;
+// nothing otherwise (gsdem started by hand is the one-process program, MPI not even initialised).
+class MpiSession {
+ public:
+  MpiSession(int& argc, char**& argv);
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  bool active() const { return active_; }
+
+ private:
+  bool active_ = false;
+};
+
+}  // namespace gsdem

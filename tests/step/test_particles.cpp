@@ -1,0 +1,57 @@
+// The particle state (solver/step/particles.hpp): its arrays re-ordered, cut to the first
+// particles, and one particle's whole state as a row of doubles (what moves with it to another rank).
+#include <catch2/catch.hpp>
+
+#include "step/particles.hpp"
+
+using namespace gsdem;
+
+namespace {
+Particles three() {
+  Particles p;
+  for (int k = 0; k < 3; ++k) {
+    p.add(10 + k, k, 1e-3 * (k + 1), 0.5e-3 * (k + 1), 1e-6 * (k + 1), Eigen::Vector3d(k, 2 * k, 3 * k));
+    p.v(k) = Eigen::Vector3d(-k, 0.5, 1);
+    p.layer[k] = 5 - k;
+  }
+  return p;
+}
+}  // namespace
+
+TEST_CASE("particles: a row is the whole state, and adding it back gives the particle again", "[particles]") {
+  Particles p = three();
+  // id, class, radius, core radius, mass, 1/m, 1/I, layer: 8 scalars; 6 vectors of 3.
+  CHECK(Particles::row_doubles() == 8 + 6 * 3);
+  std::vector<double> row;
+  p.append_row(2, row);
+  p.append_row(0, row);
+  REQUIRE(row.size() == 2 * Particles::row_doubles());
+  Particles q;
+  std::size_t at = q.add_row(row, 0);
+  at = q.add_row(row, at);
+  CHECK(at == row.size());
+  REQUIRE(q.size() == 2);
+  CHECK(q.id == std::vector<std::int64_t>{12, 10});
+  CHECK(q.cls == std::vector<int>{2, 0});
+  CHECK(q.layer == std::vector<int>{3, 5});
+  CHECK(q.radius[0] == p.radius[2]);
+  CHECK(q.inv_inertia[1] == p.inv_inertia[0]);
+  CHECK(q.x(0) == p.x(2));
+  CHECK(q.v(0) == p.v(2));
+  CHECK(q.initial_pos == std::vector<double>{2, 4, 6, 0, 0, 0});
+}
+
+TEST_CASE("particles: permute re-orders every array, a shorter order drops the rest; keep_first cuts", "[particles]") {
+  Particles p = three();
+  p.permute({2, 0});
+  REQUIRE(p.size() == 2);
+  CHECK(p.id == std::vector<std::int64_t>{12, 10});
+  CHECK(p.pos == std::vector<double>{2, 4, 6, 0, 0, 0});
+  CHECK(p.vel.size() == 6);
+  p.keep_first(1);
+  CHECK(p.id == std::vector<std::int64_t>{12});
+  CHECK(p.pos.size() == 3);
+  CHECK(p.layer == std::vector<int>{3});
+  p.keep_first(5);  // more than it has: unchanged
+  CHECK(p.size() == 1);
+}
