@@ -286,8 +286,9 @@ bool touching(const Particles& p, int i, int j) {
 }
 }  // namespace
 
-void split_by_cost(const Particles& p, const NeighbourList& list, int threads, std::vector<ThreadShare>& shares) {
-  const int n = static_cast<int>(p.size());
+void split_by_cost(const Particles& p, const NeighbourList& list, int threads, std::vector<ThreadShare>& shares,
+                   int owned) {
+  const int n = owned < 0 || owned > static_cast<int>(p.size()) ? static_cast<int>(p.size()) : owned;
   shares.resize(threads);
   std::vector<double> cost_of(n);
   for (int i = 0; i < n; ++i) {
@@ -312,7 +313,14 @@ void split_by_cost(const Particles& p, const NeighbourList& list, int threads, s
     if (t == threads - 1) i = n;
     s.end = i;
     s.shared_end = std::clamp(reached, s.begin, s.end);
-    reached = std::max(reached, size_spills(s, list));
+    size_spills(s, list);
+    // The band of the next shares: one past the highest partner among the own particles (a row's
+    // partners are sorted, the ghosts last).
+    for (int k = s.begin; k < s.end; ++k) {
+      int e = list.end(k);
+      while (e > list.begin(k) && list.partner(e - 1) >= n) --e;
+      if (e > list.begin(k)) reached = std::max(reached, list.partner(e - 1) + 1);
+    }
   }
 }
 

@@ -67,7 +67,11 @@ using ForceKernel = void (*)(ForceContext&, ThreadShare&);
 // bottom of a bed under a plate has more contacts per element than its top, so equal counts would
 // leave one thread waiting at every step. Depends on the state only, not on timings: a run is the
 // same for the same thread count. Clears the spill buffers and sets each share's shared_end.
-void split_by_cost(const Particles& p, const NeighbourList& list, int threads, std::vector<ThreadShare>& shares);
+// The shares cover the first `owned` particles (all by default): on a rank of a run on several, its
+// own elements, with its ghosts after them as partners only. A pair with a ghost puts the ghost's
+// share in a spill buffer that no share gathers: the ghost's owner sums its forces.
+void split_by_cost(const Particles& p, const NeighbourList& list, int threads, std::vector<ThreadShare>& shares,
+                   int owned = -1);
 
 // Sizes a share's spill buffers for the partners its pairs reach; returns one past the highest.
 int size_spills(ThreadShare& s, const NeighbourList& list);

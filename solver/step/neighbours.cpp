@@ -66,8 +66,9 @@ void NeighbourList::renumber(const std::vector<int>& new_of_old) {
   ref_pos_.swap(ref);
 }
 
-void NeighbourList::build(const Particles& p) {
+void NeighbourList::build(const Particles& p, int rows) {
   const int n = static_cast<int>(p.size());
+  if (rows < 0 || rows > n) rows = n;
   ++builds_;
   new_start_.assign(n + 1, 0);
   new_partner_.clear();
@@ -116,7 +117,7 @@ void NeighbourList::build(const Particles& p) {
   }
 
   const double skin_range = extra_range_m_ + skin_m_;
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < rows; ++i) {
     const int row_begin = static_cast<int>(new_partner_.size());
     const int cx = cell_coord(i, 0), cy = cell_coord(i, 1), cz = cell_coord(i, 2);
     for (int z = std::max(0, cz - 1); z <= std::min(dims[2] - 1, cz + 1); ++z)
@@ -135,6 +136,7 @@ void NeighbourList::build(const Particles& p) {
     std::sort(new_partner_.begin() + row_begin, new_partner_.end());
     new_start_[i + 1] = static_cast<int>(new_partner_.size());
   }
+  std::fill(new_start_.begin() + rows + 1, new_start_.end(), static_cast<int>(new_partner_.size()));
 
   // Carry the tangential history over: both rows are sorted by partner, so merge them.
   if (history_doubles_ > 0) {

@@ -21,7 +21,10 @@ class NeighbourList {
   bool needs_rebuild(const Particles& p, int begin, int end) const;  // for particles [begin, end)
   // Rebuilds if needed; returns true if it did.
   bool update(const Particles& p);
-  void build(const Particles& p);
+  // Lists the pairs of the first `rows` particles (all of them by default) with any particle: on a
+  // rank of a run on several, its own elements come first and its ghosts after them, partners only
+  // (their rows are empty: the pairs between two ghosts belong to other ranks).
+  void build(const Particles& p, int rows = -1);
   // The particles were re-ordered (new index = new_of_old[old index]): renumber the list and its
   // history, so the next build() still finds each contact's history.
   void renumber(const std::vector<int>& new_of_old);

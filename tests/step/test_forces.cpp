@@ -1,5 +1,7 @@
-// The kernel selection and the contact count.
+// The kernel selection, the threads' shares, the contact count, and a rank's share with its ghosts.
 #include <catch2/catch.hpp>
+
+#include <random>
 
 #include "step/forces.hpp"
 #include "support.hpp"
@@ -99,4 +101,102 @@ TEST_CASE("contact_stats finds the pair whose cores overlap most", "[forces]") {
   CHECK(((st.core_i == 0 && st.core_j == 1) || (st.core_i == 1 && st.core_j == 0)));
   const double shells = (big.diameter_m - big.core_diameter_m) / 2 + (small.diameter_m - small.core_diameter_m) / 2;
   CHECK(st.max_overlap_over_shell == Approx((shells + 0.1 * rc_s) / shells).epsilon(1e-9));
+}
+
+namespace {
+// The forces of one step on particles p from the kernel of the scene's effects, on two threads'
+// shares of the first `owned` (all by default), the shares run one after the other. Returns the
+// flask walls' loads (N, summed over the shares).
+std::array<double, kMaxAnalyticWalls> one_step_forces(const Scene& s, const ContactTable& table, Particles& p,
+                                                       int owned = -1) {
+  NeighbourList list(s.skin_m, table.max_range_m(), contact_history_doubles(s.effects));
+  list.build(p, owned);
+  std::vector<ThreadShare> shares;
+  split_by_cost(p, list, 2, shares, owned);
+  const WallTable walls = flask_walls(s.flask);
+  std::vector<double> wall_history(contact_history_doubles(s.effects) * walls.size() * p.size(), 0.0);
+  std::vector<MeshWall> meshes;
+  std::vector<double> mesh_history;
+  ForceContext ctx{p, list, table, walls, s.material, wall_history, meshes, mesh_history, 1e-6, 1e-5};
+  const ForceKernel kernel = select_force_kernel(s.effects);
+  for (ThreadShare& share : shares) kernel(ctx, share);
+  gather_spills(p, shares, 1);
+  std::array<double, kMaxAnalyticWalls> load{};
+  for (const ThreadShare& share : shares)
+    for (int w = 0; w < kMaxAnalyticWalls; ++w) load[w] += share.wall_load_N[w];
+  return load;
+}
+}  // namespace
+
+TEST_CASE("a rank's ghosts: its own elements get the whole bed's forces, and the ranks' wall loads add up to the bed's",
+          "[forces][parallel]") {
+  // A dense block of 7 x 7 x 5 class-3 elements, overlapping their neighbours and resting on the
+  // flask's bottom, moving and spinning at random, cut at x = 0 into two ranks' columns. Each rank
+  // holds its own elements first and, after them, the other's within the pair reach: the pairs
+  // across the cut are evaluated on both ranks, each keeping its own element's side.
+  const Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, rolling, gravity"));
+  const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+  const double d = s.classes[3].diameter_m, spacing = 0.97 * d;
+  Particles whole;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int z = 0; z < 5; ++z)
+    for (int y = 0; y < 7; ++y)
+      for (int x = 0; x < 7; ++x) {
+        const Eigen::Vector3d at((x - 3.2) * spacing, (y - 3) * spacing, 0.49 * d + z * spacing);
+        test::place(whole, s, 3, at + 0.02 * d * Eigen::Vector3d(u(rng), u(rng), 0),
+                    Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.05);
+        whole.w(whole.size() - 1) = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 20;
+      }
+  Particles bed = whole;
+  const auto bed_load = one_step_forces(s, table, bed);
+  const double reach = 2 * d + table.max_range_m() + s.skin_m;
+  double largest = 0;
+  for (double f : bed.force) largest = std::max(largest, std::abs(f));
+  REQUIRE(largest > 0);
+
+  std::array<double, kMaxAnalyticWalls> ranks_load{};
+  long ghosts_total = 0;
+  for (int side : {0, 1}) {
+    const auto own = [&](std::size_t i) { return (whole.pos[3 * i] >= 0) == (side == 1); };
+    std::vector<int> order;  // own first, then the ghosts: the other side's within reach of x = 0
+    for (std::size_t i = 0; i < whole.size(); ++i)
+      if (own(i)) order.push_back(static_cast<int>(i));
+    const int owned = static_cast<int>(order.size());
+    for (std::size_t i = 0; i < whole.size(); ++i)
+      if (!own(i) && std::abs(whole.pos[3 * i]) < reach) order.push_back(static_cast<int>(i));
+    ghosts_total += static_cast<long>(order.size()) - owned;
+    Particles rank = whole;
+    rank.permute(order);
+    const auto load = one_step_forces(s, table, rank, owned);
+    for (int w = 0; w < kMaxAnalyticWalls; ++w) ranks_load[w] += load[w];
+    double worst = 0;
+    for (int k = 0; k < owned; ++k)
+      for (int c = 0; c < 3; ++c) {
+        worst = std::max(worst, std::abs(rank.force[3 * k + c] - bed.force[3 * order[k] + c]));
+        worst = std::max(worst, std::abs(rank.torque[3 * k + c] - bed.torque[3 * order[k] + c]) / d);
+      }
+    INFO("side " << side << ": " << owned << " own elements, " << order.size() - owned << " ghosts");
+    CHECK(worst <= 1e-12 * largest);  // the same pairs, summed in another order
+    CHECK(order.size() > static_cast<std::size_t>(owned));
+  }
+  CHECK(ghosts_total > 0);
+  for (int w = 0; w < kMaxAnalyticWalls; ++w) CHECK(ranks_load[w] == Approx(bed_load[w]).epsilon(1e-12).margin(1e-12));
+  CHECK(bed_load[0] != 0);  // the bottom carries the block
+}
+
+TEST_CASE("a rank's ghosts are partners only: their rows are empty, the shares end at the own elements", "[forces][parallel]") {
+  const Scene s = test::scene_from(test::base_scene("hcss"));
+  Particles p;
+  const double R = s.classes[3].diameter_m / 2;
+  for (int k = 0; k < 300; ++k) test::place(p, s, 3, Eigen::Vector3d(0, 0, 0.01 + k * 1.9 * R));
+  NeighbourList l(0.5e-3, 0, 0);
+  l.build(p, 200);  // the top 100 are another rank's
+  for (int i = 0; i < 200; ++i) CHECK(l.end(i) - l.begin(i) == 1);  // the next one up (199: ghost 200)
+  for (int i = 200; i < 300; ++i) CHECK(l.begin(i) == l.end(i));
+  std::vector<ThreadShare> shares;
+  split_by_cost(p, l, 2, shares, 200);
+  CHECK(shares.back().end == 200);
+  CHECK(shares[1].shared_end == shares[1].begin + 1);  // the band is one particle, the ghost does not widen it
+  CHECK(shares[1].spill_force.size() == 3);  // the ghost's side of the pair 199-200, dropped
 }
