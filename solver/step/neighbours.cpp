@@ -3,11 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 namespace gsdem {
 
 NeighbourList::NeighbourList(double skin_m, double extra_range_m, int history_doubles)
-    : skin_m_(skin_m), extra_range_m_(extra_range_m), history_doubles_(history_doubles) {}
+    : skin_m_(skin_m), extra_range_m_(extra_range_m), history_doubles_(history_doubles) {
+  if (history_doubles < 0 || history_doubles > PairSpring::kDoubles)
+    throw std::logic_error("NeighbourList: " + std::to_string(history_doubles) + " history doubles per contact, at most " +
+                           std::to_string(PairSpring::kDoubles) + " are kept by id");
+}
 
 bool NeighbourList::update(const Particles& p) {
   if (!needs_rebuild(p)) return false;
@@ -68,18 +74,82 @@ void NeighbourList::renumber(const std::vector<int>& new_of_old) {
 
 void NeighbourList::build(const Particles& p, int rows) {
   const int n = static_cast<int>(p.size());
+  list_pairs(p, rows);
+  // Carry the tangential history over: both rows are sorted by partner, so merge them.
+  new_history_.assign(new_partner_.size() * history_doubles_, 0.0);
+  if (history_doubles_ > 0) {
+    const bool have_old = static_cast<int>(start_.size()) == n + 1;
+    for (int i = 0; have_old && i < n; ++i) {
+      int a = start_[i], b = new_start_[i];
+      while (a < start_[i + 1] && b < new_start_[i + 1]) {
+        if (partner_[a] < new_partner_[b]) {
+          ++a;
+        } else if (partner_[a] > new_partner_[b]) {
+          ++b;
+        } else {
+          std::copy_n(&history_[static_cast<std::size_t>(a) * history_doubles_], history_doubles_,
+                      &new_history_[static_cast<std::size_t>(b) * history_doubles_]);
+          ++a;
+          ++b;
+        }
+      }
+    }
+  }
+  adopt_new_list(p);
+}
+
+void NeighbourList::build(const Particles& p, int rows, const std::vector<PairSpring>& springs) {
+  list_pairs(p, rows);
+  new_history_.assign(new_partner_.size() * history_doubles_, 0.0);
+  if (history_doubles_ > 0 && !springs.empty()) {
+    const int n = static_cast<int>(p.size());
+    for (int i = 0; i < n; ++i)
+      for (int k = new_start_[i]; k < new_start_[i + 1]; ++k) {
+        const std::int64_t a = p.id[i], b = p.id[new_partner_[k]];
+        const PairSpring key{std::min(a, b), std::max(a, b), {}};
+        const auto found = std::lower_bound(springs.begin(), springs.end(), key);
+        if (found == springs.end() || found->first != key.first || found->second != key.second) continue;
+        // Kept for the smaller id relative to the larger: the row's element may be either.
+        const double sign = a < b ? 1.0 : -1.0;
+        for (int h = 0; h < history_doubles_; ++h)
+          new_history_[static_cast<std::size_t>(k) * history_doubles_ + h] = sign * found->spring[h];
+      }
+  }
+  adopt_new_list(p);
+}
+
+std::vector<PairSpring> NeighbourList::springs_by_id(const Particles& p) const {
+  std::vector<PairSpring> springs;
+  const int n = static_cast<int>(start_.size()) - 1;
+  if (history_doubles_ == 0 || n != static_cast<int>(p.size())) return springs;
+  for (int i = 0; i < n; ++i)
+    for (int k = start_[i]; k < start_[i + 1]; ++k) {
+      const double* h = &history_[static_cast<std::size_t>(k) * history_doubles_];
+      if (std::all_of(h, h + history_doubles_, [](double v) { return v == 0; })) continue;
+      const std::int64_t a = p.id[i], b = p.id[partner_[k]];
+      const double sign = a < b ? 1.0 : -1.0;
+      PairSpring s{std::min(a, b), std::max(a, b), {}};
+      for (int c = 0; c < history_doubles_; ++c) s.spring[c] = sign * h[c];
+      springs.push_back(s);
+    }
+  std::sort(springs.begin(), springs.end());
+  return springs;
+}
+
+void NeighbourList::adopt_new_list(const Particles& p) {
+  start_.swap(new_start_);
+  partner_.swap(new_partner_);
+  history_.swap(new_history_);
+  ref_pos_ = p.pos;
+}
+
+void NeighbourList::list_pairs(const Particles& p, int rows) {
+  const int n = static_cast<int>(p.size());
   if (rows < 0 || rows > n) rows = n;
   ++builds_;
   new_start_.assign(n + 1, 0);
   new_partner_.clear();
-  new_history_.clear();
-  if (n == 0) {
-    start_.swap(new_start_);
-    partner_.clear();
-    history_.clear();
-    ref_pos_ = p.pos;
-    return;
-  }
+  if (n == 0) return;
 
   // Cell grid over the bounding box, cells as large as the longest pair cutoff.
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
@@ -138,30 +208,6 @@ void NeighbourList::build(const Particles& p, int rows) {
   }
   std::fill(new_start_.begin() + rows + 1, new_start_.end(), static_cast<int>(new_partner_.size()));
 
-  // Carry the tangential history over: both rows are sorted by partner, so merge them.
-  if (history_doubles_ > 0) {
-    new_history_.assign(new_partner_.size() * history_doubles_, 0.0);
-    const bool have_old = static_cast<int>(start_.size()) == n + 1;
-    for (int i = 0; have_old && i < n; ++i) {
-      int a = start_[i], b = new_start_[i];
-      while (a < start_[i + 1] && b < new_start_[i + 1]) {
-        if (partner_[a] < new_partner_[b]) {
-          ++a;
-        } else if (partner_[a] > new_partner_[b]) {
-          ++b;
-        } else {
-          std::copy_n(&history_[static_cast<std::size_t>(a) * history_doubles_], history_doubles_,
-                      &new_history_[static_cast<std::size_t>(b) * history_doubles_]);
-          ++a;
-          ++b;
-        }
-      }
-    }
-  }
-  start_.swap(new_start_);
-  partner_.swap(new_partner_);
-  history_.swap(new_history_);
-  ref_pos_ = p.pos;
 }
 
 std::vector<std::pair<int, int>> brute_force_pairs(const Particles& p, double extra_range_m) {

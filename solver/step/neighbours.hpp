@@ -1,14 +1,27 @@
 // Neighbour search: a cell grid builds a half Verlet list (each pair once, j > i, partners sorted),
 // with a skin so the list stays valid until some particle has moved more than skin / 2.
 // Per-contact tangential history lives beside the list entries and is carried over, by particle
-// index, when the list is rebuilt (only when the scene has friction: otherwise it has no storage).
+// index, when the list is rebuilt (only when the scene has friction: otherwise it has no storage);
+// or by the two elements' ids, when the elements changed between two builds in more than their
+// order (a rank's elements after a migration, a restart on another rank count).
 #pragma once
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "step/particles.hpp"
 
 namespace gsdem {
+
+// A contact's history keyed by its two elements' ids (first < second): the history of `first`
+// relative to `second` (the list keeps it for the row's element relative to its partner).
+struct PairSpring {
+  static constexpr int kDoubles = 3;  // the most any set of effects keeps per contact (friction's spring)
+  std::int64_t first, second;
+  std::array<double, kDoubles> spring;
+  bool operator<(const PairSpring& o) const { return first != o.first ? first < o.first : second < o.second; }
+};
 
 class NeighbourList {
  public:
@@ -25,6 +38,12 @@ class NeighbourList {
   // rank of a run on several, its own elements come first and its ghosts after them, partners only
   // (their rows are empty: the pairs between two ghosts belong to other ranks).
   void build(const Particles& p, int rows = -1);
+  // The same list, the history taken from `springs` by the elements' ids (sorted, springs_by_id)
+  // instead of from the last list by index.
+  void build(const Particles& p, int rows, const std::vector<PairSpring>& springs);
+  // The contacts that hold a history (not all zero) by their elements' ids, sorted: p as the list
+  // was built for (the same elements in the same order).
+  std::vector<PairSpring> springs_by_id(const Particles& p) const;
   // The particles were re-ordered (new index = new_of_old[old index]): renumber the list and its
   // history, so the next build() still finds each contact's history.
   void renumber(const std::vector<int>& new_of_old);
@@ -44,6 +63,8 @@ class NeighbourList {
   }
 
  private:
+  void list_pairs(const Particles& p, int rows);  // into new_start_, new_partner_
+  void adopt_new_list(const Particles& p);         // the new list (and new_history_) becomes the list
   double skin_m_, extra_range_m_;
   int history_doubles_;
   int builds_ = 0;

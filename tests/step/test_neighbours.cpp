@@ -1,5 +1,8 @@
-// Cell-grid Verlet lists against brute force; history survives rebuilds and re-numbering.
+// Cell-grid Verlet lists against brute force; history survives rebuilds and re-numbering, and
+// follows the elements by their ids.
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <numeric>
 #include <random>
 #include <set>
 
@@ -108,4 +111,80 @@ TEST_CASE("tangential history is carried over rebuilds and re-numbering, with th
       ++checked;
     }
   CHECK(checked > 100);
+}
+
+namespace {
+// A history for the pair (a, b) of element ids that says which pair and which way round it is.
+std::array<double, 3> pair_tag(std::int64_t a, std::int64_t b) {
+  const double s = a < b ? 1.0 : -1.0, lo = static_cast<double>(std::min(a, b)), hi = static_cast<double>(std::max(a, b));
+  return {s * (lo * 10000 + hi), s * lo, s * 1e-3 * hi};
+}
+}  // namespace
+
+TEST_CASE("history by element ids: it follows the elements through any change of order, with its sign", "[neighbours]") {
+  Particles p = random_cloud(800, 5);
+  NeighbourList l(0.5e-3, 0, 3);
+  l.build(p);
+  // Every listed pair tagged; a few left at zero (no spring: not exported).
+  long tagged = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int k = l.begin(i); k < l.end(i); ++k) {
+      if ((i + k) % 5 == 0) continue;
+      const std::array<double, 3> t = pair_tag(p.id[i], p.id[l.partner(k)]);
+      std::copy(t.begin(), t.end(), l.history(k));
+      ++tagged;
+    }
+  const std::vector<PairSpring> springs = l.springs_by_id(p);
+  CHECK(static_cast<long>(springs.size()) == tagged);
+  CHECK(std::is_sorted(springs.begin(), springs.end()));
+  for (const PairSpring& s : springs) {
+    CHECK(s.first < s.second);
+    CHECK(s.spring == pair_tag(s.first, s.second));
+  }
+
+  // Shuffled at random (not through renumber), 100 elements gone, moved a little: each listed
+  // pair that had a spring has it again, the right way round; the others none.
+  std::mt19937 rng(2);
+  std::vector<int> order(p.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), rng);
+  order.resize(700);
+  Particles q = p;
+  q.permute(order);
+  for (double& x : q.pos) x += 1e-5;
+  NeighbourList m(0.5e-3, 0, 3);
+  m.build(q, -1, springs);
+  long found = 0;
+  for (std::size_t i = 0; i < q.size(); ++i)
+    for (int k = m.begin(i); k < m.end(i); ++k) {
+      const std::int64_t a = q.id[i], b = q.id[m.partner(k)];
+      const PairSpring key{std::min(a, b), std::max(a, b), {}};
+      const bool had = std::binary_search(springs.begin(), springs.end(), key);
+      const std::array<double, 3> expect = had ? pair_tag(a, b) : std::array<double, 3>{0, 0, 0};
+      CHECK(std::equal(expect.begin(), expect.end(), m.history(k)));
+      found += had;
+    }
+  CHECK(found > 0.5 * tagged);  // most pairs have both elements still
+}
+
+TEST_CASE("history by element ids carries it as the index merge does, bit for bit", "[neighbours]") {
+  Particles p = random_cloud(600, 8);
+  NeighbourList by_index(0.5e-3, 0, 3);
+  by_index.build(p);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (std::size_t k = 0; k < by_index.size(); ++k)
+    for (int c = 0; c < 3; ++c) by_index.history(static_cast<int>(k))[c] = u(rng);
+  const std::vector<PairSpring> springs = by_index.springs_by_id(p);
+  for (double& x : p.pos) x += 2e-4 * u(rng);  // some pairs end, some begin
+  NeighbourList by_id = by_index;
+  by_index.build(p);
+  by_id.build(p, -1, springs);
+  REQUIRE(by_id.size() == by_index.size());
+  for (std::size_t k = 0; k < by_id.size(); ++k)
+    for (int c = 0; c < 3; ++c) CHECK(by_id.history(static_cast<int>(k))[c] == by_index.history(static_cast<int>(k))[c]);
+}
+
+TEST_CASE("a list keeps at most three history doubles per contact by id", "[neighbours]") {
+  CHECK_THROWS_AS(NeighbourList(0.5e-3, 0, 4), std::logic_error);
 }
