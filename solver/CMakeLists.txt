@@ -20,7 +20,8 @@ add_library(gsdem_core
   step/neighbours.cpp step/spatial_sort.cpp step/insertion.cpp step/forces.cpp step/integrator.cpp
   step/diagnostics.cpp step/guards.cpp step/time_step.cpp step/simulation.cpp step/phases.cpp step/walls.cpp
   step/mesh_wall.cpp
-  parallel/columns.cpp parallel/communicator.cpp parallel/migration.cpp parallel/ghosts.cpp)
+  parallel/columns.cpp parallel/communicator.cpp parallel/migration.cpp parallel/ghosts.cpp
+  parallel/column_exchange.cpp)
 add_library(gsdem::core ALIAS gsdem_core)
 target_include_directories(gsdem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gsdem_core PUBLIC GSDEM_VERSION="${PROJECT_VERSION}")

@@ -90,6 +90,23 @@ std::vector<std::vector<double>> Communicator::exchange(const std::vector<std::v
   return from_rank;
 }
 
+void Communicator::sum(std::vector<double>& values) const {
+  if (size_ == 1 || values.empty()) return;
+  const int n = static_cast<int>(values.size());
+  std::vector<double> all(static_cast<std::size_t>(n) * size_);
+  MPI_Allgather(values.data(), n, MPI_DOUBLE, all.data(), n, MPI_DOUBLE, MPI_COMM_WORLD);
+  for (int k = 0; k < n; ++k) {
+    double s = 0;
+    for (int r = 0; r < size_; ++r) s += all[static_cast<std::size_t>(r) * n + k];
+    values[k] = s;
+  }
+}
+
+void Communicator::max(std::vector<double>& values) const {
+  if (size_ > 1 && !values.empty())
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+}
+
 void Communicator::barrier() const {
   if (size_ > 1) MPI_Barrier(MPI_COMM_WORLD);
 }
@@ -124,6 +141,8 @@ std::vector<std::vector<double>> Communicator::exchange(const std::vector<std::v
   if (to_rank.size() != 1) throw std::logic_error("Communicator::exchange: one message per rank is needed");
   return to_rank;
 }
+void Communicator::sum(std::vector<double>&) const {}
+void Communicator::max(std::vector<double>&) const {}
 void Communicator::barrier() const {}
 void Communicator::abort(int exit_code) const { std::exit(exit_code); }
 MpiSession::MpiSession(int&, char**&) {}

@@ -35,6 +35,9 @@ class Communicator {
   double min(double value) const;
   long sum(long value) const;
   bool any(bool value) const;
+  // Element by element, in place: sums in rank order and maxima (the same length on every rank).
+  void sum(std::vector<double>& values) const;
+  void max(std::vector<double>& values) const;
   // Each rank sends to_rank[r] to rank r (to_rank has size() entries, empty ones too) and gets what
   // each rank sent it, by rank.
   std::vector<std::vector<double>> exchange(const std::vector<std::vector<double>>& to_rank) const;

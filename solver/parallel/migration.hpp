@@ -8,15 +8,9 @@
 #include "parallel/columns.hpp"
 #include "parallel/communicator.hpp"
 #include "step/particles.hpp"
+#include "step/rank_exchange.hpp"
 
 namespace gsdem {
-
-// A per-element array that travels with its elements (the springs an element has with the walls):
-// `width` doubles per element, in the elements' order.
-struct PerElement {
-  std::vector<double>* values;
-  int width;
-};
 
 struct MigrationCount {
   long sent = 0, received = 0;
@@ -25,8 +19,10 @@ struct MigrationCount {
 // Sends each of this rank's elements that `columns` gives to another rank there, with every array
 // of its state (Particles::append_row) and its entries of `along`, and adds the elements sent here.
 // The elements kept stay in their order; those that arrive follow, by sending rank, each rank's in
-// its order. Collective: every rank calls it at the same point.
+// its order. With `springs` (sorted by ids), each spring a leaving element is in goes with it, and
+// those that come are merged in (a pair known on both sides keeps this rank's). Collective: every
+// rank calls it at the same point.
 MigrationCount migrate(Particles& p, const Columns& columns, const Communicator& comm,
-                       const std::vector<PerElement>& along = {});
+                       const std::vector<PerElement>& along = {}, std::vector<PairSpring>* springs = nullptr);
 
 }  // namespace gsdem

@@ -41,9 +41,14 @@ Simulation::Simulation(const Scene& scene) : Simulation(scene, initial_packing(s
 
 Simulation::Simulation(const Scene& scene, Particles particles) : Simulation(scene, std::move(particles), true) {}
 
-Simulation::Simulation(const Scene& scene, Particles particles, bool start)
+Simulation::Simulation(const Scene& scene, Particles whole, RankExchange& ranks)
+    : Simulation(scene, std::move(whole), true, &ranks) {}
+
+Simulation::Simulation(const Scene& scene, Particles particles, bool start, RankExchange* ranks)
     : scene_(scene),
+      ranks_(ranks),
       particles_(std::move(particles)),
+      owned_(static_cast<int>(particles_.size())),
       table_(build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects)),
       dt_(resolve_time_step(scene, table_)),
       dt_now_s_(dt_.dt_s),
@@ -63,7 +68,12 @@ Simulation::Simulation(const Scene& scene, Particles particles, bool start)
     mesh_triangles_ += static_cast<int>(meshes_.back().triangles().size());
   }
   if (!start) return;
+  // Of the whole packing: the same limit, and so the same steps, on every rank.
   max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);
+  if (ranks_) {
+    ranks_->keep_own(particles_);
+    owned_ = static_cast<int>(particles_.size());
+  }
   wall_history_.assign(contact_history_doubles(scene.effects) * walls_.size() * particles_.size(), 0.0);
   if (contact_history_doubles(scene.effects) && !meshes_.empty())
     mesh_history_.assign(kMeshSlots * kMeshSlotDoubles * particles_.size(), 0.0);
@@ -71,8 +81,7 @@ Simulation::Simulation(const Scene& scene, Particles particles, bool start)
   // against the shortest step the run may take (the adaptive one shortens for fast elements:
   // the first step's is known only once the forces are).
   check_state(particles_, scene_.flask, plate_, 0, 0.0, shortest_dt_s(dt_), max_travel_m_);
-  sort_in_space();
-  neighbours_.build(particles_);
+  rebuild_neighbours(false);
   // Forces at t = 0, which velocity Verlet's first half kick uses (and the first adaptive step).
   advance(false);
   dt_previous_s_ = dt_now_s_;  // the first step's kick spans that step alone
@@ -122,7 +131,7 @@ Simulation::Simulation(const Scene& scene, StateReader& saved) : Simulation(scen
 int Simulation::step_threads() const {
   // A thread's share must be worth the per-step meeting: at least kMinShare particles each.
   constexpr int kMinShare = 128;
-  return std::max(1, std::min(omp_get_max_threads(), static_cast<int>(particles_.size()) / kMinShare));
+  return std::max(1, std::min(omp_get_max_threads(), owned() / kMinShare));
 }
 
 void Simulation::step() {
@@ -130,8 +139,7 @@ void Simulation::step() {
     const auto t0 = std::chrono::steady_clock::now();
     check_state(particles_, scene_.flask, plate_, steps_, time_s_, dt_now_s_, max_travel_m_);
     guards_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    sort_in_space();
-    neighbours_.build(particles_);
+    rebuild_neighbours(true);
   }
   const double dt = dt_now_s_;
   if (plate_.present) plate_.z_m += plate_.vz_m_per_s * dt;
@@ -142,11 +150,11 @@ void Simulation::step() {
 }
 
 void Simulation::advance(bool integrate) {
-  const int n = static_cast<int>(particles_.size());
+  const int n = owned();
   const int threads = step_threads();
   // Re-split after each neighbour list build (the particles were re-sorted and the work moved).
   if (static_cast<int>(shares_.size()) != threads || shares_.back().end != n || shares_build_ != neighbours_.builds()) {
-    split_by_cost(particles_, neighbours_, threads, shares_);
+    split_by_cost(particles_, neighbours_, threads, shares_, n);
     shares_build_ = neighbours_.builds();
   }
   for (ThreadShare& s : shares_)
@@ -161,6 +169,10 @@ void Simulation::advance(bool integrate) {
   ForceContext ctx{particles_, neighbours_, table_, walls_, scene_.material, wall_history_, meshes_, mesh_history_, dt,
                    kLookAheadSteps * dt_.max_dt_s};
   std::vector<char> moved(threads, 0);
+  // A rank's ghosts move as their owners do: refreshed before the forces (velocity Verlet moves
+  // the elements first, in the parallel region: its main thread calls MPI there).
+  const bool refresh_in_region = ranks_ && integrate && integrator_.moves_before_forces();
+  if (ranks_ && !refresh_in_region) ranks_->refresh_ghosts(particles_);
   // The whole step in one parallel region: each thread integrates and computes its own share;
   // the only synchronisation is the barrier before the spills are gathered (and, for velocity
   // Verlet, one after the drift). The particles no other thread touches are integrated before
@@ -172,6 +184,11 @@ void Simulation::advance(bool integrate) {
     ThreadShare& share = shares_[t];
     if (integrate) integrator_.before_forces(particles_, dt, share.begin, share.end);
     if (integrate && integrator_.moves_before_forces()) {
+#pragma omp barrier
+    }
+    if (refresh_in_region) {
+#pragma omp master
+      ranks_->refresh_ghosts(particles_);
 #pragma omp barrier
     }
     kernel_(ctx, share);
@@ -199,15 +216,47 @@ void Simulation::advance(bool integrate) {
   std::array<double, kMaxAnalyticWalls> wall_N;
   std::array<int, kMaxAnalyticWalls> touching;
   analytic_wall_loads(wall_N, touching);
+  std::vector<Eigen::Vector3d> mesh_N = mesh_forces_N();
+  bool moved_any = false;
+  for (char m : moved) moved_any = moved_any || m;
+  if (ranks_) {
+    // One maximum and one sum over the ranks: every rank takes the same step with the same loads.
+    std::vector<double> peaks{max_omega2, max_speed2, moved_any ? 1.0 : 0.0};
+    ranks_->max(peaks);
+    max_omega2 = peaks[0];
+    max_speed2 = peaks[1];
+    moved_any = peaks[2] > 0;
+    std::vector<double> sums(wall_N.begin(), wall_N.begin() + walls_.size());
+    for (const Eigen::Vector3d& f : mesh_N) sums.insert(sums.end(), f.data(), f.data() + 3);
+    ranks_->sum(sums);
+    std::copy(sums.begin(), sums.begin() + walls_.size(), wall_N.begin());
+    for (std::size_t m = 0; m < mesh_N.size(); ++m) mesh_N[m] = Eigen::Vector3d(&sums[walls_.size() + 3 * m]);
+  }
   loads_ = WallLoads{};
   for (int w = 0; w < walls_.size(); ++w) loads_.add(walls_.walls[w].role, wall_N[w]);
   // A pattern the plate carries loads the plate: its servo and pressure see it.
-  const std::vector<Eigen::Vector3d> mesh_N = mesh_forces_N();
   for (std::size_t m = 0; m < meshes_.size(); ++m)
     if (scene_.patterns[m].motion == Pattern::Motion::kWithPlate && meshes_[m].present) loads_.plate_N += mesh_N[m].z();
   dt_now_s_ = next_dt_s(dt_, max_omega2, std::sqrt(max_speed2), max_travel_m_);
-  moved_beyond_skin_ = false;
-  for (char m : moved) moved_beyond_skin_ = moved_beyond_skin_ || m;
+  moved_beyond_skin_ = moved_any;
+}
+
+void Simulation::rebuild_neighbours(bool migrate) {
+  if (!ranks_) {
+    sort_in_space();
+    neighbours_.build(particles_);
+    return;
+  }
+  // The springs by element ids: the elements are not where the list had them after a migration.
+  std::vector<PairSpring> springs = neighbours_.springs_by_id(particles_);
+  std::vector<PerElement> along;
+  const int history = contact_history_doubles(scene_.effects);
+  if (!wall_history_.empty()) along.push_back({&wall_history_, history * walls_.size()});
+  if (!mesh_history_.empty()) along.push_back({&mesh_history_, kMeshSlots * kMeshSlotDoubles});
+  if (migrate) owned_ = ranks_->migrate(particles_, owned_, along, springs);
+  sort_in_space();
+  ranks_->add_ghosts(particles_);
+  neighbours_.build(particles_, owned_, springs);
 }
 
 void Simulation::sort_in_space() {
@@ -221,7 +270,7 @@ void Simulation::sort_in_space() {
   particles_.permute(old_of_new);
   if (!wall_history_.empty()) Particles::permute_array(old_of_new, 3 * walls_.size(), wall_history_);
   if (!mesh_history_.empty()) Particles::permute_array(old_of_new, kMeshSlots * kMeshSlotDoubles, mesh_history_);
-  neighbours_.renumber(new_of_old);
+  if (!ranks_) neighbours_.renumber(new_of_old);  // on a rank of several, the list is built by ids
 }
 
 void Simulation::place_walls() {
@@ -308,6 +357,9 @@ std::vector<std::pair<const char*, double>> sample_quantities(const Sample& s) {
 }
 
 Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
+  // Over the ranks, a sample's sums and maxima would be one more reduction; until then a rank
+  // steps (step()) but does not run phases or sample (docs/scale.md).
+  if (ranks_) throw std::logic_error("Simulation::sample: the samples of a run on several ranks are not built yet");
   Sample s;
   s.time_s = time_s_;
   s.step = steps_;

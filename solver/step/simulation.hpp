@@ -14,6 +14,7 @@
 #include "step/integrator.hpp"
 #include "step/neighbours.hpp"
 #include "step/phases.hpp"
+#include "step/rank_exchange.hpp"
 #include "step/time_step.hpp"
 #include "step/particles.hpp"
 #include "step/state_archive.hpp"
@@ -123,6 +124,10 @@ class Simulation {
   // Continues from a saved state (save_state) of the same scene: every step after it is the one the
   // saved run would have taken, bit for bit, with the same thread count.
   Simulation(const Scene& scene, StateReader& saved);
+  // One rank of a run on several: of the whole packing (the same on every rank), the elements its
+  // column owns, stepped with ghosts of the others' (step/rank_exchange.hpp). Every rank takes the
+  // same steps (the step, the plate and the loads are agreed over the ranks), each for its own.
+  Simulation(const Scene& scene, Particles whole, RankExchange& ranks);
 
   void run(RunObserver& observer);
   // The rest of the run from where it is (a restored run: its next step); run() starts with it.
@@ -136,6 +141,9 @@ class Simulation {
   const Scene& scene() const { return scene_; }
   const Particles& particles() const { return particles_; }
   Particles& particles() { return particles_; }
+  // The elements this process steps: particles()' first owned() (all of them on one process; on a
+  // rank of several, the ghosts follow them).
+  int owned() const { return ranks_ ? owned_ : static_cast<int>(particles_.size()); }
   const NeighbourList& neighbours() const { return neighbours_; }
   const ContactTable& contact_table() const { return table_; }
   const Plate& plate() const { return plate_; }
@@ -178,7 +186,10 @@ class Simulation {
   void place_walls();    // the plate's wall and the patterns where the plate and the clock say
   // The members the scene decides; with `start`, also the first neighbour list and forces (a
   // restore reads them instead).
-  Simulation(const Scene& scene, Particles particles, bool start);
+  Simulation(const Scene& scene, Particles particles, bool start, RankExchange* ranks = nullptr);
+  // Re-sorts the particles and builds the neighbour list anew; on a rank of several, first the
+  // elements that left the column go (with `migrate`), and the ghosts are made again.
+  void rebuild_neighbours(bool migrate);
   void run_phase(const Phase& ph, RunObserver& obs);
   // The state's fields, saved and restored by the one list (step/state_archive.hpp); the run
   // position is apart (its wall-clock time is brought up to date when saved).
@@ -187,7 +198,9 @@ class Simulation {
   void check_contacts(const Sample& s);  // the core interpenetration guard, at each history sample
 
   Scene scene_;
+  RankExchange* ranks_ = nullptr;  // the other ranks of a run on several; none on one process
   Particles particles_;
+  int owned_ = 0;  // on a rank of several (owned())
   ContactTable table_;
   TimeStepInfo dt_;
   double dt_now_s_;

@@ -1,0 +1,31 @@
+#include "parallel/column_exchange.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "parallel/migration.hpp"
+
+namespace gsdem {
+
+ColumnExchange::ColumnExchange(const Communicator& comm, const Columns& columns, double reach_m)
+    : comm_(comm), columns_(columns), reach_m_(reach_m) {
+  if (columns.ranks() != comm.size())
+    throw std::logic_error("ColumnExchange: " + std::to_string(columns.ranks()) + " columns for " +
+                           std::to_string(comm.size()) + " ranks");
+}
+
+void ColumnExchange::keep_own(Particles& whole) const {
+  std::vector<int> own;
+  for (std::size_t i = 0; i < whole.size(); ++i)
+    if (columns_.owner(whole.pos[3 * i], whole.pos[3 * i + 1]) == comm_.rank()) own.push_back(static_cast<int>(i));
+  whole.permute(own);
+}
+
+int ColumnExchange::migrate(Particles& p, int owned, const std::vector<PerElement>& along,
+                            std::vector<PairSpring>& springs) {
+  p.keep_first(owned);
+  migrated_ += gsdem::migrate(p, columns_, comm_, along, &springs).sent;
+  return static_cast<int>(p.size());
+}
+
+}  // namespace gsdem

@@ -1,0 +1,37 @@
+// A Simulation's exchange with the other ranks (step/rank_exchange.hpp) over MPI: the flask's
+// columns, one per rank (parallel/columns.hpp), the elements' migration between them
+// (parallel/migration.hpp) and the ghosts within the largest pair reach (parallel/ghosts.hpp).
+#pragma once
+#include "parallel/columns.hpp"
+#include "parallel/communicator.hpp"
+#include "parallel/ghosts.hpp"
+#include "step/rank_exchange.hpp"
+
+namespace gsdem {
+
+class ColumnExchange : public RankExchange {
+ public:
+  // The columns are cut from the whole packing (the same on every rank).
+  ColumnExchange(const Communicator& comm, const Columns& columns, double reach_m);
+
+  int rank() const override { return comm_.rank(); }
+  int ranks() const override { return comm_.size(); }
+  void keep_own(Particles& whole) const override;
+  int migrate(Particles& p, int owned, const std::vector<PerElement>& along, std::vector<PairSpring>& springs) override;
+  void add_ghosts(Particles& p) override { ghosts_.build(p, columns_, reach_m_, comm_); }
+  void refresh_ghosts(Particles& p) override { ghosts_.refresh(p, comm_); }
+  void sum(std::vector<double>& values) const override { comm_.sum(values); }
+  void max(std::vector<double>& values) const override { comm_.max(values); }
+
+  const Ghosts& ghosts() const { return ghosts_; }
+  long migrated() const { return migrated_; }  // elements this rank has sent away so far
+
+ private:
+  Communicator comm_;
+  Columns columns_;
+  double reach_m_;
+  Ghosts ghosts_;
+  long migrated_ = 0;
+};
+
+}  // namespace gsdem

@@ -1,0 +1,47 @@
+// What a Simulation that steps one rank's column of a run on several asks of the other ranks. The
+// step defines it and the parallel stage implements it over MPI (parallel/column_exchange.hpp);
+// a Simulation without one is the whole run, on one process.
+//
+// A rank holds its own elements first and its ghosts (copies of the others' within reach) after
+// them. At each neighbour list build its own elements that left its column move to their new
+// ranks with their state, their springs with the walls (`along`) and their contacts' springs
+// (keyed by element ids); then the ghosts are made again. Between builds, only the ghosts' motion
+// is refreshed, once a step.
+#pragma once
+#include <vector>
+
+#include "step/neighbours.hpp"
+#include "step/particles.hpp"
+
+namespace gsdem {
+
+// A per-element array that travels with its elements (the springs an element has with the walls):
+// `width` doubles per element, in the elements' order.
+struct PerElement {
+  std::vector<double>* values;
+  int width;
+};
+
+class RankExchange {
+ public:
+  virtual ~RankExchange() = default;
+  virtual int rank() const = 0;
+  virtual int ranks() const = 0;
+  // The elements of a whole packing (every rank holds the same) that this rank's column owns.
+  virtual void keep_own(Particles& whole) const = 0;
+  // At a neighbour list build: drops p's ghosts (p keeps its first `owned`), sends the own elements
+  // that left the column to their ranks with their entries of `along` and the springs in `springs`
+  // that they are in, and takes those sent here (springs merged, sorted). Returns the own count.
+  virtual int migrate(Particles& p, int owned, const std::vector<PerElement>& along,
+                      std::vector<PairSpring>& springs) = 0;
+  // Appends the ghosts to p's own elements, as the other ranks hold them now.
+  virtual void add_ghosts(Particles& p) = 0;
+  // The ghosts' position, velocity and spin from their owners, as they are now.
+  virtual void refresh_ghosts(Particles& p) = 0;
+  // Over the ranks, element by element, every rank getting the result: sums in rank order (the
+  // same in every run) and maxima.
+  virtual void sum(std::vector<double>& values) const = 0;
+  virtual void max(std::vector<double>& values) const = 0;
+};
+
+}  // namespace gsdem

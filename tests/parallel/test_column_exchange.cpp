@@ -1,0 +1,117 @@
+// A run's step on several ranks (solver/parallel/column_exchange.hpp, Simulation's rank
+// constructor): each rank steps its column's elements with ghosts of the others', and together
+// they take the one-rank run's steps. On however many ranks the program was started on (ctest: 1,
+// 2, 3 and 4, label mpi); collective, so CHECK, never REQUIRE, past the first step.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <map>
+#include <random>
+
+#include "parallel/column_exchange.hpp"
+#include "parallel/columns.hpp"
+#include "step/simulation.hpp"
+#include "support.hpp"
+
+using namespace gsdem;
+
+namespace {
+// A dense block of class-2 and -3 elements on the flask's bottom (every element in contact),
+// moving at random, a few shot sideways fast through the others (they cross column faces).
+Particles dense_block(const Scene& s) {
+  Particles p;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double d = s.classes[2].diameter_m, spacing = 0.96 * d;
+  for (int z = 0; z < 4; ++z)
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 8; ++x) {
+        const int c = (x + y + z) % 2 ? 2 : 3;
+        const Eigen::Vector3d at((x - 3.5) * spacing, (y - 3.5) * spacing, 0.5 * d + z * spacing);
+        test::place(p, s, c, at + 0.03 * d * Eigen::Vector3d(u(rng), u(rng), u(rng)),
+                    Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.02);
+      }
+  for (int k : {40, 100, 170, 230}) p.v(k) = Eigen::Vector3d(k % 3 ? 1.5 : -1.5, k % 2 ? 0.8 : -0.8, 0);
+  return p;
+}
+
+// Every rank's own elements' positions and velocities by id, on every rank.
+std::map<std::int64_t, std::array<double, 6>> gathered(const Simulation& sim, const Communicator& world) {
+  const Particles& p = sim.particles();
+  std::vector<double> mine;
+  for (int i = 0; i < sim.owned(); ++i) {
+    mine.push_back(static_cast<double>(p.id[i]));
+    mine.insert(mine.end(), {p.pos[3 * i], p.pos[3 * i + 1], p.pos[3 * i + 2], p.vel[3 * i], p.vel[3 * i + 1], p.vel[3 * i + 2]});
+  }
+  std::map<std::int64_t, std::array<double, 6>> all;
+  for (const auto& m : world.exchange(std::vector<std::vector<double>>(world.size(), mine)))
+    for (std::size_t at = 0; at + 7 <= m.size(); at += 7) {
+      std::array<double, 6> v;
+      std::copy_n(m.begin() + at + 1, 6, v.begin());
+      if (!all.emplace(static_cast<std::int64_t>(m[at]), v).second) all[-1 - static_cast<std::int64_t>(m[at])] = v;  // twice
+    }
+  return all;
+}
+}  // namespace
+
+TEST_CASE("a squeeze on several ranks takes the one-rank run's steps, every element within round-off", "[parallel][mpi]") {
+  const Communicator world = Communicator::world();
+  // Both integrators: velocity Verlet moves the elements before the forces, so its ghosts are
+  // refreshed inside the step's parallel region.
+  const std::string integrator = GENERATE(as<std::string>(), "symplectic_euler", "velocity_verlet");
+  const Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, rolling, gravity",
+                                                    "time_step: {integrator: " + integrator + "}\n"));
+  const Particles block = dense_block(s);
+  double top = 0, r_min = 1;
+  for (std::size_t i = 0; i < block.size(); ++i) {
+    top = std::max(top, block.pos[3 * i + 2] + block.radius[i]);
+    r_min = std::min(r_min, block.radius[i]);
+  }
+  Simulation alone(s, block);
+  const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+  ColumnExchange exchange(world, Columns(block.pos, block.id, world.size()), ghost_reach_m(s, table));
+  Simulation ranked(s, block, exchange);
+  CHECK(world.sum(static_cast<long>(ranked.owned())) == static_cast<long>(block.size()));
+  if (world.size() > 1) CHECK(world.sum(static_cast<long>(exchange.ghosts().count())) > 0);
+  for (Simulation* sim : {&alone, &ranked}) {
+    sim->plate().present = true;
+    sim->plate().z_m = top - 0.002;  // pressing on the block's top
+    sim->plate().vz_m_per_s = -0.2;
+  }
+  // 500 steps: 88 list builds, elements migrating on 2, 3 and 4 ranks. The difference is the sums'
+  // order, amplified as the elements collide: 1e-15 of the smallest radius after 250 steps, 1e-13
+  // after 500, 1e-9 after 1000, 1e-6 after 2000, as between one thread and two (docs/scale.md).
+  constexpr int kSteps = 500;
+  for (int k = 0; k < kSteps; ++k) {
+    alone.step();
+    ranked.step();
+  }
+  // The same adaptive steps, to the round-off of the sums that set them.
+  CHECK(ranked.time_s() == Approx(alone.time_s()).epsilon(1e-12));
+  CHECK(ranked.plate().z_m == Approx(alone.plate().z_m).epsilon(1e-12));
+  CHECK(ranked.loads().plate_N == Approx(alone.loads().plate_N).epsilon(1e-9));
+  CHECK(ranked.loads().bottom_N == Approx(alone.loads().bottom_N).epsilon(1e-9));
+  CHECK(alone.loads().plate_N > 1);
+  CHECK(ranked.neighbours().builds() == alone.neighbours().builds());
+  CHECK(alone.neighbours().builds() > 3);
+  if (world.size() > 1) CHECK(world.sum(exchange.migrated()) > 0);
+
+  const auto all = gathered(ranked, world);
+  CHECK(all.size() == block.size());  // every id once (one seen twice would add a negative key)
+  CHECK((all.begin()->first == 0 && all.rbegin()->first == static_cast<std::int64_t>(block.size()) - 1));
+  const Particles& p = alone.particles();
+  double worst_x = 0, worst_v = 0, largest_v = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto it = all.find(p.id[i]);
+    if (it == all.end()) continue;
+    for (int c = 0; c < 3; ++c) {
+      worst_x = std::max(worst_x, std::abs(it->second[c] - p.pos[3 * i + c]));
+      worst_v = std::max(worst_v, std::abs(it->second[3 + c] - p.vel[3 * i + c]));
+      largest_v = std::max(largest_v, std::abs(p.vel[3 * i + c]));
+    }
+  }
+  INFO(integrator << ", " << world.size() << " ranks, after " << kSteps << " steps: positions within " << worst_x << " m, velocities within "
+                    << worst_v << " m/s");
+  CHECK(worst_x <= 1e-9 * r_min);
+  CHECK(worst_v <= 1e-9 * largest_v);
+}
