@@ -28,4 +28,11 @@ int ColumnExchange::migrate(Particles& p, int owned, const std::vector<PerElemen
   return static_cast<int>(p.size());
 }
 
+std::vector<double> ColumnExchange::gather(const std::vector<double>& mine) const {
+  std::vector<double> all;
+  for (const std::vector<double>& m : comm_.exchange(std::vector<std::vector<double>>(comm_.size(), mine)))
+    all.insert(all.end(), m.begin(), m.end());
+  return all;
+}
+
 }  // namespace gsdem

@@ -22,6 +22,7 @@ class ColumnExchange : public RankExchange {
   void refresh_ghosts(Particles& p) override { ghosts_.refresh(p, comm_); }
   void sum(std::vector<double>& values) const override { comm_.sum(values); }
   void max(std::vector<double>& values) const override { comm_.max(values); }
+  std::vector<double> gather(const std::vector<double>& mine) const override;
 
   const Ghosts& ghosts() const { return ghosts_; }
   long migrated() const { return migrated_; }  // elements this rank has sent away so far

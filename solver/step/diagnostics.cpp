@@ -4,18 +4,26 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <unordered_map>
+#include <utility>
 
 namespace gsdem {
 
-double solid_volume_m3(const Particles& p) {
+namespace {
+std::size_t first(const Particles& p, int count) {
+  return count < 0 ? p.size() : std::min(p.size(), static_cast<std::size_t>(count));
+}
+}  // namespace
+
+double solid_volume_m3(const Particles& p, int count) {
   double v = 0;
-  for (double r : p.radius) v += 4.0 / 3.0 * M_PI * r * r * r;
+  for (std::size_t i = 0; i < first(p, count); ++i) v += 4.0 / 3.0 * M_PI * p.radius[i] * p.radius[i] * p.radius[i];
   return v;
 }
 
-double bed_top_m(const Particles& p) {
+double bed_top_m(const Particles& p, int count) {
   double top = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.pos[3 * i + 2] + p.radius[i]);
+  for (std::size_t i = 0; i < first(p, count); ++i) top = std::max(top, p.pos[3 * i + 2] + p.radius[i]);
   return top;
 }
 
@@ -67,12 +75,16 @@ double surface_probe_spacing_m(const Particles& p) {
 }
 
 double void_fraction(const Particles& p, const Flask& f, double height_m, double pattern_volume_m3) {
-  return 1 - solid_volume_m3(p) / (cross_section_m2(f) * height_m - pattern_volume_m3);
+  return void_fraction(solid_volume_m3(p), f, height_m, pattern_volume_m3);
 }
 
-double kinetic_energy_J(const Particles& p) {
+double void_fraction(double solid_volume_m3, const Flask& f, double height_m, double pattern_volume_m3) {
+  return 1 - solid_volume_m3 / (cross_section_m2(f) * height_m - pattern_volume_m3);
+}
+
+double kinetic_energy_J(const Particles& p, int count) {
   double e = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = 0; i < first(p, count); ++i) {
     const double inertia = 1 / p.inv_inertia[i];
     e += 0.5 * p.mass[i] * p.v(i).squaredNorm() + 0.5 * inertia * p.w(i).squaredNorm();
   }
@@ -86,6 +98,23 @@ void assign_layers(Particles& p, int layers) {
   const std::size_t n = p.size();
   for (std::size_t rank = 0; rank < n; ++rank)
     p.layer[order[rank]] = static_cast<int>(rank * layers / n);
+}
+
+void assign_layers(Particles& p, int owned, int layers, const RankExchange& ranks) {
+  std::vector<double> mine;
+  for (int i = 0; i < owned; ++i) mine.insert(mine.end(), {p.pos[3 * i + 2], static_cast<double>(p.id[i])});
+  const std::vector<double> all = ranks.gather(mine);  // height, id of every element
+  std::vector<std::pair<double, std::int64_t>> order;
+  for (std::size_t k = 0; k + 1 < all.size(); k += 2) order.emplace_back(all[k], static_cast<std::int64_t>(all[k + 1]));
+  std::sort(order.begin(), order.end());
+  std::unordered_map<std::int64_t, std::size_t> rank_of;
+  for (int i = 0; i < owned; ++i) rank_of.emplace(p.id[i], 0);
+  for (std::size_t r = 0; r < order.size(); ++r) {
+    const auto it = rank_of.find(order[r].second);
+    if (it != rank_of.end()) it->second = r;
+  }
+  const std::size_t n = order.size();
+  for (int i = 0; i < owned; ++i) p.layer[i] = static_cast<int>(rank_of[p.id[i]] * layers / n);
 }
 
 }  // namespace gsdem

@@ -3,12 +3,14 @@
 #include <vector>
 
 #include "step/particles.hpp"
+#include "step/rank_exchange.hpp"
 #include "step/walls.hpp"
 
 namespace gsdem {
 
-double solid_volume_m3(const Particles& p);
-double bed_top_m(const Particles& p);  // highest point of any element (max z + R)
+// Of the first `count` particles (all by default; a rank's own elements, its ghosts after them).
+double solid_volume_m3(const Particles& p, int count = -1);
+double bed_top_m(const Particles& p, int count = -1);  // highest point of any element (max z + R)
 // Mean height of the bed's free surface: the height at which a probe lowered at each point of a
 // square grid (spacing probe_spacing_m) over the flask's cross-section first touches an element,
 // averaged over the grid (0 where it reaches the bottom). What a profilometer reads off a filled
@@ -22,8 +24,12 @@ double surface_probe_spacing_m(const Particles& p);
 // Global void fraction 1 - V_solid / (pi R^2 h) of the paper, h the plate height during the squeeze,
 // the bed height before it; the patterns' volume (below h) is not the bed's.
 double void_fraction(const Particles& p, const Flask& f, double height_m, double pattern_volume_m3 = 0);
-double kinetic_energy_J(const Particles& p);  // translation and rotation
+double void_fraction(double solid_volume_m3, const Flask& f, double height_m, double pattern_volume_m3);
+double kinetic_energy_J(const Particles& p, int count = -1);  // translation and rotation
 // `layers` equal-count layers by the current height (0 = bottom), as the paper's Fig. 8 colours.
 void assign_layers(Particles& p, int layers);
+// The same over the ranks of a run on several: each rank's first `owned` elements get the layer of
+// their height among all the ranks' elements (equal heights ordered by id).
+void assign_layers(Particles& p, int owned, int layers, const RankExchange& ranks);
 
 }  // namespace gsdem

@@ -7,6 +7,13 @@
 
 namespace gsdem {
 
+double bed_top_m(const PhaseView& v) {
+  if (!v.ranks) return bed_top_m(v.particles);
+  std::vector<double> top{bed_top_m(v.particles, *v.owned)};
+  v.ranks->max(top);
+  return top[0];
+}
+
 namespace {
 
 // The free fall: no plate; settled once, after min_time_s, the kinetic energy per element, having
@@ -22,13 +29,16 @@ class Fill : public PhaseKind {
                          s->peak_energy_per_element_J > ph.kinetic_energy_per_element_J;
     return settled ? "settled" : nullptr;
   }
-  void end(PhaseView& v) const override { assign_layers(v.particles, v.scene.layers); }
+  void end(PhaseView& v) const override {
+    if (v.ranks) assign_layers(v.particles, *v.owned, v.scene.layers, *v.ranks);
+    else assign_layers(v.particles, v.scene.layers);
+  }
 };
 
 // Where a plate lowered onto the bed starts: start_gap_m above it, and the patterns it carries
 // too (they hang below its face), but no higher than the flask.
 double plate_start_m(const PhaseView& v) {
-  return std::min(bed_top_m(v.particles) + v.phase.start_gap_m + carried_depth_m(v.scene), v.scene.flask.height_m);
+  return std::min(bed_top_m(v) + v.phase.start_gap_m + carried_depth_m(v.scene), v.scene.flask.height_m);
 }
 
 // The plate lowered to start_gap_m above the bed (unless it is down already) and moving down at
@@ -77,7 +87,7 @@ class Release : public PhaseKind {
 class Ram : public PhaseKind {
  public:
   void start(PhaseView& v) const override {
-    v.record.bed_height_before_m = bed_top_m(v.particles);
+    v.record.bed_height_before_m = bed_top_m(v);
     release(v);
   }
   void before_step(PhaseView& v) const override {

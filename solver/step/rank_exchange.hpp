@@ -42,6 +42,8 @@ class RankExchange {
   // same in every run) and maxima.
   virtual void sum(std::vector<double>& values) const = 0;
   virtual void max(std::vector<double>& values) const = 0;
+  // Every rank's values, one after the other in rank order (any length each).
+  virtual std::vector<double> gather(const std::vector<double>& mine) const = 0;
 };
 
 }  // namespace gsdem

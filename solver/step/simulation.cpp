@@ -110,6 +110,7 @@ void Simulation::save_state(StateWriter& out) const {
 
 Simulation::Simulation(const Scene& scene, StateReader& saved) : Simulation(scene, Particles{}, false) {
   archive_state(*this, saved);
+  owned_ = static_cast<int>(particles_.size());
   std::vector<std::array<int, 3>> shares;
   saved(shares, position_);
   max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);  // of the elements just read
@@ -169,10 +170,10 @@ void Simulation::advance(bool integrate) {
   ForceContext ctx{particles_, neighbours_, table_, walls_, scene_.material, wall_history_, meshes_, mesh_history_, dt,
                    kLookAheadSteps * dt_.max_dt_s};
   std::vector<char> moved(threads, 0);
-  // A rank's ghosts move as their owners do: refreshed before the forces (velocity Verlet moves
-  // the elements first, in the parallel region: its main thread calls MPI there).
+  // A rank's ghosts move as their owners do: refreshed once the owners have moved, after the
+  // step's integration (velocity Verlet moves them before the forces, in the parallel region: its
+  // main thread calls MPI there), so the forces and the samples see them where they are.
   const bool refresh_in_region = ranks_ && integrate && integrator_.moves_before_forces();
-  if (ranks_ && !refresh_in_region) ranks_->refresh_ghosts(particles_);
   // The whole step in one parallel region: each thread integrates and computes its own share;
   // the only synchronisation is the barrier before the spills are gathered (and, for velocity
   // Verlet, one after the drift). The particles no other thread touches are integrated before
@@ -208,6 +209,7 @@ void Simulation::advance(bool integrate) {
     }
     if (integrate) moved[t] = moved_here || neighbours_.needs_rebuild(particles_, share.shared_end, share.end);
   }
+  if (ranks_ && integrate && !refresh_in_region) ranks_->refresh_ghosts(particles_);
   double max_omega2 = 0, max_speed2 = 0;  // maxima: the same for every thread count
   for (const ThreadShare& s : shares_) {
     max_omega2 = std::max(max_omega2, s.max_omega2);
@@ -357,40 +359,60 @@ std::vector<std::pair<const char*, double>> sample_quantities(const Sample& s) {
 }
 
 Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
-  // Over the ranks, a sample's sums and maxima would be one more reduction; until then a rank
-  // steps (step()) but does not run phases or sample (docs/scale.md).
-  if (ranks_) throw std::logic_error("Simulation::sample: the samples of a run on several ranks are not built yet");
   Sample s;
   s.time_s = time_s_;
   s.step = steps_;
   s.phase = phase;
   s.dt_s = dt_now_s_;
+  // This process's own elements; on a rank of several, one sum and one maximum make the whole bed's.
+  const int own = owned();
+  double solid = solid_volume_m3(particles_, own), top = bed_top_m(particles_, own);
+  double energy = kinetic_energy_J(particles_, own), speed2 = 0;
+  for (std::size_t k = 0; k < 3 * static_cast<std::size_t>(own); k += 3)
+    speed2 = std::max(speed2, particles_.vel[k] * particles_.vel[k] + particles_.vel[k + 1] * particles_.vel[k + 1] +
+                                  particles_.vel[k + 2] * particles_.vel[k + 2]);
+  double elements = own;
+  long contacts = 0;
+  if (with_contacts) {
+    contact_stats_ = contact_stats(particles_, neighbours_, coordination_);
+    coordination_step_ = steps_;
+    contacts = contact_stats_.contacts;
+    WallTable walls = walls_;  // as the plate is now (a phase's start may have moved it since the last step)
+    walls.follow(plate_);
+    wall_core_ = deepest_core_in_wall(particles_, walls, meshes_);
+  }
+  double max_overlap = contact_stats_.max_overlap_over_shell, max_core = contact_stats_.max_core_interpenetration;
+  double core_in_wall = wall_core_.depth;
+  if (ranks_) {
+    // A pair across a column face is listed on both its ranks: the own elements' contacts, summed
+    // over the ranks, count each pair twice.
+    long ends = 0;
+    if (with_contacts)
+      for (int i = 0; i < own; ++i) ends += coordination_[i];
+    std::vector<double> sums{solid, energy, elements, static_cast<double>(ends)};
+    std::vector<double> peaks{top, speed2, max_overlap, max_core, core_in_wall};
+    ranks_->sum(sums);
+    ranks_->max(peaks);
+    solid = sums[0], energy = sums[1], elements = sums[2], contacts = std::lround(sums[3]) / 2;
+    top = peaks[0], speed2 = peaks[1], max_overlap = peaks[2], max_core = peaks[3], core_in_wall = peaks[4];
+  }
   const double area = cross_section_m2(scene_.flask);
-  const double height = plate_.present ? plate_.z_m : bed_top_m(particles_);
+  const double height = plate_.present ? plate_.z_m : top;
   s.plate_z_m = height;
   s.plate_speed_m_per_s = plate_.present ? plate_.vz_m_per_s : 0.0;
   s.rammed_height_m = phase_record_.drop_heights_m.empty() ? 0.0 : phase_record_.drop_heights_m.back();
   s.plate_pressure_Pa = plate_pressure_Pa();
   s.side_pressure_Pa = loads_.side_N / (perimeter_m(scene_.flask) * height);
   s.bottom_pressure_Pa = loads_.bottom_N / area;
-  s.void_fraction = void_fraction(particles_, scene_.flask, height, pattern_volume_m3());
-  s.kinetic_energy_J = kinetic_energy_J(particles_);
-  double speed2 = 0;
-  for (std::size_t k = 0; k < particles_.vel.size(); k += 3)
-    speed2 = std::max(speed2, particles_.vel[k] * particles_.vel[k] + particles_.vel[k + 1] * particles_.vel[k + 1] +
-                                  particles_.vel[k + 2] * particles_.vel[k + 2]);
+  s.void_fraction = void_fraction(solid, scene_.flask, height, pattern_volume_m3());
+  s.kinetic_energy_J = energy;
   s.max_speed_m_per_s = std::sqrt(speed2);
   if (with_contacts) {
-    contact_stats_ = contact_stats(particles_, neighbours_, coordination_);
-    coordination_step_ = steps_;
-    s.contacts = contact_stats_.contacts;
-    s.mean_coordination = particles_.size() ? 2.0 * s.contacts / particles_.size() : 0.0;
-    s.max_overlap_over_shell = contact_stats_.max_overlap_over_shell;
-    s.max_core_interpenetration = contact_stats_.max_core_interpenetration;
-    WallTable walls = walls_;  // as the plate is now (a phase's start may have moved it since the last step)
-    walls.follow(plate_);
-    wall_core_ = deepest_core_in_wall(particles_, walls, meshes_);
-    s.max_core_in_wall = wall_core_.depth;
+    s.contacts = contacts;
+    s.mean_coordination = elements > 0 ? 2.0 * s.contacts / elements : 0.0;
+    s.max_overlap_over_shell = max_overlap;
+    s.max_core_interpenetration = max_core;
+    s.max_core_in_wall = core_in_wall;
   }
   return s;
 }
@@ -399,12 +421,23 @@ void Simulation::check_contacts(const Sample& s) {
   // Its data come with the sample (contact_stats, the walk that counts the contacts for
   // history.csv): the guard itself is this comparison.
   const GuardLimits& g = scene_.guards;
+  // On a rank of several, the deepest may be another rank's: that rank names the elements.
+  const auto elsewhere = [&](const char* what, double depth) {
+    std::ostringstream o;
+    o << "step " << s.step << " (t = " << s.time_s << " s): " << what << " by " << depth << " of a core radius on "
+      << "another rank (the limit is " << g.max_core_interpenetration << "; that rank names the elements)";
+    return o.str();
+  };
   std::string m;
   if (s.max_core_interpenetration > g.max_core_interpenetration)
-    m = core_interpenetration_message(particles_, contact_stats_.core_i, contact_stats_.core_j,
-                                      s.max_core_interpenetration, g.max_core_interpenetration, s.step, s.time_s);
+    m = contact_stats_.max_core_interpenetration == s.max_core_interpenetration
+            ? core_interpenetration_message(particles_, contact_stats_.core_i, contact_stats_.core_j,
+                                            s.max_core_interpenetration, g.max_core_interpenetration, s.step, s.time_s)
+            : elsewhere("two cores pressed into each other", s.max_core_interpenetration);
   else if (s.max_core_in_wall > g.max_core_interpenetration)
-    m = core_in_wall_message(particles_, wall_core_, g.max_core_interpenetration, s.step, s.time_s);
+    m = wall_core_.depth == s.max_core_in_wall
+            ? core_in_wall_message(particles_, wall_core_, g.max_core_interpenetration, s.step, s.time_s)
+            : elsewhere("a core pressed into a wall", s.max_core_in_wall);
   else
     return;
   if (g.stop_on_core_interpenetration) throw StateError(m);
@@ -438,7 +471,7 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs) {
   RunPosition& at = position_;
   const PhaseKind& kind = phase_kind(ph.type);
   PhaseView view{ph, plate_, particles_, scene_, phase_record_, time_s_, at.phase_start_s, plate_pressure_filtered_Pa_,
-                 loads_.plate_N, dt_now_s_};
+                 loads_.plate_N, dt_now_s_, ranks_, &owned_};
   if (!at.phase_started) {
     phase_record_ = PhaseRecord{};
     at.phase_started = true;

@@ -114,4 +114,72 @@ TEST_CASE("a squeeze on several ranks takes the one-rank run's steps, every elem
                     << worst_v << " m/s");
   CHECK(worst_x <= 1e-9 * r_min);
   CHECK(worst_v <= 1e-9 * largest_v);
+
+  // The samples over the ranks are the whole bed's: each pair across a face counted once.
+  const Sample a = alone.sample(PhaseType::kSqueeze), r = ranked.sample(PhaseType::kSqueeze);
+  CHECK(r.contacts == a.contacts);
+  CHECK(a.contacts > 100);
+  CHECK(r.mean_coordination == Approx(a.mean_coordination).epsilon(1e-12));
+  CHECK(r.void_fraction == Approx(a.void_fraction).epsilon(1e-12));
+  CHECK(r.kinetic_energy_J == Approx(a.kinetic_energy_J).epsilon(1e-9));
+  CHECK(r.max_speed_m_per_s == Approx(a.max_speed_m_per_s).epsilon(1e-9));
+  CHECK(r.max_overlap_over_shell == Approx(a.max_overlap_over_shell).epsilon(1e-9));
+  CHECK(r.plate_pressure_Pa == Approx(a.plate_pressure_Pa).epsilon(1e-9));
+}
+
+namespace {
+struct Recorder : RunObserver {
+  std::vector<Sample> samples;
+  void on_sample(const Simulation&, const Sample& s) override { samples.push_back(s); }
+};
+}  // namespace
+
+TEST_CASE("a fill and a squeeze on several ranks: their samples, the plate's start and the layers as on one process",
+          "[parallel][mpi]") {
+  const Communicator world = Communicator::world();
+  // The block (in a wider flask, clear of its side) falls from 2 mm up, the fill ends by its time
+  // and gives the layers by height over all the ranks' elements; the squeeze starts the plate
+  // 0.2 mm above the whole bed's top and presses on it.
+  const Scene s = test::scene_from(test::base_scene(
+      "hcss, damping, friction, cohesion, rolling, gravity",
+      "phases: [{type: fill, max_time_s: 0.004}, {type: squeeze, speed_m_per_s: 0.2, start_gap_m: 0.0002, "
+      "target_pressure_Pa: 1.0e9, max_time_s: 0.004}]\noutput: {history_every_s: 0.0005, layers: 4}\n"
+      "flask: {radius_m: 0.04, height_m: 0.1}\n"));
+  Particles block = dense_block(s);
+  for (std::size_t i = 0; i < block.size(); ++i) block.pos[3 * i + 2] += 0.002;
+  Simulation alone(s, block);
+  const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+  ColumnExchange exchange(world, Columns(block.pos, block.id, world.size()), ghost_reach_m(s, table));
+  Simulation ranked(s, block, exchange);
+  Recorder alone_samples, ranked_samples;
+  alone.run(alone_samples);
+  ranked.run(ranked_samples);
+  CHECK(ranked.steps() == alone.steps());
+  REQUIRE(ranked_samples.samples.size() == alone_samples.samples.size());  // the same on every rank
+  double worst_void = 0, worst_energy = 0, worst_plate = 0;
+  long contact_mismatches = 0;
+  for (std::size_t k = 0; k < alone_samples.samples.size(); ++k) {
+    const Sample& a = alone_samples.samples[k];
+    const Sample& r = ranked_samples.samples[k];
+    worst_void = std::max(worst_void, std::abs(r.void_fraction - a.void_fraction));
+    worst_energy = std::max(worst_energy, std::abs(r.kinetic_energy_J - a.kinetic_energy_J) / std::max(1e-30, a.kinetic_energy_J));
+    worst_plate = std::max(worst_plate, std::abs(r.plate_z_m - a.plate_z_m));
+    contact_mismatches += r.contacts != a.contacts;
+  }
+  CHECK(worst_void <= 1e-12);
+  CHECK(worst_energy <= 1e-9);
+  CHECK(worst_plate <= 1e-12);
+  CHECK(contact_mismatches == 0);
+  CHECK(std::any_of(alone_samples.samples.begin(), alone_samples.samples.end(),
+                    [](const Sample& q) { return q.plate_pressure_Pa > 0; }));  // the plate reached the bed
+
+  // Each element's layer, by id, as on one process.
+  std::map<std::int64_t, int> layer_of;
+  for (std::size_t i = 0; i < alone.particles().size(); ++i) layer_of[alone.particles().id[i]] = alone.particles().layer[i];
+  int wrong_layer = 0;
+  for (int i = 0; i < ranked.owned(); ++i) wrong_layer += ranked.particles().layer[i] != layer_of[ranked.particles().id[i]];
+  CHECK(world.sum(static_cast<long>(wrong_layer)) == 0);
+  std::vector<int> per_layer(4, 0);
+  for (const auto& [id, layer] : layer_of) ++per_layer[layer];
+  CHECK(per_layer == std::vector<int>{64, 64, 64, 64});
 }
