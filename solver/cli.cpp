@@ -437,10 +437,9 @@ const CLI::Validator kPositive(
 // A count of threads or runs at once.
 const CLI::Range kCount(1, 100000);
 
-// Started by mpirun on several ranks: `check` says (on the first rank) what the ranks would hold;
-// the rest is refused on every rank, before anything is read or written.
-int on_several_ranks(const Communicator& world, bool is_check) {
-  if (is_check) return 0;
+// Started by mpirun on several ranks, what is not `check` is refused on every rank (the first one
+// says why), before anything is read or written.
+int refused_on_several_ranks(const Communicator& world) {
   if (world.is_root())
     std::fprintf(stderr,
                  "gsdem: error: started on %d ranks: this gsdem steps a run in one process (mpirun -np 1, or no "
@@ -539,8 +538,8 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (world.size() > 1) {
-    if (const int refused = on_several_ranks(world, static_cast<bool>(*check))) return refused;
-    if (!world.is_root()) return 0;  // the first rank speaks for all
+    if (!*check) return refused_on_several_ranks(world);
+    if (!world.is_root()) return 0;  // the first rank says what the ranks would hold
     check_ranks = check->count("--ranks") ? check_ranks : world.size();
   }
   try {

@@ -21,18 +21,9 @@ void ColumnExchange::keep_own(Particles& whole) const {
   whole.permute(own);
 }
 
-int ColumnExchange::migrate(Particles& p, int owned, const std::vector<PerElement>& along,
-                            std::vector<PairSpring>& springs) {
-  p.keep_first(owned);
+void ColumnExchange::migrate(Particles& p, const std::vector<PerElement>& along, std::vector<PairSpring>& springs) {
+  ghosts_.drop(p);
   migrated_ += gsdem::migrate(p, columns_, comm_, along, &springs).sent;
-  return static_cast<int>(p.size());
-}
-
-std::vector<double> ColumnExchange::gather(const std::vector<double>& mine) const {
-  std::vector<double> all;
-  for (const std::vector<double>& m : comm_.exchange(std::vector<std::vector<double>>(comm_.size(), mine)))
-    all.insert(all.end(), m.begin(), m.end());
-  return all;
 }
 
 }  // namespace gsdem

@@ -14,15 +14,14 @@ class ColumnExchange : public RankExchange {
   // The columns are cut from the whole packing (the same on every rank).
   ColumnExchange(const Communicator& comm, const Columns& columns, double reach_m);
 
-  int rank() const override { return comm_.rank(); }
-  int ranks() const override { return comm_.size(); }
   void keep_own(Particles& whole) const override;
-  int migrate(Particles& p, int owned, const std::vector<PerElement>& along, std::vector<PairSpring>& springs) override;
+  void migrate(Particles& p, const std::vector<PerElement>& along, std::vector<PairSpring>& springs) override;
   void add_ghosts(Particles& p) override { ghosts_.build(p, columns_, reach_m_, comm_); }
+  int ghost_count() const override { return ghosts_.count(); }
   void refresh_ghosts(Particles& p) override { ghosts_.refresh(p, comm_); }
   void sum(std::vector<double>& values) const override { comm_.sum(values); }
   void max(std::vector<double>& values) const override { comm_.max(values); }
-  std::vector<double> gather(const std::vector<double>& mine) const override;
+  std::vector<double> gather(const std::vector<double>& mine) const override { return comm_.gather_all(mine); }
 
   const Ghosts& ghosts() const { return ghosts_; }
   long migrated() const { return migrated_; }  // elements this rank has sent away so far

@@ -107,15 +107,6 @@ void Communicator::max(std::vector<double>& values) const {
     MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
 }
 
-void Communicator::barrier() const {
-  if (size_ > 1) MPI_Barrier(MPI_COMM_WORLD);
-}
-
-void Communicator::abort(int exit_code) const {
-  if (mpi_running()) MPI_Abort(MPI_COMM_WORLD, exit_code);
-  std::exit(exit_code);
-}
-
 MpiSession::MpiSession(int& argc, char**& argv) {
   if (!started_by_mpi_launcher() || mpi_running()) return;
   // The threads of a rank (OpenMP) never call MPI: the main thread does, between the steps.
@@ -143,12 +134,17 @@ std::vector<std::vector<double>> Communicator::exchange(const std::vector<std::v
 }
 void Communicator::sum(std::vector<double>&) const {}
 void Communicator::max(std::vector<double>&) const {}
-void Communicator::barrier() const {}
-void Communicator::abort(int exit_code) const { std::exit(exit_code); }
 MpiSession::MpiSession(int&, char**&) {}
 MpiSession::~MpiSession() = default;
 
 #endif
+
+std::vector<double> Communicator::gather_all(const std::vector<double>& mine) const {
+  std::vector<double> all;
+  for (const std::vector<double>& m : exchange(std::vector<std::vector<double>>(size_, mine)))
+    all.insert(all.end(), m.begin(), m.end());
+  return all;
+}
 
 double Communicator::sum(double value) const {
   // In rank order, the same on every rank and in every run (MPI_SUM may add in any order).

@@ -27,8 +27,9 @@ class Communicator {
   int size() const { return size_; }
   bool is_root() const { return rank_ == 0; }
 
-  // Every rank's value, by rank.
+  // Every rank's value, by rank; every rank's values one after the other, in rank order.
   std::vector<double> gather_all(double value) const;
+  std::vector<double> gather_all(const std::vector<double>& mine) const;
   // Reductions: every rank gets the result.
   double sum(double value) const;
   double max(double value) const;
@@ -41,10 +42,6 @@ class Communicator {
   // Each rank sends to_rank[r] to rank r (to_rank has size() entries, empty ones too) and gets what
   // each rank sent it, by rank.
   std::vector<std::vector<double>> exchange(const std::vector<std::vector<double>>& to_rank) const;
-  void barrier() const;
-  // Ends every rank of the job at once, with this exit code (a rank that fails alone would leave the
-  // others waiting in their next exchange).
-  [[noreturn]] void abort(int exit_code) const;
 
  private:
   Communicator(int rank, int size) : rank_(rank), size_(size) {}
@@ -59,7 +56,6 @@ class MpiSession {
   ~MpiSession();
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
-  bool active() const { return active_; }
 
  private:
   bool active_ = false;

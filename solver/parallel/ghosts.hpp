@@ -20,7 +20,10 @@ class Ghosts {
   // Each ghost's position, velocity and angular velocity from its owner, as they are now. Collective.
   void refresh(Particles& p, const Communicator& comm) const;
   // Drops the ghosts (p keeps its own elements).
-  void drop(Particles& p) const { p.keep_first(owned_); }
+  void drop(Particles& p) {
+    p.keep_first(owned_);
+    count_ = 0;
+  }
 
   int owned() const { return owned_; }  // this rank's own elements: p's first owned()
   int count() const { return count_; }  // the ghosts after them

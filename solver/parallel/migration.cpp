@@ -76,9 +76,8 @@ MigrationCount migrate(Particles& p, const Columns& columns, const Communicator&
   if (springs) send_springs(*springs, leaving, comm);
   // The kept ones first, in their order; then the arrivals.
   if (kept.size() != n) {
-    std::vector<int> old_of_new = kept;
-    p.permute(old_of_new);  // a permutation of the kept ones only: it drops the others
-    for (const PerElement& a : along) Particles::permute_array(old_of_new, a.width, *a.values);
+    p.permute(kept);  // a permutation of the kept ones only: it drops the others
+    for (const PerElement& a : along) Particles::permute_array(kept, a.width, *a.values);
   }
   std::size_t row_width = Particles::row_doubles();
   for (const PerElement& a : along) row_width += a.width;

@@ -9,21 +9,15 @@
 
 namespace gsdem {
 
-namespace {
-std::size_t first(const Particles& p, int count) {
-  return count < 0 ? p.size() : std::min(p.size(), static_cast<std::size_t>(count));
-}
-}  // namespace
-
 double solid_volume_m3(const Particles& p, int count) {
   double v = 0;
-  for (std::size_t i = 0; i < first(p, count); ++i) v += 4.0 / 3.0 * M_PI * p.radius[i] * p.radius[i] * p.radius[i];
+  for (std::size_t i = 0; i < p.first(count); ++i) v += 4.0 / 3.0 * M_PI * p.radius[i] * p.radius[i] * p.radius[i];
   return v;
 }
 
 double bed_top_m(const Particles& p, int count) {
   double top = 0;
-  for (std::size_t i = 0; i < first(p, count); ++i) top = std::max(top, p.pos[3 * i + 2] + p.radius[i]);
+  for (std::size_t i = 0; i < p.first(count); ++i) top = std::max(top, p.pos[3 * i + 2] + p.radius[i]);
   return top;
 }
 
@@ -84,7 +78,7 @@ double void_fraction(double solid_volume_m3, const Flask& f, double height_m, do
 
 double kinetic_energy_J(const Particles& p, int count) {
   double e = 0;
-  for (std::size_t i = 0; i < first(p, count); ++i) {
+  for (std::size_t i = 0; i < p.first(count); ++i) {
     const double inertia = 1 / p.inv_inertia[i];
     e += 0.5 * p.mass[i] * p.v(i).squaredNorm() + 0.5 * inertia * p.w(i).squaredNorm();
   }

@@ -288,7 +288,7 @@ bool touching(const Particles& p, int i, int j) {
 
 void split_by_cost(const Particles& p, const NeighbourList& list, int threads, std::vector<ThreadShare>& shares,
                    int owned) {
-  const int n = owned < 0 || owned > static_cast<int>(p.size()) ? static_cast<int>(p.size()) : owned;
+  const int n = static_cast<int>(p.first(owned));
   shares.resize(threads);
   std::vector<double> cost_of(n);
   for (int i = 0; i < n; ++i) {

@@ -145,7 +145,7 @@ void NeighbourList::adopt_new_list(const Particles& p) {
 
 void NeighbourList::list_pairs(const Particles& p, int rows) {
   const int n = static_cast<int>(p.size());
-  if (rows < 0 || rows > n) rows = n;
+  rows = static_cast<int>(p.first(rows));
   ++builds_;
   new_start_.assign(n + 1, 0);
   new_partner_.clear();

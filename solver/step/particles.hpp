@@ -3,6 +3,7 @@
 // `id` is the stable global id; the storage index may change (re-sorting), the id never does.
 #pragma once
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <type_traits>
 #include <vector>
@@ -22,6 +23,9 @@ struct Particles {
   std::vector<int> layer;            // 0..layers-1 from the height at the end of the fill; -1 before
 
   std::size_t size() const { return id.size(); }
+  // How many of the first `count` particles there are, all of them for a negative count (a rank's
+  // own elements come first, its ghosts after them).
+  std::size_t first(int count) const { return count < 0 ? size() : std::min(size(), static_cast<std::size_t>(count)); }
 
   void add(std::int64_t gid, int klass, double r, double r_core, double m, const Eigen::Vector3d& x) {
     id.push_back(gid);

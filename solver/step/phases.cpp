@@ -9,7 +9,7 @@ namespace gsdem {
 
 double bed_top_m(const PhaseView& v) {
   if (!v.ranks) return bed_top_m(v.particles);
-  std::vector<double> top{bed_top_m(v.particles, *v.owned)};
+  std::vector<double> top{bed_top_m(v.particles, own_elements(v.particles, v.ranks))};
   v.ranks->max(top);
   return top[0];
 }
@@ -30,7 +30,7 @@ class Fill : public PhaseKind {
     return settled ? "settled" : nullptr;
   }
   void end(PhaseView& v) const override {
-    if (v.ranks) assign_layers(v.particles, *v.owned, v.scene.layers, *v.ranks);
+    if (v.ranks) assign_layers(v.particles, own_elements(v.particles, v.ranks), v.scene.layers, *v.ranks);
     else assign_layers(v.particles, v.scene.layers);
   }
 };

@@ -38,10 +38,9 @@ struct PhaseView {
   const double& plate_pressure_filtered_Pa;  // the plate pressure low-pass filtered with the phase's filter
   const double& plate_load_N;                // the last step's upward force of the bed on the plate
   const double& dt_s;                        // the next step's
-  // On a rank of a run on several: the other ranks, and this rank's own elements (the first of
-  // `particles`); none on one process.
+  // On a rank of a run on several, the other ranks (its own elements are the first of `particles`,
+  // own_elements); none on one process.
   const RankExchange* ranks = nullptr;
-  const int* owned = nullptr;
 };
 
 // The bed's top (m) over the ranks' elements; bed_top_m of the particles on one process.

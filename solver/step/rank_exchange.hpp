@@ -25,17 +25,16 @@ struct PerElement {
 class RankExchange {
  public:
   virtual ~RankExchange() = default;
-  virtual int rank() const = 0;
-  virtual int ranks() const = 0;
   // The elements of a whole packing (every rank holds the same) that this rank's column owns.
   virtual void keep_own(Particles& whole) const = 0;
-  // At a neighbour list build: drops p's ghosts (p keeps its first `owned`), sends the own elements
-  // that left the column to their ranks with their entries of `along` and the springs in `springs`
-  // that they are in, and takes those sent here (springs merged, sorted). Returns the own count.
-  virtual int migrate(Particles& p, int owned, const std::vector<PerElement>& along,
-                      std::vector<PairSpring>& springs) = 0;
+  // At a neighbour list build: drops p's ghosts, sends the own elements that left the column to
+  // their ranks with their entries of `along` and the springs in `springs` that they are in, and
+  // takes those sent here (springs merged, sorted).
+  virtual void migrate(Particles& p, const std::vector<PerElement>& along, std::vector<PairSpring>& springs) = 0;
   // Appends the ghosts to p's own elements, as the other ranks hold them now.
   virtual void add_ghosts(Particles& p) = 0;
+  // How many ghosts follow the own elements now (0 between migrate and add_ghosts).
+  virtual int ghost_count() const = 0;
   // The ghosts' position, velocity and spin from their owners, as they are now.
   virtual void refresh_ghosts(Particles& p) = 0;
   // Over the ranks, element by element, every rank getting the result: sums in rank order (the
@@ -45,5 +44,10 @@ class RankExchange {
   // Every rank's values, one after the other in rank order (any length each).
   virtual std::vector<double> gather(const std::vector<double>& mine) const = 0;
 };
+
+// A rank's own elements: the first of p, its ghosts after them (all of p without `ranks`).
+inline int own_elements(const Particles& p, const RankExchange* ranks) {
+  return static_cast<int>(p.size()) - (ranks ? ranks->ghost_count() : 0);
+}
 
 }  // namespace gsdem

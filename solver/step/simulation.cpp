@@ -48,7 +48,6 @@ Simulation::Simulation(const Scene& scene, Particles particles, bool start, Rank
     : scene_(scene),
       ranks_(ranks),
       particles_(std::move(particles)),
-      owned_(static_cast<int>(particles_.size())),
       table_(build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects)),
       dt_(resolve_time_step(scene, table_)),
       dt_now_s_(dt_.dt_s),
@@ -70,10 +69,7 @@ Simulation::Simulation(const Scene& scene, Particles particles, bool start, Rank
   if (!start) return;
   // Of the whole packing: the same limit, and so the same steps, on every rank.
   max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);
-  if (ranks_) {
-    ranks_->keep_own(particles_);
-    owned_ = static_cast<int>(particles_.size());
-  }
+  if (ranks_) ranks_->keep_own(particles_);
   wall_history_.assign(contact_history_doubles(scene.effects) * walls_.size() * particles_.size(), 0.0);
   if (contact_history_doubles(scene.effects) && !meshes_.empty())
     mesh_history_.assign(kMeshSlots * kMeshSlotDoubles * particles_.size(), 0.0);
@@ -110,7 +106,6 @@ void Simulation::save_state(StateWriter& out) const {
 
 Simulation::Simulation(const Scene& scene, StateReader& saved) : Simulation(scene, Particles{}, false) {
   archive_state(*this, saved);
-  owned_ = static_cast<int>(particles_.size());
   std::vector<std::array<int, 3>> shares;
   saved(shares, position_);
   max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);  // of the elements just read
@@ -255,10 +250,11 @@ void Simulation::rebuild_neighbours(bool migrate) {
   const int history = contact_history_doubles(scene_.effects);
   if (!wall_history_.empty()) along.push_back({&wall_history_, history * walls_.size()});
   if (!mesh_history_.empty()) along.push_back({&mesh_history_, kMeshSlots * kMeshSlotDoubles});
-  if (migrate) owned_ = ranks_->migrate(particles_, owned_, along, springs);
+  if (migrate) ranks_->migrate(particles_, along, springs);
   sort_in_space();
+  const int own = static_cast<int>(particles_.size());
   ranks_->add_ghosts(particles_);
-  neighbours_.build(particles_, owned_, springs);
+  neighbours_.build(particles_, own, springs);
 }
 
 void Simulation::sort_in_space() {
@@ -471,7 +467,7 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs) {
   RunPosition& at = position_;
   const PhaseKind& kind = phase_kind(ph.type);
   PhaseView view{ph, plate_, particles_, scene_, phase_record_, time_s_, at.phase_start_s, plate_pressure_filtered_Pa_,
-                 loads_.plate_N, dt_now_s_, ranks_, &owned_};
+                 loads_.plate_N, dt_now_s_, ranks_};
   if (!at.phase_started) {
     phase_record_ = PhaseRecord{};
     at.phase_started = true;

@@ -143,7 +143,7 @@ class Simulation {
   Particles& particles() { return particles_; }
   // The elements this process steps: particles()' first owned() (all of them on one process; on a
   // rank of several, the ghosts follow them).
-  int owned() const { return ranks_ ? owned_ : static_cast<int>(particles_.size()); }
+  int owned() const { return own_elements(particles_, ranks_); }
   const NeighbourList& neighbours() const { return neighbours_; }
   const ContactTable& contact_table() const { return table_; }
   const Plate& plate() const { return plate_; }
@@ -200,7 +200,6 @@ class Simulation {
   Scene scene_;
   RankExchange* ranks_ = nullptr;  // the other ranks of a run on several; none on one process
   Particles particles_;
-  int owned_ = 0;  // on a rank of several (owned())
   ContactTable table_;
   TimeStepInfo dt_;
   double dt_now_s_;

@@ -44,12 +44,12 @@ std::map<std::int64_t, std::array<double, 6>> gathered(const Simulation& sim, co
     mine.insert(mine.end(), {p.pos[3 * i], p.pos[3 * i + 1], p.pos[3 * i + 2], p.vel[3 * i], p.vel[3 * i + 1], p.vel[3 * i + 2]});
   }
   std::map<std::int64_t, std::array<double, 6>> all;
-  for (const auto& m : world.exchange(std::vector<std::vector<double>>(world.size(), mine)))
-    for (std::size_t at = 0; at + 7 <= m.size(); at += 7) {
-      std::array<double, 6> v;
-      std::copy_n(m.begin() + at + 1, 6, v.begin());
-      if (!all.emplace(static_cast<std::int64_t>(m[at]), v).second) all[-1 - static_cast<std::int64_t>(m[at])] = v;  // twice
-    }
+  const std::vector<double> m = world.gather_all(mine);
+  for (std::size_t at = 0; at + 7 <= m.size(); at += 7) {
+    std::array<double, 6> v;
+    std::copy_n(m.begin() + at + 1, 6, v.begin());
+    if (!all.emplace(static_cast<std::int64_t>(m[at]), v).second) all[-1 - static_cast<std::int64_t>(m[at])] = v;  // twice
+  }
   return all;
 }
 }  // namespace

@@ -20,6 +20,10 @@ TEST_CASE("communicator: reductions give every rank the same result", "[parallel
   const std::vector<double> all = world.gather_all(10.0 * r);
   REQUIRE(all.size() == static_cast<std::size_t>(R));
   for (int q = 0; q < R; ++q) CHECK(all[q] == 10.0 * q);
+  // Rank q gives q + 1 values q: all of them, in rank order.
+  std::vector<double> expected;
+  for (int q = 0; q < R; ++q) expected.insert(expected.end(), q + 1, 1.0 * q);
+  CHECK(world.gather_all(std::vector<double>(r + 1, 1.0 * r)) == expected);
 }
 
 TEST_CASE("communicator: the sum is in rank order, the same on every rank", "[parallel][mpi]") {

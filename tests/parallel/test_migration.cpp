@@ -14,10 +14,7 @@ using namespace gsdem::test;
 namespace {
 // Every id of the ranks' elements, gathered on every rank, sorted.
 std::vector<double> all_ids(const Particles& p, const Communicator& world) {
-  std::vector<double> mine(p.id.begin(), p.id.end());
-  const std::vector<std::vector<double>> got = world.exchange(std::vector<std::vector<double>>(world.size(), mine));
-  std::vector<double> all;
-  for (const auto& g : got) all.insert(all.end(), g.begin(), g.end());
+  std::vector<double> all = world.gather_all(std::vector<double>(p.id.begin(), p.id.end()));
   std::sort(all.begin(), all.end());
   return all;
 }
