@@ -54,7 +54,8 @@ add_library(gsdem::io ALIAS gsdem_io)
 target_compile_options(gsdem_io PRIVATE ${gsdem_warnings})
 target_link_libraries(gsdem_io
   PUBLIC gsdem::core nlohmann_json::nlohmann_json
-         VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOGeometry VTK::IOLegacy VTK::FiltersCore
+         VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOParallelXML VTK::IOGeometry VTK::IOLegacy
+         VTK::FiltersCore
   PRIVATE ZLIB::ZLIB)
 
 add_library(gsdem_study

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -19,6 +20,7 @@
 #include "input/surface_file.hpp"
 #include "output/checkpoint.hpp"
 #include "output/run_directory.hpp"
+#include "parallel/column_exchange.hpp"
 #include "parallel/columns.hpp"
 #include "parallel/communicator.hpp"
 #include "scene/effects.hpp"
@@ -140,7 +142,7 @@ void print_ranks(const Scene& s, const ContactTable& t, const Particles& packing
   if (most_share > 0.5)
     std::printf("  a bed this small gains little on %d ranks: each would step more than half its elements again as "
                 "ghosts\n", ranks);
-  std::printf("  (how a run on %d ranks would be cut; this gsdem steps on one process)\n", ranks);
+  std::printf("  (how mpirun -np %d gsdem run cuts the run)\n", ranks);
 }
 
 void print_check(const Scene& s, int ranks) {
@@ -253,14 +255,44 @@ Continued continue_run(const Scene& scene, const std::string& dir, bool quiet) {
   return run;
 }
 
-int cmd_run(const std::string& scene_path, const std::string& out_dir, int threads,
-            const std::vector<std::string>& overrides, const std::vector<std::string>& catalyst_scripts, bool quiet,
-            bool overwrite, const std::string& restart_dir) {
+// Runs `part` on every rank of a run on several; an error on any rank stops all of them with its
+// message (`part` itself asks nothing of the other ranks).
+void on_every_rank(const Communicator& world, const std::function<void()>& part) {
+  std::string failed;
+  try {
+    part();
+  } catch (const std::exception& e) {
+    if (world.size() == 1) throw;
+    failed = e.what();
+  }
+  failed = world.first_message(failed);
+  if (!failed.empty()) throw std::runtime_error(failed);
+}
+
+// What a run on several ranks cannot do yet: refused before anything is written, or (checkpoints,
+// on by default) left out with a word.
+void check_runs_on_ranks(Scene& scene, const std::string& restart_dir, const Communicator& world) {
+  const std::string on = "a run on " + std::to_string(world.size()) + " ranks";
+  if (!restart_dir.empty())
+    throw std::invalid_argument("--restart: " + on + " cannot continue a run yet: continue it in one process "
+                                "(gsdem run SCENE --restart DIR, without mpirun)");
+  if (scene.checkpoint_every_s > 0) {
+    if (world.is_root())
+      std::fprintf(stderr, "gsdem: warning: output.checkpoint_every_s: %s writes no checkpoints yet (a signal stops "
+                           "it without one)\n", on.c_str());
+    scene.checkpoint_every_s = 0;
+    scene.resolved_yaml["output"]["checkpoint_every_s"] = 0;
+  }
+  if (!scene.catalyst_scripts.empty())
+    throw std::invalid_argument("--catalyst / output.catalyst: " + on + " has no Catalyst yet; its snapshots "
+                                "(particles.pvd, in pieces) open in ParaView");
+}
+
+// The scene a `gsdem run` runs: the file with its --set options, in the run directory -o or
+// --restart names, with the --catalyst scripts; what contradicts itself is refused.
+Scene scene_to_run(const std::string& scene_path, const std::vector<std::string>& overrides, const std::string& out_dir,
+                   const std::vector<std::string>& catalyst_scripts, bool overwrite, const std::string& restart_dir) {
   namespace fs = std::filesystem;
-  // From here on Ctrl-C and SIGTERM stop the run at its first step or next one, with a checkpoint,
-  // instead of killing it.
-  catch_stop_signals();
-  if (threads > 0) omp_set_num_threads(threads);
   Scene scene = load_scene(scene_path, overrides);
   if (!restart_dir.empty()) {
     if (overwrite) throw std::invalid_argument("--restart continues the run in its directory; --overwrite would delete it");
@@ -290,8 +322,42 @@ int cmd_run(const std::string& scene_path, const std::string& out_dir, int threa
       throw SceneError("scene '" + scene.source + "': insertion.from: " + scene.start_from +
                        " is in the output directory " + scene.output_dir + " that this run writes; use another -o");
   }
+  return scene;
+}
+
+int cmd_run(const Communicator& world, const std::string& scene_path, const std::string& out_dir, int threads,
+            const std::vector<std::string>& overrides, const std::vector<std::string>& catalyst_scripts, bool quiet,
+            bool overwrite, const std::string& restart_dir) {
+  namespace fs = std::filesystem;
+  // From here on Ctrl-C and SIGTERM stop the run at its first step or next one, with a checkpoint,
+  // instead of killing it.
+  catch_stop_signals();
+  if (threads > 0) omp_set_num_threads(threads);
+  Scene scene;
+  std::optional<Particles> whole;  // the start packing, on every rank of several
+  on_every_rank(world, [&] {
+    scene = scene_to_run(scene_path, overrides, out_dir, catalyst_scripts, overwrite, restart_dir);
+    if (world.size() > 1) {
+      check_runs_on_ranks(scene, restart_dir, world);
+      whole = start_packing(scene);
+    }
+  });
   Continued run;
-  if (restart_dir.empty()) {
+  std::unique_ptr<ColumnExchange> exchange;  // the other ranks, on several
+  if (world.size() > 1) {
+    // The same packing on every rank (the insertion is global by id), cut into the columns.
+    const Columns columns(whole->pos, whole->id, world.size());
+    const ContactTable table = build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects);
+    exchange = std::make_unique<ColumnExchange>(world, columns, ghost_reach_m(scene, table));
+    run.sim = std::make_unique<Simulation>(scene, std::move(*whole), *exchange);
+    // The first rank makes the run directory (or refuses it), then the others write their pieces there.
+    on_every_rank(world, [&] {
+      if (world.is_root()) run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite, world);
+    });
+    on_every_rank(world, [&] {
+      if (!world.is_root()) run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite, world);
+    });
+  } else if (restart_dir.empty()) {
     run.sim = std::make_unique<Simulation>(scene, start_packing(scene));
     run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite);
   } else {
@@ -308,23 +374,44 @@ int cmd_run(const std::string& scene_path, const std::string& out_dir, int threa
     observers.add(*catalyst);
   }
 #endif
-  if (!quiet) {
+  const bool root = world.is_root();
+  if (!quiet && root) {
     const TimeStepInfo& dt = sim.time_step();
     char step[96];
     if (dt.adaptive) std::snprintf(step, sizeof step, "dt %.3e-%.3e s (adaptive)", dt.dt_s, dt.max_dt_s);
     else std::snprintf(step, sizeof step, "dt %.3e s", dt.dt_s);
-    std::fprintf(stderr, "gsdem: %zu elements, %s, %d thread%s, writing %s\n", sim.particles().size(), step,
-                 omp_get_max_threads(), omp_get_max_threads() == 1 ? "" : "s", scene.output_dir.c_str());
-    warn_if_busy(omp_get_max_threads());
+    const std::string ranks = world.size() > 1 ? std::to_string(world.size()) + " ranks x " : "";
+    std::fprintf(stderr, "gsdem: %ld elements, %s, %s%d thread%s, writing %s\n", sim.element_count(), step,
+                 ranks.c_str(), omp_get_max_threads(), omp_get_max_threads() == 1 ? "" : "s", scene.output_dir.c_str());
+    if (world.size() == 1) warn_if_busy(omp_get_max_threads());
   }
   try {
     if (restart_dir.empty()) sim.run(observers);
     else sim.resume(observers);
-  } catch (const RunStopped& stop) {
+  } catch (const RunStopped& stop) {  // on several ranks, agreed by all
     out.stopped(sim, stop);
-    std::fprintf(stderr, "\ngsdem: %s\n", stop.what());
+    if (root) std::fprintf(stderr, "\ngsdem: %s\n", stop.what());
     return 128 + stop.signal();
+  } catch (const StateError& e) {  // on several ranks, agreed by all (step/guards.hpp)
+    try {
+      out.finish(sim, e.what());
+    } catch (const std::exception& also) {
+      if (root) std::fprintf(stderr, "gsdem: error: %s\n", e.what());
+      throw std::runtime_error(std::string("the outputs could not be closed either: ") + also.what());
+    }
+    throw;
   } catch (const std::exception& e) {
+    if (world.size() > 1) {
+      // This rank's alone (a file it could not write): the others would wait for it at their next
+      // exchange. Said here, recorded in run.json when it is the first rank's, and the job ended.
+      std::fprintf(stderr, "gsdem: rank %d: error: %s; the run on %d ranks is ended\n", world.rank(), e.what(),
+                   world.size());
+      try {
+        out.failed_alone(sim, e.what());
+      } catch (const std::exception&) {
+      }
+      world.abort(2);
+    }
     // The run's own failure is the message; one in closing the outputs (a full disk) only adds to it.
     try {
       out.finish(sim, e.what());
@@ -336,10 +423,11 @@ int cmd_run(const std::string& scene_path, const std::string& out_dir, int threa
   }
   out.finish(sim);
   const auto& phases = sim.phases_done();
+  const Sample last = sim.sample(phases.empty() ? PhaseType::kFill : phases.back().type);  // on every rank
+  if (!root) return 0;
   std::printf("gsdem: done, %ld steps, %.3f s simulated\n", sim.steps(), sim.time_s());
   for (const auto& p : phases)
     std::printf("  %-8s %.4f - %.4f s, ended by %s\n", phase_name(p.type), p.start_s, p.end_s, p.ended_by.c_str());
-  const Sample last = sim.sample(phases.empty() ? PhaseType::kFill : phases.back().type);
   std::printf("  final: plate pressure %.4g Pa, void fraction %.4f, mean coordination %.2f\n", last.plate_pressure_Pa,
               last.void_fraction, last.mean_coordination);
   std::printf("outputs in %s: run.json, history.csv, particles.pvd, walls.pvd, scene.yaml\n",
@@ -437,15 +525,15 @@ const CLI::Validator kPositive(
 // A count of threads or runs at once.
 const CLI::Range kCount(1, 100000);
 
-// Started by mpirun on several ranks, what is not `check` is refused on every rank (the first one
-// says why), before anything is read or written.
+// Started by mpirun on several ranks, what is not `run` or `check` is refused on every rank (the
+// first one says why), before anything is read or written.
 int refused_on_several_ranks(const Communicator& world) {
   if (world.is_root())
     std::fprintf(stderr,
-                 "gsdem: error: started on %d ranks: this gsdem steps a run in one process (mpirun -np 1, or no "
-                 "mpirun; --threads sets its cores). What %d ranks would hold: gsdem check SCENE --ranks %d; a "
+                 "gsdem: error: started on %d ranks: only gsdem run (a run cut into %d columns) and gsdem check step "
+                 "or look at a scene on several ranks; the others run in one process (mpirun -np 1, or no mpirun). A "
                  "study's runs on a cluster: gsdem study plan STUDY --slurm\n",
-                 world.size(), world.size(), world.size());
+                 world.size(), world.size());
   return 2;
 }
 
@@ -537,7 +625,7 @@ int main(int argc, char** argv) {
     // --help and --version are 0; a bad option or value is bad input, 2 as for a bad scene.
     return app.exit(e) == 0 ? 0 : 2;
   }
-  if (world.size() > 1) {
+  if (world.size() > 1 && !*run) {
     if (!*check) return refused_on_several_ranks(world);
     if (!world.is_root()) return 0;  // the first rank says what the ranks would hold
     check_ranks = check->count("--ranks") ? check_ranks : world.size();
@@ -548,13 +636,14 @@ int main(int argc, char** argv) {
       print_check(load_scene(scene_path, overrides), check_ranks);
       return 0;
     }
-    if (*run) return cmd_run(scene_path, out_dir, threads, overrides, catalyst_scripts, quiet, overwrite, restart_dir);
+    if (*run) return cmd_run(world, scene_path, out_dir, threads, overrides, catalyst_scripts, quiet, overwrite, restart_dir);
     if (*study) return cmd_study(study_args, out_dir, jobs, study_slurm);
     if (*calibrate) return cmd_calibrate(scene_path, overrides, target, out_dir, jobs, write_path);
     std::printf("%s", app.help().c_str());  // gsdem alone: what it can do
     return 0;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "gsdem: error: %s\n", e.what());
+    // On several ranks every rank stops with the error it agreed on (on_every_rank), said once.
+    if (world.is_root()) std::fprintf(stderr, "gsdem: error: %s\n", e.what());
     return 2;
   }
   return 1;

@@ -137,18 +137,36 @@ add_test(NAME cli.check_ranks COMMAND $<TARGET_FILE:gsdem> check ${PROJECT_SOURC
 set_tests_properties(cli.check_ranks PROPERTIES PASS_REGULAR_EXPRESSION
   "ghosts within 11.17 mm[^\n]*\n  rank 0: 471 elements, [0-9]+ ghosts[^\n]*\n  rank 1: 471 elements")
 
-# The program under mpirun: one rank is the program started by hand, byte for byte; several ranks
-# are refused for a run (before anything is written) and answered by `check` with their columns.
+# The program under mpirun: one rank is the program started by hand, byte for byte; a run on
+# several ranks is the one-process run to round-off, stops all its ranks on a guard or a signal, and
+# what else runs in one process (psd, study, calibrate) is refused; `check` answers with the columns.
 if(GSDEM_WITH_MPI)
   add_test(NAME mpi.run_one_rank COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/one_rank_run.sh ${mpirun} --
            $<TARGET_FILE:gsdem> ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml ${test_work_dir}/mpi_one_rank)
-  add_test(NAME mpi.run_two_ranks_refused COMMAND ${expect_error} 2 "started on 2 ranks" ${mpirun} -np 2
-           $<TARGET_FILE:gsdem> run ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml -o ${test_work_dir}/mpi_refused)
+  add_test(NAME mpi.psd_two_ranks_refused COMMAND ${expect_error} 2 "started on 2 ranks" ${mpirun} -np 2
+           $<TARGET_FILE:gsdem> psd)
   add_test(NAME mpi.check_two_ranks COMMAND ${mpirun} -np 2 $<TARGET_FILE:gsdem> check
            ${PROJECT_SOURCE_DIR}/examples/squeeze-650.yaml)
   set_tests_properties(mpi.check_two_ranks PROPERTIES PASS_REGULAR_EXPRESSION
     "on 2 ranks: [^\n]*\n  rank 0: 471 elements, [0-9]+ ghosts[^\n]*\n  rank 1: 471 elements")
-  set_tests_properties(mpi.run_one_rank mpi.run_two_ranks_refused mpi.check_two_ranks PROPERTIES LABELS mpi TIMEOUT 300)
+  # A speed guard too strict for the fill fires on the rank of the fastest element: every rank stops.
+  add_test(NAME mpi.guard_stops_every_rank COMMAND ${expect_error} 2 "the run became unphysical at step" ${mpirun}
+           -np 2 $<TARGET_FILE:gsdem> run ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml -o ${test_work_dir}/mpi_guard --overwrite
+           -q --threads 1 --set guards.max_shell_per_step=0.001)
+  add_test(NAME mpi.sigterm_stops_every_rank COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/stop_ranks.sh ${mpirun} --
+           $<TARGET_FILE:gsdem> ${PROJECT_SOURCE_DIR}/examples/squeeze-650.yaml ${test_work_dir}/mpi_sigterm)
+  set_tests_properties(mpi.run_one_rank mpi.psd_two_ranks_refused mpi.check_two_ranks mpi.guard_stops_every_rank
+                       mpi.sigterm_stops_every_rank PROPERTIES LABELS mpi TIMEOUT 300)
+  if(GSDEM_PVPYTHON)
+    set(ranks_plugin -)
+    if(TARGET GreenSand)
+      set(ranks_plugin $<TARGET_FILE:GreenSand>)
+    endif()
+    add_test(NAME mpi.run_ranks COMMAND ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/parallel/ranks_run.py
+             $<TARGET_FILE:gsdem> ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml ${test_work_dir}/mpi_ranks_run
+             ${ranks_plugin} ${mpirun})
+    set_tests_properties(mpi.run_ranks PROPERTIES LABELS mpi TIMEOUT 600)
+  endif()
 endif()
 
 if(TARGET gsdem_catalyst AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/catalyst/CMakeLists.txt)

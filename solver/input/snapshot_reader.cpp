@@ -1,6 +1,8 @@
 #include "input/snapshot_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -9,8 +11,10 @@
 
 #include <vtkDataArray.h>
 #include <vtkNew.h>
+#include <vtkSmartPointer.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkXMLPPolyDataReader.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include "contact/contact_table.hpp"
@@ -40,11 +44,16 @@ std::string snapshot_file(const std::string& path) {
 Particles read_particles_snapshot(const std::string& path, const std::vector<ElementClass>& classes,
                                   double density_kg_per_m3) {
   const std::string file = snapshot_file(path);
-  vtkNew<vtkXMLPolyDataReader> reader;
-  if (!reader->CanReadFile(file.c_str())) throw std::runtime_error(file + ": not a VTK XML polydata file");
+  // A run on several ranks wrote its snapshots in pieces (a .pvtp index and one .vtp per rank).
+  const bool pieces = fs::path(file).extension() == ".pvtp";
+  vtkSmartPointer<vtkXMLReader> reader;
+  if (pieces) reader = vtkSmartPointer<vtkXMLPPolyDataReader>::New();
+  else reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  if (!reader->CanReadFile(file.c_str()))
+    throw std::runtime_error(file + (pieces ? ": not a VTK XML index of polydata pieces" : ": not a VTK XML polydata file"));
   reader->SetFileName(file.c_str());
   reader->Update();
-  vtkPolyData* pd = reader->GetOutput();
+  vtkPolyData* pd = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!pd || pd->GetNumberOfPoints() == 0) throw std::runtime_error(file + ": no particles in it");
   vtkPointData* d = pd->GetPointData();
   const auto array = [&](const char* name, int components) {
@@ -80,6 +89,14 @@ Particles read_particles_snapshot(const std::string& path, const std::vector<Ele
     p.w(i) = Eigen::Vector3d(omega->GetTuple3(i));
     p.layer[i] = static_cast<int>(layer->GetTuple1(i));
     for (int k = 0; k < 3; ++k) p.initial_pos[3 * i + k] = initial->GetComponent(i, k);
+  }
+  if (pieces) {
+    // The pieces hold the elements rank by rank: in id order the packing is the same whatever the
+    // rank count that wrote it (and a run started from it the same for any rank count).
+    std::vector<int> by_id(p.size());
+    std::iota(by_id.begin(), by_id.end(), 0);
+    std::sort(by_id.begin(), by_id.end(), [&](int a, int b) { return p.id[a] < p.id[b]; });
+    p.permute(by_id);
   }
   return p;
 }

@@ -1,5 +1,6 @@
 // Starting a run from a saved packing: the particles of one snapshot of an earlier run (a
-// particles_NNNNNN.vtp, a particles.pvd whose last entry is taken, or a run directory), so one
+// particles_NNNNNN.vtp, or the .pvtp index of its pieces from a run on several ranks; a
+// particles.pvd whose last entry is taken, or a run directory), so one
 // free-fall fill serves many squeeze studies (`insertion: {from: out/fill}`, docs/scene.md).
 // Kept: id, class, position, velocity, angular velocity, layer, initial position. Not kept: the
 // tangential springs of the contacts (they start at zero and rebuild within a few steps of sliding).

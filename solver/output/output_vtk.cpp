@@ -14,6 +14,7 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 #include <vtkTypeInt64Array.h>
+#include <vtkXMLPPolyDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
@@ -53,22 +54,23 @@ struct Wrapped {
   vtkIdType values;
   int components;
 };
+// The first n elements' values of v (a rank's own elements: its ghosts follow them).
 template <class T>
-Wrapped wrapped(const char* name, const std::vector<T>& v, int components) {
-  return {name, vtk_type_of<T>(), const_cast<T*>(v.data()), static_cast<vtkIdType>(v.size()), components};
+Wrapped wrapped(const char* name, const std::vector<T>& v, int components, vtkIdType n) {
+  return {name, vtk_type_of<T>(), const_cast<T*>(v.data()), n * components, components};
 }
 // All of them but `position` (the points) and `coordination` (computed for the output: a copy, put
 // after them); particles_polydata makes them, update_particles_polydata re-points them.
-std::vector<Wrapped> wrapped_point_data(const Particles& p) {
-  return {wrapped("id", p.id, 1),
-          wrapped("class", p.cls, 1),
-          wrapped("radius", p.radius, 1),
-          wrapped("core_radius", p.core_radius, 1),
-          wrapped("velocity", p.vel, 3),
-          wrapped("angular_velocity", p.omega, 3),
-          wrapped("force", p.force, 3),
-          wrapped("layer", p.layer, 1),
-          wrapped("initial_position", p.initial_pos, 3)};
+std::vector<Wrapped> wrapped_point_data(const Particles& p, vtkIdType n) {
+  return {wrapped("id", p.id, 1, n),
+          wrapped("class", p.cls, 1, n),
+          wrapped("radius", p.radius, 1, n),
+          wrapped("core_radius", p.core_radius, 1, n),
+          wrapped("velocity", p.vel, 3, n),
+          wrapped("angular_velocity", p.omega, 3, n),
+          wrapped("force", p.force, 3, n),
+          wrapped("layer", p.layer, 1, n),
+          wrapped("initial_position", p.initial_pos, 3, n)};
 }
 
 // save = 1: VTK must not free solver memory.
@@ -89,9 +91,9 @@ bool repoint(vtkDataArray* a, const Wrapped& w) {
   return true;
 }
 
-void copy_coordination(vtkIntArray* a, const std::vector<int>& c) {
-  a->SetNumberOfValues(static_cast<vtkIdType>(c.size()));
-  std::copy(c.begin(), c.end(), a->GetPointer(0));
+void copy_coordination(vtkIntArray* a, const std::vector<int>& c, vtkIdType n) {
+  a->SetNumberOfValues(n);
+  std::copy(c.begin(), c.begin() + n, a->GetPointer(0));
 }
 
 void add_field(vtkFieldData* fd, const char* name, double value) {
@@ -122,10 +124,10 @@ void add_sample_fields(vtkPolyData* pd, const Sample& s) {
 
 vtkSmartPointer<vtkPolyData> particles_polydata(const Simulation& sim, const Sample& s) {
   const Particles& p = sim.particles();
-  const vtkIdType n = static_cast<vtkIdType>(p.size());
+  const vtkIdType n = sim.owned();
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetData(make_wrapped(wrapped("position", p.pos, 3)));
+  points->SetData(make_wrapped(wrapped("position", p.pos, 3, n)));
   pd->SetPoints(points);
   // One vertex cell per element: connectivity 0..n-1, offsets 0..n.
   auto offsets = vtkSmartPointer<vtkTypeInt64Array>::New();
@@ -139,10 +141,10 @@ vtkSmartPointer<vtkPolyData> particles_polydata(const Simulation& sim, const Sam
   pd->SetVerts(verts);
 
   vtkPointData* d = pd->GetPointData();
-  for (const Wrapped& w : wrapped_point_data(p)) d->AddArray(make_wrapped(w));
+  for (const Wrapped& w : wrapped_point_data(p, n)) d->AddArray(make_wrapped(w));
   auto coord = vtkSmartPointer<vtkIntArray>::New();
   coord->SetName("coordination");
-  copy_coordination(coord, sim.coordination());
+  copy_coordination(coord, sim.coordination(), n);
   d->AddArray(coord);
   d->SetActiveScalars("layer");
   add_sample_fields(pd, s);
@@ -175,16 +177,16 @@ bool update_sample_fields(vtkFieldData* fd, const Sample& s) {
 
 bool update_particles_polydata(vtkPolyData* pd, const Simulation& sim, const Sample& s) {
   const Particles& p = sim.particles();
-  const vtkIdType n = static_cast<vtkIdType>(p.size());
+  const vtkIdType n = sim.owned();
   vtkPoints* points = pd->GetPoints();
   vtkPointData* d = pd->GetPointData();
   if (!points || points->GetNumberOfPoints() != n || pd->GetNumberOfVerts() != n) return false;
-  if (!repoint(points->GetData(), wrapped("position", p.pos, 3))) return false;
-  for (const Wrapped& w : wrapped_point_data(p))
+  if (!repoint(points->GetData(), wrapped("position", p.pos, 3, n))) return false;
+  for (const Wrapped& w : wrapped_point_data(p, n))
     if (!repoint(d->GetArray(w.name), w)) return false;
   auto* coord = vtkIntArray::SafeDownCast(d->GetArray("coordination"));
   if (!coord || !update_sample_fields(pd->GetFieldData(), s)) return false;
-  copy_coordination(coord, sim.coordination());
+  copy_coordination(coord, sim.coordination(), n);
   coord->Modified();
   points->Modified();
   pd->Modified();
@@ -373,8 +375,8 @@ void write_file_atomically(const std::string& path, const std::string& contents)
   fs::rename(tmp, target);
 }
 
-PvdSeries::PvdSeries(std::string dir, std::string name, std::string compression)
-    : dir_(std::move(dir)), name_(std::move(name)), compression_(std::move(compression)) {
+PvdSeries::PvdSeries(std::string dir, std::string name, std::string compression, Piece piece)
+    : dir_(std::move(dir)), name_(std::move(name)), compression_(std::move(compression)), piece_(piece) {
   if (compression_ != "zlib" && compression_ != "lz4" && compression_ != "none")
     throw std::invalid_argument("snapshot compression must be zlib, lz4 or none, not " + compression_);
   fs::create_directories(fs::path(dir_) / name_);
@@ -401,11 +403,49 @@ void PvdSeries::sync_new() {
   for (; synced_ < entries_.size(); ++synced_) sync_file((fs::path(dir_) / entries_[synced_].second).string());
 }
 
+namespace {
+// The writer of one snapshot: a whole file, or on a rank of several its piece (and, on the first
+// rank, the index of the pieces: VTK's parallel writer, told which piece of how many this is).
+vtkSmartPointer<vtkXMLWriter> snapshot_writer(const Piece& piece) {
+  if (piece.count == 1) return vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  auto w = vtkSmartPointer<vtkXMLPPolyDataWriter>::New();
+  w->SetNumberOfPieces(piece.count);
+  w->SetStartPiece(piece.rank);
+  w->SetEndPiece(piece.rank);
+  w->SetWriteSummaryFile(piece.rank == 0);
+  return w;
+}
+
+// VTK's parallel writer, without an MPI controller of its own here, lists the pieces this process
+// wrote (the first) in the index: it is given every rank's.
+void list_every_piece(const fs::path& index, int count) {
+  std::ifstream in(index);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const std::string stem = index.stem().string();
+  const std::string first = "<Piece Source=\"" + stem + "_0.vtp\"/>";
+  const std::size_t at = s.find(first);
+  if (at == std::string::npos) throw std::runtime_error("cannot write " + index.string() + ": it lists no piece 0");
+  std::string every;
+  for (int r = 0; r < count; ++r)
+    every += (r ? "\n    <Piece Source=\"" : "<Piece Source=\"") + stem + "_" + std::to_string(r) + ".vtp\"/>";
+  s.replace(at, first.size(), every);
+  write_file_atomically(index.string(), s);
+}
+}  // namespace
+
 void PvdSeries::write(vtkPolyData* data, double time_s) {
   std::ostringstream file;
-  file << name_ << "/" << name_ << "_" << std::setw(6) << std::setfill('0') << entries_.size() << ".vtp";
-  auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-  writer->SetFileName((fs::path(dir_) / file.str()).c_str());
+  file << name_ << "/" << name_ << "_" << std::setw(6) << std::setfill('0') << entries_.size()
+       << (piece_.count > 1 ? ".pvtp" : ".vtp");
+  const fs::path path = fs::path(dir_) / file.str();
+  // The file this process writes: the piece's (named as VTK's parallel writer names it) or the whole.
+  const fs::path written = piece_.count > 1 ? fs::path(dir_) / name_ /
+                                                  (path.stem().string() + "_" + std::to_string(piece_.rank) + ".vtp")
+                                            : path;
+  vtkSmartPointer<vtkXMLWriter> writer = snapshot_writer(piece_);
+  writer->SetFileName(path.c_str());
   writer->SetInputData(data);
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
@@ -414,15 +454,15 @@ void PvdSeries::write(vtkPolyData* data, double time_s) {
   else writer->SetCompressorTypeToNone();
   // Write() returns 1 on a full disk too: the error code tells. A half-written file is removed, so
   // the .pvd (not rewritten) lists only whole ones.
-  const fs::path path = fs::path(dir_) / file.str();
-  if (writer->Write() != 1 || writer->GetErrorCode() != vtkErrorCode::NoError) {
+  if (writer->Write() != 1 || writer->GetErrorCode() != vtkErrorCode::NoError || !fs::is_regular_file(written)) {
     const std::string why = vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode());
     std::error_code ignored;
-    fs::remove(path, ignored);
-    throw std::runtime_error("cannot write " + path.string() + ": " + why);
+    fs::remove(written, ignored);
+    throw std::runtime_error("cannot write " + written.string() + ": " + why);
   }
+  if (piece_.count > 1 && piece_.rank == 0) list_every_piece(path, piece_.count);
   entries_.emplace_back(time_s, file.str());
-  write_collection();
+  if (piece_.rank == 0) write_collection();
 }
 
 void PvdSeries::write_collection() const {

@@ -14,7 +14,8 @@ namespace gsdem {
 class Simulation;
 struct Sample;
 
-// The particles as vtkPolyData, one vertex per element, with the contract's point data. Arrays that
+// The particles as vtkPolyData, one vertex per element (on a rank of several, per own element:
+// its piece of the snapshot), with the contract's point data. Arrays that
 // the solver stores in VTK's layout (positions, velocities, radii, ids...) are wrapped without a
 // copy, so the result is valid only while the simulation is unchanged (write or copy it at once).
 vtkSmartPointer<vtkPolyData> particles_polydata(const Simulation& sim, const Sample& s);
@@ -30,12 +31,19 @@ vtkSmartPointer<vtkPolyData> walls_polydata(const Simulation& sim, const Sample&
 // factories. Returns false when it cannot (the plate came or went since): then make it anew.
 bool update_walls_polydata(vtkPolyData* pd, const Simulation& sim, const Sample& s);
 
+// This process's piece of each snapshot of a run on several ranks: rank `rank` of `count`.
+struct Piece {
+  int rank = 0, count = 1;
+};
+
 class PvdSeries {
  public:
   using Entries = std::vector<std::pair<double, std::string>>;  // (time_s, file relative to DIR)
   // Writes DIR/NAME.pvd and DIR/NAME/NAME_NNNNNN.vtp, compressed with zlib, lz4 or none
-  // (output.compression).
-  PvdSeries(std::string dir, std::string name, std::string compression = "zlib");
+  // (output.compression). A run on several ranks writes each snapshot in pieces, in the format of
+  // VTK's parallel XML writers: each rank its DIR/NAME/NAME_NNNNNN_RANK.vtp, the first rank the
+  // index DIR/NAME/NAME_NNNNNN.pvtp that the .pvd (the first rank's too) lists.
+  PvdSeries(std::string dir, std::string name, std::string compression = "zlib", Piece piece = {});
   // Continues the series of a restored run with the snapshots it had at the checkpoint: the .pvd
   // lists those again, later snapshots are removed. Refuses when one of those is missing.
   PvdSeries(std::string dir, std::string name, std::string compression, Entries entries);
@@ -49,6 +57,7 @@ class PvdSeries {
  private:
   void write_collection() const;
   std::string dir_, name_, compression_;
+  Piece piece_;
   Entries entries_;
   std::size_t synced_ = 0;
 };

@@ -33,7 +33,7 @@ void Progress::update(const Simulation& sim, const Sample& s) {
   const double rate = sim.time_s() > 0 ? wall / sim.time_s() : 0;
   std::fprintf(stderr, "%s%-7s t = %.4f s  P_plate = %8.4f MPa  void = %.3f  %5.1f Mpart-steps/s  ETA <= %.0f s   ",
                tty ? "\r" : "", phase_name(s.phase), s.time_s, s.plate_pressure_Pa * 1e-6, s.void_fraction,
-               wall > 0 ? sim.particles().size() * sim.steps() / wall * 1e-6 : 0.0, bound_s * rate);
+               wall > 0 ? sim.element_count() * sim.steps() / wall * 1e-6 : 0.0, bound_s * rate);
   if (!tty) std::fprintf(stderr, "\n");
   std::fflush(stderr);
 }

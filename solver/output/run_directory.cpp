@@ -161,26 +161,33 @@ double cpu_time_s() {
 }
 }  // namespace
 
-RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool quiet, bool overwrite)
-    : dir_(checked_run_directory(dir, overwrite)),
-      lock_(dir, overwrite),
-      history_(std::make_unique<HistoryCsv>((fs::path(dir) / "history.csv").string())),
-      progress_(quiet),
+RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool quiet, bool overwrite,
+                           const Communicator& ranks)
+    : ranks_(ranks),
+      dir_(ranks.is_root() ? checked_run_directory(dir, overwrite) : dir),
+      progress_(quiet || !ranks.is_root()),
       scene_checksum_(scene_checksum(sim.scene())) {
   record_.next_checkpoint_s = sim.scene().checkpoint_every_s;
   const Scene& s = sim.scene();
+  const Piece piece{ranks.rank(), ranks.size()};
+  if (!ranks.is_root()) {
+    if (s.write_particles) particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression, piece);
+    return;
+  }
+  lock_ = std::make_unique<DirectoryLock>(dir, overwrite);
+  history_ = std::make_unique<HistoryCsv>((fs::path(dir) / "history.csv").string());
   write_file_atomically(reserve_path(dir_).string(), std::string(kReserveBytes, '\0'));
   YAML::Emitter e;
   e << s.resolved_yaml;
   write_file_atomically((fs::path(dir_) / "scene.yaml").string(), std::string("# resolved scene, defaults included\n") + e.c_str() + "\n");
-  if (s.write_particles) particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression);
+  if (s.write_particles) particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression, piece);
   if (s.write_walls) walls_ = std::make_unique<PvdSeries>(dir_, "walls", s.snapshot_compression);
   write_run_json(sim, "running");
 }
 
 RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool quiet, const Checkpoint& from,
                            StateReader& saved)
-    : dir_(dir), lock_(dir), progress_(quiet), scene_checksum_(scene_checksum(sim.scene())) {
+    : dir_(dir), lock_(std::make_unique<DirectoryLock>(dir)), progress_(quiet), scene_checksum_(scene_checksum(sim.scene())) {
   std::uint64_t history_bytes = 0;
   PvdSeries::Entries particles, walls;
   saved(history_bytes, particles, walls, record_);
@@ -190,6 +197,7 @@ RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool q
   const Scene& s = sim.scene();
   if (s.write_particles) particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression, particles);
   if (s.write_walls) walls_ = std::make_unique<PvdSeries>(dir_, "walls", s.snapshot_compression, walls);
+  last_snapshot_s_ = std::max(particles_ ? particles_->last_time_s() : -1.0, walls_ ? walls_->last_time_s() : -1.0);
   nlohmann::json restarts = nlohmann::json::parse(record_.restarts);
   restarts.push_back({{"checkpoint", fs::relative(from.path, dir_).string()},
                       {"time_s", from.header.time_s},
@@ -230,13 +238,19 @@ std::string RunDirectory::checkpoint(const Simulation& sim) {
 }
 
 void RunDirectory::on_resumable(const Simulation& sim) {
-  if (const int signal = stop_signal()) {
-    const std::string path = checkpoint(sim);
+  int signal = stop_signal();
+  // On several ranks a signal may reach them at different steps (or one alone): they agree.
+  if (ranks_.size() > 1) signal = sim.steps() % kSignalPollSteps ? 0 : static_cast<int>(ranks_.max(signal));
+  if (signal) {
     char what[160];
-    std::snprintf(what, sizeof what, "stopped by %s at %.6g s simulated (step %ld); the checkpoint ",
+    std::snprintf(what, sizeof what, "stopped by %s at %.6g s simulated (step %ld)",
                   signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal", sim.time_s(), sim.steps());
-    throw RunStopped(signal, what + path + " continues it: gsdem run " + sim.scene().source + " --restart " + dir_ +
-                                 " (with the same --set options)");
+    if (ranks_.size() > 1)
+      throw RunStopped(signal, what + std::string("; a run on several ranks writes no checkpoint yet: it cannot be "
+                                                  "continued, only run again"));
+    const std::string path = checkpoint(sim);
+    throw RunStopped(signal, what + ("; the checkpoint " + path) + " continues it: gsdem run " + sim.scene().source +
+                                 " --restart " + dir_ + " (with the same --set options)");
   }
   const double every = sim.scene().checkpoint_every_s;
   if (every > 0 && sim.time_s() >= record_.next_checkpoint_s) {
@@ -248,23 +262,30 @@ void RunDirectory::on_resumable(const Simulation& sim) {
 }
 
 void RunDirectory::on_sample(const Simulation& sim, const Sample& s) {
-  history_->write(s);
   record_.last = s;
+  if (!ranks_.is_root()) return;
+  history_->write(s);
   print_new_warnings(sim);
   progress_.update(sim, s);
 }
 
 void RunDirectory::on_snapshot(const Simulation& sim, const Sample& s) {
   if (particles_) particles_->write(particles_polydata(sim, s), s.time_s);
-  if (walls_) walls_->write(walls_polydata(sim, s), s.time_s);
+  if (sim.scene().write_walls) {
+    // Made on every rank (the loads are the ranks' sum), written by the first.
+    const vtkSmartPointer<vtkPolyData> walls = walls_polydata(sim, s);
+    if (walls_) walls_->write(walls, s.time_s);
+  }
+  last_snapshot_s_ = s.time_s;
 }
 
 void RunDirectory::on_phase_end(const Simulation& sim, const Sample& s) {
   record_.last = s;
-  if (s.phase == PhaseType::kFill) {
-    record_.void_after_fill = s.void_fraction;
+  if (s.phase == PhaseType::kFill) record_.void_after_fill = s.void_fraction;
+  if (s.phase == PhaseType::kFill && ranks_.size() == 1) {
     // Beside the height the plate meets (the highest top), the mean of the free surface as a
-    // point probe reads it (docs/physics.md: why the void fraction does not use it).
+    // point probe reads it (docs/physics.md: why the void fraction does not use it; not yet on
+    // several ranks, where each holds a part of the surface).
     record_.fill_mean_surface_m = bed_surface_m(sim.particles(), sim.scene().flask, surface_probe_spacing_m(sim.particles()));
     record_.void_by_mean_surface = void_fraction(sim.particles(), sim.scene().flask, record_.fill_mean_surface_m,
                                                 sim.pattern_volume_m3());
@@ -275,8 +296,8 @@ void RunDirectory::on_phase_end(const Simulation& sim, const Sample& s) {
 }
 
 void RunDirectory::snapshot_unless_written(const Simulation& sim, const Sample& s) {
-  const bool written = particles_ ? particles_->last_time_s() >= s.time_s : !walls_ || walls_->last_time_s() >= s.time_s;
-  if (!written) on_snapshot(sim, s);
+  const Scene& scene = sim.scene();
+  if ((scene.write_particles || scene.write_walls) && last_snapshot_s_ < s.time_s) on_snapshot(sim, s);
 }
 
 nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& status) const {
@@ -289,7 +310,7 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
   j["scene"] = yaml_to_json(s.resolved_yaml);
   j["effects"] = effect_names(s.effects);
   j["elements"] = element_table_json(s.classes);
-  j["element_count"] = sim.particles().size();
+  j["element_count"] = sim.element_count();
   j["flask"] = {{"shape", flask_shape_name(s.flask.shape)}, {"height_m", s.flask.height_m}};
   if (s.flask.shape == FlaskShape::kCylinder) {
     j["flask"]["radius_m"] = s.flask.radius_m;
@@ -319,18 +340,19 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
                      {"dt_over_core_contact_time", sim.time_step().dt_s / c.core_s}});
   j["pair_contact_times"] = pairs;
   j["integrator"] = scheme_name(s.scheme);
-  j["threads"] = omp_get_max_threads();
+  j["threads"] = omp_get_max_threads();  // per rank, on several
+  if (ranks_.size() > 1) j["ranks"] = ranks_json_.is_null() ? nlohmann::json{{"count", ranks_.size()}} : ranks_json_;
   j["steps"] = sim.steps();
   j["guards_wall_s"] = sim.guards_wall_s();
   j["simulated_time_s"] = sim.time_s();
   j["wall_time_s"] = wall;
   // Of every process of the run (a restarted run's earlier ones up to the checkpoints continued).
   j["cpu_time_s"] = record_.earlier_cpu_s + cpu_time_s();
-  j["particle_steps_per_s"] = wall > 0 ? sim.particles().size() * static_cast<double>(sim.steps()) / wall : 0.0;
+  j["particle_steps_per_s"] = wall > 0 ? sim.element_count() * static_cast<double>(sim.steps()) / wall : 0.0;
   j["neighbour_list_builds"] = sim.neighbours().builds();
   // List entries per particle (a half list: each pair once), against the contacts: the share of
   // the force loop spent on pairs within the skin that do not touch.
-  j["neighbour_pairs_per_particle"] = sim.particles().size() ? double(sim.neighbours().size()) / sim.particles().size() : 0.0;
+  j["neighbour_pairs_per_particle"] = sim.owned() ? double(sim.neighbours().size()) / sim.owned() : 0.0;
   nlohmann::json phases = nlohmann::json::array();
   for (const auto& p : sim.phases_done()) {
     nlohmann::json row = {{"type", phase_name(p.type)},
@@ -340,7 +362,7 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
                           {"steps", p.steps},
                           {"mean_dt_s", p.steps ? (p.end_s - p.start_s) / p.steps : 0.0},
                           {"wall_s", p.wall_s},
-                          {"particle_steps_per_s", p.wall_s > 0 ? sim.particles().size() * static_cast<double>(p.steps) / p.wall_s : 0.0}};
+                          {"particle_steps_per_s", p.wall_s > 0 ? sim.element_count() * static_cast<double>(p.steps) / p.wall_s : 0.0}};
     if (p.type == PhaseType::kRam) {
       // The foundry's compactability: the share of the loose height the drops took away.
       const PhaseRecord& r = p.record;
@@ -358,8 +380,10 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
   if (!sim.warnings().empty()) j["warnings"] = sim.warnings();
   if (record_.void_after_fill >= 0) {
     j["void_fraction_after_fill"] = record_.void_after_fill;
-    j["fill_mean_surface_m"] = record_.fill_mean_surface_m;
-    j["void_fraction_after_fill_by_mean_surface"] = record_.void_by_mean_surface;
+    if (ranks_.size() == 1) {
+      j["fill_mean_surface_m"] = record_.fill_mean_surface_m;
+      j["void_fraction_after_fill_by_mean_surface"] = record_.void_by_mean_surface;
+    }
   }
   nlohmann::json outputs = {{"history", "history.csv"}, {"scene", "scene.yaml"}};
   if (particles_) outputs["particles"] = "particles.pvd";
@@ -377,9 +401,26 @@ void RunDirectory::print_new_warnings(const Simulation& sim) {
     std::fprintf(stderr, "\ngsdem: warning: %s\n", sim.warnings()[record_.warnings_printed].c_str());
 }
 
+void RunDirectory::gather_ranks(const Simulation& sim) {
+  const int own = sim.owned();
+  const std::vector<double> each = ranks_.gather_all({double(own), double(sim.particles().size() - own)});
+  nlohmann::json elements = nlohmann::json::array(), ghosts = nlohmann::json::array();
+  double most = 0;
+  for (std::size_t r = 0; r < each.size(); r += 2) {
+    elements.push_back(static_cast<long>(each[r]));
+    ghosts.push_back(static_cast<long>(each[r + 1]));
+    most = std::max(most, each[r]);
+  }
+  // The step waits for the rank with the most elements: the balance is its share over the mean.
+  const double mean = double(sim.element_count()) / ranks_.size();
+  ranks_json_ = {{"count", ranks_.size()}, {"threads_per_rank", omp_get_max_threads()}, {"elements", elements},
+                 {"ghosts", ghosts}, {"most_elements_over_mean", mean > 0 ? most / mean : 0.0}};
+}
+
 void RunDirectory::finish(const Simulation& sim, const std::string& error) {
+  if (ranks_.size() > 1) gather_ranks(sim);
   progress_.finish(sim);
-  print_new_warnings(sim);
+  if (ranks_.is_root()) print_new_warnings(sim);
   if (!error.empty()) {
     // A last snapshot of the state the run stopped in, so that it opens in ParaView beside the
     // message; when that cannot be written either (a full disk), the message is what counts.
@@ -398,13 +439,19 @@ void RunDirectory::finish(const Simulation& sim, const std::string& error) {
   write_run_json(sim, error.empty() ? "finished" : "failed", error.empty() ? nlohmann::json{} : nlohmann::json{{"error", error}});
 }
 
+void RunDirectory::failed_alone(const Simulation& sim, const std::string& error) {
+  write_run_json(sim, "failed", {{"error", error}});
+}
+
 void RunDirectory::stopped(const Simulation& sim, const RunStopped& why) {
+  if (ranks_.size() > 1) gather_ranks(sim);
   progress_.finish(sim);
-  print_new_warnings(sim);
+  if (ranks_.is_root()) print_new_warnings(sim);
   write_run_json(sim, "stopped", {{"stopped", why.what()}});
 }
 
 void RunDirectory::write_run_json(const Simulation& sim, const std::string& status, const nlohmann::json& extra) {
+  if (!ranks_.is_root()) return;
   nlohmann::json j = summary(sim, status);
   for (const auto& [key, value] : extra.items()) j[key] = value;
   if (status != "running") {

@@ -14,6 +14,7 @@
 #include "output/output_vtk.hpp"
 #include "output/progress.hpp"
 #include "output/stop_signal.hpp"
+#include "parallel/communicator.hpp"
 #include "step/simulation.hpp"
 
 namespace gsdem {
@@ -44,7 +45,13 @@ class RunDirectory : public RunObserver {
  public:
   // A new or empty `dir`; with `overwrite`, also an earlier run's directory, cleared first. Any
   // other directory with files in it is refused before anything is written.
-  RunDirectory(const std::string& dir, const Simulation& sim, bool quiet, bool overwrite);
+  //
+  // A run on several ranks has one on each rank: the first rank's holds the lock and writes the
+  // run's files as above, each other rank's only its pieces of the particles' snapshots
+  // (PvdSeries), once the first rank's exists. The hooks are called on every rank at the same
+  // steps; those that need the whole bed (the walls' loads, the layers) exchange with the ranks.
+  RunDirectory(const std::string& dir, const Simulation& sim, bool quiet, bool overwrite,
+               const Communicator& ranks = {});
   // Continues the run of `dir` from checkpoint `from`, whose simulation state `saved` has been
   // read (Simulation(scene, saved)): history.csv and the .pvd series are cut back to what they
   // held at the checkpoint, and run.json records the restart.
@@ -53,11 +60,17 @@ class RunDirectory : public RunObserver {
   void on_snapshot(const Simulation& sim, const Sample& s) override;
   void on_phase_end(const Simulation& sim, const Sample& s) override;
   // Writes a checkpoint every output.checkpoint_every_s; when a signal asked the run to stop,
-  // writes one and throws RunStopped.
+  // writes one and throws RunStopped. On several ranks, a signal on any rank stops every rank,
+  // agreed once every kSignalPollSteps steps; such a run is not saved yet (no checkpoint).
   void on_resumable(const Simulation& sim) override;
   // Writes the final run.json (and, for a finished run with checkpoints, a last checkpoint);
-  // `error` empty for a finished run.
+  // `error` empty for a finished run. On several ranks every rank calls it (an error every rank
+  // agreed on: step/guards.hpp's), or failed_alone on one rank.
   void finish(const Simulation& sim, const std::string& error = "");
+  // On a rank of several, an error this rank alone met: run.json says so (on the first rank) and
+  // nothing is asked of the other ranks, which the caller then ends.
+  void failed_alone(const Simulation& sim, const std::string& error);
+  static constexpr long kSignalPollSteps = 64;
   // The run was stopped by a signal at the checkpoint on_resumable wrote: run.json says so.
   void stopped(const Simulation& sim, const RunStopped& why);
   const std::string& dir() const { return dir_; }
@@ -71,9 +84,12 @@ class RunDirectory : public RunObserver {
   // A snapshot of sample s, unless one of that time is on disk already.
   void snapshot_unless_written(const Simulation& sim, const Sample& s);
   void print_new_warnings(const Simulation& sim);  // on stderr, even when quiet: they are rare
+  // The elements and ghosts of each rank now, for run.json (a gather: every rank calls it).
+  void gather_ranks(const Simulation& sim);
+  Communicator ranks_;
   std::string dir_;
-  DirectoryLock lock_;  // before any file of the directory is opened
-  std::unique_ptr<HistoryCsv> history_;
+  std::unique_ptr<DirectoryLock> lock_;  // before any file of the directory is opened (the first rank's)
+  std::unique_ptr<HistoryCsv> history_;  // the first rank's
   std::unique_ptr<PvdSeries> particles_, walls_;
   Progress progress_;
   std::uint32_t scene_checksum_;
@@ -94,6 +110,8 @@ class RunDirectory : public RunObserver {
     }
   } record_;
   std::string newest_checkpoint_;  // relative to dir_
+  double last_snapshot_s_ = -1;    // the time of the last snapshot written (-1: none yet)
+  nlohmann::json ranks_json_;      // run.json's "ranks" of a run on several
 };
 
 }  // namespace gsdem

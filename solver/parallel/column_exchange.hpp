@@ -22,6 +22,7 @@ class ColumnExchange : public RankExchange {
   void sum(std::vector<double>& values) const override { comm_.sum(values); }
   void max(std::vector<double>& values) const override { comm_.max(values); }
   std::vector<double> gather(const std::vector<double>& mine) const override { return comm_.gather_all(mine); }
+  std::string first_message(const std::string& mine) const override { return comm_.first_message(mine); }
 
   const Ghosts& ghosts() const { return ghosts_; }
   long migrated() const { return migrated_; }  // elements this rank has sent away so far

@@ -107,6 +107,11 @@ void Communicator::max(std::vector<double>& values) const {
     MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
 }
 
+void Communicator::abort(int code) const {
+  if (size_ > 1) MPI_Abort(MPI_COMM_WORLD, code);
+  std::exit(code);
+}
+
 MpiSession::MpiSession(int& argc, char**& argv) {
   if (!started_by_mpi_launcher() || mpi_running()) return;
   // The threads of a rank (OpenMP) never call MPI: the main thread does, between the steps.
@@ -134,6 +139,7 @@ std::vector<std::vector<double>> Communicator::exchange(const std::vector<std::v
 }
 void Communicator::sum(std::vector<double>&) const {}
 void Communicator::max(std::vector<double>&) const {}
+void Communicator::abort(int code) const { std::exit(code); }
 MpiSession::MpiSession(int&, char**&) {}
 MpiSession::~MpiSession() = default;
 
@@ -144,6 +150,15 @@ std::vector<double> Communicator::gather_all(const std::vector<double>& mine) co
   for (const std::vector<double>& m : exchange(std::vector<std::vector<double>>(size_, mine)))
     all.insert(all.end(), m.begin(), m.end());
   return all;
+}
+
+std::string Communicator::first_message(const std::string& mine) const {
+  for (double length : gather_all(static_cast<double>(mine.size())))
+    if (length > 0) {  // the first rank that found something: the ranks before it sent no text
+      const std::vector<double> text = gather_all(std::vector<double>(mine.begin(), mine.end()));
+      return std::string(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(length));
+    }
+  return {};
 }
 
 double Communicator::sum(double value) const {

@@ -39,6 +39,12 @@ class Communicator {
   // Element by element, in place: sums in rank order and maxima (the same length on every rank).
   void sum(std::vector<double>& values) const;
   void max(std::vector<double>& values) const;
+  // What a check found on any rank, agreed by all: the first rank's message (in rank order) that is
+  // not empty, or empty when none found anything. Every rank calls it at the same point.
+  std::string first_message(const std::string& mine) const;
+  // Ends every rank of the job with `code`: for an error one rank met alone, which would leave the
+  // others waiting for it.
+  [[noreturn]] void abort(int code) const;
   // Each rank sends to_rank[r] to rank r (to_rank has size() entries, empty ones too) and gets what
   // each rank sent it, by rank.
   std::vector<std::vector<double>> exchange(const std::vector<std::vector<double>>& to_rank) const;

@@ -8,6 +8,7 @@
 // (keyed by element ids); then the ghosts are made again. Between builds, only the ghosts' motion
 // is refreshed, once a step.
 #pragma once
+#include <string>
 #include <vector>
 
 #include "step/neighbours.hpp"
@@ -43,6 +44,11 @@ class RankExchange {
   virtual void max(std::vector<double>& values) const = 0;
   // Every rank's values, one after the other in rank order (any length each).
   virtual std::vector<double> gather(const std::vector<double>& mine) const = 0;
+
+  // What a check found on any rank, agreed by all: the first rank's message (in rank order) that is
+  // not empty, or empty when none found anything. Every rank calls it at the same point, so that a
+  // guard that fires on one rank stops them all, with the message of the rank that saw it.
+  virtual std::string first_message(const std::string& mine) const = 0;
 };
 
 // A rank's own elements: the first of p, its ghosts after them (all of p without `ranks`).

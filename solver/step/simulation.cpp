@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 
 #include <omp.h>
@@ -18,6 +17,18 @@
 #include "step/spatial_sort.hpp"
 
 namespace gsdem {
+
+namespace {
+// Loads and contact counts, element by element, summed over the ranks in one exchange.
+template <class Loads, class Counts>
+void sum_over_ranks(const RankExchange& ranks, Loads& load_N, Counts& contacts) {
+  std::vector<double> both(load_N.begin(), load_N.end());
+  both.insert(both.end(), contacts.begin(), contacts.end());
+  ranks.sum(both);
+  std::copy(both.begin(), both.begin() + load_N.size(), load_N.begin());
+  for (std::size_t k = 0; k < contacts.size(); ++k) contacts[k] = static_cast<int>(both[load_N.size() + k]);
+}
+}  // namespace
 
 Particles initial_packing(const Scene& scene) {
   if (!scene.start_from.empty())
@@ -67,16 +78,17 @@ Simulation::Simulation(const Scene& scene, Particles particles, bool start, Rank
     mesh_triangles_ += static_cast<int>(meshes_.back().triangles().size());
   }
   if (!start) return;
-  // Of the whole packing: the same limit, and so the same steps, on every rank.
+  // Of the whole packing (the same on every rank): the same limit, and so the same steps, and the
+  // same verdict on it everywhere. A start packing read from a file is checked like the state of a
+  // running step; its speeds against the shortest step the run may take (the adaptive one
+  // shortens for fast elements: the first step's is known only once the forces are).
   max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);
+  check_state(particles_, scene_.flask, plate_, 0, 0.0, shortest_dt_s(dt_), max_travel_m_);
+  element_count_ = static_cast<long>(particles_.size());
   if (ranks_) ranks_->keep_own(particles_);
   wall_history_.assign(contact_history_doubles(scene.effects) * walls_.size() * particles_.size(), 0.0);
   if (contact_history_doubles(scene.effects) && !meshes_.empty())
     mesh_history_.assign(kMeshSlots * kMeshSlotDoubles * particles_.size(), 0.0);
-  // A start packing read from a file is checked like the state of a running step; its speeds
-  // against the shortest step the run may take (the adaptive one shortens for fast elements:
-  // the first step's is known only once the forces are).
-  check_state(particles_, scene_.flask, plate_, 0, 0.0, shortest_dt_s(dt_), max_travel_m_);
   rebuild_neighbours(false);
   // Forces at t = 0, which velocity Verlet's first half kick uses (and the first adaptive step).
   advance(false);
@@ -109,6 +121,7 @@ Simulation::Simulation(const Scene& scene, StateReader& saved) : Simulation(scen
   std::vector<std::array<int, 3>> shares;
   saved(shares, position_);
   max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);  // of the elements just read
+  element_count_ = static_cast<long>(particles_.size());
   phase_clock_ = std::chrono::steady_clock::now();
   // Another thread count splits the step anew (advance): the run goes on, equal only to round-off.
   if (static_cast<int>(shares.size()) == step_threads()) {
@@ -124,6 +137,19 @@ Simulation::Simulation(const Scene& scene, StateReader& saved) : Simulation(scen
   }
 }
 
+void Simulation::check_state_everywhere() const {
+  if (!ranks_) return check_state(particles_, scene_.flask, plate_, steps_, time_s_, dt_now_s_, max_travel_m_);
+  // The ghosts are checked too: copies of their owners, they fail where their owners do.
+  std::string found;
+  try {
+    check_state(particles_, scene_.flask, plate_, steps_, time_s_, dt_now_s_, max_travel_m_);
+  } catch (const StateError& e) {
+    found = e.what();
+  }
+  found = ranks_->first_message(found);
+  if (!found.empty()) throw StateError(found);
+}
+
 int Simulation::step_threads() const {
   // A thread's share must be worth the per-step meeting: at least kMinShare particles each.
   constexpr int kMinShare = 128;
@@ -133,7 +159,7 @@ int Simulation::step_threads() const {
 void Simulation::step() {
   if (moved_beyond_skin_) {
     const auto t0 = std::chrono::steady_clock::now();
-    check_state(particles_, scene_.flask, plate_, steps_, time_s_, dt_now_s_, max_travel_m_);
+    check_state_everywhere();
     guards_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rebuild_neighbours(true);
   }
@@ -212,7 +238,7 @@ void Simulation::advance(bool integrate) {
   }
   std::array<double, kMaxAnalyticWalls> wall_N;
   std::array<int, kMaxAnalyticWalls> touching;
-  analytic_wall_loads(wall_N, touching);
+  own_wall_loads(wall_N, touching);
   std::vector<Eigen::Vector3d> mesh_N = mesh_forces_N();
   bool moved_any = false;
   for (char m : moved) moved_any = moved_any || m;
@@ -307,6 +333,7 @@ void Simulation::triangle_loads(std::vector<double>& load_N, std::vector<int>& c
       load_N[t] += s.triangle_load_N[t];
       contacts[t] += s.triangle_contacts[t];
     }
+  if (ranks_) sum_over_ranks(*ranks_, load_N, contacts);
 }
 
 std::vector<Eigen::Vector3d> Simulation::mesh_forces_N() const {
@@ -318,6 +345,12 @@ std::vector<Eigen::Vector3d> Simulation::mesh_forces_N() const {
 
 void Simulation::analytic_wall_loads(std::array<double, kMaxAnalyticWalls>& load_N,
                                      std::array<int, kMaxAnalyticWalls>& contacts) const {
+  own_wall_loads(load_N, contacts);
+  if (ranks_) sum_over_ranks(*ranks_, load_N, contacts);
+}
+
+void Simulation::own_wall_loads(std::array<double, kMaxAnalyticWalls>& load_N,
+                                std::array<int, kMaxAnalyticWalls>& contacts) const {
   load_N.fill(0);
   contacts.fill(0);
   for (const ThreadShare& s : shares_)
@@ -415,27 +448,23 @@ Sample Simulation::sample(PhaseType phase, bool with_contacts) const {
 
 void Simulation::check_contacts(const Sample& s) {
   // Its data come with the sample (contact_stats, the walk that counts the contacts for
-  // history.csv): the guard itself is this comparison.
+  // history.csv): the guard itself is this comparison. On a rank of several the sample's maxima
+  // are the whole bed's, so every rank sees them exceed the limit; the rank whose own contact is
+  // the deepest names the elements (Simulation::sample's one maximum: no other exchange unless
+  // the guard fires).
   const GuardLimits& g = scene_.guards;
-  // On a rank of several, the deepest may be another rank's: that rank names the elements.
-  const auto elsewhere = [&](const char* what, double depth) {
-    std::ostringstream o;
-    o << "step " << s.step << " (t = " << s.time_s << " s): " << what << " by " << depth << " of a core radius on "
-      << "another rank (the limit is " << g.max_core_interpenetration << "; that rank names the elements)";
-    return o.str();
-  };
   std::string m;
-  if (s.max_core_interpenetration > g.max_core_interpenetration)
-    m = contact_stats_.max_core_interpenetration == s.max_core_interpenetration
-            ? core_interpenetration_message(particles_, contact_stats_.core_i, contact_stats_.core_j,
-                                            s.max_core_interpenetration, g.max_core_interpenetration, s.step, s.time_s)
-            : elsewhere("two cores pressed into each other", s.max_core_interpenetration);
-  else if (s.max_core_in_wall > g.max_core_interpenetration)
-    m = wall_core_.depth == s.max_core_in_wall
-            ? core_in_wall_message(particles_, wall_core_, g.max_core_interpenetration, s.step, s.time_s)
-            : elsewhere("a core pressed into a wall", s.max_core_in_wall);
-  else
+  if (s.max_core_interpenetration > g.max_core_interpenetration) {
+    if (contact_stats_.max_core_interpenetration == s.max_core_interpenetration)
+      m = core_interpenetration_message(particles_, contact_stats_.core_i, contact_stats_.core_j,
+                                        s.max_core_interpenetration, g.max_core_interpenetration, s.step, s.time_s);
+  } else if (s.max_core_in_wall > g.max_core_interpenetration) {
+    if (wall_core_.depth == s.max_core_in_wall)
+      m = core_in_wall_message(particles_, wall_core_, g.max_core_interpenetration, s.step, s.time_s);
+  } else {
     return;
+  }
+  if (ranks_) m = ranks_->first_message(m);
   if (g.stop_on_core_interpenetration) throw StateError(m);
   // Warned once: the first time says where it started; the history's column shows the rest.
   if (warnings_.empty()) warnings_.push_back(m);
@@ -479,7 +508,7 @@ void Simulation::run_phase(const Phase& ph, RunObserver& obs) {
     kind.start(view);
   }
   const double t0 = at.phase_start_s;
-  const double n = static_cast<double>(std::max<std::size_t>(1, particles_.size()));
+  const double n = static_cast<double>(std::max(1L, element_count_));
   std::string ended_by = "max_time_s";
   // Sample times are absolute multiples of the cadence; a step lands within dt of them.
   const double eps = 1e-3 * dt_.dt_s;

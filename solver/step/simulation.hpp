@@ -144,6 +144,9 @@ class Simulation {
   // The elements this process steps: particles()' first owned() (all of them on one process; on a
   // rank of several, the ghosts follow them).
   int owned() const { return own_elements(particles_, ranks_); }
+  // The run's elements, on every rank (the same throughout a run: an element that leaves the flask
+  // stops it).
+  long element_count() const { return element_count_; }
   const NeighbourList& neighbours() const { return neighbours_; }
   const ContactTable& contact_table() const { return table_; }
   const Plate& plate() const { return plate_; }
@@ -152,12 +155,15 @@ class Simulation {
   const std::vector<MeshWall>& meshes() const { return meshes_; }
   double pattern_volume_m3() const;  // of the patterns in the flask now (a carried one: with the plate)
   // The last step's loads on the patterns' triangles, numbered across the meshes
-  // (MeshWall::first_triangle): the normal load (N) and the elements touching each.
+  // (MeshWall::first_triangle): the normal load (N) and the elements touching each. On a rank of
+  // several, the whole bed's: a sum over the ranks, which every rank calls at the same point.
   void triangle_loads(std::vector<double>& load_N, std::vector<int>& contacts) const;
-  // The last step's force on each pattern (N, what the elements push on it); and on each wall of
-  // the table (WallTable's order) its load (N, along its normal) and the elements touching it.
-  std::vector<Eigen::Vector3d> mesh_forces_N() const;
+  // On each wall of the table (WallTable's order) the last step's load (N, along its normal) and
+  // the elements touching it; the whole bed's, as triangle_loads.
   void analytic_wall_loads(std::array<double, kMaxAnalyticWalls>& load_N, std::array<int, kMaxAnalyticWalls>& contacts) const;
+  // The last step's force on each pattern (N, what the elements push on it): this process's
+  // elements' (the step sums the ranks' into loads()).
+  std::vector<Eigen::Vector3d> mesh_forces_N() const;
   Plate& plate() { return plate_; }
   const WallLoads& loads() const { return loads_; }
   const TimeStepInfo& time_step() const { return dt_; }
@@ -181,6 +187,8 @@ class Simulation {
 
  private:
   void advance(bool integrate);  // one step's forces (and integration), in one parallel region
+  // This process's elements' loads on the walls (analytic_wall_loads sums them over the ranks).
+  void own_wall_loads(std::array<double, kMaxAnalyticWalls>& load_N, std::array<int, kMaxAnalyticWalls>& contacts) const;
   double plate_pressure_Pa() const;  // the instantaneous plate pressure, 0 without the plate
   void sort_in_space();  // re-order the particles by cell, before each neighbour list build
   void place_walls();    // the plate's wall and the patterns where the plate and the clock say
@@ -196,9 +204,13 @@ class Simulation {
   template <class Self, class Archive>
   static void archive_state(Self& self, Archive& a);
   void check_contacts(const Sample& s);  // the core interpenetration guard, at each history sample
+  // check_state (step/guards.hpp) of the elements now; on a rank of several, of all the ranks'
+  // elements: what one rank finds stops every rank, with its message.
+  void check_state_everywhere() const;
 
   Scene scene_;
   RankExchange* ranks_ = nullptr;  // the other ranks of a run on several; none on one process
+  long element_count_ = 0;
   Particles particles_;
   ContactTable table_;
   TimeStepInfo dt_;

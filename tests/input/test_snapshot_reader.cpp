@@ -1,12 +1,18 @@
 // Starting from a saved packing: a snapshot read back is the state that was written (ids, classes,
-// positions, velocities, spins, layers, initial positions), from a .vtp, a .pvd or a run directory;
-// a snapshot of another element table is refused with a message that says why.
+// positions, velocities, spins, layers, initial positions), from a .vtp, a .pvd or a run directory,
+// and from the pieces a run on several ranks writes (in id order); a snapshot of another element
+// table is refused with a message that says why.
 #include <catch2/catch.hpp>
+#include <vtkCellArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
 
 #include <filesystem>
 #include <fstream>
 #include <memory>
 
+#include "output/output_vtk.hpp"
 #include "output/run_directory.hpp"
 #include "input/snapshot_reader.hpp"
 #include "support.hpp"
@@ -26,6 +32,24 @@ std::unique_ptr<Simulation> filled(const std::string& dir) {
   sim->run(out);
   out.finish(*sim);
   return sim;
+}
+// The elements begin..end of a snapshot's polydata, with all their point data and its field data:
+// the piece one rank of several would write.
+vtkSmartPointer<vtkPolyData> piece_of(vtkPolyData* pd, vtkIdType begin, vtkIdType end) {
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  out->GetPointData()->CopyAllocate(pd->GetPointData(), end - begin);
+  for (vtkIdType i = begin; i < end; ++i) {
+    const vtkIdType k = points->InsertNextPoint(pd->GetPoint(i));
+    out->GetPointData()->CopyData(pd->GetPointData(), i, k);
+    verts->InsertNextCell(1, &k);
+  }
+  out->SetPoints(points);
+  out->SetVerts(verts);
+  out->GetFieldData()->ShallowCopy(pd->GetFieldData());
+  return out;
 }
 }  // namespace
 
@@ -87,4 +111,33 @@ TEST_CASE("a snapshot of another element table, or no snapshot, is refused", "[s
   CHECK_THROWS_WITH(test::scene_from(test::base_scene("hcss", "insertion: {from: no_such_run}\n")), Catch::Contains("insertion.from"));
   CHECK_THROWS_WITH(test::scene_from(test::base_scene("hcss", "phases: [{type: squeeze, max_time_s: 0.01}]\n")),
                     Catch::Contains("insertion.from"));
+}
+
+TEST_CASE("a snapshot in pieces, as several ranks write it, reads back as the whole packing in id order",
+          "[snapshot]") {
+  const std::string dir = "test_snapshot_pieces";
+  const auto fill = filled(dir + "_fill");
+  const Simulation& sim = *fill;
+  const Particles& a = sim.particles();
+  const vtkSmartPointer<vtkPolyData> whole = particles_polydata(sim, sim.sample(PhaseType::kFill));
+  // Three ranks, each its third of the elements; the first rank writes the index and the .pvd.
+  fs::remove_all(dir);
+  const vtkIdType n = whole->GetNumberOfPoints(), cut[4] = {0, n / 3, n / 2, n};
+  for (int r = 0; r < 3; ++r) {
+    PvdSeries series(dir, "particles", "zlib", Piece{r, 3});
+    series.write(piece_of(whole, cut[r], cut[r + 1]), 0.003);
+    CHECK(fs::exists(fs::path(dir) / "particles" / ("particles_000000_" + std::to_string(r) + ".vtp")));
+  }
+  CHECK(snapshot_file(dir) == (fs::path(dir) / "particles" / "particles_000000.pvtp").string());
+  const Particles b = read_particles_snapshot(dir, sim.scene().classes, sim.scene().material.density_kg_per_m3);
+  REQUIRE(b.size() == a.size());
+  CHECK(std::is_sorted(b.id.begin(), b.id.end()));
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    const std::size_t i = std::find(a.id.begin(), a.id.end(), b.id[k]) - a.id.begin();
+    REQUIRE(i < a.size());
+    CHECK(b.cls[k] == a.cls[i]);
+    CHECK(b.layer[k] == a.layer[i]);
+    CHECK(b.x(k) == a.x(i));
+    CHECK(b.v(k) == a.v(i));
+  }
 }

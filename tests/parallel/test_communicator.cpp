@@ -53,3 +53,15 @@ TEST_CASE("communicator: exchange delivers each rank's message to its rank, empt
   for (int q = 0; q < R; ++q) CHECK(got[q] == message(q, r));
   CHECK_THROWS_AS(world.exchange(std::vector<std::vector<double>>(R + 1)), std::logic_error);
 }
+
+TEST_CASE("communicator: the first rank's message that is not empty reaches every rank", "[parallel][mpi]") {
+  const Communicator world = Communicator::world();
+  const int R = world.size(), r = world.rank();
+  CHECK(world.first_message("").empty());
+  // The last rank alone finds something: every rank gets its words, whole.
+  const std::string last = "element " + std::to_string(R - 1) + " left the flask \xc2\xb0";
+  CHECK(world.first_message(r == R - 1 ? last : "") == last);
+  // Every rank from the middle on finds something: the first of them, in rank order, is said.
+  const int from = R / 2;
+  CHECK(world.first_message(r >= from ? "rank " + std::to_string(r) : std::string()) == "rank " + std::to_string(from));
+}

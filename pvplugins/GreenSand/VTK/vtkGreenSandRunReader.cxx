@@ -18,6 +18,7 @@
 #include "vtkTable.h"
 #include "vtkXMLDataElement.h"
 #include "vtkXMLDataParser.h"
+#include "vtkXMLPPolyDataReader.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtk_jsoncpp.h"
 #include <vtksys/SystemTools.hxx>
@@ -177,9 +178,20 @@ vtkSmartPointer<vtkTable> ReadCSV(const std::string& path)
 }
 
 // A snapshot; with `only`, just those point arrays (the others are not even decompressed).
+// A run on several ranks wrote each snapshot in pieces: a .pvtp index and one .vtp per rank, read
+// as one.
 vtkSmartPointer<vtkPolyData> ReadVTP(const std::string& path, const std::vector<const char*>& only = {})
 {
-  vtkNew<vtkXMLPolyDataReader> reader;
+  const bool pieces = path.size() > 5 && path.compare(path.size() - 5, 5, ".pvtp") == 0;
+  vtkSmartPointer<vtkXMLReader> reader;
+  if (pieces)
+  {
+    reader = vtkSmartPointer<vtkXMLPPolyDataReader>::New();
+  }
+  else
+  {
+    reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  }
   reader->SetFileName(path.c_str());
   if (!only.empty())
   {
@@ -192,7 +204,7 @@ vtkSmartPointer<vtkPolyData> ReadVTP(const std::string& path, const std::vector<
   }
   reader->Update();
   auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->ShallowCopy(reader->GetOutput());
+  pd->ShallowCopy(reader->GetOutputDataObject(0));
   return pd;
 }
 

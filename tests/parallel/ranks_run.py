@@ -1,0 +1,168 @@
+"""A run on several ranks against the same run in one process: examples/tiny-squeeze.yaml.
+
+1. From the one-process run's settled fill (insertion.from), a short stretch of the squeeze (about
+   500 steps, every element in contact) on 1, 2, 3 and 4 ranks (4: 2 x 2 columns, so the corners
+   have ghosts): at every snapshot each id once, and every position within 1e-9 of the smallest
+   radius of the one-process run's. The growth of the difference is printed.
+   With the GreenSand plugin: its run reader gives the two-rank stretch's pieces as the one
+   snapshot of the one-process run (ids, positions, layers) and Void Fraction the same void.
+2. The whole run (fill, squeeze, hold) on 2, 3 and 4 ranks: each id once in every snapshot, the
+   element count kept, and the final void fraction within the spread of one-process runs of five
+   seeds on one and on two threads (round-off alone, one thread against two, moves this 300-element
+   bed's final void by up to 0.01: the spread is that of seeds and round-off together).
+
+    pvpython ranks_run.py GSDEM SCENE WORK_DIR PLUGIN|- MPIRUN...
+    (PLUGIN: the GreenSand plugin's library, - for none; MPIRUN: mpirun and its options, no -np)
+"""
+import json
+import math
+import os
+import pathlib
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPPolyDataReader
+
+gsdem, scene, work = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
+plugin = sys.argv[4] if sys.argv[4] != "-" else None
+mpirun = sys.argv[5:]
+# pvpython is an MPI program itself (a singleton): its launcher's variables would make each gsdem
+# below, and each mpirun, a part of pvpython's job.
+env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "PMI_"))}
+env["OMP_NUM_THREADS"] = "1"
+
+
+def run(out, ranks=1, scene_file=scene, threads=1, extra=()):
+    cmd = [gsdem, "run", str(scene_file), "-o", str(out), "-q", "--threads", str(threads), *extra]
+    if ranks > 1:
+        cmd = [*mpirun, "-np", str(ranks), *cmd]
+    done = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise SystemExit("failed (%d): %s\n%s%s" % (done.returncode, " ".join(cmd), done.stdout, done.stderr))
+    return json.loads((out / "run.json").read_text())
+
+
+def snapshots(out):
+    """The (time, file) entries of particles.pvd."""
+    text = (out / "particles.pvd").read_text()
+    return [(float(t), out / f) for t, f in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', text)]
+
+
+def particles(path):
+    """id -> (x, y, z, radius) of a snapshot, whole or in pieces; fails on an id twice."""
+    reader = vtkXMLPPolyDataReader() if path.suffix == ".pvtp" else vtkXMLPolyDataReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    pd = reader.GetOutput()
+    ids, radius = pd.GetPointData().GetArray("id"), pd.GetPointData().GetArray("radius")
+    out = {}
+    for i in range(pd.GetNumberOfPoints()):
+        k = int(ids.GetTuple1(i))
+        if k in out:
+            raise SystemExit("%s: id %d twice" % (path, k))
+        out[k] = (*pd.GetPoint(i), radius.GetTuple1(i))
+    return out
+
+
+def check_snapshots(out, count):
+    for _, f in snapshots(out):
+        p = particles(f)
+        if sorted(p) != list(range(count)):
+            raise SystemExit("%s: %d elements, ids %s..., not each of 0..%d once" % (f, len(p), sorted(p)[:5], count - 1))
+
+
+shutil.rmtree(work, ignore_errors=True)
+work.mkdir(parents=True)
+
+# The one-process run, and its settled fill as the packing the squeeze stretch starts from.
+alone = run(work / "alone")
+count = alone["element_count"]
+fill_end = alone["phases"][0]["end_s"]
+fill = [f for t, f in snapshots(work / "alone") if abs(t - fill_end) < 1e-9][0]
+text = scene.read_text()
+from_fill = work / "from_fill.yaml"
+from_fill.write_text(text[:text.index("\nphases:")] + "\n"
+                     "insertion: {from: %s}\n"
+                     "phases:\n  - {type: squeeze, speed_m_per_s: 0.2, target_pressure_Pa: 0.98e6, max_time_s: 0.009}\n"
+                     "output: {every_s: 0.001, history_every_s: 0.0001}\n" % fill)
+
+reference = {}
+for ranks in (1, 2, 3, 4):
+    out = work / ("stretch_%d" % ranks)
+    j = run(out, ranks, from_fill)
+    check_snapshots(out, count)
+    if ranks == 1:
+        reference = {t: particles(f) for t, f in snapshots(out)}
+        steps = j["steps"]
+        r_min = min(r for *_, r in next(iter(reference.values())).values())
+        continue
+    if j["steps"] != steps:
+        raise SystemExit("the squeeze stretch took %d steps on %d ranks, %d on one" % (j["steps"], ranks, steps))
+    growth = []
+    for t, f in snapshots(out):
+        p, q = particles(f), reference[t]
+        worst = max(math.dist(p[k][:3], q[k][:3]) for k in q) / r_min
+        growth.append("%.3g" % worst)
+        if worst > 1e-9:
+            raise SystemExit("%d ranks, t = %.6g s: a position %.3g of the smallest radius from one process's" %
+                             (ranks, t, worst))
+    print("squeeze stretch, %d steps on %d ranks: largest distance from one process, over r_min, per snapshot: %s" %
+          (steps, ranks, " ".join(growth)))
+
+if plugin:
+    # The run reader on the pieces against the one-process snapshot, and a filter on both.
+    from paraview import servermanager as sm
+    from paraview.simple import ForceTime, LoadPlugin, OpenDataFile
+    LoadPlugin(plugin, ns=globals())  # its readers and filters (VoidFraction) as names here
+
+    def read_run(out):
+        src = OpenDataFile(str(out / "run.json"))
+        src.UpdatePipelineInformation()
+        t = src.TimestepValues[-1]
+        at = ForceTime(Input=src, ForcedTime=t, IgnorePipelineTime=1)
+        pd = sm.Fetch(at)
+        d = pd.GetPointData()
+        elements = {int(d.GetArray("id").GetTuple1(i)): (pd.GetPoint(i), int(d.GetArray("layer").GetTuple1(i)))
+                    for i in range(pd.GetNumberOfPoints())}
+        vf = VoidFraction(Input=at, ComputeVoxels=0, ComputeProfile=0)
+        vf.UpdatePipeline(t)
+        return pd.GetNumberOfPoints(), elements, sm.Fetch(vf).GetColumnByName("void_fraction").GetValue(0)
+
+    n1, one, void1 = read_run(work / "stretch_1")
+    n2, two, void2 = read_run(work / "stretch_2")
+    if n1 != count or n2 != count or sorted(two) != sorted(one):
+        raise SystemExit("the run reader: %d and %d elements, not each id of %d once" % (n1, n2, count))
+    worst = max(math.dist(one[k][0], two[k][0]) for k in one) / r_min
+    if worst > 1e-9 or any(one[k][1] != two[k][1] for k in one) or abs(void1 - void2) > 1e-9:
+        raise SystemExit("the run reader on the pieces: positions %.3g of r_min apart, void %.12g against %.12g" %
+                         (worst, void2, void1))
+    print("the run reader on 2 ranks' pieces: the one-process snapshot (positions %.2g of r_min, layers the same), "
+          "Void Fraction %.6f against %.6f" % (worst, void2, void1))
+
+# The whole run on several ranks, against the spread of seeds and round-off in one process.
+voids = [alone["final"]["void_fraction"]]
+for seed in range(1, 6):
+    for threads in (1, 2):
+        if (seed, threads) != (1, 1):
+            j = run(work / ("seed_%d_%d" % (seed, threads)), threads=threads, extra=("--set", "seed=%d" % seed))
+            voids.append(j["final"]["void_fraction"])
+mean, sd = statistics.mean(voids), statistics.stdev(voids)
+print("one process, seeds 1-5 on 1 and 2 threads: final void %.4f +- %.4f" % (mean, sd))
+for ranks in (2, 3, 4):
+    out = work / ("whole_%d" % ranks)
+    j = run(out, ranks)
+    check_snapshots(out, count)
+    void = j["final"]["void_fraction"]
+    layout = j["ranks"]
+    if layout["count"] != ranks or sum(layout["elements"]) != count:
+        raise SystemExit("%d ranks: run.json's ranks %s do not hold the %d elements" % (ranks, layout, count))
+    if j["status"] != "finished" or not j["target_pressure_reached"]:
+        raise SystemExit("%d ranks: the run %s without reaching the target pressure" % (ranks, j["status"]))
+    print("whole run on %d ranks: final void %.4f (%.1f sd from the mean), elements per rank %s, ghosts %s" %
+          (ranks, void, (void - mean) / sd, layout["elements"], layout["ghosts"]))
+    if abs(void - mean) > 3 * sd:
+        raise SystemExit("%d ranks: final void %.4f, beyond 3 sd of one process's %.4f +- %.4f" % (ranks, void, mean, sd))
+print("ranks_run: passed")
