@@ -153,10 +153,10 @@ if(GSDEM_WITH_MPI)
   add_test(NAME mpi.guard_stops_every_rank COMMAND ${expect_error} 2 "the run became unphysical at step" ${mpirun}
            -np 2 $<TARGET_FILE:gsdem> run ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml -o ${test_work_dir}/mpi_guard --overwrite
            -q --threads 1 --set guards.max_shell_per_step=0.001)
-  add_test(NAME mpi.sigterm_stops_every_rank COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/stop_ranks.sh ${mpirun} --
+  add_test(NAME mpi.signals_end_every_rank COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/stop_ranks.sh ${mpirun} --
            $<TARGET_FILE:gsdem> ${PROJECT_SOURCE_DIR}/examples/squeeze-650.yaml ${test_work_dir}/mpi_sigterm)
   set_tests_properties(mpi.run_one_rank mpi.psd_two_ranks_refused mpi.check_two_ranks mpi.guard_stops_every_rank
-                       mpi.sigterm_stops_every_rank PROPERTIES LABELS mpi TIMEOUT 300)
+                       mpi.signals_end_every_rank PROPERTIES LABELS mpi TIMEOUT 300)
   if(GSDEM_PVPYTHON)
     set(ranks_plugin -)
     if(TARGET GreenSand)
@@ -165,7 +165,10 @@ if(GSDEM_WITH_MPI)
     add_test(NAME mpi.run_ranks COMMAND ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/parallel/ranks_run.py
              $<TARGET_FILE:gsdem> ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml ${test_work_dir}/mpi_ranks_run
              ${ranks_plugin} ${mpirun})
-    set_tests_properties(mpi.run_ranks PROPERTIES LABELS mpi TIMEOUT 600)
+    add_test(NAME mpi.run_pattern_ranks COMMAND ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/parallel/ranks_pattern.py
+             $<TARGET_FILE:gsdem> ${PROJECT_SOURCE_DIR}/examples/pattern-step.yaml ${test_work_dir}/mpi_ranks_pattern
+             ${mpirun})
+    set_tests_properties(mpi.run_ranks mpi.run_pattern_ranks PROPERTIES LABELS mpi TIMEOUT 600)
   endif()
 endif()
 

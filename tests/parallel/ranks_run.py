@@ -14,64 +14,24 @@
     pvpython ranks_run.py GSDEM SCENE WORK_DIR PLUGIN|- MPIRUN...
     (PLUGIN: the GreenSand plugin's library, - for none; MPIRUN: mpirun and its options, no -np)
 """
-import json
 import math
 import os
 import pathlib
-import re
 import shutil
 import statistics
-import subprocess
 import sys
 
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPPolyDataReader
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ranks_common import check_snapshots, particles, snapshots
+import ranks_common
 
 gsdem, scene, work = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
 plugin = sys.argv[4] if sys.argv[4] != "-" else None
 mpirun = sys.argv[5:]
-# pvpython is an MPI program itself (a singleton): its launcher's variables would make each gsdem
-# below, and each mpirun, a part of pvpython's job.
-env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "PMI_"))}
-env["OMP_NUM_THREADS"] = "1"
 
 
 def run(out, ranks=1, scene_file=scene, threads=1, extra=()):
-    cmd = [gsdem, "run", str(scene_file), "-o", str(out), "-q", "--threads", str(threads), *extra]
-    if ranks > 1:
-        cmd = [*mpirun, "-np", str(ranks), *cmd]
-    done = subprocess.run(cmd, env=env, capture_output=True, text=True)
-    if done.returncode != 0:
-        raise SystemExit("failed (%d): %s\n%s%s" % (done.returncode, " ".join(cmd), done.stdout, done.stderr))
-    return json.loads((out / "run.json").read_text())
-
-
-def snapshots(out):
-    """The (time, file) entries of particles.pvd."""
-    text = (out / "particles.pvd").read_text()
-    return [(float(t), out / f) for t, f in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', text)]
-
-
-def particles(path):
-    """id -> (x, y, z, radius) of a snapshot, whole or in pieces; fails on an id twice."""
-    reader = vtkXMLPPolyDataReader() if path.suffix == ".pvtp" else vtkXMLPolyDataReader()
-    reader.SetFileName(str(path))
-    reader.Update()
-    pd = reader.GetOutput()
-    ids, radius = pd.GetPointData().GetArray("id"), pd.GetPointData().GetArray("radius")
-    out = {}
-    for i in range(pd.GetNumberOfPoints()):
-        k = int(ids.GetTuple1(i))
-        if k in out:
-            raise SystemExit("%s: id %d twice" % (path, k))
-        out[k] = (*pd.GetPoint(i), radius.GetTuple1(i))
-    return out
-
-
-def check_snapshots(out, count):
-    for _, f in snapshots(out):
-        p = particles(f)
-        if sorted(p) != list(range(count)):
-            raise SystemExit("%s: %d elements, ids %s..., not each of 0..%d once" % (f, len(p), sorted(p)[:5], count - 1))
+    return ranks_common.run(gsdem, mpirun, scene_file, out, ranks, threads, extra)
 
 
 shutil.rmtree(work, ignore_errors=True)

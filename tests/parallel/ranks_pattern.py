@@ -1,0 +1,88 @@
+"""A box flask with a pattern across the ranks' column face, on several ranks against one process:
+examples/pattern-step.yaml with 300 elements (its step pattern spans the box's middle, where two
+ranks' columns meet and four ranks' corners are).
+
+On 2 and 4 ranks: each id once in every snapshot, no element's centre inside the pattern at the
+end, and the pattern's load (its triangles' pressure times their area, the walls' snapshot summed
+over the ranks) within 3 sd of one process's over seeds 1-5.
+
+    pvpython ranks_pattern.py GSDEM SCENE WORK_DIR MPIRUN...   (MPIRUN: mpirun and its options, no -np)
+"""
+import os
+import pathlib
+import shutil
+import statistics
+import sys
+
+from vtkmodules.vtkCommonDataModel import vtkDataObject
+from vtkmodules.vtkFiltersCore import vtkThreshold
+from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
+from vtkmodules.vtkFiltersModeling import vtkSelectEnclosedPoints
+from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ranks_common import check_snapshots, read, run, snapshots
+
+gsdem, scene, work = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
+mpirun = sys.argv[4:]
+SMALL = ["--set", "sand.elements=300", "--set", "phases.0.min_time_s=0.2", "--set",
+         "phases.0.kinetic_energy_per_element_J=1e-6", "--set", "phases.1.speed_m_per_s=0.2", "--set",
+         "phases.2.max_time_s=0.01", "--set", "output.every_s=0.1"]
+
+
+def pattern_of(out):
+    """The pattern's cells of the run's last walls snapshot, with their areas."""
+    walls = read(snapshots(out, "walls")[-1][1])
+    only = vtkThreshold()
+    only.SetInputData(walls)
+    only.SetInputArrayToProcess(0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_CELLS, "wall")
+    only.SetLowerThreshold(2.5)
+    only.SetUpperThreshold(3.5)
+    surface = vtkGeometryFilter()
+    surface.SetInputConnection(only.GetOutputPort())
+    sizes = vtkCellSizeFilter()
+    sizes.SetInputConnection(surface.GetOutputPort())
+    sizes.Update()
+    return sizes.GetOutput()
+
+
+def pattern_load_N(out):
+    cells = pattern_of(out)
+    pressure, area = cells.GetCellData().GetArray("pressure_Pa"), cells.GetCellData().GetArray("Area")
+    return sum(pressure.GetTuple1(c) * area.GetTuple1(c) for c in range(cells.GetNumberOfCells()))
+
+
+def inside_pattern(out):
+    """The elements whose centre is inside the pattern at the end."""
+    enclosed = vtkSelectEnclosedPoints()
+    enclosed.SetInputData(read(snapshots(out)[-1][1]))
+    enclosed.SetSurfaceData(pattern_of(out))
+    enclosed.Update()
+    marks = enclosed.GetOutput().GetPointData().GetArray("SelectedPoints")
+    return sum(int(marks.GetTuple1(i)) for i in range(marks.GetNumberOfTuples()))
+
+
+shutil.rmtree(work, ignore_errors=True)
+work.mkdir(parents=True)
+loads = []
+for seed in range(1, 6):
+    out = work / ("seed_%d" % seed)
+    j = run(gsdem, mpirun, scene, out, extra=[*SMALL, "--set", "seed=%d" % seed])
+    if inside_pattern(out):
+        raise SystemExit("one process, seed %d: elements inside the pattern" % seed)
+    loads.append(pattern_load_N(out))
+count = j["element_count"]
+mean, sd = statistics.mean(loads), statistics.stdev(loads)
+print("one process, seeds 1-5: the pattern's load %.1f +- %.1f N" % (mean, sd))
+for ranks in (2, 4):
+    out = work / ("ranks_%d" % ranks)
+    j = run(gsdem, mpirun, scene, out, ranks, extra=SMALL)
+    check_snapshots(out, count)
+    load, inside = pattern_load_N(out), inside_pattern(out)
+    print("%d ranks: the pattern's load %.1f N (%.1f sd from the mean), %d elements inside it, elements per rank %s" %
+          (ranks, load, (load - mean) / sd, inside, j["ranks"]["elements"]))
+    if inside:
+        raise SystemExit("%d ranks: %d elements inside the pattern" % (ranks, inside))
+    if abs(load - mean) > 3 * sd:
+        raise SystemExit("%d ranks: the pattern's load %.1f N, beyond 3 sd of one process's" % (ranks, load))
+print("ranks_pattern: passed")
