@@ -269,23 +269,63 @@ void on_every_rank(const Communicator& world, const std::function<void()>& part)
   if (!failed.empty()) throw std::runtime_error(failed);
 }
 
-// What a run on several ranks cannot do yet: refused before anything is written, or (checkpoints,
-// on by default) left out with a word.
-void check_runs_on_ranks(Scene& scene, const std::string& restart_dir, const Communicator& world) {
-  const std::string on = "a run on " + std::to_string(world.size()) + " ranks";
-  if (!restart_dir.empty())
-    throw std::invalid_argument("--restart: " + on + " cannot continue a run yet: continue it in one process "
-                                "(gsdem run SCENE --restart DIR, without mpirun)");
-  if (scene.checkpoint_every_s > 0) {
-    if (world.is_root())
-      std::fprintf(stderr, "gsdem: warning: output.checkpoint_every_s: %s writes no checkpoints yet (a signal stops "
-                           "it without one)\n", on.c_str());
-    scene.checkpoint_every_s = 0;
-    scene.resolved_yaml["output"]["checkpoint_every_s"] = 0;
-  }
+// What a run on several ranks cannot do yet, refused before anything is written.
+void check_runs_on_ranks(const Scene& scene, const Communicator& world) {
   if (!scene.catalyst_scripts.empty())
-    throw std::invalid_argument("--catalyst / output.catalyst: " + on + " has no Catalyst yet; its snapshots "
-                                "(particles.pvd, in pieces) open in ParaView");
+    throw std::invalid_argument("--catalyst / output.catalyst: a run on " + std::to_string(world.size()) +
+                                " ranks has no Catalyst yet; its snapshots (particles.pvd, in pieces) open in ParaView");
+}
+
+// A run on several ranks: the columns cut from the start packing (`whole`, the same on every
+// rank), then each rank's column of it, or with `restart` its state at the newest checkpoint step
+// every rank holds whole; then the run directory, the first rank's before the others' pieces.
+Continued start_on_ranks(const Communicator& world, const Scene& scene, Particles whole, bool restart, bool quiet,
+                         bool overwrite, std::unique_ptr<ColumnExchange>& exchange) {
+  const Columns columns(whole.pos, whole.id, world.size());
+  const ContactTable table = build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects);
+  exchange = std::make_unique<ColumnExchange>(world, columns, ghost_reach_m(scene, table));
+  Continued run;
+  if (!restart) {
+    run.sim = std::make_unique<Simulation>(scene, std::move(whole), *exchange);
+    on_every_rank(world, [&] {
+      if (world.is_root()) run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite, world);
+    });
+    on_every_rank(world, [&] {
+      if (!world.is_root()) run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite, world);
+    });
+    return run;
+  }
+  // Each rank's newest whole checkpoint, until they are of one step (a rank whose newest is damaged
+  // takes its older one, and so do the others).
+  const Piece piece{world.rank(), world.size()};
+  Checkpoint c;
+  std::vector<std::string> skipped;
+  for (long long at_most = -1;;) {
+    on_every_rank(world, [&] {
+      skipped.clear();
+      c = newest_checkpoint(scene.output_dir, scene_checksum(scene), skipped, piece, at_most);
+    });
+    const long long agreed = std::llround(-world.max(-static_cast<double>(c.header.step)));
+    if (!world.any(c.header.step != agreed)) break;
+    at_most = agreed;
+  }
+  for (const std::string& s : skipped)
+    std::fprintf(stderr, "gsdem: rank %d: warning: %s; an older one is used\n", world.rank(), s.c_str());
+  StateReader saved(c.state.data(), c.state.size());
+  run.sim = std::make_unique<Simulation>(scene, saved, *exchange);
+  on_every_rank(world, [&] {
+    if (world.is_root()) run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, c, saved, world);
+  });
+  on_every_rank(world, [&] {
+    if (!world.is_root()) run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, c, saved, world);
+  });
+  if (world.is_root() && c.header.threads != static_cast<std::uint32_t>(omp_get_max_threads()))
+    std::fprintf(stderr, "gsdem: warning: the checkpoints were written on %u threads per rank; on %d the run continues, "
+                 "equal to the uninterrupted one only to round-off\n", c.header.threads, omp_get_max_threads());
+  if (!quiet && world.is_root())
+    std::fprintf(stderr, "gsdem: continuing %s on %d ranks from their checkpoints of step %lld (%.6g s simulated)\n",
+                 scene.output_dir.c_str(), world.size(), static_cast<long long>(c.header.step), c.header.time_s);
+  return run;
 }
 
 // The scene a `gsdem run` runs: the file with its --set options, in the run directory -o or
@@ -338,25 +378,14 @@ int cmd_run(const Communicator& world, const std::string& scene_path, const std:
   on_every_rank(world, [&] {
     scene = scene_to_run(scene_path, overrides, out_dir, catalyst_scripts, overwrite, restart_dir);
     if (world.size() > 1) {
-      check_runs_on_ranks(scene, restart_dir, world);
+      check_runs_on_ranks(scene, world);
       whole = start_packing(scene);
     }
   });
   Continued run;
   std::unique_ptr<ColumnExchange> exchange;  // the other ranks, on several
   if (world.size() > 1) {
-    // The same packing on every rank (the insertion is global by id), cut into the columns.
-    const Columns columns(whole->pos, whole->id, world.size());
-    const ContactTable table = build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects);
-    exchange = std::make_unique<ColumnExchange>(world, columns, ghost_reach_m(scene, table));
-    run.sim = std::make_unique<Simulation>(scene, std::move(*whole), *exchange);
-    // The first rank makes the run directory (or refuses it), then the others write their pieces there.
-    on_every_rank(world, [&] {
-      if (world.is_root()) run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite, world);
-    });
-    on_every_rank(world, [&] {
-      if (!world.is_root()) run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite, world);
-    });
+    run = start_on_ranks(world, scene, std::move(*whole), !restart_dir.empty(), quiet, overwrite, exchange);
   } else if (restart_dir.empty()) {
     run.sim = std::make_unique<Simulation>(scene, start_packing(scene));
     run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite);

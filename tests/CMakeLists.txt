@@ -155,8 +155,10 @@ if(GSDEM_WITH_MPI)
            -q --threads 1 --set guards.max_shell_per_step=0.001)
   add_test(NAME mpi.signals_end_every_rank COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/stop_ranks.sh ${mpirun} --
            $<TARGET_FILE:gsdem> ${PROJECT_SOURCE_DIR}/examples/squeeze-650.yaml ${test_work_dir}/mpi_sigterm)
+  add_test(NAME mpi.restart_ranks COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/restart_ranks.sh ${mpirun} --
+           $<TARGET_FILE:gsdem> ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml ${test_work_dir}/mpi_restart)
   set_tests_properties(mpi.run_one_rank mpi.psd_two_ranks_refused mpi.check_two_ranks mpi.guard_stops_every_rank
-                       mpi.signals_end_every_rank PROPERTIES LABELS mpi TIMEOUT 300)
+                       mpi.signals_end_every_rank mpi.restart_ranks PROPERTIES LABELS mpi TIMEOUT 300)
   if(GSDEM_PVPYTHON)
     set(ranks_plugin -)
     if(TARGET GreenSand)

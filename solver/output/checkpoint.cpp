@@ -56,6 +56,33 @@ std::vector<std::pair<long long, fs::path>> checkpoint_files(const fs::path& dir
   return found;
 }
 
+// Where a piece's checkpoints are: the run's checkpoints/, or a rank's directory in it.
+fs::path checkpoint_dir(const std::string& run_dir, Piece piece) {
+  const fs::path all = fs::path(run_dir) / "checkpoints";
+  if (piece.count == 1) return all;
+  return all / ("rank_" + std::to_string(piece.rank) + "_of_" + std::to_string(piece.count));
+}
+
+// What RUN_DIR's checkpoints were written by, when not by `piece`'s rank count: a hint for the
+// message that finds none of its own.
+std::string written_otherwise(const std::string& run_dir, Piece piece) {
+  const fs::path all = fs::path(run_dir) / "checkpoints";
+  std::error_code ec;
+  if (!fs::is_directory(all, ec)) return "";
+  if (piece.count > 1 && !checkpoint_files(all).empty())
+    return ": its checkpoints were written by a run in one process; continue it without mpirun";
+  for (const auto& e : fs::directory_iterator(all, ec)) {
+    const std::string name = e.path().filename().string();
+    const std::size_t of = name.find("_of_");
+    if (name.rfind("rank_", 0) == 0 && of != std::string::npos && e.is_directory()) {
+      const std::string ranks = name.substr(of + 4);
+      if (ranks != std::to_string(piece.count))
+        return ": its checkpoints were written by a run on " + ranks + " ranks; continue it with mpirun -np " + ranks;
+    }
+  }
+  return "";
+}
+
 void sync_fd(int fd, const std::string& what) {
   if (::fsync(fd) != 0) {
     const std::string why = std::strerror(errno);
@@ -83,8 +110,9 @@ void sync_file(const std::string& path) {
   ::close(fd);
 }
 
-std::string write_checkpoint(const std::string& run_dir, const CheckpointHeader& h, const std::string& state) {
-  const fs::path dir = fs::path(run_dir) / "checkpoints";
+std::string write_checkpoint(const std::string& run_dir, const CheckpointHeader& h, const std::string& state,
+                             Piece piece) {
+  const fs::path dir = checkpoint_dir(run_dir, piece);
   fs::create_directories(dir);
   std::ostringstream name;
   name << "checkpoint_" << std::setw(12) << std::setfill('0') << h.step << kExtension;
@@ -176,12 +204,15 @@ bool has_checkpoint(const std::string& run_dir) {
   return !checkpoint_files(fs::path(run_dir) / "checkpoints").empty();
 }
 
-Checkpoint newest_checkpoint(const std::string& run_dir, std::uint32_t checksum, std::vector<std::string>& skipped) {
-  const auto files = checkpoint_files(fs::path(run_dir) / "checkpoints");
+Checkpoint newest_checkpoint(const std::string& run_dir, std::uint32_t checksum, std::vector<std::string>& skipped,
+                             Piece piece, long long at_most_step) {
+  const fs::path dir = checkpoint_dir(run_dir, piece);
+  const auto files = checkpoint_files(dir);
   if (files.empty())
-    throw CheckpointError("run directory " + run_dir + " holds no checkpoint (" + run_dir +
-                          "/checkpoints/checkpoint_*.gsdc) to continue from");
+    throw CheckpointError("run directory " + run_dir + " holds no checkpoint (" + (dir / "checkpoint_*.gsdc").string() +
+                          ") to continue from" + written_otherwise(run_dir, piece));
   for (const auto& [step, path] : files) {
+    if (at_most_step >= 0 && step > at_most_step) continue;
     Checkpoint c;
     try {
       c = read_checkpoint(path.string());

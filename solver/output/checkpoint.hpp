@@ -1,6 +1,7 @@
 // Checkpoints: the whole state of a run, written as it goes (output.checkpoint_every_s, at the end,
 // and when the run is stopped by SIGINT or SIGTERM), from which `gsdem run SCENE --restart DIR`
 // continues bit for bit. They are DIR/checkpoints/checkpoint_STEP.gsdc; the two newest are kept.
+// A run on R ranks writes one per rank at each step it saves, DIR/checkpoints/rank_K_of_R/.
 // Each is written to a temporary file, synced and renamed, so a run killed at any moment leaves the
 // previous checkpoint whole.
 //
@@ -13,6 +14,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "output/piece.hpp"
 
 namespace gsdem {
 
@@ -45,17 +48,21 @@ struct Checkpoint {
 // (where it is written, how often it is checkpointed, the Catalyst scripts).
 std::uint32_t scene_checksum(const Scene& s);
 
-// Writes a checkpoint into RUN_DIR/checkpoints and removes all but the two newest; returns its path.
-// A failure (a full disk) removes the temporary file and leaves the earlier checkpoints.
-std::string write_checkpoint(const std::string& run_dir, const CheckpointHeader& header, const std::string& state);
+// Writes a checkpoint into RUN_DIR/checkpoints (this rank's directory there, on several) and removes
+// all but the two newest; returns its path. A failure (a full disk) removes the temporary file and
+// leaves the earlier checkpoints.
+std::string write_checkpoint(const std::string& run_dir, const CheckpointHeader& header, const std::string& state,
+                             Piece piece = {});
 
 // Reads one checkpoint; refuses (CheckpointError naming the file) one that is not a gsdem
 // checkpoint, of another format version, cut short or damaged (its checksum).
 Checkpoint read_checkpoint(const std::string& path);
 
-// The newest checkpoint of RUN_DIR that reads back whole; the damaged ones newer than it are named in
-// `skipped`. Refuses a run without one and a checkpoint of another scene.
-Checkpoint newest_checkpoint(const std::string& run_dir, std::uint32_t scene_checksum, std::vector<std::string>& skipped);
+// The newest checkpoint of RUN_DIR (this rank's, on several) that reads back whole, of a step up to
+// `at_most_step`; the damaged ones newer than it are named in `skipped`. Refuses a run without one
+// (saying so when it was written on another rank count) and a checkpoint of another scene.
+Checkpoint newest_checkpoint(const std::string& run_dir, std::uint32_t scene_checksum, std::vector<std::string>& skipped,
+                             Piece piece = {}, long long at_most_step = -1);
 
 // Whether RUN_DIR holds a checkpoint file (whole or not: newest_checkpoint tells).
 bool has_checkpoint(const std::string& run_dir);

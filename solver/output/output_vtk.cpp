@@ -382,25 +382,40 @@ PvdSeries::PvdSeries(std::string dir, std::string name, std::string compression,
   fs::create_directories(fs::path(dir_) / name_);
 }
 
-PvdSeries::PvdSeries(std::string dir, std::string name, std::string compression, Entries entries)
-    : PvdSeries(std::move(dir), std::move(name), std::move(compression)) {
+namespace {
+// Piece `rank`'s file of an entry's snapshot in pieces (named as VTK's parallel writer names it).
+std::string piece_name(const std::string& entry, int rank) {
+  const fs::path e(entry);
+  return (e.parent_path() / (e.stem().string() + "_" + std::to_string(rank) + ".vtp")).string();
+}
+}  // namespace
+
+PvdSeries::PvdSeries(std::string dir, std::string name, std::string compression, Entries entries, Piece piece)
+    : PvdSeries(std::move(dir), std::move(name), std::move(compression), piece) {
   entries_ = std::move(entries);
   synced_ = entries_.size();
   std::set<std::string> kept;
   for (const auto& [t, file] : entries_) {
-    if (!fs::is_regular_file(fs::path(dir_) / file))
-      throw std::runtime_error("cannot continue " + name_ + ".pvd: the snapshot " + (fs::path(dir_) / file).string() +
+    const fs::path own = fs::path(dir_) / own_file(file);
+    if (!fs::is_regular_file(own))
+      throw std::runtime_error("cannot continue " + name_ + ".pvd: the snapshot " + own.string() +
                                " of the checkpoint is missing");
     kept.insert(fs::path(file).filename().string());
+    for (int r = 0; r < piece_.count && piece_.count > 1; ++r) kept.insert(fs::path(piece_name(file, r)).filename().string());
   }
+  if (piece_.rank != 0) return;  // the first rank's to clear and list
   fs::create_directories(fs::path(dir_) / name_);
   for (const auto& e : fs::directory_iterator(fs::path(dir_) / name_))
     if (!kept.count(e.path().filename().string())) fs::remove(e.path());
   write_collection();
 }
 
+std::string PvdSeries::own_file(const std::string& entry) const {
+  return piece_.count == 1 ? entry : piece_name(entry, piece_.rank);
+}
+
 void PvdSeries::sync_new() {
-  for (; synced_ < entries_.size(); ++synced_) sync_file((fs::path(dir_) / entries_[synced_].second).string());
+  for (; synced_ < entries_.size(); ++synced_) sync_file((fs::path(dir_) / own_file(entries_[synced_].second)).string());
 }
 
 namespace {
@@ -423,13 +438,12 @@ void list_every_piece(const fs::path& index, int count) {
   std::stringstream text;
   text << in.rdbuf();
   std::string s = text.str();
-  const std::string stem = index.stem().string();
-  const std::string first = "<Piece Source=\"" + stem + "_0.vtp\"/>";
+  const auto piece = [&](int r) { return "<Piece Source=\"" + piece_name(index.filename().string(), r) + "\"/>"; };
+  const std::string first = piece(0);
   const std::size_t at = s.find(first);
   if (at == std::string::npos) throw std::runtime_error("cannot write " + index.string() + ": it lists no piece 0");
-  std::string every;
-  for (int r = 0; r < count; ++r)
-    every += (r ? "\n    <Piece Source=\"" : "<Piece Source=\"") + stem + "_" + std::to_string(r) + ".vtp\"/>";
+  std::string every = first;
+  for (int r = 1; r < count; ++r) every += "\n    " + piece(r);
   s.replace(at, first.size(), every);
   write_file_atomically(index.string(), s);
 }
@@ -441,9 +455,7 @@ void PvdSeries::write(vtkPolyData* data, double time_s) {
        << (piece_.count > 1 ? ".pvtp" : ".vtp");
   const fs::path path = fs::path(dir_) / file.str();
   // The file this process writes: the piece's (named as VTK's parallel writer names it) or the whole.
-  const fs::path written = piece_.count > 1 ? fs::path(dir_) / name_ /
-                                                  (path.stem().string() + "_" + std::to_string(piece_.rank) + ".vtp")
-                                            : path;
+  const fs::path written = fs::path(dir_) / own_file(file.str());
   vtkSmartPointer<vtkXMLWriter> writer = snapshot_writer(piece_);
   writer->SetFileName(path.c_str());
   writer->SetInputData(data);

@@ -9,6 +9,8 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include "output/piece.hpp"
+
 namespace gsdem {
 
 class Simulation;
@@ -31,11 +33,6 @@ vtkSmartPointer<vtkPolyData> walls_polydata(const Simulation& sim, const Sample&
 // factories. Returns false when it cannot (the plate came or went since): then make it anew.
 bool update_walls_polydata(vtkPolyData* pd, const Simulation& sim, const Sample& s);
 
-// This process's piece of each snapshot of a run on several ranks: rank `rank` of `count`.
-struct Piece {
-  int rank = 0, count = 1;
-};
-
 class PvdSeries {
  public:
   using Entries = std::vector<std::pair<double, std::string>>;  // (time_s, file relative to DIR)
@@ -45,14 +42,19 @@ class PvdSeries {
   // index DIR/NAME/NAME_NNNNNN.pvtp that the .pvd (the first rank's too) lists.
   PvdSeries(std::string dir, std::string name, std::string compression = "zlib", Piece piece = {});
   // Continues the series of a restored run with the snapshots it had at the checkpoint: the .pvd
-  // lists those again, later snapshots are removed. Refuses when one of those is missing.
-  PvdSeries(std::string dir, std::string name, std::string compression, Entries entries);
+  // lists those again, later snapshots are removed (by the first rank, on several). Refuses when
+  // one of those (this process's piece of it, on several) is missing.
+  PvdSeries(std::string dir, std::string name, std::string compression, Entries entries, Piece piece = {});
   void write(vtkPolyData* data, double time_s);
   int count() const { return static_cast<int>(entries_.size()); }
   double last_time_s() const { return entries_.empty() ? -1.0 : entries_.back().first; }
   const Entries& entries() const { return entries_; }
-  // Syncs the snapshots written since the last call to disk (before a checkpoint refers to them).
+  // Syncs the snapshots (this process's pieces) written since the last call to disk (before a
+  // checkpoint refers to them).
   void sync_new();
+  // The file this process writes of an entry's snapshot (relative to DIR): the entry's own, or on
+  // a rank of several its piece.
+  std::string own_file(const std::string& entry) const;
 
  private:
   void write_collection() const;

@@ -169,9 +169,8 @@ RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool q
       scene_checksum_(scene_checksum(sim.scene())) {
   record_.next_checkpoint_s = sim.scene().checkpoint_every_s;
   const Scene& s = sim.scene();
-  const Piece piece{ranks.rank(), ranks.size()};
   if (!ranks.is_root()) {
-    if (s.write_particles) particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression, piece);
+    if (s.write_particles) particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression, piece());
     return;
   }
   lock_ = std::make_unique<DirectoryLock>(dir, overwrite);
@@ -180,37 +179,45 @@ RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool q
   YAML::Emitter e;
   e << s.resolved_yaml;
   write_file_atomically((fs::path(dir_) / "scene.yaml").string(), std::string("# resolved scene, defaults included\n") + e.c_str() + "\n");
-  if (s.write_particles) particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression, piece);
+  if (s.write_particles) particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression, piece());
   if (s.write_walls) walls_ = std::make_unique<PvdSeries>(dir_, "walls", s.snapshot_compression);
   write_run_json(sim, "running");
 }
 
 RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool quiet, const Checkpoint& from,
-                           StateReader& saved)
-    : dir_(dir), lock_(std::make_unique<DirectoryLock>(dir)), progress_(quiet), scene_checksum_(scene_checksum(sim.scene())) {
+                           StateReader& saved, const Communicator& ranks)
+    : ranks_(ranks), dir_(dir), progress_(quiet || !ranks.is_root()), scene_checksum_(scene_checksum(sim.scene())) {
   std::uint64_t history_bytes = 0;
   PvdSeries::Entries particles, walls;
   saved(history_bytes, particles, walls, record_);
   if (!saved.at_end()) throw CheckpointError("checkpoint " + from.path + " holds more than a state of this scene");
+  const Scene& s = sim.scene();
+  newest_checkpoint_ = fs::relative(from.path, dir_).string();
+  if (!ranks.is_root()) {  // the first rank cuts the files back; this one goes on writing its pieces
+    if (s.write_particles)
+      particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression, particles, piece());
+    last_snapshot_s_ = particles_ ? particles_->last_time_s() : -1.0;
+    return;
+  }
+  lock_ = std::make_unique<DirectoryLock>(dir);
   write_file_atomically(reserve_path(dir_).string(), std::string(kReserveBytes, '\0'));
   history_ = std::make_unique<HistoryCsv>((fs::path(dir_) / "history.csv").string(), history_bytes);
-  const Scene& s = sim.scene();
-  if (s.write_particles) particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression, particles);
+  if (s.write_particles)
+    particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression, particles, piece());
   if (s.write_walls) walls_ = std::make_unique<PvdSeries>(dir_, "walls", s.snapshot_compression, walls);
   last_snapshot_s_ = std::max(particles_ ? particles_->last_time_s() : -1.0, walls_ ? walls_->last_time_s() : -1.0);
   nlohmann::json restarts = nlohmann::json::parse(record_.restarts);
-  restarts.push_back({{"checkpoint", fs::relative(from.path, dir_).string()},
+  restarts.push_back({{"checkpoint", newest_checkpoint_},
                       {"time_s", from.header.time_s},
                       {"step", from.header.step},
                       {"threads", omp_get_max_threads()},
                       {"threads_before", from.header.threads}});
   record_.restarts = restarts.dump();
-  newest_checkpoint_ = fs::relative(from.path, dir_).string();
   write_run_json(sim, "running");
 }
 
 void RunDirectory::save_state(StateWriter& out) const {
-  out(history_->bytes(), particles_ ? particles_->entries() : PvdSeries::Entries{},
+  out(history_ ? history_->bytes() : 0, particles_ ? particles_->entries() : PvdSeries::Entries{},
       walls_ ? walls_->entries() : PvdSeries::Entries{});
   Record now = record_;  // with this process's time added to the earlier ones'
   now.earlier_wall_s += progress_.elapsed_s();
@@ -220,7 +227,7 @@ void RunDirectory::save_state(StateWriter& out) const {
 
 std::string RunDirectory::checkpoint(const Simulation& sim) {
   // What the checkpoint refers to is on disk before it is.
-  sync_file(history_->path());
+  if (history_) sync_file(history_->path());
   if (particles_) particles_->sync_new();
   if (walls_) walls_->sync_new();
   StateWriter state;
@@ -228,11 +235,11 @@ std::string RunDirectory::checkpoint(const Simulation& sim) {
   save_state(state);
   CheckpointHeader h;
   h.threads = static_cast<std::uint32_t>(omp_get_max_threads());
-  h.elements = sim.particles().size();
+  h.elements = sim.owned();  // this rank's, on several
   h.scene_checksum = scene_checksum_;
   h.step = sim.steps();
   h.time_s = sim.time_s();
-  const std::string path = write_checkpoint(dir_, h, state.bytes());
+  const std::string path = write_checkpoint(dir_, h, state.bytes(), piece());
   newest_checkpoint_ = fs::relative(path, dir_).string();
   return path;
 }
@@ -245,12 +252,10 @@ void RunDirectory::on_resumable(const Simulation& sim) {
     char what[160];
     std::snprintf(what, sizeof what, "stopped by %s at %.6g s simulated (step %ld)",
                   signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal", sim.time_s(), sim.steps());
-    if (ranks_.size() > 1)
-      throw RunStopped(signal, what + std::string("; a run on several ranks writes no checkpoint yet: it cannot be "
-                                                  "continued, only run again"));
     const std::string path = checkpoint(sim);
-    throw RunStopped(signal, what + ("; the checkpoint " + path) + " continues it: gsdem run " + sim.scene().source +
-                                 " --restart " + dir_ + " (with the same --set options)");
+    const std::string again = ranks_.size() > 1 ? "mpirun -np " + std::to_string(ranks_.size()) + " gsdem run " : "gsdem run ";
+    throw RunStopped(signal, what + ("; the checkpoint " + path) + (ranks_.size() > 1 ? " and the other ranks' continue" : " continues") +
+                                 " it: " + again + sim.scene().source + " --restart " + dir_ + " (with the same --set options)");
   }
   const double every = sim.scene().checkpoint_every_s;
   if (every > 0 && sim.time_s() >= record_.next_checkpoint_s) {
@@ -403,18 +408,26 @@ void RunDirectory::print_new_warnings(const Simulation& sim) {
 
 void RunDirectory::gather_ranks(const Simulation& sim) {
   const int own = sim.owned();
-  const std::vector<double> each = ranks_.gather_all({double(own), double(sim.particles().size() - own)});
-  nlohmann::json elements = nlohmann::json::array(), ghosts = nlohmann::json::array();
+  const RankExchange* x = sim.rank_exchange();
+  constexpr std::size_t kEach = 4;
+  const std::vector<double> each = ranks_.gather_all({double(own), double(sim.particles().size() - own),
+                                                      x ? x->communication_s() : 0.0, x ? x->bytes_sent() : 0.0});
+  nlohmann::json elements = nlohmann::json::array(), ghosts = nlohmann::json::array(),
+                 communication = nlohmann::json::array(), bytes = nlohmann::json::array();
   double most = 0;
-  for (std::size_t r = 0; r < each.size(); r += 2) {
+  const double wall = progress_.elapsed_s(), steps = std::max(1L, sim.steps());
+  for (std::size_t r = 0; r < each.size(); r += kEach) {
     elements.push_back(static_cast<long>(each[r]));
     ghosts.push_back(static_cast<long>(each[r + 1]));
+    communication.push_back(wall > 0 ? each[r + 2] / wall : 0.0);
+    bytes.push_back(each[r + 3] / steps);
     most = std::max(most, each[r]);
   }
   // The step waits for the rank with the most elements: the balance is its share over the mean.
   const double mean = double(sim.element_count()) / ranks_.size();
   ranks_json_ = {{"count", ranks_.size()}, {"threads_per_rank", omp_get_max_threads()}, {"elements", elements},
-                 {"ghosts", ghosts}, {"most_elements_over_mean", mean > 0 ? most / mean : 0.0}};
+                 {"ghosts", ghosts}, {"most_elements_over_mean", mean > 0 ? most / mean : 0.0},
+                 {"communication_share", communication}, {"bytes_sent_per_step", bytes}};
 }
 
 void RunDirectory::finish(const Simulation& sim, const std::string& error) {

@@ -55,13 +55,14 @@ class RunDirectory : public RunObserver {
   // Continues the run of `dir` from checkpoint `from`, whose simulation state `saved` has been
   // read (Simulation(scene, saved)): history.csv and the .pvd series are cut back to what they
   // held at the checkpoint, and run.json records the restart.
-  RunDirectory(const std::string& dir, const Simulation& sim, bool quiet, const Checkpoint& from, StateReader& saved);
+  RunDirectory(const std::string& dir, const Simulation& sim, bool quiet, const Checkpoint& from, StateReader& saved,
+               const Communicator& ranks = {});
   void on_sample(const Simulation& sim, const Sample& s) override;
   void on_snapshot(const Simulation& sim, const Sample& s) override;
   void on_phase_end(const Simulation& sim, const Sample& s) override;
   // Writes a checkpoint every output.checkpoint_every_s; when a signal asked the run to stop,
   // writes one and throws RunStopped. On several ranks, a signal on any rank stops every rank,
-  // agreed once every kSignalPollSteps steps; such a run is not saved yet (no checkpoint).
+  // agreed once every kSignalPollSteps steps, each with its checkpoint.
   void on_resumable(const Simulation& sim) override;
   // Writes the final run.json (and, for a finished run with checkpoints, a last checkpoint);
   // `error` empty for a finished run. On several ranks every rank calls it (an error every rank
@@ -86,6 +87,7 @@ class RunDirectory : public RunObserver {
   void print_new_warnings(const Simulation& sim);  // on stderr, even when quiet: they are rare
   // The elements and ghosts of each rank now, for run.json (a gather: every rank calls it).
   void gather_ranks(const Simulation& sim);
+  Piece piece() const { return {ranks_.rank(), ranks_.size()}; }
   Communicator ranks_;
   std::string dir_;
   std::unique_ptr<DirectoryLock> lock_;  // before any file of the directory is opened (the first rank's)

@@ -8,7 +8,7 @@
 namespace gsdem {
 
 ColumnExchange::ColumnExchange(const Communicator& comm, const Columns& columns, double reach_m)
-    : comm_(comm), columns_(columns), reach_m_(reach_m) {
+    : comm_(comm.counting(traffic_)), columns_(columns), reach_m_(reach_m) {
   if (columns.ranks() != comm.size())
     throw std::logic_error("ColumnExchange: " + std::to_string(columns.ranks()) + " columns for " +
                            std::to_string(comm.size()) + " ranks");

@@ -23,12 +23,17 @@ class ColumnExchange : public RankExchange {
   void max(std::vector<double>& values) const override { comm_.max(values); }
   std::vector<double> gather(const std::vector<double>& mine) const override { return comm_.gather_all(mine); }
   std::string first_message(const std::string& mine) const override { return comm_.first_message(mine); }
+  double communication_s() const override { return traffic_.wall_s; }
+  double bytes_sent() const override { return traffic_.bytes_sent; }
+  void save_state(StateWriter& out) const override { out(ghosts_, migrated_); }
+  void restore_state(StateReader& in) override { in(ghosts_, migrated_); }
 
   const Ghosts& ghosts() const { return ghosts_; }
   long migrated() const { return migrated_; }  // elements this rank has sent away so far
 
  private:
-  Communicator comm_;
+  Traffic traffic_;
+  Communicator comm_;  // counting into traffic_
   Columns columns_;
   double reach_m_;
   Ghosts ghosts_;

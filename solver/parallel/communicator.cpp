@@ -1,6 +1,7 @@
 #include "parallel/communicator.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <numeric>
 #include <stdexcept>
@@ -26,6 +27,21 @@ bool started_by_mpi_launcher() {
 bool built_with_mpi() { return true; }
 
 namespace {
+// Adds a call's wall-clock time and bytes to the communicator's traffic, if it counts.
+class Counted {
+ public:
+  Counted(Traffic* traffic, double bytes) : traffic_(traffic), start_(std::chrono::steady_clock::now()) {
+    if (traffic_) traffic_->bytes_sent += bytes;
+  }
+  ~Counted() {
+    if (traffic_) traffic_->wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  Traffic* traffic_;
+  std::chrono::steady_clock::time_point start_;
+};
+
 bool mpi_running() {
   int initialized = 0, finalized = 0;
   MPI_Initialized(&initialized);
@@ -44,27 +60,32 @@ Communicator Communicator::world() {
 
 std::vector<double> Communicator::gather_all(double value) const {
   std::vector<double> all(size_, value);
+  const Counted counted(traffic_, sizeof value);
   if (size_ > 1) MPI_Allgather(&value, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, MPI_COMM_WORLD);
   return all;
 }
 
 double Communicator::max(double value) const {
+  const Counted counted(traffic_, sizeof value);
   if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   return value;
 }
 
 double Communicator::min(double value) const {
+  const Counted counted(traffic_, sizeof value);
   if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
   return value;
 }
 
 long Communicator::sum(long value) const {
+  const Counted counted(traffic_, sizeof value);
   if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
   return value;
 }
 
 bool Communicator::any(bool value) const {
   int v = value;
+  const Counted counted(traffic_, sizeof v);
   if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
   return v != 0;
 }
@@ -73,6 +94,9 @@ std::vector<std::vector<double>> Communicator::exchange(const std::vector<std::v
   if (static_cast<int>(to_rank.size()) != size_)
     throw std::logic_error("Communicator::exchange: one message per rank is needed");
   if (size_ == 1) return to_rank;
+  double bytes = 0;
+  for (int r = 0; r < size_; ++r) bytes += r == rank_ ? 0.0 : 8.0 * to_rank[r].size();
+  const Counted counted(traffic_, bytes);
   // The counts first (one each way per pair of ranks), then the data in one all-to-all.
   std::vector<int> send_count(size_), recv_count(size_), send_at(size_, 0), recv_at(size_, 0);
   for (int r = 0; r < size_; ++r) send_count[r] = static_cast<int>(to_rank[r].size());
@@ -92,6 +116,7 @@ std::vector<std::vector<double>> Communicator::exchange(const std::vector<std::v
 
 void Communicator::sum(std::vector<double>& values) const {
   if (size_ == 1 || values.empty()) return;
+  const Counted counted(traffic_, 8.0 * values.size());
   const int n = static_cast<int>(values.size());
   std::vector<double> all(static_cast<std::size_t>(n) * size_);
   MPI_Allgather(values.data(), n, MPI_DOUBLE, all.data(), n, MPI_DOUBLE, MPI_COMM_WORLD);
@@ -103,6 +128,7 @@ void Communicator::sum(std::vector<double>& values) const {
 }
 
 void Communicator::max(std::vector<double>& values) const {
+  const Counted counted(traffic_, size_ > 1 ? 8.0 * values.size() : 0.0);
   if (size_ > 1 && !values.empty())
     MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
 }

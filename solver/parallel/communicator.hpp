@@ -16,12 +16,27 @@ bool started_by_mpi_launcher();
 // Whether this gsdem was built with MPI.
 bool built_with_mpi();
 
+// What a rank's exchanges have cost it: wall-clock time in MPI's calls (waiting there for the
+// slower ranks included) and the bytes it handed over (its part of each reduction once, its
+// messages to each other rank).
+struct Traffic {
+  double wall_s = 0;
+  double bytes_sent = 0;
+};
+
 class Communicator {
  public:
   // One rank alone: what a run without MPI steps on.
   Communicator() = default;
   // MPI's world once an MpiSession has started it; one rank alone otherwise.
   static Communicator world();
+
+  // The same communicator, adding each call's time and bytes to `traffic` (which outlives it).
+  Communicator counting(Traffic& traffic) const {
+    Communicator c = *this;
+    c.traffic_ = &traffic;
+    return c;
+  }
 
   int rank() const { return rank_; }
   int size() const { return size_; }
@@ -52,6 +67,7 @@ class Communicator {
  private:
   Communicator(int rank, int size) : rank_(rank), size_(size) {}
   int rank_ = 0, size_ = 1;
+  Traffic* traffic_ = nullptr;
 };
 
 // MPI for the life of the program, when it was started by an MPI launcher and built with MPI;

@@ -31,6 +31,12 @@ class Ghosts {
   long sent_per_refresh() const;
   static constexpr int kRefreshDoubles = 9;  // position, velocity, angular velocity
 
+  // What a checkpoint keeps (step/state_archive.hpp): the refreshes go on sending the same elements.
+  template <class Archive>
+  void archive(Archive& a) {
+    a(owned_, count_, send_);
+  }
+
  private:
   int owned_ = 0, count_ = 0;
   std::vector<std::vector<int>> send_;  // per rank: the own elements it keeps as ghosts, in order

@@ -13,6 +13,7 @@
 
 #include "step/neighbours.hpp"
 #include "step/particles.hpp"
+#include "step/state_archive.hpp"
 
 namespace gsdem {
 
@@ -49,6 +50,14 @@ class RankExchange {
   // not empty, or empty when none found anything. Every rank calls it at the same point, so that a
   // guard that fires on one rank stops them all, with the message of the rank that saw it.
   virtual std::string first_message(const std::string& mine) const = 0;
+  // What the exchanges have cost this rank so far: wall-clock time in them (waiting for the
+  // slower ranks included) and the bytes it sent.
+  virtual double communication_s() const = 0;
+  virtual double bytes_sent() const = 0;
+  // The exchange's own state, for a checkpoint of the rank (the ghosts' lists: the refreshes
+  // between two builds send the elements the last build chose).
+  virtual void save_state(StateWriter& out) const = 0;
+  virtual void restore_state(StateReader& in) = 0;
 };
 
 // A rank's own elements: the first of p, its ghosts after them (all of p without `ranks`).

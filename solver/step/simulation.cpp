@@ -114,14 +114,33 @@ void Simulation::save_state(StateWriter& out) const {
   if (position.phase_started)
     position.phase_wall_before_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - phase_clock_).count();
   out(shares, position);
+  if (ranks_) ranks_->save_state(out);
 }
 
-Simulation::Simulation(const Scene& scene, StateReader& saved) : Simulation(scene, Particles{}, false) {
+Simulation::Simulation(const Scene& scene, StateReader& saved) : Simulation(scene, Particles{}, false) { restore(saved); }
+
+Simulation::Simulation(const Scene& scene, StateReader& saved, RankExchange& ranks)
+    : Simulation(scene, Particles{}, false, &ranks) {
+  restore(saved);
+}
+
+void Simulation::restore(StateReader& saved) {
   archive_state(*this, saved);
   std::vector<std::array<int, 3>> shares;
   saved(shares, position_);
-  max_travel_m_ = max_travel_per_step_m(particles_, scene.guards);  // of the elements just read
-  element_count_ = static_cast<long>(particles_.size());
+  if (ranks_) ranks_->restore_state(saved);
+  // Of the elements just read; on a rank of several, of all the ranks' (the same everywhere, as at
+  // the start).
+  max_travel_m_ = max_travel_per_step_m(particles_, scene_.guards);
+  element_count_ = owned();
+  if (ranks_) {
+    std::vector<double> least{-max_travel_m_};
+    ranks_->max(least);  // the largest -travel: the smallest travel
+    max_travel_m_ = -least[0];
+    std::vector<double> count{static_cast<double>(element_count_)};
+    ranks_->sum(count);
+    element_count_ = std::lround(count[0]);
+  }
   phase_clock_ = std::chrono::steady_clock::now();
   // Another thread count splits the step anew (advance): the run goes on, equal only to round-off.
   if (static_cast<int>(shares.size()) == step_threads()) {

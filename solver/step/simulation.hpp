@@ -124,6 +124,8 @@ class Simulation {
   // Continues from a saved state (save_state) of the same scene: every step after it is the one the
   // saved run would have taken, bit for bit, with the same thread count.
   Simulation(const Scene& scene, StateReader& saved);
+  // One rank of a run on several continued from its own saved state (the same ranks and columns).
+  Simulation(const Scene& scene, StateReader& saved, RankExchange& ranks);
   // One rank of a run on several: of the whole packing (the same on every rank), the elements its
   // column owns, stepped with ghosts of the others' (step/rank_exchange.hpp). Every rank takes the
   // same steps (the step, the plate and the loads are agreed over the ranks), each for its own.
@@ -144,6 +146,8 @@ class Simulation {
   // The elements this process steps: particles()' first owned() (all of them on one process; on a
   // rank of several, the ghosts follow them).
   int owned() const { return own_elements(particles_, ranks_); }
+  // The other ranks of a run on several (their exchanges' cost: RankExchange); none on one process.
+  const RankExchange* rank_exchange() const { return ranks_; }
   // The run's elements, on every rank (the same throughout a run: an element that leaves the flask
   // stops it).
   long element_count() const { return element_count_; }
@@ -198,6 +202,7 @@ class Simulation {
   // Re-sorts the particles and builds the neighbour list anew; on a rank of several, first the
   // elements that left the column go (with `migrate`), and the ghosts are made again.
   void rebuild_neighbours(bool migrate);
+  void restore(StateReader& saved);  // the state save_state wrote
   void run_phase(const Phase& ph, RunObserver& obs);
   // The state's fields, saved and restored by the one list (step/state_archive.hpp); the run
   // position is apart (its wall-clock time is brought up to date when saved).

@@ -125,3 +125,23 @@ TEST_CASE("the scene checksum sees what the run computes, not where it writes", 
   CHECK(scene_checksum(load_scene(scene, {"output.every_s=0.01"})) != base);  // other snapshots
   CHECK(scene_checksum(load_scene(scene, {"material.friction=0.4"})) != base);
 }
+
+TEST_CASE("a run on several ranks keeps each rank's checkpoints apart; another rank count is told which", "[checkpoint]") {
+  const std::string dir = fresh_dir("test_checkpoint_ranks");
+  for (long step : {100, 200})
+    for (int r = 0; r < 2; ++r) write_checkpoint(dir, header_at(step + r), "rank " + std::to_string(r), Piece{r, 2});
+  CHECK(fs::exists(fs::path(dir) / "checkpoints" / "rank_1_of_2" / "checkpoint_000000000201.gsdc"));
+  std::vector<std::string> skipped;
+  const Checkpoint c = newest_checkpoint(dir, 0xC0FFEE, skipped, Piece{1, 2});
+  CHECK(c.header.step == 201);
+  CHECK(c.state == "rank 1");
+  // The step the ranks agree on when one rank's newest will not do: the newest up to it.
+  CHECK(newest_checkpoint(dir, 0xC0FFEE, skipped, Piece{1, 2}, 200).header.step == 101);
+  CHECK_THROWS_WITH(newest_checkpoint(dir, 0xC0FFEE, skipped, Piece{0, 3}),
+                    Catch::Contains("written by a run on 2 ranks") && Catch::Contains("mpirun -np 2"));
+  CHECK_THROWS_WITH(newest_checkpoint(dir, 0xC0FFEE, skipped), Catch::Contains("mpirun -np 2"));
+  // A run in one process, continued on ranks: told to go without mpirun.
+  const std::string alone = fresh_dir("test_checkpoint_alone");
+  write_checkpoint(alone, header_at(100), "state");
+  CHECK_THROWS_WITH(newest_checkpoint(alone, 0xC0FFEE, skipped, Piece{0, 2}), Catch::Contains("without mpirun"));
+}
