@@ -3,7 +3,9 @@
 1. From the one-process run's settled fill (insertion.from), a short stretch of the squeeze (about
    500 steps, every element in contact) on 1, 2, 3 and 4 ranks (4: 2 x 2 columns, so the corners
    have ghosts): at every snapshot each id once, and every position within 1e-9 of the smallest
-   radius of the one-process run's. The growth of the difference is printed.
+   radius of the one-process run's. The growth of the difference is printed. The same on 2 and 4
+   ranks with rolling resistance and drag, with velocity Verlet at a fixed step, and for a rammer
+   dropped onto the bed (the ram phase).
    With the GreenSand plugin: its run reader gives the two-rank stretch's pieces as the one
    snapshot of the one-process run (ids, positions, layers) and Void Fraction the same void.
 2. The whole run (fill, squeeze, hold) on 2, 3 and 4 ranks: each id once in every snapshot, the
@@ -43,34 +45,46 @@ count = alone["element_count"]
 fill_end = alone["phases"][0]["end_s"]
 fill = [f for t, f in snapshots(work / "alone") if abs(t - fill_end) < 1e-9][0]
 text = scene.read_text()
-from_fill = work / "from_fill.yaml"
-from_fill.write_text(text[:text.index("\nphases:")] + "\n"
-                     "insertion: {from: %s}\n"
-                     "phases:\n  - {type: squeeze, speed_m_per_s: 0.2, target_pressure_Pa: 0.98e6, max_time_s: 0.009}\n"
-                     "output: {every_s: 0.001, history_every_s: 0.0001}\n" % fill)
-
-reference = {}
-for ranks in (1, 2, 3, 4):
-    out = work / ("stretch_%d" % ranks)
-    j = run(out, ranks, from_fill)
-    check_snapshots(out, count)
-    if ranks == 1:
-        reference = {t: particles(f) for t, f in snapshots(out)}
-        steps = j["steps"]
-        r_min = min(r for *_, r in next(iter(reference.values())).values())
-        continue
-    if j["steps"] != steps:
-        raise SystemExit("the squeeze stretch took %d steps on %d ranks, %d on one" % (j["steps"], ranks, steps))
-    growth = []
-    for t, f in snapshots(out):
-        p, q = particles(f), reference[t]
-        worst = max(math.dist(p[k][:3], q[k][:3]) for k in q) / r_min
-        growth.append("%.3g" % worst)
-        if worst > 1e-9:
-            raise SystemExit("%d ranks, t = %.6g s: a position %.3g of the smallest radius from one process's" %
-                             (ranks, t, worst))
-    print("squeeze stretch, %d steps on %d ranks: largest distance from one process, over r_min, per snapshot: %s" %
-          (steps, ranks, " ".join(growth)))
+SQUEEZE = "  - {type: squeeze, speed_m_per_s: 0.2, target_pressure_Pa: 0.98e6, max_time_s: 0.009}\n"
+# Each stretch: its phases, --set options, and the rank counts it runs on besides one process.
+STRETCHES = [
+    ("the squeeze", SQUEEZE, [], (2, 3, 4)),
+    ("the squeeze with rolling resistance and drag", SQUEEZE,
+     ["--set", "effects=[hcss, damping, friction, cohesion, gravity, rolling, drag]",
+      "--set", "material.rolling_friction=0.1"], (2, 4)),
+    ("the squeeze, velocity Verlet at a fixed step", SQUEEZE,
+     ["--set", "time_step.integrator=velocity_verlet", "--set", "time_step.adaptive=false"], (2, 4)),
+    ("a rammer's drop onto the bed",
+     "  - {type: ram, rammer_mass_kg: 6.35, drop_height_m: 0.0005, start_gap_m: 0.0001, drops: 1, max_time_s: 0.009}\n", [], (2, 4)),
+]
+r_min = None
+for k, (name, phases, options, rank_counts) in enumerate(STRETCHES):
+    from_fill = work / ("from_fill_%d.yaml" % k)
+    from_fill.write_text(text[:text.index("\nphases:")] + "\n"
+                         "insertion: {from: %s}\nphases:\n%s"
+                         "output: {every_s: 0.001, history_every_s: 0.0001}\n" % (fill, phases))
+    runs = {}
+    for ranks in (1, *rank_counts):
+        out = work / ("stretch_%d_%d" % (k, ranks))
+        j = run(out, ranks, from_fill, extra=options)
+        check_snapshots(out, count)
+        runs[ranks] = (j, {t: particles(f) for t, f in snapshots(out)})
+    reference, alone_steps = runs[1][1], runs[1][0]["steps"]
+    r_min = min(r for *_, r in next(iter(reference.values())).values())
+    for ranks in rank_counts:
+        j, snaps = runs[ranks]
+        if j["steps"] != alone_steps:
+            raise SystemExit("%s took %d steps on %d ranks, %d in one process" % (name, j["steps"], ranks, alone_steps))
+        growth = []
+        for t, p in snaps.items():
+            q = reference[t]
+            worst = max(math.dist(p[i][:3], q[i][:3]) for i in q) / r_min
+            growth.append("%.2g" % worst)
+            if worst > 1e-9:
+                raise SystemExit("%s on %d ranks, t = %.6g s: a position %.3g of the smallest radius from one process's" %
+                                 (name, ranks, t, worst))
+        print("%s, %d steps on %d ranks: largest distance from one process, over r_min, per snapshot: %s" %
+              (name, alone_steps, ranks, " ".join(growth)))
 
 if plugin:
     # The run reader on the pieces against the one-process snapshot, and a filter on both.
@@ -91,8 +105,8 @@ if plugin:
         vf.UpdatePipeline(t)
         return pd.GetNumberOfPoints(), elements, sm.Fetch(vf).GetColumnByName("void_fraction").GetValue(0)
 
-    n1, one, void1 = read_run(work / "stretch_1")
-    n2, two, void2 = read_run(work / "stretch_2")
+    n1, one, void1 = read_run(work / "stretch_0_1")
+    n2, two, void2 = read_run(work / "stretch_0_2")
     if n1 != count or n2 != count or sorted(two) != sorted(one):
         raise SystemExit("the run reader: %d and %d elements, not each id of %d once" % (n1, n2, count))
     worst = max(math.dist(one[k][0], two[k][0]) for k in one) / r_min
