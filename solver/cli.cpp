@@ -479,15 +479,17 @@ int cmd_study(const std::vector<std::string>& args, const std::string& out_dir, 
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   if (plan && slurm) {
     const std::string path = write_slurm_script(study, self);
+    const int cores = study.threads_per_run * study.ranks_per_run;
     std::printf("wrote %s: a Slurm job array of %zu tasks, one per run (%d core%s each)\n", path.c_str(),
-                study.runs.size(), study.threads_per_run, study.threads_per_run > 1 ? "s" : "");
+                study.runs.size(), cores, cores > 1 ? "s" : "");
     std::printf("submit it with: sbatch %s\nthen aggregate: gsdem study collect %s -o %s\n", shell_line({path}).c_str(),
                 shell_line({study.source}).c_str(), shell_line({study.directory}).c_str());
     return 0;
   }
   if (plan) {
     // One line per run, for a batch scheduler; "gsdem" as installed or built (this program).
-    for (const StudyRun& r : study.runs) std::printf("%s\n", shell_line(run_command(r, study.threads_per_run, self)).c_str());
+    for (const StudyRun& r : study.runs)
+      std::printf("%s\n", shell_line(run_command(r, study.threads_per_run, self, false, study.ranks_per_run)).c_str());
     return 0;
   }
   if (task) {
@@ -508,7 +510,7 @@ int cmd_study(const std::vector<std::string>& args, const std::string& out_dir, 
   StudyOutcome outcome;
   if (!collect) {
     const long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    if (jobs <= 0) jobs = std::max<long>(1, cores / study.threads_per_run);
+    if (jobs <= 0) jobs = std::max<long>(1, cores / (study.threads_per_run * study.ranks_per_run));
     outcome = run_study(study, jobs, self, std::cout);
   }
   const std::vector<RunResult> runs = collect_study(study);
@@ -628,7 +630,7 @@ int main(int argc, char** argv) {
   study->add_flag("--slurm", study_slurm,
                   "with plan: write the study's directory/slurm.sh, a Slurm job array of one task per run");
   study->add_option("-o,--output", out_dir, "the study's directory (default: its output.directory)");
-  study->add_option("--jobs", jobs, "runs at once (default: cores / threads_per_run)")->check(kCount);
+  study->add_option("--jobs", jobs, "runs at once (default: cores / (threads_per_run x ranks_per_run))")->check(kCount);
 
   auto* calibrate = app.add_subcommand(
       "calibrate", "find the cohesion strength that gives a scene's fill a target void fraction (runs of the fill "

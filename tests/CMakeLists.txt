@@ -157,8 +157,13 @@ if(GSDEM_WITH_MPI)
            $<TARGET_FILE:gsdem> ${PROJECT_SOURCE_DIR}/examples/squeeze-650.yaml ${test_work_dir}/mpi_sigterm)
   add_test(NAME mpi.restart_ranks COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/restart_ranks.sh ${mpirun} --
            $<TARGET_FILE:gsdem> ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml ${test_work_dir}/mpi_restart)
+  add_test(NAME mpi.study_ranks COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/study_ranks.sh $<TARGET_FILE:gsdem>
+           ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml ${test_work_dir}/mpi_study)
+  # The study starts mpirun itself: as root, Open MPI wants to be told (CI builds as root).
+  set_tests_properties(mpi.study_ranks PROPERTIES ENVIRONMENT
+    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   set_tests_properties(mpi.run_one_rank mpi.psd_two_ranks_refused mpi.check_two_ranks mpi.guard_stops_every_rank
-                       mpi.signals_end_every_rank mpi.restart_ranks PROPERTIES LABELS mpi TIMEOUT 300)
+                       mpi.signals_end_every_rank mpi.restart_ranks mpi.study_ranks PROPERTIES LABELS mpi TIMEOUT 300)
   if(GSDEM_PVPYTHON)
     set(ranks_plugin -)
     if(TARGET GreenSand)

@@ -201,7 +201,12 @@ Checkpoint read_checkpoint(const std::string& path) {
 }
 
 bool has_checkpoint(const std::string& run_dir) {
-  return !checkpoint_files(fs::path(run_dir) / "checkpoints").empty();
+  const fs::path all = fs::path(run_dir) / "checkpoints";
+  if (!checkpoint_files(all).empty()) return true;
+  std::error_code ec;  // a run on several ranks: its ranks' directories
+  for (const auto& e : fs::directory_iterator(all, ec))
+    if (e.is_directory() && !checkpoint_files(e.path()).empty()) return true;
+  return false;
 }
 
 Checkpoint newest_checkpoint(const std::string& run_dir, std::uint32_t checksum, std::vector<std::string>& skipped,

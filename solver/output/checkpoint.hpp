@@ -64,7 +64,8 @@ Checkpoint read_checkpoint(const std::string& path);
 Checkpoint newest_checkpoint(const std::string& run_dir, std::uint32_t scene_checksum, std::vector<std::string>& skipped,
                              Piece piece = {}, long long at_most_step = -1);
 
-// Whether RUN_DIR holds a checkpoint file (whole or not: newest_checkpoint tells).
+// Whether RUN_DIR holds a checkpoint file (whole or not: newest_checkpoint tells), its own or its
+// ranks'.
 bool has_checkpoint(const std::string& run_dir);
 
 // Syncs a file written before (the outputs a checkpoint refers to must be on disk before it is).

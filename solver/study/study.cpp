@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <set>
 
+#include "parallel/communicator.hpp"
 #include "scene/scene.hpp"
 #include "scene/yaml_reader.hpp"
 #include "study/study_slurm.hpp"
@@ -165,8 +166,8 @@ std::vector<std::pair<std::string, std::string>> read_slurm_options(MapReader& t
       top.fail(key, "an sbatch option's long name without the dashes (time, partition, account, mem)");
     for (const char* set : {"array", "ntasks", "cpus-per-task", "output"})
       if (option == set)
-        top.fail(key, "set by gsdem from the study (one array task per run, threads_per_run cores each, logs in the "
-                      "study's directory)");
+        top.fail(key, "set by gsdem from the study (one array task per run, of ranks_per_run tasks of threads_per_run "
+                      "cores each, logs in the study's directory)");
     if (!kv.second.IsScalar()) top.fail(key, "must be a single value");
     if (!fits_sbatch_line(kv.second.Scalar()))
       top.fail(key, "cannot hold spaces or quotes (an #SBATCH line is not read by a shell)");
@@ -187,6 +188,10 @@ Study load_study(const std::string& path, const std::string& out_dir) {
   const std::vector<std::string> common = assignments(top, "set", s.source);
   s.threads_per_run = top.get<int>("threads_per_run", 1);
   if (s.threads_per_run < 1) top.fail("threads_per_run", "must be at least 1");
+  s.ranks_per_run = top.get<int>("ranks_per_run", 1);
+  if (s.ranks_per_run < 1) top.fail("ranks_per_run", "must be at least 1");
+  if (s.ranks_per_run > 1 && !built_with_mpi())
+    top.fail("ranks_per_run", "this gsdem is built without MPI: its runs step in one process (ranks_per_run: 1)");
   {
     MapReader out(top.child("output"), "output", s.source, "study");
     // Written in the study, the directory is beside the study file; the default is in the

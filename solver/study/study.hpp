@@ -11,6 +11,7 @@
 //     - {name: mu-0.3, set: {material.friction: 0.3}}
 //     - {name: silica, scene: ../squeeze-silica-1017.yaml}
 //   threads_per_run: 1
+//   ranks_per_run: 1                       # MPI ranks of each run (mpirun -np R gsdem run ...)
 //   output: {directory: out/studies/friction}
 //   pressures_Pa: [2.0e4, 5.0e4, ...]     # where void fraction is reported (default: a log grid)
 //   reference: fine                        # optional: a group every group is measured against
@@ -41,6 +42,7 @@ struct Study {
   std::string name;
   std::string directory;  // where the runs and the aggregates go
   int threads_per_run = 1;
+  int ranks_per_run = 1;  // each run on this many MPI ranks (of threads_per_run threads each)
   std::vector<double> pressures_Pa;  // plate pressures at which the void fraction is reported
   std::string reference;             // the group the others' accuracy is measured against, or empty
   // sbatch options for each run's array task (study_slurm.hpp): name without "--", value.

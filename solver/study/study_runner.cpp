@@ -28,8 +28,11 @@ namespace gsdem {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> run_command(const StudyRun& run, int threads, const std::string& gsdem, bool restart) {
-  std::vector<std::string> argv{gsdem, "run", run.scene_path};
+std::vector<std::string> run_command(const StudyRun& run, int threads, const std::string& gsdem, bool restart,
+                                     int ranks) {
+  std::vector<std::string> argv;
+  if (ranks > 1) argv = {"mpirun", "-np", std::to_string(ranks)};
+  argv.insert(argv.end(), {gsdem, "run", run.scene_path});
   for (const auto& o : run.overrides) {
     argv.push_back("--set");
     argv.push_back(o);
@@ -84,7 +87,8 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& log) {
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   pid_t pid = -1;
-  const int err = posix_spawn(&pid, argv[0].c_str(), &actions, nullptr, args.data(), environ);
+  // Searched on PATH: mpirun, for a run on several ranks (gsdem itself is named by its path).
+  const int err = posix_spawnp(&pid, argv[0].c_str(), &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (err != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(err));
   return pid;
@@ -126,7 +130,8 @@ StudyOutcome run_study(const Study& study, int jobs, const std::string& gsdem, s
   progress << "study " << study.name << ": " << study.runs.size() << " runs, " << out.done_before
            << " finished earlier, " << todo.size() << " to run (" << to_continue.size()
            << " continued from their checkpoints), " << jobs << " at a time ("
-           << study.threads_per_run << " thread" << (study.threads_per_run > 1 ? "s" : "") << " each), in "
+           << (study.ranks_per_run > 1 ? std::to_string(study.ranks_per_run) + " ranks x " : "") << study.threads_per_run
+           << " thread" << (study.threads_per_run > 1 ? "s" : "") << " each), in "
            << study.directory << std::endl;
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -140,7 +145,8 @@ StudyOutcome run_study(const Study& study, int jobs, const std::string& gsdem, s
     while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
       const StudyRun& r = *todo[next++];
       fs::create_directories(fs::path(r.directory).parent_path());
-      running[spawn(run_command(r, study.threads_per_run, gsdem, to_continue.count(&r) > 0), r.directory + ".log")] = {
+      const bool restart = to_continue.count(&r) > 0;
+      running[spawn(run_command(r, study.threads_per_run, gsdem, restart, study.ranks_per_run), r.directory + ".log")] = {
           &r, Clock::now()};
     }
     int status = 0;

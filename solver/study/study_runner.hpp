@@ -12,8 +12,10 @@
 namespace gsdem {
 
 // The command line of one run: gsdem run SCENE --set ... -o DIR --overwrite --quiet --threads N,
-// or with `restart` gsdem run SCENE --set ... --restart DIR --quiet --threads N.
-std::vector<std::string> run_command(const StudyRun& run, int threads, const std::string& gsdem, bool restart = false);
+// or with `restart` gsdem run SCENE --set ... --restart DIR --quiet --threads N; on several ranks
+// after mpirun -np RANKS.
+std::vector<std::string> run_command(const StudyRun& run, int threads, const std::string& gsdem, bool restart = false,
+                                     int ranks = 1);
 // The same as one line a shell reads back (arguments quoted where needed).
 std::string shell_line(const std::vector<std::string>& argv);
 

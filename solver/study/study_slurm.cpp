@@ -34,7 +34,7 @@ std::string slurm_script(const Study& study, const std::string& gsdem) {
     << "#   aggregate: " << shell_line({"gsdem", "study", "collect", source, "-o", directory}) << "\n"
     << "#SBATCH --job-name=" << directive("gsdem-" + study.name, "the job's name") << "\n"
     << "#SBATCH --array=0-" << study.runs.size() - 1 << "\n"
-    << "#SBATCH --ntasks=1\n"
+    << "#SBATCH --ntasks=" << study.ranks_per_run << "\n"
     << "#SBATCH --cpus-per-task=" << study.threads_per_run << "\n"
     << "#SBATCH --output=" << directive(directory + "/slurm-%A_%a.log", "the log's path") << "\n";
   for (const auto& [option, value] : study.slurm_options) s << "#SBATCH --" << option << "=" << value << "\n";

@@ -9,6 +9,8 @@
 
 #include "study/study.hpp"
 #include "study/study_aggregate.hpp"
+#include "parallel/communicator.hpp"
+#include "study/study_runner.hpp"
 #include "study/study_slurm.hpp"
 #include "support.hpp"
 
@@ -105,4 +107,21 @@ TEST_CASE("the Slurm script's tasks run here one by one: each its run, a finishe
   CHECK(task("2") != 0);
   CHECK_THAT(output("2"), Contains("no run '2'") && Contains("runs are 0 to 1"));
   CHECK(std::system(("bash " + script + " > slurm_tasks_none.out 2>&1").c_str()) != 0);
+}
+
+TEST_CASE("a study's runs on several ranks: mpirun -np R for each, R tasks of T cores in the Slurm script", "[study]") {
+  const std::string path = write_study("slurm_ranks", 2, "threads_per_run: 2\nranks_per_run: 3\n");
+  if (!built_with_mpi()) {
+    CHECK_THROWS_WITH(load_study(path), Contains("ranks_per_run") && Contains("without MPI"));
+    return;
+  }
+  const Study study = load_study(path);
+  CHECK(study.ranks_per_run == 3);
+  const std::string script = slurm_script(study, "/opt/gsdem/bin/gsdem");
+  CHECK_THAT(script, Contains("#SBATCH --ntasks=3\n") && Contains("#SBATCH --cpus-per-task=2\n"));
+  const std::vector<std::string> cmd = run_command(study.runs[0], study.threads_per_run, "gsdem", false, study.ranks_per_run);
+  REQUIRE(cmd.size() > 5);
+  CHECK(std::vector<std::string>(cmd.begin(), cmd.begin() + 5) == std::vector<std::string>{"mpirun", "-np", "3", "gsdem", "run"});
+  CHECK_THAT(shell_line(cmd), Contains("--threads 2"));
+  CHECK_THROWS_WITH(load_study(write_study("slurm_ranks_bad", 1, "ranks_per_run: 0\n")), Contains("ranks_per_run"));
 }
