@@ -271,9 +271,13 @@ void on_every_rank(const Communicator& world, const std::function<void()>& part)
 
 // What a run on several ranks cannot do yet, refused before anything is written.
 void check_runs_on_ranks(const Scene& scene, const Communicator& world) {
+  // ParaView's Catalyst itself runs on the ranks (each rank's elements a partition of the channel),
+  // but the scripts of pipelines/catalyst/ write their files and tables as one process would: every
+  // rank the same file.
   if (!scene.catalyst_scripts.empty())
     throw std::invalid_argument("--catalyst / output.catalyst: a run on " + std::to_string(world.size()) +
-                                " ranks has no Catalyst yet; its snapshots (particles.pvd, in pieces) open in ParaView");
+                                " ranks has no Catalyst yet (the scripts would write their files on every rank); its "
+                                "snapshots (particles.pvd, in pieces) open in ParaView");
 }
 
 // A run on several ranks: the columns cut from the start packing (`whole`, the same on every

@@ -428,6 +428,9 @@ vtkSmartPointer<vtkXMLWriter> snapshot_writer(const Piece& piece) {
   w->SetStartPiece(piece.rank);
   w->SetEndPiece(piece.rank);
   w->SetWriteSummaryFile(piece.rank == 0);
+  // Each rank writes alone: with ParaView's MPI controller set up (Catalyst under mpirun) the writer
+  // would otherwise meet the other ranks in collectives of its own, which they never call.
+  w->SetController(nullptr);
   return w;
 }
 
