@@ -286,13 +286,16 @@ void RunDirectory::on_snapshot(const Simulation& sim, const Sample& s) {
 
 void RunDirectory::on_phase_end(const Simulation& sim, const Sample& s) {
   record_.last = s;
-  if (s.phase == PhaseType::kFill) record_.void_after_fill = s.void_fraction;
-  if (s.phase == PhaseType::kFill && ranks_.size() == 1) {
+  if (s.phase == PhaseType::kFill) {
+    record_.void_after_fill = s.void_fraction;
     // Beside the height the plate meets (the highest top), the mean of the free surface as a
-    // point probe reads it (docs/physics.md: why the void fraction does not use it; not yet on
-    // several ranks, where each holds a part of the surface).
-    record_.fill_mean_surface_m = bed_surface_m(sim.particles(), sim.scene().flask, surface_probe_spacing_m(sim.particles()));
-    record_.void_by_mean_surface = void_fraction(sim.particles(), sim.scene().flask, record_.fill_mean_surface_m,
+    // point probe reads it (docs/physics.md: why the void fraction does not use it). On several
+    // ranks, the whole bed's: the probes' heights and the solid volume over the ranks.
+    const Particles& p = sim.particles();
+    const double spacing = ranks_.min(surface_probe_spacing_m(p));
+    record_.fill_mean_surface_m = bed_surface_m(p, sim.scene().flask, spacing, sim.rank_exchange());
+    const double solid = ranks_.sum(solid_volume_m3(p, sim.owned()));
+    record_.void_by_mean_surface = void_fraction(solid, sim.scene().flask, record_.fill_mean_surface_m,
                                                 sim.pattern_volume_m3());
   }
   // Every phase's end state is on disk (the settled fill, the packing at the target pressure):
@@ -385,10 +388,8 @@ nlohmann::json RunDirectory::summary(const Simulation& sim, const std::string& s
   if (!sim.warnings().empty()) j["warnings"] = sim.warnings();
   if (record_.void_after_fill >= 0) {
     j["void_fraction_after_fill"] = record_.void_after_fill;
-    if (ranks_.size() == 1) {
-      j["fill_mean_surface_m"] = record_.fill_mean_surface_m;
-      j["void_fraction_after_fill_by_mean_surface"] = record_.void_by_mean_surface;
-    }
+    j["fill_mean_surface_m"] = record_.fill_mean_surface_m;
+    j["void_fraction_after_fill_by_mean_surface"] = record_.void_by_mean_surface;
   }
   nlohmann::json outputs = {{"history", "history.csv"}, {"scene", "scene.yaml"}};
   if (particles_) outputs["particles"] = "particles.pvd";

@@ -28,7 +28,7 @@ double probe_grid_spacing_m(const Flask& f, double probe_spacing_m) {
   return std::max(probe_spacing_m, std::sqrt(4 * half_size.x() * half_size.y() / kMaxProbes));
 }
 
-double bed_surface_m(const Particles& p, const Flask& f, double probe_spacing_m) {
+double bed_surface_m(const Particles& p, const Flask& f, double probe_spacing_m, const RankExchange* ranks) {
   // Probe points at the centres of the cells of a grid centred on the axis, kept when inside the
   // flask; each element raises the points under it to the top of its sphere there.
   const Eigen::Vector2d half_size = footprint_half_size_m(f);
@@ -51,6 +51,7 @@ double bed_surface_m(const Particles& p, const Flask& f, double probe_spacing_m)
         t = std::max(t, z + std::sqrt(d2));
       }
   }
+  if (ranks) ranks->max(top);
   double sum = 0;
   long points = 0;
   for (int ky = 0; ky < side_y; ++ky)

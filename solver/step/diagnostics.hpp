@@ -14,8 +14,10 @@ double bed_top_m(const Particles& p, int count = -1);  // highest point of any e
 // Mean height of the bed's free surface: the height at which a probe lowered at each point of a
 // square grid (spacing probe_spacing_m) over the flask's cross-section first touches an element,
 // averaged over the grid (0 where it reaches the bottom). What a profilometer reads off a filled
-// flask; unlike bed_top_m it does not follow one element standing proud of the surface.
-double bed_surface_m(const Particles& p, const Flask& f, double probe_spacing_m);
+// flask; unlike bed_top_m it does not follow one element standing proud of the surface. On a rank
+// of several, `ranks` makes it the whole bed's: each probe's height is the highest over the ranks
+// (every rank calls it, with the same spacing).
+double bed_surface_m(const Particles& p, const Flask& f, double probe_spacing_m, const RankExchange* ranks = nullptr);
 // The spacing bed_surface_m probes at: probe_spacing_m, coarser where the flask would need more
 // than 10^7 points.
 double probe_grid_spacing_m(const Flask& f, double probe_spacing_m);

@@ -3,9 +3,7 @@
 # leaves the same history.csv and particles, byte for byte (MPI initialised changes nothing).
 # Usage: one_rank_run.sh MPIRUN_COMMAND... -- GSDEM SCENE WORK_DIR
 set -euo pipefail
-mpirun=()
-while [ "$1" != "--" ]; do mpirun+=("$1"); shift; done
-shift
+. "$(dirname "$0")/mpirun_args.sh"
 gsdem=$1 scene=$2 work=$3
 rm -rf "$work"
 mkdir -p "$work"

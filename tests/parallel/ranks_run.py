@@ -4,8 +4,9 @@
    500 steps, every element in contact) on 1, 2, 3 and 4 ranks (4: 2 x 2 columns, so the corners
    have ghosts): at every snapshot each id once, and every position within 1e-9 of the smallest
    radius of the one-process run's. The growth of the difference is printed. The same on 2 and 4
-   ranks with rolling resistance and drag, with velocity Verlet at a fixed step, and for a rammer
-   dropped onto the bed (the ram phase).
+   ranks with rolling resistance and drag, with velocity Verlet at a fixed step, the fill going on
+   (run.json's mean surface after it), and a rammer dropped onto the bed (the ram phase); the final
+   sample in run.json the one process's to 1e-9.
    With the GreenSand plugin: its run reader gives the two-rank stretch's pieces as the one
    snapshot of the one-process run (ids, positions, layers) and Void Fraction the same void.
 2. The whole run (fill, squeeze, hold) on 2, 3 and 4 ranks: each id once in every snapshot, the
@@ -54,6 +55,7 @@ STRETCHES = [
       "--set", "material.rolling_friction=0.1"], (2, 4)),
     ("the squeeze, velocity Verlet at a fixed step", SQUEEZE,
      ["--set", "time_step.integrator=velocity_verlet", "--set", "time_step.adaptive=false"], (2, 4)),
+    ("the fill going on", "  - {type: fill, min_time_s: 0.009, max_time_s: 0.009}\n", [], (2, 4)),
     ("a rammer's drop onto the bed",
      "  - {type: ram, rammer_mass_kg: 6.35, drop_height_m: 0.0005, start_gap_m: 0.0001, drops: 1, max_time_s: 0.009}\n", [], (2, 4)),
 ]
@@ -85,6 +87,15 @@ for k, (name, phases, options, rank_counts) in enumerate(STRETCHES):
                                  (name, ranks, t, worst))
         print("%s, %d steps on %d ranks: largest distance from one process, over r_min, per snapshot: %s" %
               (name, alone_steps, ranks, " ".join(growth)))
+        # run.json's whole-bed figures: the final sample, and after a fill its mean surface.
+        for key in ("void_fraction", "plate_pressure_Pa", "kinetic_energy_J"):
+            a, b = runs[1][0]["final"][key], j["final"][key]
+            if abs(a - b) > 1e-9 * max(abs(a), 1e-12):
+                raise SystemExit("%s on %d ranks: final %s %.12g, one process %.12g" % (name, ranks, key, b, a))
+        for key in ("fill_mean_surface_m", "void_fraction_after_fill_by_mean_surface"):
+            if key in runs[1][0] and abs(runs[1][0][key] - j[key]) > 1e-9 * abs(runs[1][0][key]):
+                raise SystemExit("%s on %d ranks: %s %.12g, one process %.12g" % (name, ranks, key, j[key],
+                                                                                   runs[1][0][key]))
 
 if plugin:
     # The run reader on the pieces against the one-process snapshot, and a filter on both.

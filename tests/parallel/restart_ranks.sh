@@ -6,9 +6,7 @@
 # Continuing it on 3 ranks or in one process is refused, naming the rank count that wrote it.
 # Usage: restart_ranks.sh MPIRUN_COMMAND... -- GSDEM SCENE WORK_DIR
 set -u
-mpirun=()
-while [ "$1" != "--" ]; do mpirun+=("$1"); shift; done
-shift
+. "$(dirname "$0")/mpirun_args.sh"
 gsdem=$1 scene=$2 work=$3
 rm -rf "$work"
 mkdir -p "$work"

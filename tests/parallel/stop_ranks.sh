@@ -5,9 +5,7 @@
 # waiting for it.
 # Usage: stop_ranks.sh MPIRUN_COMMAND... -- GSDEM SCENE WORK_DIR
 set -euo pipefail
-mpirun=()
-while [ "$1" != "--" ]; do mpirun+=("$1"); shift; done
-shift
+. "$(dirname "$0")/mpirun_args.sh"
 gsdem=$1 scene=$2 work=$3
 rm -rf "$work" "$work.killed"
 OMP_NUM_THREADS=1 "${mpirun[@]}" -np 2 "$gsdem" run "$scene" -o "$work" -q --threads 1 &
