@@ -153,6 +153,10 @@ if(GSDEM_WITH_MPI)
   add_test(NAME mpi.guard_stops_every_rank COMMAND ${expect_error} 2 "the run became unphysical at step" ${mpirun}
            -np 2 $<TARGET_FILE:gsdem> run ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml -o ${test_work_dir}/mpi_guard --overwrite
            -q --threads 1 --set guards.max_shell_per_step=0.001)
+  # A core guard too strict for the squeeze: the rank holding the deepest core names it, all stop.
+  add_test(NAME mpi.core_guard_stops_every_rank COMMAND ${expect_error} 2 "more than guards.max_core_interpenetration = 0.0001"
+           ${mpirun} -np 2 $<TARGET_FILE:gsdem> run ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml
+           -o ${test_work_dir}/mpi_core_guard --overwrite -q --threads 1 --set guards.max_core_interpenetration=1e-4)
   add_test(NAME mpi.signals_end_every_rank COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/stop_ranks.sh ${mpirun} --
            $<TARGET_FILE:gsdem> ${PROJECT_SOURCE_DIR}/examples/squeeze-650.yaml ${test_work_dir}/mpi_sigterm)
   add_test(NAME mpi.restart_ranks COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/restart_ranks.sh ${mpirun} --
@@ -163,7 +167,8 @@ if(GSDEM_WITH_MPI)
   set_tests_properties(mpi.study_ranks PROPERTIES ENVIRONMENT
     "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   set_tests_properties(mpi.run_one_rank mpi.psd_two_ranks_refused mpi.check_two_ranks mpi.guard_stops_every_rank
-                       mpi.signals_end_every_rank mpi.restart_ranks mpi.study_ranks PROPERTIES LABELS mpi TIMEOUT 300)
+                       mpi.core_guard_stops_every_rank mpi.signals_end_every_rank mpi.restart_ranks mpi.study_ranks
+                       PROPERTIES LABELS mpi TIMEOUT 300)
   if(GSDEM_PVPYTHON)
     set(ranks_plugin -)
     if(TARGET GreenSand)

@@ -253,9 +253,11 @@ void RunDirectory::on_resumable(const Simulation& sim) {
     std::snprintf(what, sizeof what, "stopped by %s at %.6g s simulated (step %ld)",
                   signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal", sim.time_s(), sim.steps());
     const std::string path = checkpoint(sim);
-    const std::string again = ranks_.size() > 1 ? "mpirun -np " + std::to_string(ranks_.size()) + " gsdem run " : "gsdem run ";
-    throw RunStopped(signal, what + ("; the checkpoint " + path) + (ranks_.size() > 1 ? " and the other ranks' continue" : " continues") +
-                                 " it: " + again + sim.scene().source + " --restart " + dir_ + " (with the same --set options)");
+    const bool several = ranks_.size() > 1;
+    const std::string again = several ? "mpirun -np " + std::to_string(ranks_.size()) + " gsdem run " : "gsdem run ";
+    throw RunStopped(signal, what + ("; the checkpoint " + path) +
+                                 (several ? " and the other ranks' continue it: " : " continues it: ") + again +
+                                 sim.scene().source + " --restart " + dir_ + " (with the same --set options)");
   }
   const double every = sim.scene().checkpoint_every_s;
   if (every > 0 && sim.time_s() >= record_.next_checkpoint_s) {
