@@ -4,12 +4,17 @@ ranks' columns meet and four ranks' corners are).
 
 On 2 and 4 ranks: each id once in every snapshot, no element's centre inside the pattern at the
 end, and the pattern's load (its triangles' pressure times their area, the walls' snapshot summed
-over the ranks) within 3 sd of one process's over seeds 1-5.
+over the ranks) within 3 sd of one process's over seeds 1-5. Then, from one process's settled
+fill, the pattern moved sideways through the bed (motion: velocity) for about 500 steps, on 1, 2
+and 4 ranks: every position within 1e-9 of the smallest radius of one process's.
 
     pvpython ranks_pattern.py GSDEM SCENE WORK_DIR MPIRUN...   (MPIRUN: mpirun and its options, no -np)
 """
+import json
+import math
 import os
 import pathlib
+import re
 import shutil
 import statistics
 import sys
@@ -21,7 +26,7 @@ from vtkmodules.vtkFiltersModeling import vtkSelectEnclosedPoints
 from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from ranks_common import check_snapshots, read, run, snapshots
+from ranks_common import check_snapshots, particles, read, run, snapshots
 
 gsdem, scene, work = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
 mpirun = sys.argv[4:]
@@ -85,4 +90,36 @@ for ranks in (2, 4):
         raise SystemExit("%d ranks: %d elements inside the pattern" % (ranks, inside))
     if abs(load - mean) > 3 * sd:
         raise SystemExit("%d ranks: the pattern's load %.1f N, beyond 3 sd of one process's" % (ranks, load))
+
+# The pattern moving through the settled bed, across the columns' faces: its contacts' springs
+# travel with the elements that migrate.
+seed_1 = work / "seed_1"
+fill_end = json.loads((seed_1 / "run.json").read_text())["phases"][0]["end_s"]
+fill = [f for t, f in snapshots(seed_1) if abs(t - fill_end) < 1e-9][0]
+text = scene.read_text()
+pattern = "{file: %s, scale: 0.001, motion: velocity, velocity_m_per_s: [0.05, 0.02, 0]}" % (
+    scene.parent / "patterns" / "step.stl")
+moving = work / "moving.yaml"
+moving.write_text(re.sub(r"\{file: patterns/step\.stl[^}]*\}", pattern, text[:text.index("\nphases:")]) + "\n"
+                  "insertion: {from: %s}\n"
+                  "phases:\n  - {type: fill, min_time_s: 0.014, max_time_s: 0.014}\n"
+                  "output: {every_s: 0.001, history_every_s: 0.0001}\n" % fill)
+SMALL_ONLY = SMALL[:2]  # the element count: the fill's packing is of 300
+reference, steps = None, None
+for ranks in (1, 2, 4):
+    out = work / ("moving_%d" % ranks)
+    j = run(gsdem, mpirun, moving, out, ranks, extra=SMALL_ONLY)
+    check_snapshots(out, count)
+    snaps = {t: particles(f) for t, f in snapshots(out)}
+    if ranks == 1:
+        reference, steps = snaps, j["steps"]
+        r_min = min(r for *_, r in next(iter(snaps.values())).values())
+        continue
+    if j["steps"] != steps:
+        raise SystemExit("the moving pattern: %d steps on %d ranks, %d in one process" % (j["steps"], ranks, steps))
+    worst = max(max(math.dist(p[i][:3], reference[t][i][:3]) for i in p) / r_min for t, p in snaps.items())
+    print("the pattern moving through the bed, %d steps on %d ranks: every position within %.2g of r_min of one "
+          "process's" % (steps, ranks, worst))
+    if worst > 1e-9:
+        raise SystemExit("the moving pattern on %d ranks: a position %.3g of r_min from one process's" % (ranks, worst))
 print("ranks_pattern: passed")
