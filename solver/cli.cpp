@@ -280,9 +280,20 @@ void check_runs_on_ranks(const Scene& scene, const Communicator& world) {
                                 "snapshots (particles.pvd, in pieces) open in ParaView");
 }
 
+// The run directory of a run on several ranks: the first rank's, which makes it (or refuses it),
+// before the others', which write their pieces there.
+void open_on_root_then_others(const Communicator& world, const std::function<void()>& open) {
+  on_every_rank(world, [&] {
+    if (world.is_root()) open();
+  });
+  on_every_rank(world, [&] {
+    if (!world.is_root()) open();
+  });
+}
+
 // A run on several ranks: the columns cut from the start packing (`whole`, the same on every
 // rank), then each rank's column of it, or with `restart` its state at the newest checkpoint step
-// every rank holds whole; then the run directory, the first rank's before the others' pieces.
+// every rank holds whole; then the run directory.
 Continued start_on_ranks(const Communicator& world, const Scene& scene, Particles whole, bool restart, bool quiet,
                          bool overwrite, std::unique_ptr<ColumnExchange>& exchange) {
   const Columns columns(whole.pos, whole.id, world.size());
@@ -291,11 +302,8 @@ Continued start_on_ranks(const Communicator& world, const Scene& scene, Particle
   Continued run;
   if (!restart) {
     run.sim = std::make_unique<Simulation>(scene, std::move(whole), *exchange);
-    on_every_rank(world, [&] {
-      if (world.is_root()) run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite, world);
-    });
-    on_every_rank(world, [&] {
-      if (!world.is_root()) run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite, world);
+    open_on_root_then_others(world, [&] {
+      run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite, world);
     });
     return run;
   }
@@ -317,11 +325,8 @@ Continued start_on_ranks(const Communicator& world, const Scene& scene, Particle
     std::fprintf(stderr, "gsdem: rank %d: warning: %s; an older one is used\n", world.rank(), s.c_str());
   StateReader saved(c.state.data(), c.state.size());
   run.sim = std::make_unique<Simulation>(scene, saved, *exchange);
-  on_every_rank(world, [&] {
-    if (world.is_root()) run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, c, saved, world);
-  });
-  on_every_rank(world, [&] {
-    if (!world.is_root()) run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, c, saved, world);
+  open_on_root_then_others(world, [&] {
+    run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, c, saved, world);
   });
   if (world.is_root() && c.header.threads != static_cast<std::uint32_t>(omp_get_max_threads()))
     std::fprintf(stderr, "gsdem: warning: the checkpoints were written on %u threads per rank; on %d the run continues, "
@@ -425,18 +430,11 @@ int cmd_run(const Communicator& world, const std::string& scene_path, const std:
     out.stopped(sim, stop);
     if (root) std::fprintf(stderr, "\ngsdem: %s\n", stop.what());
     return 128 + stop.signal();
-  } catch (const StateError& e) {  // on several ranks, agreed by all (step/guards.hpp)
-    try {
-      out.finish(sim, e.what());
-    } catch (const std::exception& also) {
-      if (root) std::fprintf(stderr, "gsdem: error: %s\n", e.what());
-      throw std::runtime_error(std::string("the outputs could not be closed either: ") + also.what());
-    }
-    throw;
   } catch (const std::exception& e) {
-    if (world.size() > 1) {
-      // This rank's alone (a file it could not write): the others would wait for it at their next
-      // exchange. Said here, recorded in run.json when it is the first rank's, and the job ended.
+    // On several ranks a guard's StateError is agreed by all (step/guards.hpp); any other error is
+    // this rank's alone (a file it could not write), and the others would wait for it at their next
+    // exchange: said here, recorded in run.json when it is the first rank's, and the job ended.
+    if (world.size() > 1 && !dynamic_cast<const StateError*>(&e)) {
       std::fprintf(stderr, "gsdem: rank %d: error: %s; the run on %d ranks is ended\n", world.rank(), e.what(),
                    world.size());
       try {
@@ -449,7 +447,7 @@ int cmd_run(const Communicator& world, const std::string& scene_path, const std:
     try {
       out.finish(sim, e.what());
     } catch (const std::exception& also) {
-      std::fprintf(stderr, "gsdem: error: %s\n", e.what());
+      if (root) std::fprintf(stderr, "gsdem: error: %s\n", e.what());
       throw std::runtime_error(std::string("the outputs could not be closed either: ") + also.what());
     }
     throw;
@@ -483,9 +481,8 @@ int cmd_study(const std::vector<std::string>& args, const std::string& out_dir, 
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   if (plan && slurm) {
     const std::string path = write_slurm_script(study, self);
-    const int cores = study.threads_per_run * study.ranks_per_run;
     std::printf("wrote %s: a Slurm job array of %zu tasks, one per run (%d core%s each)\n", path.c_str(),
-                study.runs.size(), cores, cores > 1 ? "s" : "");
+                study.runs.size(), study.cores_per_run(), study.cores_per_run() > 1 ? "s" : "");
     std::printf("submit it with: sbatch %s\nthen aggregate: gsdem study collect %s -o %s\n", shell_line({path}).c_str(),
                 shell_line({study.source}).c_str(), shell_line({study.directory}).c_str());
     return 0;
@@ -514,7 +511,7 @@ int cmd_study(const std::vector<std::string>& args, const std::string& out_dir, 
   StudyOutcome outcome;
   if (!collect) {
     const long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    if (jobs <= 0) jobs = std::max<long>(1, cores / (study.threads_per_run * study.ranks_per_run));
+    if (jobs <= 0) jobs = std::max<long>(1, cores / study.cores_per_run());
     outcome = run_study(study, jobs, self, std::cout);
   }
   const std::vector<RunResult> runs = collect_study(study);

@@ -401,7 +401,8 @@ PvdSeries::PvdSeries(std::string dir, std::string name, std::string compression,
       throw std::runtime_error("cannot continue " + name_ + ".pvd: the snapshot " + own.string() +
                                " of the checkpoint is missing");
     kept.insert(fs::path(file).filename().string());
-    for (int r = 0; r < piece_.count && piece_.count > 1; ++r) kept.insert(fs::path(piece_name(file, r)).filename().string());
+    if (piece_.count > 1)  // and each rank's piece of it
+      for (int r = 0; r < piece_.count; ++r) kept.insert(fs::path(piece_name(file, r)).filename().string());
   }
   if (piece_.rank != 0) return;  // the first rank's to clear and list
   fs::create_directories(fs::path(dir_) / name_);

@@ -128,9 +128,9 @@ void Communicator::sum(std::vector<double>& values) const {
 }
 
 void Communicator::max(std::vector<double>& values) const {
-  const Counted counted(traffic_, size_ > 1 ? 8.0 * values.size() : 0.0);
-  if (size_ > 1 && !values.empty())
-    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  if (size_ == 1 || values.empty()) return;
+  const Counted counted(traffic_, 8.0 * values.size());
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
 }
 
 void Communicator::abort(int code) const {

@@ -43,6 +43,7 @@ struct Study {
   std::string directory;  // where the runs and the aggregates go
   int threads_per_run = 1;
   int ranks_per_run = 1;  // each run on this many MPI ranks (of threads_per_run threads each)
+  int cores_per_run() const { return threads_per_run * ranks_per_run; }
   std::vector<double> pressures_Pa;  // plate pressures at which the void fraction is reported
   std::string reference;             // the group the others' accuracy is measured against, or empty
   // sbatch options for each run's array task (study_slurm.hpp): name without "--", value.
