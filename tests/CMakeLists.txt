@@ -31,7 +31,23 @@ endif()
 # Tests run in their own folder under the build tree (they write small files).
 set(test_work_dir ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${test_work_dir})
-set(test_env "GSDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
+# One thread per test unless it asks for more (--threads, omp_set_num_threads: the cases that
+# compare thread counts, which also say PROCESSORS). `ctest -j2` runs two tests at once on two
+# cores: a run's threads meet several times per step, and beside another test each meeting waits for
+# a time slice the other holds (a two-thread squeeze ran 4x slower beside one busy process, 13x
+# beside ctest's other tests). Deferred to the end of each test folder, so that it sees every test.
+function(gsdem_tests_one_thread)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(t ${tests})
+    get_test_property(${t} ENVIRONMENT env)
+    if(NOT env MATCHES "OMP_NUM_THREADS=")
+      set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT OMP_NUM_THREADS=1)
+    endif()
+  endforeach()
+endfunction()
+cmake_language(DEFER CALL gsdem_tests_one_thread)
+set(test_env "GSDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR}" OMP_NUM_THREADS=1)
 if(GSDEM_WITH_VTK)
   list(APPEND test_env "GSDEM_BIN=$<TARGET_FILE:gsdem>")
 endif()
@@ -50,6 +66,8 @@ endforeach()
 
 # The collective cases (Catch tag [mpi]: the communicator, the migration, the ghosts) on 2, 3 and 4
 # ranks; on one rank they run with the others above. Alone: ctest --test-dir build -L mpi.
+# Every test under mpirun says its ranks as PROCESSORS, so that ctest runs it with nothing beside
+# it: a waiting rank polls, and four ranks on two cores beside one busy process took 35x as long.
 if(GSDEM_WITH_MPI)
   set(mpirun ${MPIEXEC_EXECUTABLE} --oversubscribe)
   execute_process(COMMAND id -u OUTPUT_VARIABLE gsdem_uid OUTPUT_STRIP_TRAILING_WHITESPACE)
@@ -59,7 +77,8 @@ if(GSDEM_WITH_MPI)
   foreach(ranks 2 3 4)
     add_test(NAME mpi.core_tests.${ranks}_ranks COMMAND ${mpirun} -np ${ranks} $<TARGET_FILE:gsdem_core_tests> [mpi]
              WORKING_DIRECTORY ${test_work_dir})
-    set_tests_properties(mpi.core_tests.${ranks}_ranks PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
+    set_tests_properties(mpi.core_tests.${ranks}_ranks PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1
+                         PROCESSORS ${ranks})
   endforeach()
 endif()
 
@@ -168,7 +187,7 @@ if(GSDEM_WITH_MPI)
     "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   set_tests_properties(mpi.run_one_rank mpi.psd_two_ranks_refused mpi.check_two_ranks mpi.guard_stops_every_rank
                        mpi.core_guard_stops_every_rank mpi.signals_end_every_rank mpi.restart_ranks mpi.study_ranks
-                       PROPERTIES LABELS mpi TIMEOUT 300)
+                       PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2)
   if(GSDEM_PVPYTHON)
     set(ranks_plugin -)
     if(TARGET GreenSand)
@@ -180,7 +199,7 @@ if(GSDEM_WITH_MPI)
     add_test(NAME mpi.run_pattern_ranks COMMAND ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/parallel/ranks_pattern.py
              $<TARGET_FILE:gsdem> ${PROJECT_SOURCE_DIR}/examples/pattern-step.yaml ${test_work_dir}/mpi_ranks_pattern
              ${mpirun})
-    set_tests_properties(mpi.run_ranks mpi.run_pattern_ranks PROPERTIES LABELS mpi TIMEOUT 600)
+    set_tests_properties(mpi.run_ranks mpi.run_pattern_ranks PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 4)
   endif()
 endif()
 
@@ -198,9 +217,11 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(fuzz.scenes PROPERTIES LABELS fuzz TIMEOUT 1800)
 endif()
 
-# A disk that fills up during a run (a 600 KB tmpfs; skipped where it cannot be mounted).
+# Runs on two threads killed and continued (kill -9 at random moments, tests/output/kill_restart.sh).
 add_test(NAME output.kill_restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output/kill_restart.sh $<TARGET_FILE:gsdem>
          ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml 6)
+set_tests_properties(output.kill_restart PROPERTIES PROCESSORS 2)
+# A disk that fills up during a run (a 600 KB tmpfs; skipped where it cannot be mounted).
 add_test(NAME output.full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output/full_disk.sh $<TARGET_FILE:gsdem>
          ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml)
 set_tests_properties(output.full_disk PROPERTIES SKIP_RETURN_CODE 77)

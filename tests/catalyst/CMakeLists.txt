@@ -1,5 +1,6 @@
 # Catalyst tests: a short squeeze (tiny-squeeze cut to 1562 steps) run with each script of
 # pipelines/catalyst, products checked against the solver's own output (test_catalyst.py).
+cmake_language(DEFER CALL gsdem_tests_one_thread)  # tests/CMakeLists.txt says why
 find_program(GSDEM_PVPYTHON pvpython)
 find_program(GSDEM_XVFB_RUN xvfb-run)
 if(NOT GSDEM_PVPYTHON)

@@ -3,6 +3,7 @@
 # second). Added by tests/CMakeLists.txt when GSDEM_WITH_PLUGIN is on.
 find_package(Catch2 REQUIRED)
 include(Catch)
+cmake_language(DEFER CALL gsdem_tests_one_thread)  # tests/CMakeLists.txt says why
 
 set(work_dir "${CMAKE_CURRENT_BINARY_DIR}/work")
 file(MAKE_DIRECTORY "${work_dir}")
@@ -18,7 +19,7 @@ target_link_libraries(gsdem_plugin_tests PRIVATE
   GreenSandVTK Catch2::Catch2
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
 target_compile_definitions(gsdem_plugin_tests PRIVATE GSDEM_PLUGIN_TEST_DIR="${work_dir}")
-catch_discover_tests(gsdem_plugin_tests TEST_PREFIX "plugin.cxx.")
+catch_discover_tests(gsdem_plugin_tests TEST_PREFIX "plugin.cxx." PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 
 # pvpython tests: the plugin's generated path is passed as the first argument.
 find_program(GSDEM_PVPYTHON pvpython)
@@ -50,13 +51,13 @@ if(GSDEM_PVPYTHON)
       COMMAND ${with_xvfb} 156 ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pv_first_look.py
               ${plugin} ${work_dir}/pv_first_look "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/gsdem"
               ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml)
-    set_tests_properties(plugin.pv.first_look PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+    set_tests_properties(plugin.pv.first_look PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2)  # --threads 2
     # A mold around a pattern: the coarse step squeeze, its walls, hardness map and picture.
     add_test(NAME plugin.pv.molds
       COMMAND ${with_xvfb} 166 ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pv_molds.py
               ${plugin} ${work_dir}/pv_molds "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/gsdem"
               ${PROJECT_SOURCE_DIR}/examples/pattern-step.yaml ${PROJECT_SOURCE_DIR}/pipelines)
-    set_tests_properties(plugin.pv.molds PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+    set_tests_properties(plugin.pv.molds PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2)  # --threads 2
     # The GUI itself: PV_PLUGIN_PATH auto-loads the plugin; the script leaves a marker file.
     find_program(GSDEM_PARAVIEW paraview)
     if(GSDEM_PARAVIEW)
