@@ -526,6 +526,9 @@ int cmd_study(const std::vector<std::string>& args, const std::string& out_dir, 
 int cmd_calibrate(const std::string& scene_path, const std::vector<std::string>& overrides,
                   const CalibrationTarget& target, std::string out_dir, int jobs, const std::string& write_path) {
   namespace fs = std::filesystem;
+  if (!write_path.empty())  // refused now, not after the runs
+    if (const std::string problem = file_target_problem(write_path); !problem.empty())
+      throw std::invalid_argument("--write " + problem);
   if (out_dir.empty()) out_dir = (fs::path("out") / "calibrate" / load_scene(scene_path, overrides).name).string();
   if (jobs <= 0) jobs = std::max<long>(1, sysconf(_SC_NPROCESSORS_ONLN));
   const std::string self = fs::read_symlink("/proc/self/exe").string();

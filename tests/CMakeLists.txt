@@ -149,6 +149,9 @@ add_test(NAME cli.psd_table2 COMMAND $<TARGET_FILE:gsdem> psd --sand 650 --eleme
 set_tests_properties(cli.psd_table2 PROPERTIES PASS_REGULAR_EXPRESSION
   "class,count,diameter_m,core_diameter_m,shell_m,core_stiffness_N_per_m,shell_stiffness_N_per_m,sieve_mm\n0,4,[^\n]*\n1,146,[^\n]*\n2,439,[^\n]*\n3,353,")
 add_test(NAME cli.psd_unknown_sand COMMAND ${expect_error} 2 "olivine" $<TARGET_FILE:gsdem> psd --sand olivine)
+# calibrate --write that cannot be written is refused before the runs, not after them.
+add_test(NAME cli.calibrate_write_directory COMMAND ${expect_error} 2 "--write / is a directory: name a file in it"
+         $<TARGET_FILE:gsdem> calibrate ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml --write /)
 add_test(NAME cli.check_main_job COMMAND $<TARGET_FILE:gsdem> check ${PROJECT_SOURCE_DIR}/examples/squeeze-650.yaml)
 set_tests_properties(cli.check_main_job PROPERTIES PASS_REGULAR_EXPRESSION "contact time")
 # What two ranks would hold of the paper's bed: 471 elements each, ghosts within its 11.17 mm reach.

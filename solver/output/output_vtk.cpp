@@ -360,8 +360,20 @@ vtkSmartPointer<vtkPolyData> walls_polydata(const Simulation& sim, const Sample&
   return pd;
 }
 
+std::string file_target_problem(const std::string& path) {
+  const fs::path target(path);
+  std::error_code ec;
+  if (!target.has_filename() || fs::is_directory(target, ec))
+    return path + " is a directory: name a file in it";
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  if (!fs::is_directory(folder, ec)) return path + ": no folder " + folder.string() + " to write it in";
+  return "";
+}
+
 void write_file_atomically(const std::string& path, const std::string& contents) {
   const fs::path target(path);
+  if (const std::string problem = file_target_problem(path); !problem.empty())
+    throw std::runtime_error("cannot write " + problem);
   const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp");
   std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
   out << contents;

@@ -65,6 +65,11 @@ class PvdSeries {
 };
 
 // Writes a whole file through DIR/.NAME.tmp and a rename, so readers never see half of it.
+// Refuses a path file_target_problem finds fault with, before it writes anything.
 void write_file_atomically(const std::string& path, const std::string& contents);
+
+// Why `path` cannot take a file written by write_file_atomically (a directory, a name ending in
+// '/', a folder that does not exist), or empty: for a command to refuse before hours of work.
+std::string file_target_problem(const std::string& path);
 
 }  // namespace gsdem

@@ -90,6 +90,27 @@ TEST_CASE("a run directory holds the contract's files with the contract's arrays
   CHECK(j["phases"][1]["type"] == "squeeze");
 }
 
+TEST_CASE("a whole file is written where a file can be, and refused with the reason elsewhere", "[output]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "gsdem_test_atomic";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "sub");
+  write_file_atomically((dir / "a.yaml").string(), "x: 1\n");
+  std::ifstream in(dir / "a.yaml");
+  CHECK(std::string(std::istreambuf_iterator<char>(in), {}) == "x: 1\n");
+  CHECK(file_target_problem((dir / "a.yaml").string()).empty());  // it may be replaced
+  CHECK(file_target_problem((dir / "new.yaml").string()).empty());
+  CHECK(file_target_problem((dir / "sub").string()) == (dir / "sub").string() + " is a directory: name a file in it");
+  CHECK(file_target_problem("/") == "/ is a directory: name a file in it");
+  CHECK(file_target_problem((dir / "sub/").string()).find("is a directory") != std::string::npos);
+  CHECK(file_target_problem((dir / "none" / "a.yaml").string()) ==
+        (dir / "none" / "a.yaml").string() + ": no folder " + (dir / "none").string() + " to write it in");
+  // Nothing is written beside a refused target (a '.sub.tmp' was left before).
+  CHECK_THROWS_WITH(write_file_atomically((dir / "sub").string(), "x"), Catch::Contains("is a directory"));
+  CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 2);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("walls data updated in place equals walls data made anew", "[output]") {
   Scene s = test::scene_from(test::base_scene("hcss, gravity", "phases: [{type: fill, max_time_s: 0.001}]\n"));
   Simulation sim(s);

@@ -2,6 +2,7 @@
 // three snapshots, and a numbered series) and a small gsdem run directory.
 #include "packings.h"
 
+#include <vtkGreenSandLayers.h>
 #include <vtkGreenSandRunReader.h>
 #include <vtkLIGGGHTSDumpReader.h>
 
@@ -274,6 +275,34 @@ TEST_CASE("dump reader: one damaged file of a series is left out with a warning,
   CHECK(r->GetNumberOfSnapshots() == 2);
 }
 
+TEST_CASE("dump reader: a step cut short, as a running job leaves it, is an error and empty, and Layer Colouring returns",
+  "[plugin][readers]")
+{
+  QuietVtk quiet;
+  std::ostringstream o;
+  WriteSnapshot(o, 0, 6, false);
+  WriteSnapshot(o, 1000, 6, false);
+  WriteSnapshot(o, 2000, 6, false);
+  std::string text = o.str();
+  text.resize(text.size() - 30); // the last row ends within its values
+  const std::string file = dir + "/running.dump";
+  WriteText(file, text);
+  vtkNew<vtkLIGGGHTSDumpReader> r;
+  r->SetFileName(file.c_str());
+  vtkNew<vtkGreenSandLayers> layers;
+  layers->SetInputConnection(r->GetOutputPort());
+  layers->SetReferenceTimeIndex(0);
+  // The reference step reads, the step asked for does not: VTK's executive asked for it for ever
+  // while the reader failed the step.
+  layers->UpdateTimeStep(2000);
+  CHECK(vtkPolyData::SafeDownCast(layers->GetOutputDataObject(0))->GetNumberOfPoints() == 0);
+  CHECK(ReadDump(file).errors.empty()); // the first step reads
+  layers->UpdateTimeStep(1000);
+  auto* pd = vtkPolyData::SafeDownCast(layers->GetOutputDataObject(0));
+  REQUIRE(pd->GetNumberOfPoints() == 6);
+  CHECK(pd->GetPointData()->GetArray("layer") != nullptr);
+}
+
 TEST_CASE("dump reader: 200 mutated dumps give data or a reader error, never an abort or a hang", "[plugin][readers][fuzz]")
 {
   // Seeded mutations of a two-snapshot dump: lines removed, repeated or swapped, a token replaced
@@ -356,9 +385,12 @@ TEST_CASE("dump reader: 200 mutated dumps give data or a reader error, never an 
   CHECK(read > 10);
 }
 
-TEST_CASE("run reader: particles, walls and history of a run directory", "[plugin][readers]")
+namespace
 {
-  const std::string run = dir + "/run";
+// A small run directory as gsdem writes it: 3 snapshots of 8, 27 and 64 elements, the walls with
+// the plate, history.csv and run.json.
+void WriteRun(const std::string& run)
+{
   mkdir(run.c_str(), 0755);
   mkdir((run + "/particles").c_str(), 0755);
   mkdir((run + "/walls").c_str(), 0755);
@@ -402,6 +434,13 @@ TEST_CASE("run reader: particles, walls and history of a run directory", "[plugi
       "elements": 64, "dt_s": 1e-6, "steps": 20000, "version": "0.1.0",
       "outputs": {"particles": "particles.pvd", "walls": "walls.pvd", "history": "history.csv"}})";
   }
+}
+}
+
+TEST_CASE("run reader: particles, walls and history of a run directory", "[plugin][readers]")
+{
+  const std::string run = dir + "/run";
+  WriteRun(run);
   vtkNew<vtkGreenSandRunReader> r;
   REQUIRE(r->CanReadFile((run + "/run.json").c_str()) == 1);
   REQUIRE(r->CanReadFile((run + "/history.csv").c_str()) == 0);
@@ -486,4 +525,82 @@ TEST_CASE("run reader: the fill's outputs get each element's layer of the end of
   r->UpdateTimeStep(0.0);
   pd = vtkPolyData::SafeDownCast(r->GetOutputDataObject(0))->GetPointData();
   CHECK(pd->GetArray("layer")->GetRange(0)[1] == -1); // the file as written
+}
+
+TEST_CASE("run reader: a damaged run file is an error naming the file and what is wrong, never an abort or a hang",
+  "[plugin][readers]")
+{
+  QuietVtk quiet;
+  struct Damage
+  {
+    const char* file;  // in the run directory
+    std::string text;  // written there instead; empty: a FIFO in its place
+    const char* said;  // in the reader's errors (or, for what it can leave out, its warnings)
+    bool fatal;        // no particles read
+  };
+  const std::string run = dir + "/damaged";
+  const std::string json = R"({"flask": {"radius_m": 0.025, "height_m": 0.17}, )";
+  std::string deep = "<?xml version=\"1.0\"?><VTKFile type=\"Collection\">";
+  for (int k = 0; k < 100000; ++k)
+  {
+    deep += "<a>"; // VTK's parser overflowed the stack on it
+  }
+  std::string wide = "c0";
+  for (int k = 1; k < 100000; ++k)
+  {
+    wide += ",c" + std::to_string(k);
+  }
+  const Damage cases[] = {
+    { "run.json", json + R"("patterns": [1]})", "patterns[0] is not an object", true },
+    { "run.json", json + R"("patterns": ["x"]})", "patterns[0] is not an object", true },
+    { "run.json", json + R"("patterns": [{"volume_m3": "x"}]})", "patterns[0].volume_m3 is not a volume in m^3", true },
+    { "run.json", json + R"("patterns": {"volume_m3": 1}})", "patterns is not a list", true },
+    { "run.json", json + R"("outputs": {"particles": [1]}})", "outputs.particles is not a file name", true },
+    { "run.json", json + R"("outputs": {"particles": {}}})", "outputs.particles is not a file name", true },
+    { "run.json", json + R"("outputs": {"walls": [1, 2]}})", "outputs.walls is not a file name", true },
+    { "run.json", json + R"("outputs": [1]})", "outputs is not an object", true },
+    { "run.json", "{\"a\": " + std::string(10000, '[') + std::string(10000, ']') + "}", "is not a JSON object", true },
+    { "run.json", "", "run.json' is not a regular file", true },
+    { "particles.pvd", deep, "particles.pvd' has elements nested more than 64 deep", true },
+    { "particles/particles_000000.vtp",
+      "<?xml version=\"1.0\"?><VTKFile type=\"PolyData\"><PolyData><Piece NumberOfPoints=\"-7\">",
+      "NumberOfPoints=\"-7\" is not a count", true },
+    { "history.csv", wide + "\n", "100000 columns, more than the 1000", false },
+    { "history.csv", "", "history.csv' is not a regular file", false },
+    { "walls.pvd", deep, "walls.pvd' has elements nested more than 64 deep", false },
+  };
+  for (const Damage& d : cases)
+  {
+    INFO(d.file << ": " << d.said);
+    std::remove((run + "/run.json").c_str());
+    WriteRun(run);
+    const std::string path = run + "/" + d.file;
+    std::remove(path.c_str());
+    if (d.text.empty())
+    {
+      REQUIRE(mkfifo(path.c_str(), 0644) == 0); // opened, it would wait for a writer for ever
+    }
+    else
+    {
+      WriteText(path, d.text);
+    }
+    vtkNew<vtkGreenSandRunReader> r;
+    DumpRead got;
+    vtkNew<vtkCallbackCommand> catcher;
+    catcher->SetClientData(&got);
+    catcher->SetCallback([](vtkObject*, unsigned long event, void* client, void* message) {
+      auto* g = static_cast<DumpRead*>(client);
+      (event == vtkCommand::ErrorEvent ? g->errors : g->warnings) += static_cast<const char*>(message);
+    });
+    r->AddObserver(vtkCommand::ErrorEvent, catcher);
+    r->AddObserver(vtkCommand::WarningEvent, catcher);
+    // ParaView asks CanReadFile first: a damaged run.json of a run is still the run reader's.
+    CHECK(r->CanReadFile((run + "/run.json").c_str()) == (std::string(d.file) == "run.json" && d.text.empty() ? 0 : 1));
+    r->SetFileName((run + "/run.json").c_str());
+    r->UpdateTimeStep(0.0);
+    auto* particles = vtkPolyData::SafeDownCast(r->GetOutputDataObject(0));
+    CHECK((d.fatal ? got.errors : got.warnings).find(d.said) != std::string::npos);
+    CHECK((particles->GetNumberOfPoints() == 0) == d.fatal);
+    std::remove(path.c_str());
+  }
 }

@@ -112,4 +112,12 @@ std::string Trim(const std::string& s)
   }
   return s.substr(b, s.find_last_not_of(ws) - b + 1);
 }
+int EmptyStep(vtkDataObject* output)
+{
+  if (output)
+  {
+    output->Initialize();
+  }
+  return 1;
+}
 }

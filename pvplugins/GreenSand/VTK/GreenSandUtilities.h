@@ -32,6 +32,12 @@ bool FlattenRadius(vtkPolyData* pd, const char* radiusName, std::vector<double>&
 
 // The text without leading and trailing white space (CSV cells, dump lines).
 std::string Trim(const std::string& s);
+
+// What a reader's RequestData returns for a time step it cannot read, after its error: 1, with
+// `output` emptied. A failed step would hang a filter that asks for two steps in one update (Layer
+// Colouring's reference step, then the one shown): VTK's executive asks again for as long as the
+// filter's last pass said to continue, and a failed upstream never lets the filter say otherwise.
+int EmptyStep(vtkDataObject* output);
 }
 
 #endif

@@ -28,10 +28,13 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <unordered_map>
 #include <vector>
+
+#include <sys/stat.h>
 
 vtkStandardNewMacro(vtkGreenSandRunReader);
 
@@ -63,24 +66,90 @@ struct Series
   }
 };
 
-// A .pvd collection: <DataSet timestep="..." file="..."/> entries, sorted by time.
-bool ReadPVD(const std::string& path, Series& s)
+// Whether `path` is a file to read: a regular one (opening a FIFO would wait for a writer for
+// ever; a directory reads as nothing).
+bool IsRegularFile(const std::string& path)
+{
+  struct stat st;
+  return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+// What in an XML file of a run (.pvd, .vtp, .pvtp) VTK's parser would not survive, said for the
+// user; empty when nothing. The parser recurses once per nesting level (100000 levels overflow the
+// stack) and a reader takes a NumberOf... attribute as a size. gsdem's files nest 4 deep; only the
+// markup before the appended binary data (the first MB) is looked at.
+std::string XmlProblem(const std::string& path)
+{
+  if (!IsRegularFile(path))
+  {
+    return "'" + path + "' is not a regular file";
+  }
+  constexpr int kMaxDepth = 64;
+  std::ifstream in(path, std::ios::binary);
+  std::string head(1 << 20, '\0');
+  in.read(&head[0], static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  const size_t appended = head.find("<AppendedData");
+  if (appended != std::string::npos)
+  {
+    head.resize(appended);
+  }
+  int depth = 0;
+  for (size_t k = head.find('<'); k != std::string::npos; k = head.find('<', k + 1))
+  {
+    const size_t close = head.find('>', k);
+    if (close == std::string::npos)
+    {
+      break;
+    }
+    const char next = head[k + 1];
+    if (next == '/')
+    {
+      --depth;
+    }
+    else if (next != '?' && next != '!' && head[close - 1] != '/' && ++depth > kMaxDepth)
+    {
+      return "'" + path + "' has elements nested more than " + std::to_string(kMaxDepth) +
+        " deep: not a file of a run";
+    }
+    k = close;
+  }
+  static const std::regex count("NumberOf[A-Za-z]+=\"([^\"]*)\"");
+  for (std::sregex_iterator it(head.begin(), head.end(), count), end; it != end; ++it)
+  {
+    const std::string v = (*it)[1];
+    if (v.empty() || v.size() > 18 || v.find_first_not_of("0123456789") != std::string::npos)
+    {
+      return "'" + path + "': " + it->str() + " is not a count";
+    }
+  }
+  return "";
+}
+
+// A .pvd collection: <DataSet timestep="..." file="..."/> entries, sorted by time. What is wrong
+// with the file, or empty.
+std::string ReadPVD(const std::string& path, Series& s)
 {
   s = Series();
   if (!vtksys::SystemTools::FileExists(path, true))
   {
-    return false;
+    return "'" + path + "' does not exist";
+  }
+  const std::string problem = XmlProblem(path);
+  if (!problem.empty())
+  {
+    return problem;
   }
   vtkNew<vtkXMLDataParser> parser;
   parser->SetFileName(path.c_str());
   if (!parser->Parse() || !parser->GetRootElement())
   {
-    return false;
+    return "'" + path + "' is not XML";
   }
   vtkXMLDataElement* coll = parser->GetRootElement()->FindNestedElementWithName("Collection");
   if (!coll)
   {
-    return false;
+    return "'" + path + "' has no <Collection> of snapshots";
   }
   const std::string dir = vtksys::SystemTools::GetFilenamePath(path);
   std::vector<std::pair<double, std::string>> entries;
@@ -104,13 +173,19 @@ bool ReadPVD(const std::string& path, Series& s)
     s.Times.push_back(e.first);
     s.Files.push_back(e.second);
   }
-  return true;
+  return "";
 }
 
-// history.csv: a header of names, then rows; numeric columns as doubles, others as text.
-vtkSmartPointer<vtkTable> ReadCSV(const std::string& path)
+// history.csv: a header of names, then rows; numeric columns as doubles, others as text. A file
+// that is not a history leaves the table empty and says why in `problem`.
+vtkSmartPointer<vtkTable> ReadCSV(const std::string& path, std::string& problem)
 {
   auto table = vtkSmartPointer<vtkTable>::New();
+  if (!IsRegularFile(path))
+  {
+    problem = vtksys::SystemTools::FileExists(path) ? "'" + path + "' is not a regular file" : "";
+    return table;
+  }
   std::ifstream in(path);
   std::string line;
   if (!in || !std::getline(in, line))
@@ -128,6 +203,15 @@ vtkSmartPointer<vtkTable> ReadCSV(const std::string& path)
     return f;
   };
   const std::vector<std::string> names = split(line);
+  // A run's history has about 40 columns; a table's columns are added one by one, each at a cost
+  // that grows with those before it (a header of 10^5 names took minutes).
+  constexpr size_t kMaxColumns = 1000;
+  if (names.size() > kMaxColumns)
+  {
+    problem = "'" + path + "' has " + std::to_string(names.size()) + " columns, more than the " +
+      std::to_string(kMaxColumns) + " a run's history could have: not read";
+    return table;
+  }
   std::vector<std::vector<std::string>> cells(names.size());
   while (std::getline(in, line))
   {
@@ -177,11 +261,39 @@ vtkSmartPointer<vtkTable> ReadCSV(const std::string& path)
   return table;
 }
 
+// What would stop VTK's reader on a snapshot or, for a .pvtp index, on any of its pieces; empty
+// when nothing.
+std::string SnapshotProblem(const std::string& path)
+{
+  std::string problem = XmlProblem(path);
+  const bool pieces = path.size() > 5 && path.compare(path.size() - 5, 5, ".pvtp") == 0;
+  if (!problem.empty() || !pieces)
+  {
+    return problem;
+  }
+  std::ifstream in(path);
+  const std::string index((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  static const std::regex source("<Piece[^>]*Source=\"([^\"]*)\"");
+  const std::string dir = vtksys::SystemTools::GetFilenamePath(path);
+  for (std::sregex_iterator it(index.begin(), index.end(), source), end; it != end && problem.empty(); ++it)
+  {
+    const std::string piece = (*it)[1];
+    problem = XmlProblem(vtksys::SystemTools::FileIsFullPath(piece) ? piece : dir + "/" + piece);
+  }
+  return problem;
+}
+
 // A snapshot; with `only`, just those point arrays (the others are not even decompressed).
 // A run on several ranks wrote each snapshot in pieces: a .pvtp index and one .vtp per rank, read
-// as one.
-vtkSmartPointer<vtkPolyData> ReadVTP(const std::string& path, const std::vector<const char*>& only = {})
+// as one. A file SnapshotProblem finds fault with gives an empty polydata and the problem.
+vtkSmartPointer<vtkPolyData> ReadVTP(
+  const std::string& path, std::string& problem, const std::vector<const char*>& only = {})
 {
+  problem = SnapshotProblem(path);
+  if (!problem.empty())
+  {
+    return vtkSmartPointer<vtkPolyData>::New();
+  }
   const bool pieces = path.size() > 5 && path.compare(path.size() - 5, 5, ".pvtp") == 0;
   vtkSmartPointer<vtkXMLReader> reader;
   if (pieces)
@@ -257,6 +369,83 @@ vtkSmartPointer<vtkTable> Compaction(vtkTable* history)
   return table;
 }
 
+// run.json parsed into `root`; false, with what is wrong in `problem`, for a file that is not a
+// JSON object (jsoncpp throws for one nested deeper than its 1000 levels).
+bool ParseRunJson(const std::string& path, Json::Value& root, std::string& problem)
+{
+  if (!IsRegularFile(path))
+  {
+    problem = "'" + path + "' is not a regular file";
+    return false;
+  }
+  std::ifstream in(path);
+  Json::CharReaderBuilder builder;
+  std::string errors;
+  try
+  {
+    if (Json::parseFromStream(builder, in, &root, &errors) && root.isObject())
+    {
+      return true;
+    }
+  }
+  catch (const std::exception& e)
+  {
+    errors = e.what();
+  }
+  problem = "'" + path + "' is not a JSON object" + (errors.empty() ? "" : ": " + errors);
+  return false;
+}
+
+// The file names and pattern volume run.json gives, each checked for its type (what the solver
+// writes); what is wrong, naming the key, or empty.
+std::string RunJsonProblem(const Json::Value& root, std::string names[3], double& patternVolume)
+{
+  const Json::Value& outputs = root["outputs"];
+  if (!outputs.isNull() && !outputs.isObject())
+  {
+    return "outputs is not an object of file names";
+  }
+  const char* keys[3] = { "particles", "walls", "history" };
+  for (int k = 0; k < 3 && outputs.isObject(); ++k)
+  {
+    if (!outputs.isMember(keys[k]))
+    {
+      continue;
+    }
+    const Json::Value& v = outputs[keys[k]];
+    if (!v.isString() || v.asString().empty())
+    {
+      return std::string("outputs.") + keys[k] + " is not a file name";
+    }
+    names[k] = v.asString();
+  }
+  const Json::Value& patterns = root["patterns"];
+  if (!patterns.isNull() && !patterns.isArray())
+  {
+    return "patterns is not a list";
+  }
+  patternVolume = 0;
+  for (Json::ArrayIndex k = 0; k < patterns.size(); ++k)
+  {
+    const std::string key = "patterns[" + std::to_string(k) + "]";
+    if (!patterns[k].isObject())
+    {
+      return key + " is not an object";
+    }
+    const Json::Value& v = patterns[k]["volume_m3"];
+    if (v.isNull())
+    {
+      continue;
+    }
+    if (!v.isNumeric() || !std::isfinite(v.asDouble()) || v.asDouble() < 0)
+    {
+      return key + ".volume_m3 is not a volume in m^3";
+    }
+    patternVolume += v.asDouble();
+  }
+  return "";
+}
+
 void SetScalar(vtkFieldData* fd, const char* name, double v)
 {
   vtkNew<vtkDoubleArray> a;
@@ -308,7 +497,8 @@ struct vtkGreenSandRunReader::Internals
       const int at = std::isnan(end) ? -1 : this->Particles.IndexAtOrAfter(end);
       if (at >= 0)
       {
-        vtkSmartPointer<vtkPolyData> settled = ReadVTP(this->Particles.Files[at], { "id", "layer" });
+        std::string problem; // a damaged snapshot: the fill's outputs keep layer -1
+        vtkSmartPointer<vtkPolyData> settled = ReadVTP(this->Particles.Files[at], problem, { "id", "layer" });
         vtkDataArray* sid = settled->GetPointData()->GetArray("id");
         vtkDataArray* sl = settled->GetPointData()->GetArray("layer");
         for (vtkIdType k = 0; sid && sl && k < sid->GetNumberOfTuples(); ++k)
@@ -385,18 +575,20 @@ int vtkGreenSandRunReader::FillOutputPortInformation(int port, vtkInformation* i
 
 int vtkGreenSandRunReader::CanReadFile(const char* fname)
 {
-  if (!fname || !vtksys::SystemTools::FileExists(fname, true))
+  if (!fname || !IsRegularFile(fname))
   {
     return 0;
   }
   const std::string dir = vtksys::SystemTools::GetFilenamePath(fname);
-  std::ifstream in(fname);
   Json::Value root;
-  Json::CharReaderBuilder builder;
-  std::string errors;
-  if (!Json::parseFromStream(builder, in, &root, &errors) || !root.isObject())
+  std::string problem;
+  if (!ParseRunJson(fname, root, problem))
   {
-    return 0;
+    // A damaged run.json of a run is still this reader's: RequestInformation says what is wrong.
+    return vtksys::SystemTools::GetFilenameName(fname) == "run.json" &&
+        vtksys::SystemTools::FileExists(dir + "/particles.pvd", true)
+      ? 1
+      : 0;
   }
   return (root.isMember("outputs") ||
            vtksys::SystemTools::FileExists(dir + "/particles.pvd", true))
@@ -415,23 +607,21 @@ int vtkGreenSandRunReader::RequestInformation(
     return 0;
   }
   I.Dir = vtksys::SystemTools::GetFilenamePath(vtksys::SystemTools::CollapseFullPath(this->FileName));
-  std::ifstream in(this->FileName);
   Json::Value root;
-  Json::CharReaderBuilder builder;
-  std::string errors;
-  if (!Json::parseFromStream(builder, in, &root, &errors) || !root.isObject())
+  std::string problem;
+  if (!ParseRunJson(this->FileName, root, problem))
   {
-    vtkErrorMacro("'" << this->FileName << "' is not a JSON object: " << errors);
+    vtkErrorMacro(<< problem);
     return 0;
   }
-  std::string particles = "particles.pvd", walls = "walls.pvd", history = "history.csv";
-  const Json::Value& outputs = root["outputs"];
-  if (outputs.isObject())
+  std::string files[3] = { "particles.pvd", "walls.pvd", "history.csv" };
+  problem = RunJsonProblem(root, files, I.PatternVolume);
+  if (!problem.empty())
   {
-    particles = outputs.get("particles", particles).asString();
-    walls = outputs.get("walls", walls).asString();
-    history = outputs.get("history", history).asString();
+    vtkErrorMacro("'" << this->FileName << "': " << problem);
+    return 0;
   }
+  const std::string &particles = files[0], &walls = files[1], &history = files[2];
   const Json::Value& flask = root["flask"];
   if (flask.isObject())
   {
@@ -449,18 +639,25 @@ int vtkGreenSandRunReader::RequestInformation(
       I.FlaskDepth = flask["depth_m"].asDouble();
     }
   }
-  I.PatternVolume = 0;
-  for (const Json::Value& p : root["patterns"])
+  problem = ReadPVD(I.Dir + "/" + particles, I.Particles);
+  if (!problem.empty())
   {
-    I.PatternVolume += p.get("volume_m3", 0.0).asDouble();
-  }
-  if (!ReadPVD(I.Dir + "/" + particles, I.Particles))
-  {
-    vtkErrorMacro("Cannot read the particle series '" << I.Dir << "/" << particles << "'.");
+    vtkErrorMacro("Cannot read the particle series: " << problem << ".");
     return 0;
   }
-  ReadPVD(I.Dir + "/" + walls, I.Walls); // optional: a run may write no walls
-  I.History = ReadCSV(I.Dir + "/" + history);
+  // Optional: a run may write no walls, and a history only once it has sampled.
+  const std::string wallsPath = I.Dir + "/" + walls;
+  problem = ReadPVD(wallsPath, I.Walls);
+  if (!problem.empty() && vtksys::SystemTools::FileExists(wallsPath))
+  {
+    vtkWarningMacro("The walls are left out: " << problem << ".");
+  }
+  problem.clear();
+  I.History = ReadCSV(I.Dir + "/" + history, problem);
+  if (!problem.empty())
+  {
+    vtkWarningMacro("The history is left out: " << problem << ".");
+  }
 
   const std::vector<double>& t = I.Particles.Times;
   for (int port = 0; port < 2 && !t.empty(); ++port) // particles and walls; the tables are whole
@@ -491,8 +688,19 @@ int vtkGreenSandRunReader::RequestData(
   const int iw = I.Walls.Index(t);
   const double actual = ip >= 0 ? I.Particles.Times[ip] : t;
 
-  auto particles = ip >= 0 ? ReadVTP(I.Particles.Files[ip]) : vtkSmartPointer<vtkPolyData>::New();
-  auto walls = iw >= 0 ? ReadVTP(I.Walls.Files[iw]) : vtkSmartPointer<vtkPolyData>::New();
+  std::string problem;
+  auto particles = ip >= 0 ? ReadVTP(I.Particles.Files[ip], problem) : vtkSmartPointer<vtkPolyData>::New();
+  if (!problem.empty())
+  {
+    vtkErrorMacro("Cannot read the snapshot at t = " << actual << " s: " << problem << ".");
+    greensand::EmptyStep(vtkPolyData::GetData(outputVector, 1));
+    return greensand::EmptyStep(vtkPolyData::GetData(outputVector, 0));
+  }
+  auto walls = iw >= 0 ? ReadVTP(I.Walls.Files[iw], problem) : vtkSmartPointer<vtkPolyData>::New();
+  if (!problem.empty())
+  {
+    vtkWarningMacro("The walls at t = " << actual << " s are left out: " << problem << ".");
+  }
   if (this->LayersDuringFill)
   {
     I.LayersBeforeTheyExist(particles);

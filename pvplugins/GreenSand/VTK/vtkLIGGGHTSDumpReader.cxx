@@ -376,12 +376,12 @@ int vtkLIGGGHTSDumpReader::RequestData(
   if (n0 < 0)
   {
     vtkErrorMacro(<< where << " (line " << snap.Line << ") has no 'ITEM: NUMBER OF ATOMS'.");
-    return 0;
+    return greensand::EmptyStep(output);
   }
   if (nc == 0)
   {
     vtkErrorMacro(<< where << " (line " << snap.Line << ") has no 'ITEM: ATOMS' header.");
-    return 0;
+    return greensand::EmptyStep(output);
   }
   long long n = n0;
   // Each value takes at least two bytes ("0 "): a count the file cannot hold is refused before
@@ -392,7 +392,7 @@ int vtkLIGGGHTSDumpReader::RequestData(
   {
     vtkErrorMacro(<< where << ": " << n << " atoms of " << nc << " columns do not fit in the "
                   << left << " bytes left in the file.");
-    return 0;
+    return greensand::EmptyStep(output);
   }
 
   // Read the whole table as doubles first: every LIGGGHTS column is numeric. A value that is not a
@@ -416,7 +416,7 @@ int vtkLIGGGHTSDumpReader::RequestData(
                       << (token.empty() ? std::string("is missing")
                                         : "is not a number: '" + token + "'")
                       << ".");
-        return 0;
+        return greensand::EmptyStep(output);
       }
       p = end;
     }
@@ -451,7 +451,7 @@ int vtkLIGGGHTSDumpReader::RequestData(
   if (chosen < 0)
   {
     vtkErrorMacro("No x y z (or xu/xs) columns in the dump: " << line);
-    return 0;
+    return greensand::EmptyStep(output);
   }
   const int cx[3] = { col[sets[chosen][0]], col[sets[chosen][1]], col[sets[chosen][2]] };
   const bool scaled = chosen >= 2;
