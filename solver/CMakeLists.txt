@@ -47,7 +47,7 @@ if(NOT GSDEM_WITH_VTK)
 endif()
 
 add_library(gsdem_io
-  input/surface_file.cpp input/snapshot_reader.cpp
+  input/surface_file.cpp input/snapshot_reader.cpp input/xml_markup.cpp
   output/output_vtk.cpp output/history_csv.cpp output/progress.cpp output/run_directory.cpp
   output/checkpoint.cpp output/stop_signal.cpp)
 add_library(gsdem::io ALIAS gsdem_io)

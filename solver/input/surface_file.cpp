@@ -21,6 +21,8 @@
 #include <vtkTriangleFilter.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include "input/xml_markup.hpp"
+
 namespace gsdem {
 
 namespace fs = std::filesystem;
@@ -176,6 +178,7 @@ SurfaceMesh read_surface_file(const std::string& path) {
     stl_count = static_cast<std::int64_t>(stl_triangles(path, bytes));
     reader = reader_for<vtkSTLReader>(path);
   } else if (ext == ".vtp") {
+    if (const std::string problem = xml_markup_problem(path); !problem.empty()) throw std::runtime_error(problem);
     reader = reader_for<vtkXMLPolyDataReader>(path);
   } else if (ext == ".vtk") {
     check_legacy_vtk(path, bytes);

@@ -140,4 +140,14 @@ TEST_CASE("a snapshot in pieces, as several ranks write it, reads back as the wh
     CHECK(b.x(k) == a.x(i));
     CHECK(b.v(k) == a.v(i));
   }
+  // A piece missing, or damaged beyond what VTK's parser survives: refused naming it.
+  const fs::path piece = fs::path(dir) / "particles" / "particles_000000_1.vtp";
+  fs::rename(piece, piece.string() + ".away");
+  CHECK_THROWS_WITH(read_particles_snapshot(dir, sim.scene().classes, 2185),
+                    Catch::Contains("particles_000000_1.vtp: no such piece"));
+  std::string deep = "<VTKFile>";
+  for (int k = 0; k < 100000; ++k) deep += "<a>";
+  std::ofstream(piece) << deep;
+  CHECK_THROWS_WITH(read_particles_snapshot(dir, sim.scene().classes, 2185),
+                    Catch::Contains("particles_000000_1.vtp: XML elements nested more than 64 deep"));
 }

@@ -114,6 +114,12 @@ TEST_CASE("a damaged surface file is refused with what is wrong, before VTK read
       "FACET NORMAL 0 0 1\nOUTER LOOP\nVERTEX 0 0 0\nVERTEX 0 0 0\nVERTEX 0 1 0\nENDLOOP\nENDFACET\nENDSOLID T\n";
   CHECK_THROWS_WITH(read_surface_file(write("capitals.stl", capitals)), Catch::Contains("1 triangles have two equal corners"));
   CHECK_THROWS_WITH(read_surface_file("."), Catch::Contains(".: is a directory"));
+  // XML nested 100000 deep overflowed VTK's parser (a segfault); a negative count it allocated for.
+  std::string deep = "<?xml version=\"1.0\"?><VTKFile type=\"PolyData\">";
+  for (int k = 0; k < 100000; ++k) deep += "<a>";
+  CHECK_THROWS_WITH(read_surface_file(write("deep.vtp", deep)), Catch::Contains("deep.vtp: XML elements nested more than 64"));
+  CHECK_THROWS_WITH(read_surface_file(write("negative.vtp", "<VTKFile><PolyData><Piece NumberOfPoints=\"-8\">")),
+                    Catch::Contains("negative.vtp: NumberOfPoints=\"-8\" is not a count"));
 }
 
 TEST_CASE("a sliver triangle is found by its area", "[surface_file]") {
