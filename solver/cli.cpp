@@ -233,16 +233,24 @@ struct Continued {
 };
 
 Continued continue_run(const Scene& scene, const std::string& dir, bool quiet) {
-  std::vector<std::string> skipped;
-  const Checkpoint c = newest_checkpoint(dir, scene_checksum(scene), skipped);
-  for (const std::string& s : skipped) std::fprintf(stderr, "gsdem: warning: %s; an older one is used\n", s.c_str());
   Continued run;
-  try {
-    StateReader saved(c.state.data(), c.state.size());
-    run.sim = std::make_unique<Simulation>(scene, saved);
-    run.out = std::make_unique<RunDirectory>(dir, *run.sim, quiet, c, saved);
-  } catch (const StateReadError& e) {
-    throw CheckpointError("checkpoint " + c.path + " does not read back as a state of this scene: " + e.what());
+  Checkpoint c;
+  // The newest checkpoint that reads back whole and was written after the rows history.csv holds
+  // (one copied in from another run of the same scene was not).
+  for (long long at_most = -1; !run.out;) {
+    std::vector<std::string> skipped;
+    c = newest_checkpoint(dir, scene_checksum(scene), skipped, {}, at_most);
+    for (const std::string& s : skipped) std::fprintf(stderr, "gsdem: warning: %s; an older one is used\n", s.c_str());
+    try {
+      StateReader saved(c.state.data(), c.state.size());
+      run.sim = std::make_unique<Simulation>(scene, saved);
+      run.out = std::make_unique<RunDirectory>(dir, *run.sim, quiet, c, saved);
+    } catch (const StateReadError& e) {
+      throw CheckpointError("checkpoint " + c.path + " does not read back as a state of this scene: " + e.what());
+    } catch (const ForeignHistory& e) {
+      std::fprintf(stderr, "gsdem: warning: %s; an older one is used\n", e.what());
+      at_most = c.header.step - 1;
+    }
   }
   if (c.header.threads != static_cast<std::uint32_t>(omp_get_max_threads()))
     std::fprintf(stderr,

@@ -224,6 +224,9 @@ endif()
 add_test(NAME output.kill_restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output/kill_restart.sh $<TARGET_FILE:gsdem>
          ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml 6)
 set_tests_properties(output.kill_restart PROPERTIES PROCESSORS 2)
+add_test(NAME output.foreign_checkpoint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output/foreign_checkpoint.sh $<TARGET_FILE:gsdem>
+         ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml ${test_work_dir}/foreign_checkpoint)
+set_tests_properties(output.foreign_checkpoint PROPERTIES PROCESSORS 2)  # the other run on two threads
 # A disk that fills up during a run (a 600 KB tmpfs; skipped where it cannot be mounted).
 add_test(NAME output.full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output/full_disk.sh $<TARGET_FILE:gsdem>
          ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml)

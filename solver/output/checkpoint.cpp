@@ -196,6 +196,11 @@ Checkpoint read_checkpoint(const std::string& path) {
   if (!(h.step >= 0 && std::isfinite(h.time_s) && h.time_s >= 0 && h.threads >= 1))
     throw refuse("has a header no run writes (step " + std::to_string(h.step) + ", time " + std::to_string(h.time_s) +
                  " s, " + std::to_string(h.threads) + " threads)");
+  // Its name says its step (checkpoint_STEP.gsdc, the order a restart tries them in).
+  const std::string name = fs::path(path).filename().string();
+  if (name.rfind("checkpoint_", 0) == 0 && name.find_first_not_of("0123456789", 11) == name.size() - 5 &&
+      std::stoll(name.substr(11)) != h.step)
+    throw refuse("is named for step " + name.substr(11, name.size() - 16) + " but holds step " + std::to_string(h.step));
   c.state = bytes.substr(kHead, state_bytes);
   return c;
 }

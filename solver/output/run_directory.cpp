@@ -188,8 +188,9 @@ RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool q
                            StateReader& saved, const Communicator& ranks)
     : ranks_(ranks), dir_(dir), progress_(quiet || !ranks.is_root()), scene_checksum_(scene_checksum(sim.scene())) {
   std::uint64_t history_bytes = 0;
+  std::uint32_t history_crc = 0;
   PvdSeries::Entries particles, walls;
-  saved(history_bytes, particles, walls, record_);
+  saved(history_bytes, history_crc, particles, walls, record_);
   if (!saved.at_end()) throw CheckpointError("checkpoint " + from.path + " holds more than a state of this scene");
   const Scene& s = sim.scene();
   newest_checkpoint_ = fs::relative(from.path, dir_).string();
@@ -201,7 +202,11 @@ RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool q
   }
   lock_ = std::make_unique<DirectoryLock>(dir);
   write_file_atomically(reserve_path(dir_).string(), std::string(kReserveBytes, '\0'));
-  history_ = std::make_unique<HistoryCsv>((fs::path(dir_) / "history.csv").string(), history_bytes);
+  try {
+    history_ = std::make_unique<HistoryCsv>((fs::path(dir_) / "history.csv").string(), history_bytes, history_crc);
+  } catch (const ForeignHistory& e) {
+    throw ForeignHistory("checkpoint " + from.path + " is not of this run's outputs: " + e.what());
+  }
   if (s.write_particles)
     particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression, particles, piece());
   if (s.write_walls) walls_ = std::make_unique<PvdSeries>(dir_, "walls", s.snapshot_compression, walls);
@@ -217,7 +222,8 @@ RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool q
 }
 
 void RunDirectory::save_state(StateWriter& out) const {
-  out(history_ ? history_->bytes() : 0, particles_ ? particles_->entries() : PvdSeries::Entries{},
+  out(history_ ? history_->bytes() : 0, history_ ? history_->crc() : 0,
+      particles_ ? particles_->entries() : PvdSeries::Entries{},
       walls_ ? walls_->entries() : PvdSeries::Entries{});
   Record now = record_;  // with this process's time added to the earlier ones'
   now.earlier_wall_s += progress_.elapsed_s();

@@ -37,17 +37,25 @@ TEST_CASE("a continued history keeps the rows up to the checkpoint and appends a
   const std::string path = "test_history_continued.csv";
   Sample s;
   std::uintmax_t at_checkpoint = 0;
+  std::uint32_t crc_at_checkpoint = 0;
   {
     HistoryCsv h(path);
     for (int k = 1; k <= 5; ++k) {
       s.time_s = 0.001 * k;
       h.write(s);
-      if (k == 3) at_checkpoint = h.bytes();
+      if (k == 3) at_checkpoint = h.bytes(), crc_at_checkpoint = h.crc();
     }
   }
+  // Another run's checkpoint of the same length: its rows are not these, and nothing is cut.
+  const auto size_before = std::filesystem::file_size(path);
+  CHECK_THROWS_AS(HistoryCsv(path, at_checkpoint, crc_at_checkpoint ^ 1u), ForeignHistory);
+  CHECK_THROWS_WITH(HistoryCsv(path, at_checkpoint, crc_at_checkpoint ^ 1u),
+                    Catch::Contains("are not the rows the checkpoint was written after"));
+  CHECK(std::filesystem::file_size(path) == size_before);
   {
-    HistoryCsv h(path, at_checkpoint);  // the rows of t = 0.004 and 0.005 are cut off
+    HistoryCsv h(path, at_checkpoint, crc_at_checkpoint);  // the rows of t = 0.004 and 0.005 are cut off
     CHECK(h.bytes() == at_checkpoint);
+    CHECK(h.crc() == crc_at_checkpoint);
     s.time_s = 0.0045;
     h.write(s);
   }
@@ -56,6 +64,6 @@ TEST_CASE("a continued history keeps the rows up to the checkpoint and appends a
   for (std::string row; std::getline(in, row);) times.push_back(row.substr(0, row.find(',')));
   CHECK(times == std::vector<std::string>{"time_s", "0.001", "0.002", "0.003", "0.0045"});
   // A file shorter than the checkpoint's rows is not continued (it would leave a gap).
-  CHECK_THROWS_WITH(HistoryCsv(path, 1u << 20), Catch::Contains(path) && Catch::Contains("the checkpoint's rows take"));
-  CHECK_THROWS_WITH(HistoryCsv("no_such_history.csv", 10), Catch::Contains("is missing"));
+  CHECK_THROWS_WITH(HistoryCsv(path, 1u << 20, 0), Catch::Contains(path) && Catch::Contains("the checkpoint's rows take"));
+  CHECK_THROWS_WITH(HistoryCsv("no_such_history.csv", 10, 0), Catch::Contains("is missing"));
 }
