@@ -49,7 +49,7 @@ endif()
 add_library(gsdem_io
   input/surface_file.cpp input/snapshot_reader.cpp input/xml_markup.cpp
   output/output_vtk.cpp output/history_csv.cpp output/progress.cpp output/run_directory.cpp
-  output/checkpoint.cpp output/stop_signal.cpp)
+  output/checkpoint.cpp output/stop_signal.cpp output/vtk_messages.cpp)
 add_library(gsdem::io ALIAS gsdem_io)
 target_compile_options(gsdem_io PRIVATE ${gsdem_warnings})
 target_link_libraries(gsdem_io

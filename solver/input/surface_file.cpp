@@ -10,9 +10,6 @@
 #include <stdexcept>
 
 #include <vtkCellArray.h>
-#include <vtkLogger.h>
-#include <vtkObjectFactory.h>
-#include <vtkOutputWindow.h>
 #include <vtkCleanPolyData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
@@ -22,6 +19,7 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include "input/xml_markup.hpp"
+#include "output/vtk_messages.hpp"
 
 namespace gsdem {
 
@@ -34,55 +32,6 @@ vtkSmartPointer<vtkAlgorithm> reader_for(const std::string& path) {
   r->SetFileName(path.c_str());
   return r;
 }
-
-// VTK's text of an error is "ERROR: In FILE, line N\nCLASS (ADDRESS): what went wrong\n\n": the what.
-std::string what_went_wrong(std::string text) {
-  if (const auto line = text.find('\n'); line != std::string::npos) text = text.substr(line + 1);
-  if (const auto what = text.find("): "); what != std::string::npos) text = text.substr(what + 3);
-  text = text.substr(0, text.find('\n'));
-  return text.empty() ? "an error in VTK's reader" : text;
-}
-
-// While a file is read, VTK's messages (its readers', and those of the parsers and pipelines
-// under them) are kept, not printed: the first error becomes the message of gsdem's own.
-class KeptMessages : public vtkOutputWindow {
- public:
-  static KeptMessages* New();
-  vtkTypeMacro(KeptMessages, vtkOutputWindow);
-  void DisplayText(const char*) override {}
-  void DisplayErrorText(const char* text) override {
-    if (first_error.empty() && text) first_error = what_went_wrong(text);
-  }
-  void DisplayWarningText(const char*) override {}
-  void DisplayGenericWarningText(const char*) override {}
-  std::string first_error;
-};
-vtkStandardNewMacro(KeptMessages);
-
-// VTK's messages kept for as long as it lives, then printed as before.
-class KeepingMessages {
- public:
-  // VTK's error macros also write to its log, which prints to stderr: quiet while reading.
-  KeepingMessages()
-      : before_(vtkOutputWindow::GetInstance()),
-        kept_(vtkSmartPointer<KeptMessages>::New()),
-        log_before_(vtkLogger::GetCurrentVerbosityCutoff()) {
-    vtkOutputWindow::SetInstance(kept_);
-    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  }
-  ~KeepingMessages() {
-    vtkLogger::SetStderrVerbosity(log_before_);
-    vtkOutputWindow::SetInstance(before_);
-  }
-  KeepingMessages(const KeepingMessages&) = delete;
-  KeepingMessages& operator=(const KeepingMessages&) = delete;
-  const std::string& first_error() const { return kept_->first_error; }
-
- private:
-  vtkSmartPointer<vtkOutputWindow> before_;
-  vtkSmartPointer<KeptMessages> kept_;
-  vtkLogger::Verbosity log_before_;
-};
 
 // Whether an STL file is binary: as VTK's reader tells, by bytes no text has in its first 256 (a
 // binary file's header may begin with "solid" too).

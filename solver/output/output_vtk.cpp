@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "output/checkpoint.hpp"
+#include "output/vtk_messages.hpp"
 #include "step/simulation.hpp"
 
 namespace gsdem {
@@ -482,6 +483,7 @@ void PvdSeries::write(vtkPolyData* data, double time_s) {
   else writer->SetCompressorTypeToNone();
   // Write() returns 1 on a full disk too: the error code tells. A half-written file is removed, so
   // the .pvd (not rewritten) lists only whole ones.
+  const KeepingMessages quiet;  // a full disk is said once, by gsdem
   if (writer->Write() != 1 || writer->GetErrorCode() != vtkErrorCode::NoError || !fs::is_regular_file(written)) {
     const std::string why = vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode());
     std::error_code ignored;
@@ -490,7 +492,17 @@ void PvdSeries::write(vtkPolyData* data, double time_s) {
   }
   if (piece_.count > 1 && piece_.rank == 0) list_every_piece(path, piece_.count);
   entries_.emplace_back(time_s, file.str());
-  if (piece_.rank == 0) write_collection();
+  if (piece_.rank != 0) return;
+  try {
+    write_collection();
+  } catch (const std::exception&) {
+    // The .pvd keeps its previous version: the snapshot it does not list goes too.
+    entries_.pop_back();
+    std::error_code ignored;
+    fs::remove(written, ignored);
+    fs::remove(path, ignored);
+    throw;
+  }
 }
 
 void PvdSeries::write_collection() const {

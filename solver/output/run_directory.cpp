@@ -175,7 +175,19 @@ RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool q
   }
   lock_ = std::make_unique<DirectoryLock>(dir, overwrite);
   history_ = std::make_unique<HistoryCsv>((fs::path(dir) / "history.csv").string());
-  write_file_atomically(reserve_path(dir_).string(), std::string(kReserveBytes, '\0'));
+  try {
+    write_file_atomically(reserve_path(dir_).string(), std::string(kReserveBytes, '\0'));
+  } catch (const std::exception& e) {
+    // A disk with less room than the reserve: run.json, which is smaller, says so if it fits.
+    const std::string error = "cannot start a run in " + dir_ + ": the disk has less room than the " +
+                              std::to_string(kReserveBytes / 1024) + " KB a run keeps for its last run.json (" +
+                              e.what() + ")";
+    try {
+      write_run_json(sim, "failed", {{"error", error}});
+    } catch (const std::exception&) {
+    }
+    throw std::runtime_error(error);
+  }
   YAML::Emitter e;
   e << s.resolved_yaml;
   write_file_atomically((fs::path(dir_) / "scene.yaml").string(), std::string("# resolved scene, defaults included\n") + e.c_str() + "\n");
