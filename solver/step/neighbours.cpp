@@ -118,6 +118,19 @@ void NeighbourList::build(const Particles& p, int rows, const std::vector<PairSp
   adopt_new_list(p);
 }
 
+std::string NeighbourList::restored_problem(std::size_t n) const {
+  if (start_.empty() && partner_.empty()) return "";  // never built
+  if (start_.size() != n + 1 || start_.front() != 0 || static_cast<std::size_t>(start_.back()) != partner_.size())
+    return "a neighbour list of " + std::to_string(start_.size()) + " rows and " + std::to_string(partner_.size()) +
+           " pairs for " + std::to_string(n) + " elements";
+  if (!std::is_sorted(start_.begin(), start_.end())) return "a neighbour list whose rows are out of order";
+  if (std::any_of(partner_.begin(), partner_.end(), [&](int j) { return j < 0 || static_cast<std::size_t>(j) >= n; }))
+    return "a neighbour list naming an element beyond the " + std::to_string(n);
+  if (history_.size() != partner_.size() * history_doubles_ || ref_pos_.size() != 3 * n)
+    return "a neighbour list whose springs or reference positions are not its pairs' and elements'";
+  return "";
+}
+
 std::vector<PairSpring> NeighbourList::springs_by_id(const Particles& p) const {
   std::vector<PairSpring> springs;
   const int n = static_cast<int>(start_.size()) - 1;

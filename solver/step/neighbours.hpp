@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "step/particles.hpp"
@@ -61,6 +62,9 @@ class NeighbourList {
   void archive(Archive& a) {
     a(builds_, start_, partner_, history_, ref_pos_);
   }
+  // What makes a list read back (archive) unusable for n particles, or empty: rows that are not
+  // in order, partners out of range, a history or reference positions of another length.
+  std::string restored_problem(std::size_t n) const;
 
  private:
   void list_pairs(const Particles& p, int rows);  // into new_start_, new_partner_

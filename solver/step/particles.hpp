@@ -94,6 +94,17 @@ struct Particles {
     return at;
   }
 
+  // Whether every array holds size() particles (a state read back may not).
+  bool shaped() const {
+    bool ok = true;
+    const std::size_t n = size();
+    auto& self = const_cast<Particles&>(*this);  // archive() visits the arrays, read only here
+    self.archive([&](auto&... arrays) {
+      one().archive([&](auto&... ones) { ((ok = ok && arrays.size() == n * ones.size()), ...); });
+    });
+    return ok;
+  }
+
   // A state of one particle: each array's width (1 or 3 entries per particle).
   static Particles& one() {
     static Particles p = [] {

@@ -129,6 +129,9 @@ void Simulation::restore(StateReader& saved) {
   std::vector<std::array<int, 3>> shares;
   saved(shares, position_);
   if (ranks_) ranks_->restore_state(saved);
+  std::string problem = restored_problem(shares);
+  if (ranks_) problem = ranks_->first_message(problem);  // every rank stops, with the first rank's word
+  if (!problem.empty()) throw StateReadError("the saved state holds " + problem);
   // Of the elements just read; on a rank of several, of all the ranks' (the same everywhere, as at
   // the start).
   max_travel_m_ = max_travel_per_step_m(particles_, scene_.guards);
@@ -154,6 +157,28 @@ void Simulation::restore(StateReader& saved) {
     }
     shares_build_ = neighbours_.builds();
   }
+}
+
+std::string Simulation::restored_problem(const std::vector<std::array<int, 3>>& shares) const {
+  const long n = static_cast<long>(particles_.size()), own = owned();
+  if (!particles_.shaped()) return "elements' arrays of different lengths";
+  for (long i = 0; i < n; ++i)
+    if (particles_.cls[i] < 0 || particles_.cls[i] >= static_cast<int>(scene_.classes.size()))
+      return "element id " + std::to_string(particles_.id[i]) + " of class " + std::to_string(particles_.cls[i]) +
+             ", a class this scene has not";
+  if (const std::string list = neighbours_.restored_problem(particles_.size()); !list.empty()) return list;
+  // The walls' and the patterns' springs are the own elements' (a rank's ghosts have none).
+  const long wall_width = contact_history_doubles(scene_.effects) * walls_.size(), mesh_width = kMeshSlots * kMeshSlotDoubles;
+  if ((!wall_history_.empty() && static_cast<long>(wall_history_.size()) != wall_width * own) ||
+      (!mesh_history_.empty() && static_cast<long>(mesh_history_.size()) != mesh_width * own))
+    return "wall or pattern springs of another element count than its " + std::to_string(own);
+  for (const auto& [begin, end, shared_end] : shares)
+    if (begin < 0 || begin > end || end > own || shared_end < begin || shared_end > own)
+      return "a thread's share of elements " + std::to_string(begin) + ".." + std::to_string(end) + " of " +
+             std::to_string(own);
+  if (position_.phase > scene_.phases.size()) return "phase " + std::to_string(position_.phase) + " of a scene of " +
+                                                     std::to_string(scene_.phases.size());
+  return "";
 }
 
 void Simulation::check_state_everywhere() const {

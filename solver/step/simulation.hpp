@@ -203,6 +203,9 @@ class Simulation {
   // elements that left the column go (with `migrate`), and the ghosts are made again.
   void rebuild_neighbours(bool migrate);
   void restore(StateReader& saved);  // the state save_state wrote
+  // What in a state just read would make the step run off its arrays (a state whose checksum holds
+  // but that no run wrote), or empty.
+  std::string restored_problem(const std::vector<std::array<int, 3>>& shares) const;
   void run_phase(const Phase& ph, RunObserver& obs);
   // The state's fields, saved and restored by the one list (step/state_archive.hpp); the run
   // position is apart (its wall-clock time is brought up to date when saved).

@@ -2,7 +2,8 @@
 """Mutated scenes against `gsdem check` and a short `gsdem run`.
 
 A seeded generator takes small scenes (examples/tiny-squeeze.yaml, two-sphere-impact.yaml,
-sphere-on-bottom.yaml) and mutates each a few times: a value replaced by an extreme or a wrong
+sphere-on-bottom.yaml, and pattern-step.yaml's box flask with its step pattern cut to 300 elements)
+and mutates each a few times: a value replaced by an extreme or a wrong
 type (0, -1, 1e308, 1e-308, .nan, .inf, 2^31, a string, a list, a mapping, null), a key removed,
 repeated, misspelt or added, a section replaced by a scalar, the phases reordered, the text cut
 short or scrambled. Every mutant must be either
@@ -36,13 +37,14 @@ import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 EXAMPLES = os.path.join(HERE, "..", "..", "examples")
-BASES = ["tiny-squeeze.yaml", "two-sphere-impact.yaml", "sphere-on-bottom.yaml"]
+BASES = ["tiny-squeeze.yaml", "two-sphere-impact.yaml", "sphere-on-bottom.yaml", "pattern-step.yaml"]
 
 EXTREMES = [0, -1, 1e308, -1e308, 1e-308, float("nan"), float("inf"), -float("inf"), 2147483648,
             -2147483649, 9223372036854775808, 1e20, 1e-20, "abc", "", [], [1, 2], {}, {"a": 1},
             None, True, "#650"]
 KEY_NAMES = ["friction", "restitution", "dt_s", "radius_m", "elements", "preset", "type", "seed",
-             "every_s", "skin_m", "cohesion", "height_m", "from", "class", "position"]
+             "every_s", "skin_m", "cohesion", "height_m", "from", "class", "position", "width_m", "depth_m",
+             "shape", "file", "scale", "translate_m", "motion"]
 EFFECTS = ["hcss", "damping", "friction", "cohesion", "gravity", "rolling", "drag", "magic"]
 CHECK_SECONDS, RUN_SECONDS = 30, 120
 
@@ -204,6 +206,13 @@ def main():
     for b in BASES:
         with open(os.path.join(EXAMPLES, b)) as f:
             bases[b] = yaml.safe_load(f)
+    # The box flask with its pattern, small: a tenth of the elements and of the sand's volume, the
+    # pattern's file found from wherever the mutant is.
+    box = bases["pattern-step.yaml"]
+    box["sand"]["elements"] = 300
+    box["sand"]["solid_volume_m3"] = box["sand"]["solid_volume_m3"] * 300 / 2700
+    for pattern in box["patterns"]:
+        pattern["file"] = os.path.abspath(os.path.join(EXAMPLES, pattern["file"]))
     failures, refused, accepted, ran = [], 0, 0, 0
     for n in range(a.count):
         base = rng.choice(BASES)

@@ -151,7 +151,7 @@ TEST_CASE("dump reader: LAMMPS times in one file belong to the right snapshot", 
 
 namespace
 {
-// What a read of one dump gave: the reader's errors and warnings (caught, not printed) and the
+// What a read gave: the reader's errors and warnings (caught, not printed) and, of one dump, the
 // points of its first snapshot.
 struct DumpRead
 {
@@ -159,18 +159,27 @@ struct DumpRead
   vtkIdType points = 0;
 };
 
+// An algorithm's errors and warnings, caught into `got` (not printed) while the catcher lives.
+struct Caught
+{
+  vtkNew<vtkCallbackCommand> catcher;
+  Caught(vtkObject* algorithm, DumpRead& got)
+  {
+    catcher->SetClientData(&got);
+    catcher->SetCallback([](vtkObject*, unsigned long event, void* client, void* message) {
+      auto* g = static_cast<DumpRead*>(client);
+      (event == vtkCommand::ErrorEvent ? g->errors : g->warnings) += static_cast<const char*>(message);
+    });
+    algorithm->AddObserver(vtkCommand::ErrorEvent, catcher);
+    algorithm->AddObserver(vtkCommand::WarningEvent, catcher);
+  }
+};
+
 DumpRead ReadDump(const std::string& file, bool series = false)
 {
   vtkNew<vtkLIGGGHTSDumpReader> r;
   DumpRead got;
-  vtkNew<vtkCallbackCommand> catcher;
-  catcher->SetClientData(&got);
-  catcher->SetCallback([](vtkObject*, unsigned long event, void* client, void* message) {
-    auto* g = static_cast<DumpRead*>(client);
-    (event == vtkCommand::ErrorEvent ? g->errors : g->warnings) += static_cast<const char*>(message);
-  });
-  r->AddObserver(vtkCommand::ErrorEvent, catcher);
-  r->AddObserver(vtkCommand::WarningEvent, catcher);
+  const Caught caught(r, got);
   r->SetFileName(file.c_str());
   r->SetReadSeries(series);
   r->Update();
@@ -586,14 +595,7 @@ TEST_CASE("run reader: a damaged run file is an error naming the file and what i
     }
     vtkNew<vtkGreenSandRunReader> r;
     DumpRead got;
-    vtkNew<vtkCallbackCommand> catcher;
-    catcher->SetClientData(&got);
-    catcher->SetCallback([](vtkObject*, unsigned long event, void* client, void* message) {
-      auto* g = static_cast<DumpRead*>(client);
-      (event == vtkCommand::ErrorEvent ? g->errors : g->warnings) += static_cast<const char*>(message);
-    });
-    r->AddObserver(vtkCommand::ErrorEvent, catcher);
-    r->AddObserver(vtkCommand::WarningEvent, catcher);
+    const Caught caught(r, got);
     // ParaView asks CanReadFile first: a damaged run.json of a run is still the run reader's.
     CHECK(r->CanReadFile((run + "/run.json").c_str()) == (std::string(d.file) == "run.json" && d.text.empty() ? 0 : 1));
     r->SetFileName((run + "/run.json").c_str());

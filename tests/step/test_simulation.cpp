@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <memory>
+#include <random>
 #include <tuple>
 #include <omp.h>
 
@@ -253,6 +255,46 @@ TEST_CASE("a saved state cut short does not read back; whole, it gives the same 
   CHECK(whole.at_end());
   CHECK(again.particles().pos == sim.particles().pos);
   CHECK(again.dt_s() == sim.dt_s());
+}
+
+TEST_CASE("a saved state altered where its checksum would not see it is refused or runs, never off its arrays", "[run]") {
+  // A checkpoint's CRC holds for a state made by hand or by another program: 300 states with one
+  // 8-byte word replaced (a count, an index, a class, a value: extremes and random bits) each either
+  // do not read back (StateReadError, naming what does not fit), or read back and then step, or
+  // stop at a guard (StateError). A crash or a hang fails the test program.
+  const Scene s = load_scene(test::example("tiny-squeeze.yaml"));
+  Simulation sim(s);
+  for (int k = 0; k < 300; ++k) sim.step();  // contacts, springs and a rebuilt list
+  StateWriter out;
+  sim.save_state(out);
+  const std::string& bytes = out.bytes();
+  std::mt19937_64 rng(20261223);
+  const std::uint64_t words[] = {0, ~0ull, 0x7fffffffull, 0x80000000ull, 0xffffffffull, 300, 301, 1ull << 40,
+                                 0x7ff8000000000000ull /* NaN */, 0x7ff0000000000000ull /* inf */};
+  int refused = 0, stepped = 0, guarded = 0;
+  for (int k = 0; k < 300; ++k) {
+    std::string forged = bytes;
+    // A third of them in the elements' classes (after the ids: a count and 8 bytes an element).
+    const std::size_t n = sim.particles().size(), classes = 8 + 8 * n + 8;
+    const std::size_t at = k % 3 == 1 ? std::uniform_int_distribution<std::size_t>(classes, classes + 4 * n - 8)(rng)
+                                      : std::uniform_int_distribution<std::size_t>(0, forged.size() - 8)(rng);
+    const std::uint64_t w = k % 3 == 0 ? rng() : words[rng() % std::size(words)];
+    std::memcpy(&forged[at], &w, 8);
+    try {
+      StateReader saved(forged.data(), forged.size());
+      Simulation rest(s, saved);
+      for (int n = 0; n < 20; ++n) rest.step();
+      ++stepped;
+    } catch (const StateReadError& e) {
+      ++refused;
+      CHECK_THAT(e.what(), Catch::StartsWith("the saved state"));
+    } catch (const StateError&) {
+      ++guarded;
+    }
+  }
+  INFO(refused << " refused, " << stepped << " stepped, " << guarded << " stopped by a guard");
+  CHECK(refused > 50);  // the classes, counts and indices are found
+  CHECK(stepped > 20);  // most values are only values
 }
 
 TEST_CASE("the adaptive step squeezes the coarse bed as the fixed one does, in fewer steps", "[run][hard]") {
