@@ -218,6 +218,10 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME fuzz.scenes COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_scenes.py
            $<TARGET_FILE:gsdem> --count 500 --seed 1 --keep ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
   set_tests_properties(fuzz.scenes PROPERTIES LABELS fuzz TIMEOUT 1800)
+  # Mutated study files against `study plan` (and --slurm): refused naming a key, or planned.
+  add_test(NAME fuzz.studies COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_studies.py
+           $<TARGET_FILE:gsdem> --count 100 --seed 1 --keep ${CMAKE_CURRENT_BINARY_DIR}/fuzz_studies)
+  set_tests_properties(fuzz.studies PROPERTIES LABELS fuzz TIMEOUT 900)
 endif()
 
 # Runs on two threads killed and continued (kill -9 at random moments, tests/output/kill_restart.sh).

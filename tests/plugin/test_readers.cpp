@@ -312,77 +312,85 @@ TEST_CASE("dump reader: a step cut short, as a running job leaves it, is an erro
   CHECK(pd->GetPointData()->GetArray("layer") != nullptr);
 }
 
-TEST_CASE("dump reader: 200 mutated dumps give data or a reader error, never an abort or a hang", "[plugin][readers][fuzz]")
+namespace
 {
-  // Seeded mutations of a two-snapshot dump: lines removed, repeated or swapped, a token replaced
-  // by an extreme, a wrong type or nothing, the text cut at a random byte, bytes scrambled.
-  QuietVtk quiet;
-  const std::string file = dir + "/mutant.dump";
-  const std::string base = DumpText(6);
-  std::vector<std::string> lines;
+// One seeded mutation of a text file: a line removed, repeated or swapped, a token replaced by an
+// extreme, a wrong type or nothing, the text cut at a random byte, bytes scrambled.
+std::string Mutated(const std::string& base, std::mt19937& rng)
+{
+  std::vector<std::string> m;
   {
     std::istringstream in(base);
     for (std::string l; std::getline(in, l);)
     {
-      lines.push_back(l);
+      m.push_back(l);
     }
   }
   const char* tokens[] = { "-1", "0", "1e12", "-9223372036854775808", "9223372036854775807", "nan",
-    "inf", "1e400", "abc", "", "ITEM: ATOMS", "ITEM: TIMESTEP", "ITEM: NUMBER OF ATOMS", "\t", "x y z" };
+    "inf", "1e400", "abc", "", "ITEM: ATOMS", "ITEM: TIMESTEP", "ITEM: NUMBER OF ATOMS", "\t", "x y z",
+    "{", "}", "[", "]", "\"", "<", "/>", "null", "[1]", "{}" };
+  auto any = [&](size_t n) { return std::uniform_int_distribution<size_t>(0, n - 1)(rng); };
+  const int kind = static_cast<int>(any(5));
+  if (kind == 0)
+  {
+    m.erase(m.begin() + any(m.size()));
+  }
+  else if (kind == 1)
+  {
+    const size_t at = any(m.size());
+    m.insert(m.begin() + at, m[at]);
+  }
+  else if (kind == 2)
+  {
+    std::swap(m[any(m.size())], m[any(m.size())]);
+  }
+  else if (kind == 3)
+  {
+    std::string& l = m[any(m.size())];
+    std::istringstream in(l);
+    std::vector<std::string> words;
+    for (std::string w; in >> w;)
+    {
+      words.push_back(w);
+    }
+    if (words.empty())
+    {
+      words.emplace_back();
+    }
+    words[any(words.size())] = tokens[any(std::size(tokens))];
+    l.clear();
+    for (const auto& w : words)
+    {
+      l += (l.empty() ? "" : " ") + w;
+    }
+  }
+  std::string text;
+  for (const auto& l : m)
+  {
+    text += l + "\n";
+  }
+  if (kind == 4)
+  {
+    text.resize(any(text.size()));
+    if (!text.empty() && any(2))
+    {
+      text[any(text.size())] = static_cast<char>(any(256));
+    }
+  }
+  return text;
+}
+}
+
+TEST_CASE("dump reader: 200 mutated dumps give data or a reader error, never an abort or a hang", "[plugin][readers][fuzz]")
+{
+  QuietVtk quiet;
+  const std::string file = dir + "/mutant.dump";
+  const std::string base = DumpText(6);
   std::mt19937 rng(20261216);
   int errors = 0, read = 0;
   for (int k = 0; k < 200; ++k)
   {
-    std::vector<std::string> m = lines;
-    auto any = [&](size_t n) { return std::uniform_int_distribution<size_t>(0, n - 1)(rng); };
-    const int kind = static_cast<int>(any(5));
-    if (kind == 0)
-    {
-      m.erase(m.begin() + any(m.size()));
-    }
-    else if (kind == 1)
-    {
-      const size_t at = any(m.size());
-      m.insert(m.begin() + at, m[at]);
-    }
-    else if (kind == 2)
-    {
-      std::swap(m[any(m.size())], m[any(m.size())]);
-    }
-    else if (kind == 3)
-    {
-      std::string& l = m[any(m.size())];
-      std::istringstream in(l);
-      std::vector<std::string> words;
-      for (std::string w; in >> w;)
-      {
-        words.push_back(w);
-      }
-      if (words.empty())
-      {
-        words.emplace_back();
-      }
-      words[any(words.size())] = tokens[any(std::size(tokens))];
-      l.clear();
-      for (const auto& w : words)
-      {
-        l += (l.empty() ? "" : " ") + w;
-      }
-    }
-    std::string text;
-    for (const auto& l : m)
-    {
-      text += l + "\n";
-    }
-    if (kind == 4)
-    {
-      text.resize(any(text.size()));
-      if (!text.empty() && any(2))
-      {
-        text[any(text.size())] = static_cast<char>(any(256));
-      }
-    }
-    WriteText(file, text);
+    WriteText(file, Mutated(base, rng));
     const DumpRead got = ReadDump(file);
     errors += !got.errors.empty();
     read += got.errors.empty() && got.points > 0;
@@ -605,4 +613,38 @@ TEST_CASE("run reader: a damaged run file is an error naming the file and what i
     CHECK((particles->GetNumberOfPoints() == 0) == d.fatal);
     std::remove(path.c_str());
   }
+}
+
+TEST_CASE("run reader: 300 mutated run.json, particles.pvd and snapshot headers give data or a reader error, never an abort or a hang",
+  "[plugin][readers][fuzz]")
+{
+  QuietVtk quiet;
+  const std::string run = dir + "/mutated_run";
+  WriteRun(run);
+  const char* files[] = { "run.json", "particles.pvd", "particles/particles_000001.vtp" };
+  std::string bases[3];
+  for (int f = 0; f < 3; ++f)
+  {
+    std::ifstream in(run + "/" + files[f], std::ios::binary);
+    bases[f].assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::mt19937 rng(20261223);
+  int errors = 0, read = 0;
+  for (int k = 0; k < 300; ++k)
+  {
+    const int f = k % 3;
+    WriteText(run + "/" + files[f], Mutated(bases[f], rng));
+    vtkNew<vtkGreenSandRunReader> r;
+    DumpRead got;
+    const Caught caught(r, got);
+    r->SetFileName((run + "/run.json").c_str());
+    r->UpdateTimeStep(0.01);
+    const vtkIdType points = vtkPolyData::SafeDownCast(r->GetOutputDataObject(0))->GetNumberOfPoints();
+    errors += !got.errors.empty();
+    read += got.errors.empty() && points > 0;
+    CHECK(points <= 64); // at most the largest snapshot's elements
+    WriteText(run + "/" + files[f], bases[f]);
+  }
+  CHECK(errors > 10);
+  CHECK(read > 10);
 }
