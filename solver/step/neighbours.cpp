@@ -119,7 +119,7 @@ void NeighbourList::build(const Particles& p, int rows, const std::vector<PairSp
 }
 
 std::string NeighbourList::restored_problem(std::size_t n) const {
-  if (start_.empty() && partner_.empty()) return "";  // never built
+  if (n == 0 && start_.empty() && partner_.empty()) return "";  // no elements yet, no list
   if (start_.size() != n + 1 || start_.front() != 0 || static_cast<std::size_t>(start_.back()) != partner_.size())
     return "a neighbour list of " + std::to_string(start_.size()) + " rows and " + std::to_string(partner_.size()) +
            " pairs for " + std::to_string(n) + " elements";
