@@ -53,17 +53,7 @@ Particles read_particles_snapshot(const std::string& path, const std::vector<Ele
   if (!fs::is_regular_file(file)) throw std::runtime_error(file + ": not a regular file");
   if (!reader->CanReadFile(file.c_str()))
     throw std::runtime_error(file + (pieces ? ": not a VTK XML index of polydata pieces" : ": not a VTK XML polydata file"));
-  std::string problem = xml_markup_problem(file);
-  if (pieces) {  // and each piece the index names
-    std::ifstream in(file);
-    const std::string index((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    static const std::regex source(R"re(<Piece[^>]*\bSource="([^"]+)")re");
-    for (auto it = std::sregex_iterator(index.begin(), index.end(), source); it != std::sregex_iterator() && problem.empty(); ++it) {
-      const fs::path piece = fs::path(file).parent_path() / std::string((*it)[1]);
-      problem = fs::is_regular_file(piece) ? xml_markup_problem(piece.string()) : piece.string() + ": no such piece";
-    }
-  }
-  if (!problem.empty()) throw std::runtime_error(problem);
+  if (const std::string problem = xml_markup_problem(file); !problem.empty()) throw std::runtime_error(problem);
   reader->SetFileName(file.c_str());
   reader->Update();
   vtkPolyData* pd = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));

@@ -1,11 +1,14 @@
 #include "input/xml_markup.hpp"
 
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 
 namespace gsdem {
 
-std::string xml_markup_problem(const std::string& path) {
+namespace {
+std::string one_file_problem(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string head(1 << 20, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
@@ -28,6 +31,23 @@ std::string xml_markup_problem(const std::string& path) {
       return path + ": " + it->str() + " is not a count: damaged";
   }
   return "";
+}
+}  // namespace
+
+std::string xml_markup_problem(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::string problem = one_file_problem(path);
+  if (!problem.empty() || fs::path(path).extension() != ".pvtp") return problem;
+  std::ifstream in(path);
+  const std::string index((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  static const std::regex source(R"re(<Piece[^>]*\bSource="([^"]+)")re");
+  for (auto it = std::sregex_iterator(index.begin(), index.end(), source); it != std::sregex_iterator() && problem.empty();
+       ++it) {
+    const fs::path piece = fs::path(path).parent_path() / std::string((*it)[1]);
+    std::error_code ec;
+    problem = fs::is_regular_file(piece, ec) ? one_file_problem(piece.string()) : piece.string() + ": no such piece";
+  }
+  return problem;
 }
 
 }  // namespace gsdem

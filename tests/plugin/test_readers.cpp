@@ -578,13 +578,13 @@ TEST_CASE("run reader: a damaged run file is an error naming the file and what i
     { "run.json", json + R"("outputs": [1]})", "outputs is not an object", true },
     { "run.json", "{\"a\": " + std::string(10000, '[') + std::string(10000, ']') + "}", "is not a JSON object", true },
     { "run.json", "", "run.json' is not a regular file", true },
-    { "particles.pvd", deep, "particles.pvd' has elements nested more than 64 deep", true },
+    { "particles.pvd", deep, "particles.pvd: XML elements nested more than 64 deep", true },
     { "particles/particles_000000.vtp",
       "<?xml version=\"1.0\"?><VTKFile type=\"PolyData\"><PolyData><Piece NumberOfPoints=\"-7\">",
       "NumberOfPoints=\"-7\" is not a count", true },
     { "history.csv", wide + "\n", "100000 columns, more than the 1000", false },
     { "history.csv", "", "history.csv' is not a regular file", false },
-    { "walls.pvd", deep, "walls.pvd' has elements nested more than 64 deep", false },
+    { "walls.pvd", deep, "walls.pvd: XML elements nested more than 64 deep", false },
   };
   for (const Damage& d : cases)
   {

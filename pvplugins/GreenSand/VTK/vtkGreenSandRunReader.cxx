@@ -1,6 +1,7 @@
 #include "vtkGreenSandRunReader.h"
 
 #include "GreenSandUtilities.h"
+#include "input/xml_markup.hpp"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -28,7 +29,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <unordered_map>
@@ -74,56 +74,15 @@ bool IsRegularFile(const std::string& path)
   return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
-// What in an XML file of a run (.pvd, .vtp, .pvtp) VTK's parser would not survive, said for the
-// user; empty when nothing. The parser recurses once per nesting level (100000 levels overflow the
-// stack) and a reader takes a NumberOf... attribute as a size. gsdem's files nest 4 deep; only the
-// markup before the appended binary data (the first MB) is looked at.
+// What in an XML file of a run (.pvd, .vtp, a .pvtp and its pieces) VTK's parser would not
+// survive, or that is not a file at all; empty when nothing (the solver's check: xml_markup.hpp).
 std::string XmlProblem(const std::string& path)
 {
   if (!IsRegularFile(path))
   {
     return "'" + path + "' is not a regular file";
   }
-  constexpr int kMaxDepth = 64;
-  std::ifstream in(path, std::ios::binary);
-  std::string head(1 << 20, '\0');
-  in.read(&head[0], static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<size_t>(in.gcount()));
-  const size_t appended = head.find("<AppendedData");
-  if (appended != std::string::npos)
-  {
-    head.resize(appended);
-  }
-  int depth = 0;
-  for (size_t k = head.find('<'); k != std::string::npos; k = head.find('<', k + 1))
-  {
-    const size_t close = head.find('>', k);
-    if (close == std::string::npos)
-    {
-      break;
-    }
-    const char next = head[k + 1];
-    if (next == '/')
-    {
-      --depth;
-    }
-    else if (next != '?' && next != '!' && head[close - 1] != '/' && ++depth > kMaxDepth)
-    {
-      return "'" + path + "' has elements nested more than " + std::to_string(kMaxDepth) +
-        " deep: not a file of a run";
-    }
-    k = close;
-  }
-  static const std::regex count("NumberOf[A-Za-z]+=\"([^\"]*)\"");
-  for (std::sregex_iterator it(head.begin(), head.end(), count), end; it != end; ++it)
-  {
-    const std::string v = (*it)[1];
-    if (v.empty() || v.size() > 18 || v.find_first_not_of("0123456789") != std::string::npos)
-    {
-      return "'" + path + "': " + it->str() + " is not a count";
-    }
-  }
-  return "";
+  return gsdem::xml_markup_problem(path);
 }
 
 // A .pvd collection: <DataSet timestep="..." file="..."/> entries, sorted by time. What is wrong
@@ -261,35 +220,13 @@ vtkSmartPointer<vtkTable> ReadCSV(const std::string& path, std::string& problem)
   return table;
 }
 
-// What would stop VTK's reader on a snapshot or, for a .pvtp index, on any of its pieces; empty
-// when nothing.
-std::string SnapshotProblem(const std::string& path)
-{
-  std::string problem = XmlProblem(path);
-  const bool pieces = path.size() > 5 && path.compare(path.size() - 5, 5, ".pvtp") == 0;
-  if (!problem.empty() || !pieces)
-  {
-    return problem;
-  }
-  std::ifstream in(path);
-  const std::string index((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  static const std::regex source("<Piece[^>]*Source=\"([^\"]*)\"");
-  const std::string dir = vtksys::SystemTools::GetFilenamePath(path);
-  for (std::sregex_iterator it(index.begin(), index.end(), source), end; it != end && problem.empty(); ++it)
-  {
-    const std::string piece = (*it)[1];
-    problem = XmlProblem(vtksys::SystemTools::FileIsFullPath(piece) ? piece : dir + "/" + piece);
-  }
-  return problem;
-}
-
 // A snapshot; with `only`, just those point arrays (the others are not even decompressed).
 // A run on several ranks wrote each snapshot in pieces: a .pvtp index and one .vtp per rank, read
-// as one. A file SnapshotProblem finds fault with gives an empty polydata and the problem.
+// as one. A file XmlProblem finds fault with gives an empty polydata and the problem.
 vtkSmartPointer<vtkPolyData> ReadVTP(
   const std::string& path, std::string& problem, const std::vector<const char*>& only = {})
 {
-  problem = SnapshotProblem(path);
+  problem = XmlProblem(path);
   if (!problem.empty())
   {
     return vtkSmartPointer<vtkPolyData>::New();
