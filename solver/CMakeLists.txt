@@ -9,7 +9,7 @@
 #                communicator the ranks exchange them through (MPI, when built with it)
 #   gsdem_io     what a run reads and leaves, with VTK:
 #     input/     surface files (a pattern's STL), a saved packing to start from
-#     output/    VTP series, history.csv, the run directory, checkpoints
+#     output/    VTP series, history.csv, the run directory, checkpoints and continuing from them
 #   gsdem_study  many runs: the study file, running its runs as processes, their aggregates, calibration
 #   gsdem        the program (cli.cpp)
 add_library(gsdem_core
@@ -49,7 +49,7 @@ endif()
 add_library(gsdem_io
   input/surface_file.cpp input/snapshot_reader.cpp input/xml_markup.cpp
   output/output_vtk.cpp output/history_csv.cpp output/progress.cpp output/run_directory.cpp
-  output/checkpoint.cpp output/stop_signal.cpp output/vtk_messages.cpp)
+  output/checkpoint.cpp output/restart.cpp output/stop_signal.cpp output/vtk_messages.cpp)
 add_library(gsdem::io ALIAS gsdem_io)
 target_compile_options(gsdem_io PRIVATE ${gsdem_warnings})
 target_link_libraries(gsdem_io

@@ -19,6 +19,7 @@
 #include "input/snapshot_reader.hpp"
 #include "input/surface_file.hpp"
 #include "output/checkpoint.hpp"
+#include "output/restart.hpp"
 #include "output/run_directory.hpp"
 #include "parallel/column_exchange.hpp"
 #include "parallel/columns.hpp"
@@ -226,57 +227,6 @@ void warn_if_busy(int threads) {
                  load, cores, threads);
 }
 
-// The run of `dir` continued from its newest good checkpoint: the simulation, then its outputs.
-struct Continued {
-  std::unique_ptr<Simulation> sim;
-  std::unique_ptr<RunDirectory> out;
-};
-
-Continued continue_run(const Scene& scene, const std::string& dir, bool quiet) {
-  Continued run;
-  Checkpoint c;
-  // The newest checkpoint that reads back whole and was written after the rows history.csv holds
-  // (one copied in from another run of the same scene was not).
-  for (long long at_most = -1; !run.out;) {
-    std::vector<std::string> skipped;
-    c = newest_checkpoint(dir, scene_checksum(scene), skipped, {}, at_most);
-    for (const std::string& s : skipped) std::fprintf(stderr, "gsdem: warning: %s; an older one is used\n", s.c_str());
-    try {
-      StateReader saved(c.state.data(), c.state.size());
-      run.sim = std::make_unique<Simulation>(scene, saved);
-      run.out = std::make_unique<RunDirectory>(dir, *run.sim, quiet, c, saved);
-    } catch (const StateReadError& e) {
-      throw CheckpointError("checkpoint " + c.path + " does not read back as a state of this scene: " + e.what());
-    } catch (const ForeignHistory& e) {
-      std::fprintf(stderr, "gsdem: warning: %s; an older one is used\n", e.what());
-      at_most = c.header.step - 1;
-    }
-  }
-  if (c.header.threads != static_cast<std::uint32_t>(omp_get_max_threads()))
-    std::fprintf(stderr,
-                 "gsdem: warning: the checkpoint was written by a run on %u threads; on %d the run continues, equal "
-                 "to the uninterrupted one only to round-off (bit for bit with --threads %u)\n",
-                 c.header.threads, omp_get_max_threads(), c.header.threads);
-  if (!quiet)
-    std::fprintf(stderr, "gsdem: continuing %s from %s (%.6g s simulated, step %lld)\n", dir.c_str(), c.path.c_str(),
-                 c.header.time_s, static_cast<long long>(c.header.step));
-  return run;
-}
-
-// Runs `part` on every rank of a run on several; an error on any rank stops all of them with its
-// message (`part` itself asks nothing of the other ranks).
-void on_every_rank(const Communicator& world, const std::function<void()>& part) {
-  std::string failed;
-  try {
-    part();
-  } catch (const std::exception& e) {
-    if (world.size() == 1) throw;
-    failed = e.what();
-  }
-  failed = world.first_message(failed);
-  if (!failed.empty()) throw std::runtime_error(failed);
-}
-
 // What a run on several ranks cannot do yet, refused before anything is written.
 void check_runs_on_ranks(const Scene& scene, const Communicator& world) {
   // ParaView's Catalyst itself runs on the ranks (each rank's elements a partition of the channel),
@@ -288,60 +238,20 @@ void check_runs_on_ranks(const Scene& scene, const Communicator& world) {
                                 "snapshots (particles.pvd, in pieces) open in ParaView");
 }
 
-// The run directory of a run on several ranks: the first rank's, which makes it (or refuses it),
-// before the others', which write their pieces there.
-void open_on_root_then_others(const Communicator& world, const std::function<void()>& open) {
-  on_every_rank(world, [&] {
-    if (world.is_root()) open();
-  });
-  on_every_rank(world, [&] {
-    if (!world.is_root()) open();
-  });
-}
-
 // A run on several ranks: the columns cut from the start packing (`whole`, the same on every
-// rank), then each rank's column of it, or with `restart` its state at the newest checkpoint step
-// every rank holds whole; then the run directory.
+// rank), then each rank's column of it, or with `restart` its state at the newest checkpoint
+// (output/restart.hpp); then the run directory.
 Continued start_on_ranks(const Communicator& world, const Scene& scene, Particles whole, bool restart, bool quiet,
                          bool overwrite, std::unique_ptr<ColumnExchange>& exchange) {
   const Columns columns(whole.pos, whole.id, world.size());
   const ContactTable table = build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects);
   exchange = std::make_unique<ColumnExchange>(world, columns, ghost_reach_m(scene, table));
+  if (restart) return continue_run(world, scene, exchange.get(), quiet);
   Continued run;
-  if (!restart) {
-    run.sim = std::make_unique<Simulation>(scene, std::move(whole), *exchange);
-    open_on_root_then_others(world, [&] {
-      run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite, world);
-    });
-    return run;
-  }
-  // Each rank's newest whole checkpoint, until they are of one step (a rank whose newest is damaged
-  // takes its older one, and so do the others).
-  const Piece piece{world.rank(), world.size()};
-  Checkpoint c;
-  std::vector<std::string> skipped;
-  for (long long at_most = -1;;) {
-    on_every_rank(world, [&] {
-      skipped.clear();
-      c = newest_checkpoint(scene.output_dir, scene_checksum(scene), skipped, piece, at_most);
-    });
-    const long long agreed = std::llround(-world.max(-static_cast<double>(c.header.step)));
-    if (!world.any(c.header.step != agreed)) break;
-    at_most = agreed;
-  }
-  for (const std::string& s : skipped)
-    std::fprintf(stderr, "gsdem: rank %d: warning: %s; an older one is used\n", world.rank(), s.c_str());
-  StateReader saved(c.state.data(), c.state.size());
-  run.sim = std::make_unique<Simulation>(scene, saved, *exchange);
-  open_on_root_then_others(world, [&] {
-    run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, c, saved, world);
+  run.sim = std::make_unique<Simulation>(scene, std::move(whole), *exchange);
+  on_root_then_others(world, [&] {
+    run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite, world);
   });
-  if (world.is_root() && c.header.threads != static_cast<std::uint32_t>(omp_get_max_threads()))
-    std::fprintf(stderr, "gsdem: warning: the checkpoints were written on %u threads per rank; on %d the run continues, "
-                 "equal to the uninterrupted one only to round-off\n", c.header.threads, omp_get_max_threads());
-  if (!quiet && world.is_root())
-    std::fprintf(stderr, "gsdem: continuing %s on %d ranks from their checkpoints of step %lld (%.6g s simulated)\n",
-                 scene.output_dir.c_str(), world.size(), static_cast<long long>(c.header.step), c.header.time_s);
   return run;
 }
 
@@ -407,7 +317,7 @@ int cmd_run(const Communicator& world, const std::string& scene_path, const std:
     run.sim = std::make_unique<Simulation>(scene, start_packing(scene));
     run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite);
   } else {
-    run = continue_run(scene, scene.output_dir, quiet);
+    run = continue_run(world, scene, nullptr, quiet);
   }
   Simulation& sim = *run.sim;
   RunDirectory& out = *run.out;

@@ -202,7 +202,11 @@ if(GSDEM_WITH_MPI)
     add_test(NAME mpi.run_pattern_ranks COMMAND ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/parallel/ranks_pattern.py
              $<TARGET_FILE:gsdem> ${PROJECT_SOURCE_DIR}/examples/pattern-step.yaml ${test_work_dir}/mpi_ranks_pattern
              ${mpirun})
-    set_tests_properties(mpi.run_ranks mpi.run_pattern_ranks PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 4)
+    add_test(NAME mpi.restart_other_ranks COMMAND ${GSDEM_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/parallel/restart_other_ranks.py
+             $<TARGET_FILE:gsdem> ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml ${test_work_dir}/mpi_restart_other_ranks
+             ${mpirun})
+    set_tests_properties(mpi.run_ranks mpi.run_pattern_ranks mpi.restart_other_ranks PROPERTIES LABELS mpi TIMEOUT 600
+                         PROCESSORS 4)
   endif()
 endif()
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -63,24 +64,20 @@ fs::path checkpoint_dir(const std::string& run_dir, Piece piece) {
   return all / ("rank_" + std::to_string(piece.rank) + "_of_" + std::to_string(piece.count));
 }
 
-// What RUN_DIR's checkpoints were written by, when not by `piece`'s rank count: a hint for the
-// message that finds none of its own.
-std::string written_otherwise(const std::string& run_dir, Piece piece) {
-  const fs::path all = fs::path(run_dir) / "checkpoints";
-  std::error_code ec;
-  if (!fs::is_directory(all, ec)) return "";
-  if (piece.count > 1 && !checkpoint_files(all).empty())
-    return ": its checkpoints were written by a run in one process; continue it without mpirun";
-  for (const auto& e : fs::directory_iterator(all, ec)) {
-    const std::string name = e.path().filename().string();
-    const std::size_t of = name.find("_of_");
-    if (name.rfind("rank_", 0) == 0 && of != std::string::npos && e.is_directory()) {
-      const std::string ranks = name.substr(of + 4);
-      if (ranks != std::to_string(piece.count))
-        return ": its checkpoints were written by a run on " + ranks + " ranks; continue it with mpirun -np " + ranks;
-    }
-  }
-  return "";
+// A checkpoint's file name for its step.
+std::string checkpoint_name(long long step) {
+  std::ostringstream name;
+  name << "checkpoint_" << std::setw(12) << std::setfill('0') << step << kExtension;
+  return name.str();
+}
+
+// Refuses a checkpoint of another scene than the one given.
+void check_scene(const Checkpoint& c, std::uint32_t checksum, const std::string& run_dir) {
+  if (c.header.scene_checksum != checksum)
+    throw CheckpointOfAnotherScene("checkpoint " + c.path + " is of another scene than the one given (scene checksum " +
+                          std::to_string(c.header.scene_checksum) + ", the given scene's " + std::to_string(checksum) +
+                          "): continue it with the scene and --set options it was started with (" + run_dir +
+                          "/scene.yaml shows them resolved)");
 }
 
 void sync_fd(int fd, const std::string& what) {
@@ -114,9 +111,8 @@ std::string write_checkpoint(const std::string& run_dir, const CheckpointHeader&
                              Piece piece) {
   const fs::path dir = checkpoint_dir(run_dir, piece);
   fs::create_directories(dir);
-  std::ostringstream name;
-  name << "checkpoint_" << std::setw(12) << std::setfill('0') << h.step << kExtension;
-  const fs::path target = dir / name.str(), tmp = dir / ("." + name.str() + ".tmp");
+  const std::string name = checkpoint_name(h.step);
+  const fs::path target = dir / name, tmp = dir / ("." + name + ".tmp");
 
   StateWriter head_writer;
   head_writer(kMagic, h.version, h.threads, h.elements, h.scene_checksum, h.step, h.time_s,
@@ -220,7 +216,7 @@ Checkpoint newest_checkpoint(const std::string& run_dir, std::uint32_t checksum,
   const auto files = checkpoint_files(dir);
   if (files.empty())
     throw CheckpointError("run directory " + run_dir + " holds no checkpoint (" + (dir / "checkpoint_*.gsdc").string() +
-                          ") to continue from" + written_otherwise(run_dir, piece));
+                          ") to continue from");
   for (const auto& [step, path] : files) {
     if (at_most_step >= 0 && step > at_most_step) continue;
     Checkpoint c;
@@ -230,17 +226,42 @@ Checkpoint newest_checkpoint(const std::string& run_dir, std::uint32_t checksum,
       skipped.push_back(e.what());
       continue;
     }
-    if (c.header.scene_checksum != checksum)
-      throw CheckpointError("checkpoint " + c.path + " is of another scene than the one given (scene checksum " +
-                            std::to_string(c.header.scene_checksum) + ", the given scene's " +
-                            std::to_string(checksum) +
-                            "): continue it with the scene and --set options it was started with (" + run_dir +
-                            "/scene.yaml shows them resolved)");
+    check_scene(c, checksum, run_dir);
+    c.ranks = piece.count;
     return c;
   }
   std::string why;
   for (const std::string& s : skipped) why += "; " + s;
   throw CheckpointError("run directory " + run_dir + " holds no checkpoint that reads back whole" + why);
+}
+
+std::map<int, std::vector<long long>> checkpoint_steps(const std::string& run_dir) {
+  std::map<int, std::vector<long long>> steps;
+  const fs::path all = fs::path(run_dir) / "checkpoints";
+  for (const auto& [step, path] : checkpoint_files(all)) steps[1].push_back(step);
+  // A run on R ranks: rank_K_of_R for each K, and the steps all of them have.
+  std::map<int, std::map<long long, int>> ranks_with_step;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(all, ec)) {
+    const std::string name = e.path().filename().string();
+    int rank = -1, count = 0, used = 0;
+    if (!e.is_directory() || std::sscanf(name.c_str(), "rank_%d_of_%d%n", &rank, &count, &used) != 2 ||
+        used != static_cast<int>(name.size()) || count < 2 || rank < 0 || rank >= count)
+      continue;
+    for (const auto& [step, path] : checkpoint_files(e.path())) ++ranks_with_step[count][step];
+  }
+  for (const auto& [count, with_step] : ranks_with_step)
+    for (auto at = with_step.rbegin(); at != with_step.rend(); ++at)
+      if (at->second == count) steps[count].push_back(at->first);
+  for (auto at = steps.begin(); at != steps.end();) at = at->second.empty() ? steps.erase(at) : std::next(at);
+  return steps;
+}
+
+Checkpoint read_checkpoint_of(const std::string& run_dir, Piece piece, long long step, std::uint32_t checksum) {
+  Checkpoint c = read_checkpoint((checkpoint_dir(run_dir, piece) / checkpoint_name(step)).string());
+  check_scene(c, checksum, run_dir);
+  c.ranks = piece.count;
+  return c;
 }
 
 }  // namespace gsdem

@@ -11,6 +11,7 @@
 //   of every byte before it.
 #pragma once
 #include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,6 +30,12 @@ class CheckpointError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A whole checkpoint of another scene than the one given: not a damaged file an older one replaces.
+class CheckpointOfAnotherScene : public CheckpointError {
+ public:
+  using CheckpointError::CheckpointError;
+};
+
 struct CheckpointHeader {
   std::uint32_t version = kCheckpointVersion;
   std::uint32_t threads = 0;  // the run's thread count: bit for bit only with the same
@@ -41,6 +48,7 @@ struct CheckpointHeader {
 struct Checkpoint {
   std::string path;
   CheckpointHeader header;
+  int ranks = 1;  // the rank count of the run that wrote it (1: a run in one process)
   std::string state;  // the simulation's, then the run directory's (StateWriter bytes)
 };
 
@@ -60,9 +68,17 @@ Checkpoint read_checkpoint(const std::string& path);
 
 // The newest checkpoint of RUN_DIR (this rank's, on several) that reads back whole, of a step up to
 // `at_most_step`; the damaged ones newer than it are named in `skipped`. Refuses a run without one
-// (saying so when it was written on another rank count) and a checkpoint of another scene.
+// and a checkpoint of another scene.
 Checkpoint newest_checkpoint(const std::string& run_dir, std::uint32_t scene_checksum, std::vector<std::string>& skipped,
                              Piece piece = {}, long long at_most_step = -1);
+
+// For each rank count that wrote checkpoints into RUN_DIR (1: a run in one process), the steps that
+// every one of its ranks has a checkpoint file of, newest first (whole or not: reading tells).
+std::map<int, std::vector<long long>> checkpoint_steps(const std::string& run_dir);
+
+// The checkpoint of `step` that rank piece.rank of a run on piece.count ranks wrote into RUN_DIR,
+// read whole and of this scene (refused as newest_checkpoint refuses).
+Checkpoint read_checkpoint_of(const std::string& run_dir, Piece piece, long long step, std::uint32_t scene_checksum);
 
 // Whether RUN_DIR holds a checkpoint file (whole or not: newest_checkpoint tells), its own or its
 // ranks'.

@@ -403,24 +403,35 @@ std::string piece_name(const std::string& entry, int rank) {
 }
 }  // namespace
 
-PvdSeries::PvdSeries(std::string dir, std::string name, std::string compression, Entries entries, Piece piece)
+PvdSeries::PvdSeries(std::string dir, std::string name, std::string compression, Entries entries, Piece piece,
+                     int ranks_before)
     : PvdSeries(std::move(dir), std::move(name), std::move(compression), piece) {
   entries_ = std::move(entries);
   synced_ = entries_.size();
+  const bool same_ranks = ranks_before == 0 || ranks_before == piece_.count;
   std::set<std::string> kept;
   for (const auto& [t, file] : entries_) {
-    const fs::path own = fs::path(dir_) / own_file(file);
-    if (!fs::is_regular_file(own))
-      throw std::runtime_error("cannot continue " + name_ + ".pvd: the snapshot " + own.string() +
-                               " of the checkpoint is missing");
+    if (same_ranks || piece_.rank == 0) {
+      const fs::path own = fs::path(dir_) / (same_ranks ? own_file(file) : file);
+      if (!fs::is_regular_file(own))
+        throw std::runtime_error("cannot continue " + name_ + ".pvd: the snapshot " + own.string() +
+                                 " of the checkpoint is missing");
+    }
     kept.insert(fs::path(file).filename().string());
-    if (piece_.count > 1)  // and each rank's piece of it
-      for (int r = 0; r < piece_.count; ++r) kept.insert(fs::path(piece_name(file, r)).filename().string());
   }
   if (piece_.rank != 0) return;  // the first rank's to clear and list
+  // What is kept: the snapshots listed, and each piece of those in pieces (NAME_NNNNNN_RANK.vtp of
+  // NAME_NNNNNN.pvtp, on whatever rank count wrote them).
+  const auto listed = [&](const std::string& file) {
+    if (kept.count(file)) return true;
+    const std::size_t cut = file.rfind('_');
+    return cut != std::string::npos && fs::path(file).extension() == ".vtp" &&
+           file.find_first_not_of("0123456789", cut + 1) == file.size() - 4 && cut + 1 < file.size() - 4 &&
+           kept.count(file.substr(0, cut) + ".pvtp");
+  };
   fs::create_directories(fs::path(dir_) / name_);
   for (const auto& e : fs::directory_iterator(fs::path(dir_) / name_))
-    if (!kept.count(e.path().filename().string())) fs::remove(e.path());
+    if (!listed(e.path().filename().string())) fs::remove(e.path());
   write_collection();
 }
 

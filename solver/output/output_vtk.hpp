@@ -43,8 +43,11 @@ class PvdSeries {
   PvdSeries(std::string dir, std::string name, std::string compression = "zlib", Piece piece = {});
   // Continues the series of a restored run with the snapshots it had at the checkpoint: the .pvd
   // lists those again, later snapshots are removed (by the first rank, on several). Refuses when
-  // one of those (this process's piece of it, on several) is missing.
-  PvdSeries(std::string dir, std::string name, std::string compression, Entries entries, Piece piece = {});
+  // one of those (this process's piece of it, on several) is missing. A run continued on another
+  // rank count than `ranks_before`, which wrote the snapshots so far, keeps their pieces as they
+  // are (the first rank checks their files).
+  PvdSeries(std::string dir, std::string name, std::string compression, Entries entries, Piece piece = {},
+            int ranks_before = 0);
   void write(vtkPolyData* data, double time_s);
   int count() const { return static_cast<int>(entries_.size()); }
   double last_time_s() const { return entries_.empty() ? -1.0 : entries_.back().first; }

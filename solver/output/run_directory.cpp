@@ -208,7 +208,7 @@ RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool q
   newest_checkpoint_ = fs::relative(from.path, dir_).string();
   if (!ranks.is_root()) {  // the first rank cuts the files back; this one goes on writing its pieces
     if (s.write_particles)
-      particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression, particles, piece());
+      particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression, particles, piece(), from.ranks);
     last_snapshot_s_ = particles_ ? particles_->last_time_s() : -1.0;
     return;
   }
@@ -220,7 +220,7 @@ RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool q
     throw ForeignHistory("checkpoint " + from.path + " is not of this run's outputs: " + e.what());
   }
   if (s.write_particles)
-    particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression, particles, piece());
+    particles_ = std::make_unique<PvdSeries>(dir_, "particles", s.snapshot_compression, particles, piece(), from.ranks);
   if (s.write_walls) walls_ = std::make_unique<PvdSeries>(dir_, "walls", s.snapshot_compression, walls);
   last_snapshot_s_ = std::max(particles_ ? particles_->last_time_s() : -1.0, walls_ ? walls_->last_time_s() : -1.0);
   nlohmann::json restarts = nlohmann::json::parse(record_.restarts);
@@ -228,7 +228,9 @@ RunDirectory::RunDirectory(const std::string& dir, const Simulation& sim, bool q
                       {"time_s", from.header.time_s},
                       {"step", from.header.step},
                       {"threads", omp_get_max_threads()},
-                      {"threads_before", from.header.threads}});
+                      {"threads_before", from.header.threads},
+                      {"ranks", ranks.size()},
+                      {"ranks_before", from.ranks}});
   record_.restarts = restarts.dump();
   write_run_json(sim, "running");
 }

@@ -22,8 +22,12 @@ void ColumnExchange::keep_own(Particles& whole) const {
 }
 
 void ColumnExchange::migrate(Particles& p, const std::vector<PerElement>& along, std::vector<PairSpring>& springs) {
-  ghosts_.drop(p);
-  migrated_ += gsdem::migrate(p, columns_, comm_, along, &springs).sent;
+  saved_.ghosts.drop(p);
+  saved_.migrated += gsdem::migrate(p, columns_, comm_, along, &springs).sent;
+}
+
+void SavedColumn::cannot_step() {
+  throw std::logic_error("a rank's saved column read alone is for taking up its elements, not for stepping");
 }
 
 }  // namespace gsdem

@@ -193,4 +193,25 @@ double Communicator::sum(double value) const {
   return std::accumulate(all.begin(), all.end(), 0.0);
 }
 
+void on_every_rank(const Communicator& ranks, const std::function<void()>& part) {
+  std::string failed;
+  try {
+    part();
+  } catch (const std::exception& e) {
+    if (ranks.size() == 1) throw;
+    failed = e.what();
+  }
+  failed = ranks.first_message(failed);
+  if (!failed.empty()) throw std::runtime_error(failed);
+}
+
+void on_root_then_others(const Communicator& ranks, const std::function<void()>& open) {
+  on_every_rank(ranks, [&] {
+    if (ranks.is_root()) open();
+  });
+  on_every_rank(ranks, [&] {
+    if (!ranks.is_root()) open();
+  });
+}
+
 }  // namespace gsdem

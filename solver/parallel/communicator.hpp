@@ -6,6 +6,7 @@
 // added), not in the order the network delivers, so a run on R ranks is the same run each time.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,14 @@ class Communicator {
   int rank_ = 0, size_ = 1;
   Traffic* traffic_ = nullptr;
 };
+
+// Runs `part` on every rank; an error on any rank stops all of them with its message (the first
+// rank's in rank order). `part` itself asks nothing of the other ranks. On one rank the error is
+// thrown as it is.
+void on_every_rank(const Communicator& ranks, const std::function<void()>& part);
+// Runs `open` on the first rank, then on the others (the run directory: the first rank makes it,
+// or refuses it, before the others write their pieces there); an error stops every rank.
+void on_root_then_others(const Communicator& ranks, const std::function<void()>& open);
 
 // MPI for the life of the program, when it was started by an MPI launcher and built with MPI;
 // nothing otherwise (gsdem started by hand is the one-process program, MPI not even initialised).

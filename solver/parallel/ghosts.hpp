@@ -19,9 +19,10 @@ class Ghosts {
   void build(Particles& p, const Columns& columns, double reach_m, const Communicator& comm);
   // Each ghost's position, velocity and angular velocity from its owner, as they are now. Collective.
   void refresh(Particles& p, const Communicator& comm) const;
-  // Drops the ghosts (p keeps its own elements).
+  // Drops the ghosts, the last count() of p (p keeps its own elements; all of them before the
+  // first build).
   void drop(Particles& p) {
-    p.keep_first(owned_);
+    p.keep_first(p.size() - count_);
     count_ = 0;
   }
 

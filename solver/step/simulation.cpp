@@ -132,18 +132,7 @@ void Simulation::restore(StateReader& saved) {
   std::string problem = restored_problem(shares);
   if (ranks_) problem = ranks_->first_message(problem);  // every rank stops, with the first rank's word
   if (!problem.empty()) throw StateReadError("the saved state holds " + problem);
-  // Of the elements just read; on a rank of several, of all the ranks' (the same everywhere, as at
-  // the start).
-  max_travel_m_ = max_travel_per_step_m(particles_, scene_.guards);
-  element_count_ = owned();
-  if (ranks_) {
-    std::vector<double> least{-max_travel_m_};
-    ranks_->max(least);  // the largest -travel: the smallest travel
-    max_travel_m_ = -least[0];
-    std::vector<double> count{static_cast<double>(element_count_)};
-    ranks_->sum(count);
-    element_count_ = std::lround(count[0]);
-  }
+  agree_on_elements();
   phase_clock_ = std::chrono::steady_clock::now();
   // Another thread count splits the step anew (advance): the run goes on, equal only to round-off.
   if (static_cast<int>(shares.size()) == step_threads()) {
@@ -157,6 +146,59 @@ void Simulation::restore(StateReader& saved) {
     }
     shares_build_ = neighbours_.builds();
   }
+}
+
+void Simulation::agree_on_elements() {
+  // Of the elements just read; on a rank of several, of all the ranks' (the same everywhere, as at
+  // the start).
+  max_travel_m_ = max_travel_per_step_m(particles_, scene_.guards);
+  element_count_ = owned();
+  if (ranks_) {
+    std::vector<double> least{-max_travel_m_};
+    ranks_->max(least);  // the largest -travel: the smallest travel
+    max_travel_m_ = -least[0];
+    std::vector<double> count{static_cast<double>(element_count_)};
+    ranks_->sum(count);
+    element_count_ = std::lround(count[0]);
+  }
+}
+
+std::unique_ptr<Simulation> Simulation::from_pieces(std::vector<Simulation> pieces, std::size_t first_taken,
+                                                    RankExchange* ranks) {
+  if (pieces.empty()) throw std::logic_error("Simulation::from_pieces: no piece");
+  Particles elements;
+  std::vector<double> wall_history, mesh_history, rows;
+  std::vector<PairSpring> springs;
+  for (std::size_t k = first_taken; k < pieces.size(); ++k) {
+    Simulation& piece = pieces[k];
+    const std::vector<PairSpring> kept = piece.neighbours_.springs_by_id(piece.particles_);
+    springs.insert(springs.end(), kept.begin(), kept.end());
+    rows.clear();
+    for (int i = 0; i < piece.owned(); ++i) piece.particles_.append_row(i, rows);
+    for (std::size_t at = 0; at < rows.size();) at = elements.add_row(rows, at);
+    // The springs with the walls and patterns are the own elements' only, in their order.
+    wall_history.insert(wall_history.end(), piece.wall_history_.begin(), piece.wall_history_.end());
+    mesh_history.insert(mesh_history.end(), piece.mesh_history_.begin(), piece.mesh_history_.end());
+  }
+  // A contact across a face of the old columns was kept on both sides: the first piece's is taken.
+  std::stable_sort(springs.begin(), springs.end());
+  springs.erase(std::unique(springs.begin(), springs.end(),
+                            [](const PairSpring& a, const PairSpring& b) { return a.first == b.first && a.second == b.second; }),
+                springs.end());
+  auto sim = std::make_unique<Simulation>(std::move(pieces.front()));
+  sim->ranks_ = ranks;
+  sim->particles_ = std::move(elements);
+  sim->wall_history_ = std::move(wall_history);
+  sim->mesh_history_ = std::move(mesh_history);
+  sim->neighbours_ = NeighbourList(sim->scene_.skin_m, sim->table_.max_range_m(), contact_history_doubles(sim->scene_.effects));
+  sim->shares_.clear();
+  sim->shares_build_ = -1;
+  sim->moved_beyond_skin_ = false;
+  sim->coordination_step_ = -1;
+  sim->agree_on_elements();
+  sim->rebuild_neighbours(std::move(springs), true);
+  sim->phase_clock_ = std::chrono::steady_clock::now();
+  return sim;
 }
 
 std::string Simulation::restored_problem(const std::vector<std::array<int, 3>>& shares) const {
@@ -315,11 +357,21 @@ void Simulation::rebuild_neighbours(bool migrate) {
     return;
   }
   // The springs by element ids: the elements are not where the list had them after a migration.
-  std::vector<PairSpring> springs = neighbours_.springs_by_id(particles_);
+  rebuild_neighbours(neighbours_.springs_by_id(particles_), migrate);
+}
+
+void Simulation::rebuild_neighbours(std::vector<PairSpring> springs, bool migrate) {
+  if (!ranks_) {
+    sort_in_space();
+    neighbours_.build(particles_, -1, springs);
+    return;
+  }
+  // What the scene keeps per element travels with it (a rank without elements has empty arrays,
+  // and still takes the others' rows whole).
   std::vector<PerElement> along;
   const int history = contact_history_doubles(scene_.effects);
-  if (!wall_history_.empty()) along.push_back({&wall_history_, history * walls_.size()});
-  if (!mesh_history_.empty()) along.push_back({&mesh_history_, kMeshSlots * kMeshSlotDoubles});
+  if (history) along.push_back({&wall_history_, history * walls_.size()});
+  if (history && !meshes_.empty()) along.push_back({&mesh_history_, kMeshSlots * kMeshSlotDoubles});
   if (migrate) ranks_->migrate(particles_, along, springs);
   sort_in_space();
   const int own = static_cast<int>(particles_.size());

@@ -5,6 +5,7 @@
 #pragma once
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -131,6 +132,17 @@ class Simulation {
   // same steps (the step, the plate and the loads are agreed over the ranks), each for its own.
   Simulation(const Scene& scene, Particles whole, RankExchange& ranks);
 
+  // A run continued on another rank count, or in one process, from the saved states of the ranks
+  // (or the one process) that wrote it, each restored alone (Simulation(scene, saved, SavedColumn:
+  // parallel/column_exchange.hpp), or Simulation(scene, saved)). The run's clock, plate and phases
+  // are pieces[0]'s (every piece holds the same); its elements are the own elements of
+  // pieces[first_taken..] with their springs with the walls and with each other (by element ids).
+  // On a rank of several (`ranks`) they then go to their columns' ranks. The run goes on equal to
+  // the uninterrupted one to round-off: its neighbour list is built anew, its forces summed in
+  // another order.
+  static std::unique_ptr<Simulation> from_pieces(std::vector<Simulation> pieces, std::size_t first_taken,
+                                                 RankExchange* ranks);
+
   void run(RunObserver& observer);
   // The rest of the run from where it is (a restored run: its next step); run() starts with it.
   void resume(RunObserver& observer);
@@ -202,6 +214,10 @@ class Simulation {
   // Re-sorts the particles and builds the neighbour list anew; on a rank of several, first the
   // elements that left the column go (with `migrate`), and the ghosts are made again.
   void rebuild_neighbours(bool migrate);
+  // The same with the contacts' springs by element ids given (springs_by_id, sorted).
+  void rebuild_neighbours(std::vector<PairSpring> springs, bool migrate);
+  // The smallest step's travel limit and the element count, of every rank's elements.
+  void agree_on_elements();
   void restore(StateReader& saved);  // the state save_state wrote
   // What in a state just read would make the step run off its arrays (a state whose checksum holds
   // but that no run wrote), or empty.

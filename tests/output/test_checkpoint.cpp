@@ -126,7 +126,7 @@ TEST_CASE("the scene checksum sees what the run computes, not where it writes", 
   CHECK(scene_checksum(load_scene(scene, {"material.friction=0.4"})) != base);
 }
 
-TEST_CASE("a run on several ranks keeps each rank's checkpoints apart; another rank count is told which", "[checkpoint]") {
+TEST_CASE("a run on several ranks keeps each rank's checkpoints apart", "[checkpoint]") {
   const std::string dir = fresh_dir("test_checkpoint_ranks");
   for (long step : {100, 200})
     for (int r = 0; r < 2; ++r) write_checkpoint(dir, header_at(step + r), "rank " + std::to_string(r), Piece{r, 2});
@@ -135,13 +135,29 @@ TEST_CASE("a run on several ranks keeps each rank's checkpoints apart; another r
   const Checkpoint c = newest_checkpoint(dir, 0xC0FFEE, skipped, Piece{1, 2});
   CHECK(c.header.step == 201);
   CHECK(c.state == "rank 1");
+  CHECK(c.ranks == 2);
   // The step the ranks agree on when one rank's newest will not do: the newest up to it.
   CHECK(newest_checkpoint(dir, 0xC0FFEE, skipped, Piece{1, 2}, 200).header.step == 101);
-  CHECK_THROWS_WITH(newest_checkpoint(dir, 0xC0FFEE, skipped, Piece{0, 3}),
-                    Catch::Contains("written by a run on 2 ranks") && Catch::Contains("mpirun -np 2"));
-  CHECK_THROWS_WITH(newest_checkpoint(dir, 0xC0FFEE, skipped), Catch::Contains("mpirun -np 2"));
-  // A run in one process, continued on ranks: told to go without mpirun.
-  const std::string alone = fresh_dir("test_checkpoint_alone");
-  write_checkpoint(alone, header_at(100), "state");
-  CHECK_THROWS_WITH(newest_checkpoint(alone, 0xC0FFEE, skipped, Piece{0, 2}), Catch::Contains("without mpirun"));
+  CHECK_THROWS_WITH(newest_checkpoint(dir, 0xC0FFEE, skipped, Piece{0, 3}), Catch::Contains("holds no checkpoint"));
+}
+
+TEST_CASE("the steps each rank count's checkpoints hold, for a run continued on another", "[checkpoint]") {
+  const std::string dir = fresh_dir("test_checkpoint_counts");
+  for (long step : {100, 200})
+    for (int r = 0; r < 2; ++r) write_checkpoint(dir, header_at(step), "rank " + std::to_string(r) + " at " + std::to_string(step), Piece{r, 2});
+  // Rank 0 alone wrote step 300 (and so removed its step 100): of 2 ranks, only step 200 is whole.
+  write_checkpoint(dir, header_at(300), "rank 0 alone", Piece{0, 2});
+  write_checkpoint(dir, header_at(150), "one process");
+  for (int r = 0; r < 3; ++r) write_checkpoint(dir, header_at(250), "of three", Piece{r, 3});
+  fs::create_directories(fs::path(dir) / "checkpoints" / "rank_x_of_2");  // not a rank's
+  const std::map<int, std::vector<long long>> steps = checkpoint_steps(dir);
+  CHECK(steps == std::map<int, std::vector<long long>>{{1, {150}}, {2, {200}}, {3, {250}}});
+  CHECK(checkpoint_steps(fresh_dir("test_checkpoint_none")).empty());
+
+  const Checkpoint c = read_checkpoint_of(dir, Piece{1, 2}, 100, 0xC0FFEE);
+  CHECK(c.state == "rank 1 at 100");
+  CHECK(c.ranks == 2);
+  CHECK(read_checkpoint_of(dir, Piece{}, 150, 0xC0FFEE).state == "one process");
+  CHECK_THROWS_AS(read_checkpoint_of(dir, Piece{0, 3}, 250, 0xBAD), CheckpointOfAnotherScene);
+  CHECK_THROWS_WITH(read_checkpoint_of(dir, Piece{1, 2}, 300, 0xC0FFEE), Catch::Contains("cannot read checkpoint"));
 }

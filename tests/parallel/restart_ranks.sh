@@ -3,7 +3,7 @@
 # that never stopped, byte for byte (history.csv, every snapshot's pieces and index, both .pvd):
 #  - stopped by SIGTERM to mpirun (every rank writes its checkpoint at one step);
 #  - one rank killed (kill -9): continued from the ranks' last periodic checkpoints.
-# Continuing it on 3 ranks or in one process is refused, naming the rank count that wrote it.
+# (Continued on another rank count: restart_other_ranks.py.)
 # Usage: restart_ranks.sh MPIRUN_COMMAND... -- GSDEM SCENE WORK_DIR
 set -u
 . "$(dirname "$0")/mpirun_args.sh"
@@ -49,10 +49,6 @@ same_as_ref "$work/stopped" "stopped by SIGTERM"
 
 start_and "$work/killed" 250 kill
 ls "$work/killed/checkpoints/rank_0_of_2" "$work/killed/checkpoints/rank_1_of_2" > /dev/null || fail "no rank checkpoints"
-msg=$("${mpirun[@]}" -np 3 "$gsdem" run "$scene" --restart "$work/killed" "${opts[@]}" 2>&1 >/dev/null)
-case "$msg" in *"written by a run on 2 ranks"*) ;; *) fail "3 ranks on a 2-rank run's checkpoints: $msg" ;; esac
-msg=$("$gsdem" run "$scene" --restart "$work/killed" "${opts[@]}" 2>&1 >/dev/null)
-case "$msg" in *"mpirun -np 2"*) ;; *) fail "one process on a 2-rank run's checkpoints: $msg" ;; esac
 "${mpirun[@]}" -np 2 "$gsdem" run "$scene" --restart "$work/killed" "${opts[@]}" > /dev/null 2>&1 || fail "the restart failed"
 same_as_ref "$work/killed" "one rank killed"
 echo "restart_ranks: passed"

@@ -1,10 +1,12 @@
 // Whole runs: a coarse squeeze behaves as the paper's, stays finite and inside the flask; a switched
 // off effect has no storage; thread count changes results only by round-off.
 #include <catch2/catch.hpp>
+
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <iterator>
+#include <map>
 #include <memory>
 #include <random>
 #include <tuple>
@@ -179,6 +181,47 @@ TEST_CASE("a run restored from its saved state takes the uninterrupted run's ste
     }
   }
   omp_set_num_threads(threads_before);
+}
+
+TEST_CASE("a run taken up from its saved pieces goes on as the uninterrupted one, to round-off", "[run]") {
+  // What a run continued on another rank count does with each old rank's state (here one process's):
+  // its elements with their springs by id, the list built anew. Without the springs the friction
+  // would restart from zero and the elements part from the uninterrupted run's at once.
+  const Scene s = load_scene(test::example("tiny-squeeze.yaml"));
+  Simulation run(s);
+  SaveAndStop save(9000);  // in the squeeze, every element in contact
+  REQUIRE_THROWS_AS(run.run(save), Stopped);
+  REQUIRE(save.position.phase == 1);
+  const auto restored = [&] {
+    StateReader saved(save.state.data(), save.state.size());
+    return Simulation(s, saved);
+  };
+  Simulation uninterrupted = restored();
+  std::vector<Simulation> pieces;
+  pieces.push_back(restored());
+  pieces.push_back(restored());
+  // The second piece's elements only: the first gives the clock (a rank beyond the old rank count).
+  const std::unique_ptr<Simulation> taken = Simulation::from_pieces(std::move(pieces), 1, nullptr);
+  CHECK(taken->steps() == uninterrupted.steps());
+  CHECK(taken->time_s() == uninterrupted.time_s());
+  CHECK(taken->position().phase == 1);
+  CHECK(taken->element_count() == uninterrupted.element_count());
+  CHECK(taken->neighbours().springs_by_id(taken->particles()).size() ==
+        uninterrupted.neighbours().springs_by_id(uninterrupted.particles()).size());
+  double r_min = 1;
+  for (const ElementClass& c : s.classes) r_min = std::min(r_min, c.diameter_m / 2);
+  for (int k = 0; k < 300; ++k) {
+    taken->step();
+    uninterrupted.step();
+  }
+  std::map<std::int64_t, Eigen::Vector3d> at;
+  for (std::size_t i = 0; i < uninterrupted.particles().size(); ++i)
+    at[uninterrupted.particles().id[i]] = uninterrupted.particles().x(i);
+  double worst = 0;
+  for (std::size_t i = 0; i < taken->particles().size(); ++i)
+    worst = std::max(worst, (taken->particles().x(i) - at.at(taken->particles().id[i])).norm());
+  INFO("largest difference after 300 steps: " << worst / r_min << " of the smallest radius");
+  CHECK(worst < 1e-9 * r_min);
 }
 
 TEST_CASE("a run with a pattern restored mid-squeeze ends as the uninterrupted one, bit for bit", "[run][hard][surface_file]") {

@@ -1,0 +1,134 @@
+"""A run continued on another rank count than the one that wrote its checkpoints
+(examples/tiny-squeeze.yaml, stopped by SIGTERM early in the squeeze):
+ - written on 2 ranks, continued on 3 and 4 ranks and in one process;
+ - written in one process, continued on 2 ranks;
+ - continued on 3 ranks, stopped again and continued on 2: the 3 ranks' checkpoints are the newest,
+   and they are the ones taken.
+Each continued run finishes with: history.csv the uninterrupted run's byte for byte up to the
+checkpoint, its next sample within 1e-9 (relative) of the uninterrupted run's, its final void within
+0.01 of it (round-off alone, as between thread counts, moves this 300-element bed's final void by up
+to 0.01: ranks_run.py); every snapshot holding each id once; run.json's restart naming both rank
+counts.
+
+    pvpython restart_other_ranks.py GSDEM SCENE WORK_DIR MPIRUN...
+"""
+import csv
+import json
+import os
+import pathlib
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ranks_common import ENV, check_snapshots
+import ranks_common
+
+gsdem, scene, work = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
+mpirun = sys.argv[4:]
+OPTS = ["--set", "output.checkpoint_every_s=0.05", "--set", "phases.1.speed_m_per_s=0.05"]
+
+
+def command(out, ranks, restart=False):
+    cmd = [gsdem, "run", str(scene), "-q", "--threads", "1", *OPTS]
+    cmd += ["--restart", str(out)] if restart else ["-o", str(out)]
+    return [*mpirun, "-np", str(ranks), *cmd] if ranks > 1 else cmd
+
+
+def history(out):
+    with open(out / "history.csv") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+def stopped_run(out, ranks, rows, restart=False):
+    """The run started (or continued), stopped by SIGTERM to each of its processes once history.csv
+    has more than `rows` rows (the ranks agree on a step and each writes its checkpoint)."""
+    job = subprocess.Popen(command(out, ranks, restart), env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    for _ in range(1200):
+        if (out / "history.csv").exists() and sum(1 for _ in open(out / "history.csv")) > rows:
+            break
+        time.sleep(0.02)
+    if ranks == 1:
+        job.send_signal(signal.SIGTERM)
+    else:  # its ranks themselves (mpirun forwards a signal only after a while)
+        ranks_pids = subprocess.run(["pgrep", "-P", str(job.pid), "-f", "gsdem run"], capture_output=True, text=True)
+        for pid in ranks_pids.stdout.split():
+            os.kill(int(pid), signal.SIGTERM)
+    job.wait(timeout=120)
+    status = json.loads((out / "run.json").read_text())["status"]
+    if status != "stopped":
+        raise SystemExit("%s: run.json says %s, not stopped\n%s" % (out, status, job.stderr.read().decode()))
+
+
+def continued(stopped, out, ranks):
+    """A copy of `stopped` continued on `ranks` ranks; its run.json."""
+    shutil.copytree(stopped, out)
+    done = subprocess.run(command(out, ranks, restart=True), env=ENV, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise SystemExit("continuing %s on %d ranks failed:\n%s" % (out, ranks, done.stderr))
+    return json.loads((out / "run.json").read_text()), done.stderr
+
+
+def close(a, b, rel):
+    a, b = float(a), float(b)
+    return abs(a - b) <= rel * max(abs(a), abs(b)) + 1e-300
+
+
+def same_run(ref, out, ranks_before, ranks, stopped=None):
+    """`out` continued from `stopped` (a copy of it) against the uninterrupted run `ref`. Without
+    `stopped`, the stopped run was `ref` up to its checkpoint: the samples before it are `ref`'s and
+    the next one within 1e-9 of it."""
+    j = json.loads((out / "run.json").read_text())
+    restart = j["restarts"][-1]
+    if j["status"] != "finished" or (restart["ranks_before"], restart["ranks"]) != (ranks_before, ranks):
+        raise SystemExit("%s: %s, restart %s" % (out, j["status"], restart))
+    head, want = history(ref)
+    _, got = history(out)
+    if len(got) != len(want):
+        raise SystemExit("%s: %d samples, the uninterrupted run %d" % (out, len(got), len(want)))
+    t_saved = restart["time_s"]
+    kept = history(stopped)[1] if stopped else want
+    before = [k for k, row in enumerate(kept) if float(row[0]) <= t_saved]
+    for k in before:
+        if got[k] != kept[k]:
+            raise SystemExit("%s: sample %d (t = %s s), before the checkpoint, differs" % (out, k, kept[k][0]))
+    nxt = before[-1] + 1
+    for c, name in enumerate(head):
+        if not stopped and name != "phase" and not close(got[nxt][c], want[nxt][c], 1e-9):
+            raise SystemExit("%s: the first sample after the checkpoint (t = %s s): %s %s, uninterrupted %s" %
+                             (out, want[nxt][0], name, got[nxt][c], want[nxt][c]))
+    void = head.index("void_fraction")
+    final, final_ref = float(got[-1][void]), float(want[-1][void])
+    if abs(final - final_ref) > 0.01:
+        raise SystemExit("%s: final void %.4f, uninterrupted %.4f" % (out, final, final_ref))
+    check_snapshots(out, element_count)
+    print("%d -> %d ranks: continued at t = %.4f s; final void %.8f, uninterrupted %.8f (difference %.1e)"
+          % (ranks_before, ranks, t_saved, final, final_ref, abs(final - final_ref)))
+
+
+shutil.rmtree(work, ignore_errors=True)
+work.mkdir(parents=True)
+ref = {r: work / ("ref_%d" % r) for r in (1, 2)}
+for r, out in ref.items():
+    subprocess.run(command(out, r), env=ENV, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+element_count = len(ranks_common.particles(ranks_common.snapshots(ref[1])[0][1]))
+
+# Stopped in the squeeze, well before its end (the fill is over after 150 samples).
+stopped_run(work / "stopped_2", 2, 250)
+for ranks in (3, 1, 4):
+    continued(work / "stopped_2", work / ("on_%d" % ranks), ranks)
+    same_run(ref[2], work / ("on_%d" % ranks), 2, ranks)
+
+stopped_run(work / "stopped_1", 1, 250)
+continued(work / "stopped_1", work / "from_1_on_2", 2)
+same_run(ref[1], work / "from_1_on_2", 1, 2)
+
+# 2 ranks, then 3 (stopped again), then 2: from the 3 ranks' newer checkpoints.
+shutil.copytree(work / "stopped_2", work / "twice")
+stopped_run(work / "twice", 3, 400, restart=True)
+continued(work / "twice", work / "twice_on_2", 2)
+same_run(ref[2], work / "twice_on_2", 3, 2, stopped=work / "twice")
+print("restart_other_ranks: passed")
