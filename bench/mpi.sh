@@ -14,28 +14,14 @@ gsdem=${1:-$root/build}/bin/gsdem
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$here/widened_flask.sh"
+. "$here/dense_stretch.sh"
 mpirun=(mpirun --oversubscribe)
 [ "$(id -u)" = 0 ] && mpirun+=(--allow-run-as-root)
 quiet=(--quiet --set output.particles=false --set output.walls=false --set output.checkpoint_every_s=0)
 : > "$work/rows"
 for n in ${COUNTS:-10000 100000}; do
-  widened_flask "$n"
   echo "$n elements: the fill"
-  OMP_NUM_THREADS=2 "$gsdem" run "$root/examples/squeeze-650.yaml" -o "$work/fill" --threads 2 --overwrite --quiet \
-    "${widened[@]}" --set phases.1.max_time_s=1e-4 --set phases.2.max_time_s=1e-4 --set output.every_s=10 \
-    --set output.checkpoint_every_s=0 > /dev/null
-  # The squeeze-650 scene from its settled fill (the fill phase's last snapshot), the stretch only.
-  python3 - "$root/examples/squeeze-650.yaml" "$work/fill" "$work/stretch.yaml" <<'PY'
-import json, re, sys
-scene, fill, out = sys.argv[1:]
-end = json.load(open(fill + "/run.json"))["phases"][0]["end_s"]
-files = re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', open(fill + "/particles.pvd").read())
-settled = [f for t, f in files if abs(float(t) - end) < 1e-9][0]
-text = open(scene).read()
-open(out, "w").write(text[:text.index("\nphases:")] + "\ninsertion: {from: %s/%s}\n" % (fill, settled) +
-                     "phases:\n  - {type: squeeze, speed_m_per_s: 0.2, target_pressure_Pa: 0.98e6, max_time_s: 0.02}\n"
-                     "output: {every_s: 10, history_every_s: 0.001}\n")
-PY
+  dense_stretch "$gsdem" "$n" "$work"
   for rep in $(seq "${REPS:-3}"); do
     for case in 1x2 2x1 1x1; do
       ranks=${case%x*} threads=${case#*x}

@@ -238,19 +238,29 @@ void check_runs_on_ranks(const Scene& scene, const Communicator& world) {
                                 "snapshots (particles.pvd, in pieces) open in ParaView");
 }
 
+// What `gsdem run` is given.
+struct RunOptions {
+  std::string scene_path, out_dir, restart_dir;
+  std::vector<std::string> overrides, catalyst_scripts;
+  int threads = 0;  // 0: OpenMP's default
+  bool quiet = false, overwrite = false;
+  long rebalance_every_steps = 0;  // on several ranks (ColumnExchange::rebalance_every); 0: never
+};
+
 // A run on several ranks: the columns cut from the start packing (`whole`, the same on every
 // rank), then each rank's column of it, or with `restart` its state at the newest checkpoint
 // (output/restart.hpp); then the run directory.
-Continued start_on_ranks(const Communicator& world, const Scene& scene, Particles whole, bool restart, bool quiet,
-                         bool overwrite, std::unique_ptr<ColumnExchange>& exchange) {
+Continued start_on_ranks(const Communicator& world, const Scene& scene, Particles whole, const RunOptions& o,
+                         std::unique_ptr<ColumnExchange>& exchange) {
   const Columns columns(whole.pos, whole.id, world.size());
   const ContactTable table = build_contact_table(scene.classes, scene.material, scene.wall_material, scene.effects);
   exchange = std::make_unique<ColumnExchange>(world, columns, ghost_reach_m(scene, table));
-  if (restart) return continue_run(world, scene, exchange.get(), quiet);
+  exchange->rebalance_every(o.rebalance_every_steps);
+  if (!o.restart_dir.empty()) return continue_run(world, scene, exchange.get(), o.quiet);
   Continued run;
   run.sim = std::make_unique<Simulation>(scene, std::move(whole), *exchange);
   on_root_then_others(world, [&] {
-    run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite, world);
+    run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, o.quiet, o.overwrite, world);
   });
   return run;
 }
@@ -292,18 +302,21 @@ Scene scene_to_run(const std::string& scene_path, const std::vector<std::string>
   return scene;
 }
 
-int cmd_run(const Communicator& world, const std::string& scene_path, const std::string& out_dir, int threads,
-            const std::vector<std::string>& overrides, const std::vector<std::string>& catalyst_scripts, bool quiet,
-            bool overwrite, const std::string& restart_dir) {
+int cmd_run(const Communicator& world, const RunOptions& o) {
   namespace fs = std::filesystem;
+  const std::string& restart_dir = o.restart_dir;
+  const bool quiet = o.quiet;
   // From here on Ctrl-C and SIGTERM stop the run at its first step or next one, with a checkpoint,
   // instead of killing it.
   catch_stop_signals();
-  if (threads > 0) omp_set_num_threads(threads);
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  if (o.rebalance_every_steps > 0 && world.size() == 1)
+    throw std::invalid_argument("--rebalance moves the faces between the ranks' columns: a run in one process has "
+                                "none (start it with mpirun -np R)");
   Scene scene;
   std::optional<Particles> whole;  // the start packing, on every rank of several
   on_every_rank(world, [&] {
-    scene = scene_to_run(scene_path, overrides, out_dir, catalyst_scripts, overwrite, restart_dir);
+    scene = scene_to_run(o.scene_path, o.overrides, o.out_dir, o.catalyst_scripts, o.overwrite, restart_dir);
     if (world.size() > 1) {
       check_runs_on_ranks(scene, world);
       whole = start_packing(scene);
@@ -312,10 +325,10 @@ int cmd_run(const Communicator& world, const std::string& scene_path, const std:
   Continued run;
   std::unique_ptr<ColumnExchange> exchange;  // the other ranks, on several
   if (world.size() > 1) {
-    run = start_on_ranks(world, scene, std::move(*whole), !restart_dir.empty(), quiet, overwrite, exchange);
+    run = start_on_ranks(world, scene, std::move(*whole), o, exchange);
   } else if (restart_dir.empty()) {
     run.sim = std::make_unique<Simulation>(scene, start_packing(scene));
-    run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, overwrite);
+    run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, o.overwrite);
   } else {
     run = continue_run(world, scene, nullptr, quiet);
   }
@@ -523,23 +536,24 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000));
 
   auto* run = app.add_subcommand("run", "run a scene");
-  std::string out_dir;
-  int threads = 0;
-  bool quiet = false;
-  run->add_option("scene", scene_path, "scene file (YAML)")->required();
-  run->add_option("-o,--output", out_dir, "run directory (default: the scene's output.directory)");
-  run->add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")->check(kCount);
-  run->add_option("--set", overrides, "override a scene key: key=value (dotted keys, e.g. seed=3)");
-  run->add_flag("-q,--quiet", quiet, "no progress line");
-  bool overwrite = false;
-  run->add_flag("--overwrite", overwrite, "replace an earlier run in the run directory (its files are deleted first)");
-  std::string restart_dir;
-  run->add_option("--restart", restart_dir,
+  RunOptions run_options;
+  RunOptions& o = run_options;
+  run->add_option("scene", o.scene_path, "scene file (YAML)")->required();
+  run->add_option("-o,--output", o.out_dir, "run directory (default: the scene's output.directory)");
+  run->add_option("--threads", o.threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")->check(kCount);
+  run->add_option("--set", o.overrides, "override a scene key: key=value (dotted keys, e.g. seed=3)");
+  run->add_flag("-q,--quiet", o.quiet, "no progress line");
+  run->add_flag("--overwrite", o.overwrite, "replace an earlier run in the run directory (its files are deleted first)");
+  run->add_option("--restart", o.restart_dir,
                   "continue the run in DIR from its newest checkpoint (the same scene and --set options; bit for bit "
-                  "with the same --threads)");
-  std::vector<std::string> catalyst_scripts;
-  run->add_option("--catalyst", catalyst_scripts, "run a ParaView Catalyst (V2) script in situ (repeatable)")
+                  "with the same --threads and ranks)");
+  run->add_option("--catalyst", o.catalyst_scripts, "run a ParaView Catalyst (V2) script in situ (repeatable)")
       ->check(CLI::ExistingFile);
+  run->add_option("--rebalance", o.rebalance_every_steps,
+                  "on several ranks (mpirun): every N steps, move the columns' faces when the slowest rank steps more "
+                  "than 10 % slower than the mean (then the run no longer repeats itself bit for bit); default: never")
+      ->check(CLI::Range(1L, 1000000000L));
+  std::string out_dir;
 
   auto* study = app.add_subcommand("study", "run a study (scenes x sweeps x seeds) and aggregate it: gsdem study "
                                             "STUDY.yaml; gsdem study plan STUDY.yaml prints one gsdem run per run (--slurm: "
@@ -589,7 +603,7 @@ int main(int argc, char** argv) {
       print_check(load_scene(scene_path, overrides), check_ranks);
       return 0;
     }
-    if (*run) return cmd_run(world, scene_path, out_dir, threads, overrides, catalyst_scripts, quiet, overwrite, restart_dir);
+    if (*run) return cmd_run(world, run_options);
     if (*study) return cmd_study(study_args, out_dir, jobs, study_slurm);
     if (*calibrate) return cmd_calibrate(scene_path, overrides, target, out_dir, jobs, write_path);
     std::printf("%s", app.help().c_str());  // gsdem alone: what it can do

@@ -165,6 +165,9 @@ set_tests_properties(cli.check_ranks PROPERTIES PASS_REGULAR_EXPRESSION
 if(GSDEM_WITH_MPI)
   add_test(NAME mpi.run_one_rank COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/one_rank_run.sh ${mpirun} --
            $<TARGET_FILE:gsdem> ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml ${test_work_dir}/mpi_one_rank)
+  add_test(NAME mpi.rebalance_one_process_refused COMMAND ${expect_error} 2 "a run in one process has none"
+           $<TARGET_FILE:gsdem> run ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml -o ${test_work_dir}/mpi_rebalance_one
+           --overwrite -q --rebalance 100)
   add_test(NAME mpi.psd_two_ranks_refused COMMAND ${expect_error} 2 "started on 2 ranks" ${mpirun} -np 2
            $<TARGET_FILE:gsdem> psd)
   add_test(NAME mpi.check_two_ranks COMMAND ${mpirun} -np 2 $<TARGET_FILE:gsdem> check
@@ -188,7 +191,7 @@ if(GSDEM_WITH_MPI)
   # The study starts mpirun itself: as root, Open MPI wants to be told (CI builds as root).
   set_tests_properties(mpi.study_ranks PROPERTIES ENVIRONMENT
     "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
-  set_tests_properties(mpi.run_one_rank mpi.psd_two_ranks_refused mpi.check_two_ranks mpi.guard_stops_every_rank
+  set_tests_properties(mpi.run_one_rank mpi.rebalance_one_process_refused mpi.psd_two_ranks_refused mpi.check_two_ranks mpi.guard_stops_every_rank
                        mpi.core_guard_stops_every_rank mpi.signals_end_every_rank mpi.restart_ranks mpi.study_ranks
                        PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2)
   if(GSDEM_PVPYTHON)

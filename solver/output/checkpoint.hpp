@@ -23,7 +23,7 @@ namespace gsdem {
 struct Scene;
 
 // Raised with the version's layout changes: an older checkpoint is refused, not misread.
-constexpr std::uint32_t kCheckpointVersion = 3;  // 3: the history's CRC-32 with its length
+constexpr std::uint32_t kCheckpointVersion = 4;  // 4: a rank's columns (they move when rebalanced)
 
 class CheckpointError : public std::runtime_error {
  public:

@@ -437,7 +437,7 @@ void RunDirectory::gather_ranks(const Simulation& sim) {
                                                       x ? x->communication_s() : 0.0, x ? x->bytes_sent() : 0.0});
   nlohmann::json elements = nlohmann::json::array(), ghosts = nlohmann::json::array(),
                  communication = nlohmann::json::array(), bytes = nlohmann::json::array();
-  double most = 0;
+  double most = 0, slowest = 0, stepping = 0;
   const double wall = progress_.elapsed_s(), steps = std::max(1L, sim.steps());
   for (std::size_t r = 0; r < each.size(); r += kEach) {
     elements.push_back(static_cast<long>(each[r]));
@@ -445,12 +445,20 @@ void RunDirectory::gather_ranks(const Simulation& sim) {
     communication.push_back(wall > 0 ? each[r + 2] / wall : 0.0);
     bytes.push_back(each[r + 3] / steps);
     most = std::max(most, each[r]);
+    // A rank's own stepping: its time less its time in the exchanges (waiting for the others).
+    slowest = std::max(slowest, wall - each[r + 2]);
+    stepping += (wall - each[r + 2]) / ranks_.size();
   }
   // The step waits for the rank with the most elements: the balance is its share over the mean.
   const double mean = double(sim.element_count()) / ranks_.size();
+  nlohmann::json rebalances = nlohmann::json::array();
+  for (const Rebalance& b : x ? x->rebalances() : std::vector<Rebalance>{})
+    rebalances.push_back({{"step", b.step}, {"time_s", b.time_s}, {"slowest_over_mean", b.slowest_over_mean}});
   ranks_json_ = {{"count", ranks_.size()}, {"threads_per_rank", omp_get_max_threads()}, {"elements", elements},
                  {"ghosts", ghosts}, {"most_elements_over_mean", mean > 0 ? most / mean : 0.0},
-                 {"communication_share", communication}, {"bytes_sent_per_step", bytes}};
+                 {"slowest_stepping_over_mean", stepping > 0 ? slowest / stepping : 0.0},
+                 {"communication_share", communication}, {"bytes_sent_per_step", bytes},
+                 {"rebalances", rebalances}};
 }
 
 void RunDirectory::finish(const Simulation& sim, const std::string& error) {

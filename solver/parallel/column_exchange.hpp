@@ -2,6 +2,8 @@
 // columns, one per rank (parallel/columns.hpp), the elements' migration between them
 // (parallel/migration.hpp) and the ghosts within the largest pair reach (parallel/ghosts.hpp).
 #pragma once
+#include <functional>
+
 #include "parallel/columns.hpp"
 #include "parallel/communicator.hpp"
 #include "parallel/ghosts.hpp"
@@ -14,9 +16,26 @@ class ColumnExchange : public RankExchange {
   // The columns are cut from the whole packing (the same on every rank).
   ColumnExchange(const Communicator& comm, const Columns& columns, double reach_m);
 
+  // Rebalancing (gsdem run --rebalance), off unless asked for: every `every_steps` steps, at the
+  // next list build, the ranks compare the CPU time their steps took since the last check (the
+  // process's, less what its threads spent in the exchanges, where MPI polls while it waits);
+  // when the largest is more than kRebalanceAbove over the mean, the columns are cut again by the
+  // elements' weights, each element weighing its rank's time per element, so that the costly ranks
+  // give up elements. CPU time, not wall-clock time: a rank whose core is shared with another
+  // process (time-sliced) steps as fast while it runs, and giving it fewer elements would not make
+  // the others wait less for it. A run's decomposition, and so its round-off, then depends on the
+  // machine's timing: it no longer repeats itself bit for bit.
+  static constexpr double kRebalanceAbove = 0.1;
+  void rebalance_every(long every_steps) { every_steps_ = every_steps; }
+  // The cost of this rank's steps since the last check from `cost` instead of the clock (tests).
+  void rebalance_by(std::function<double()> cost) { cost_ = std::move(cost); }
+  void rebalance(const Particles& p, long step, double time_s) override;
+  std::vector<Rebalance> rebalances() const override { return saved_.rebalances; }
+  const Columns& columns() const { return saved_.columns; }
+
   void keep_own(Particles& whole) const override;
   void migrate(Particles& p, const std::vector<PerElement>& along, std::vector<PairSpring>& springs) override;
-  void add_ghosts(Particles& p) override { saved_.ghosts.build(p, columns_, reach_m_, comm_); }
+  void add_ghosts(Particles& p) override { saved_.ghosts.build(p, saved_.columns, reach_m_, comm_); }
   int ghost_count() const override { return saved_.ghosts.count(); }
   void refresh_ghosts(Particles& p) override { saved_.ghosts.refresh(p, comm_); }
   void sum(std::vector<double>& values) const override { comm_.sum(values); }
@@ -35,18 +54,24 @@ class ColumnExchange : public RankExchange {
   struct Saved {
     Ghosts ghosts;
     long migrated = 0;
+    Columns columns;
+    long next_check_step = -1;  // of the balance (-1: at the first list build, the clocks start)
+    std::vector<Rebalance> rebalances;
     template <class Archive>
     void archive(Archive& a) {
-      a(ghosts, migrated);
+      a(ghosts, migrated, columns, next_check_step, rebalances);
     }
   };
 
  private:
   Traffic traffic_;
   Communicator comm_;  // counting into traffic_
-  Columns columns_;
   double reach_m_;
-  Saved saved_;  // the ghosts' lists, the migrated count
+  Saved saved_;
+  long every_steps_ = 0;
+  std::function<double()> cost_;
+  bool measuring_ = false;  // since the last check (or this process's first list build)
+  double cpu_at_check_s_ = 0, communication_cpu_at_check_s_ = 0;
 };
 
 // One rank's column as its checkpoint saved it, read alone, without the other ranks: what a run
@@ -54,6 +79,8 @@ class ColumnExchange : public RankExchange {
 // which of the saved elements were ghosts; its sums and maxima are over itself, and it cannot step.
 class SavedColumn : public RankExchange {
  public:
+  void rebalance(const Particles&, long, double) override { cannot_step(); }
+  std::vector<Rebalance> rebalances() const override { return saved_.rebalances; }
   void keep_own(Particles&) const override { cannot_step(); }
   void migrate(Particles&, const std::vector<PerElement>&, std::vector<PairSpring>&) override { cannot_step(); }
   void add_ghosts(Particles&) override { cannot_step(); }

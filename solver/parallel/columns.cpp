@@ -11,15 +11,20 @@ double Column::distance_m(double x, double y) const {
   return std::hypot(dx, dy);
 }
 
-Columns::Columns(const std::vector<double>& pos, const std::vector<std::int64_t>& id, int ranks) {
+Columns::Columns(const std::vector<double>& pos, const std::vector<std::int64_t>& id, int ranks)
+    : Columns(pos, id, ranks, {}) {}
+
+Columns::Columns(const std::vector<double>& pos, const std::vector<std::int64_t>& id, int ranks,
+                 const std::vector<double>& weight) {
   columns_.resize(std::max(1, ranks));
   std::vector<int> elements(id.size());
   for (std::size_t i = 0; i < elements.size(); ++i) elements[i] = static_cast<int>(i);
-  cut(elements, 0, static_cast<int>(elements.size()), 0, static_cast<int>(columns_.size()), Column{}, pos, id);
+  cut(elements, 0, static_cast<int>(elements.size()), 0, static_cast<int>(columns_.size()), Column{}, pos, id,
+      weight.empty() ? nullptr : &weight);
 }
 
 void Columns::cut(std::vector<int>& elements, int begin, int end, int first_rank, int ranks, Column region,
-                  const std::vector<double>& pos, const std::vector<std::int64_t>& id) {
+                  const std::vector<double>& pos, const std::vector<std::int64_t>& id, const std::vector<double>* weight) {
   if (ranks == 1) {
     columns_[first_rank] = region;
     return;
@@ -36,12 +41,22 @@ void Columns::cut(std::vector<int>& elements, int begin, int end, int first_rank
     const double a = pos[3 * i + axis], b = pos[3 * j + axis];
     return a < b || (a == b && id[i] < id[j]);
   };
-  // The first half of the ranks takes its share of the elements, rounded to the nearest.
+  // The first half of the ranks takes its share of the elements, rounded to the nearest (or of
+  // their weight: the split nearest to it, in the order along the axis).
   const int first_ranks = ranks / 2;
-  const int split = begin + static_cast<int>((static_cast<long>(end - begin) * first_ranks + ranks / 2) / ranks);
+  int split = begin + static_cast<int>((static_cast<long>(end - begin) * first_ranks + ranks / 2) / ranks);
+  if (weight && end > begin) {
+    std::sort(elements.begin() + begin, elements.begin() + end, before);
+    double total = 0;
+    for (int k = begin; k < end; ++k) total += (*weight)[elements[k]];
+    const double share = total * first_ranks / ranks;
+    double below = 0;
+    split = begin;
+    while (split < end && below + 0.5 * (*weight)[elements[split]] < share) below += (*weight)[elements[split++]];
+  }
   double at = 0;
   if (split > begin && split < end) {
-    std::nth_element(elements.begin() + begin, elements.begin() + split, elements.begin() + end, before);
+    if (!weight) std::nth_element(elements.begin() + begin, elements.begin() + split, elements.begin() + end, before);
     double left_max = -INFINITY;
     for (int k = begin; k < split; ++k) left_max = std::max(left_max, pos[3 * elements[k] + axis]);
     at = 0.5 * (left_max + pos[3 * elements[split] + axis]);  // midway between the halves
@@ -57,8 +72,8 @@ void Columns::cut(std::vector<int>& elements, int begin, int end, int first_rank
   Column first = region, second = region;
   (axis ? first.y_hi : first.x_hi) = at;
   (axis ? second.y_lo : second.x_lo) = at;
-  cut(elements, begin, split, first_rank, first_ranks, first, pos, id);
-  cut(elements, split, end, first_rank + first_ranks, ranks - first_ranks, second, pos, id);
+  cut(elements, begin, split, first_rank, first_ranks, first, pos, id, weight);
+  cut(elements, split, end, first_rank + first_ranks, ranks - first_ranks, second, pos, id, weight);
 }
 
 int Columns::owner(double x, double y) const {

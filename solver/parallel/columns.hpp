@@ -33,7 +33,12 @@ class Columns {
   // depend on the elements' order) into `ranks` columns. Each cut halves the ranks of a region
   // (the first half the smaller for an odd count) across the region's wider extent of elements,
   // at the count that gives each half its share.
+  Columns() = default;  // none yet (a rank's saved exchange before it is read)
   Columns(const std::vector<double>& pos, const std::vector<std::int64_t>& id, int ranks);
+  // The same cut by the elements' weights (what each costs to step) instead of their counts: each
+  // column holds its share of the whole weight, to the element.
+  Columns(const std::vector<double>& pos, const std::vector<std::int64_t>& id, int ranks,
+          const std::vector<double>& weight);
 
   int ranks() const { return static_cast<int>(columns_.size()); }
   const Column& column(int rank) const { return columns_[rank]; }
@@ -42,9 +47,15 @@ class Columns {
   // reach_m of its column.
   std::vector<int> ghosts(int rank, const std::vector<double>& pos, double reach_m) const;
 
+  // For a rank's checkpoint: the columns move when they are rebalanced (ColumnExchange).
+  template <class Archive>
+  void archive(Archive& a) {
+    a(columns_);
+  }
+
  private:
   void cut(std::vector<int>& elements, int begin, int end, int first_rank, int ranks, Column region,
-           const std::vector<double>& pos, const std::vector<std::int64_t>& id);
+           const std::vector<double>& pos, const std::vector<std::int64_t>& id, const std::vector<double>* weight);
   std::vector<Column> columns_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdlib>
 #include <numeric>
 #include <stdexcept>
@@ -22,6 +23,17 @@ bool started_by_mpi_launcher() {
   return false;
 }
 
+namespace {
+double cpu_clock_s(clockid_t clock) {
+  timespec t{};
+  clock_gettime(clock, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+}  // namespace
+
+double thread_cpu_s() { return cpu_clock_s(CLOCK_THREAD_CPUTIME_ID); }
+double process_cpu_s() { return cpu_clock_s(CLOCK_PROCESS_CPUTIME_ID); }
+
 #ifdef GSDEM_MPI
 
 bool built_with_mpi() { return true; }
@@ -30,16 +42,22 @@ namespace {
 // Adds a call's wall-clock time and bytes to the communicator's traffic, if it counts.
 class Counted {
  public:
-  Counted(Traffic* traffic, double bytes) : traffic_(traffic), start_(std::chrono::steady_clock::now()) {
-    if (traffic_) traffic_->bytes_sent += bytes;
+  Counted(Traffic* traffic, double bytes) : traffic_(traffic) {
+    if (!traffic_) return;
+    traffic_->bytes_sent += bytes;
+    start_ = std::chrono::steady_clock::now();
+    cpu_start_s_ = thread_cpu_s();
   }
   ~Counted() {
-    if (traffic_) traffic_->wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (!traffic_) return;
+    traffic_->wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    traffic_->cpu_s += thread_cpu_s() - cpu_start_s_;
   }
 
  private:
   Traffic* traffic_;
   std::chrono::steady_clock::time_point start_;
+  double cpu_start_s_ = 0;
 };
 
 bool mpi_running() {

@@ -17,13 +17,18 @@ bool started_by_mpi_launcher();
 // Whether this gsdem was built with MPI.
 bool built_with_mpi();
 
-// What a rank's exchanges have cost it: wall-clock time in MPI's calls (waiting there for the
-// slower ranks included) and the bytes it handed over (its part of each reduction once, its
+// What a rank's exchanges have cost it: wall-clock and CPU time in MPI's calls (waiting there for
+// the slower ranks included) and the bytes it handed over (its part of each reduction once, its
 // messages to each other rank).
 struct Traffic {
   double wall_s = 0;
+  double cpu_s = 0;  // the calling thread's CPU time in them (MPI polls while it waits)
   double bytes_sent = 0;
 };
+
+// CPU time (s) of this thread and of the whole process so far.
+double thread_cpu_s();
+double process_cpu_s();
 
 class Communicator {
  public:

@@ -24,6 +24,13 @@ struct PerElement {
   int width;
 };
 
+// A move of the columns' faces to even out the ranks' stepping times (ColumnExchange).
+struct Rebalance {
+  long step = 0;
+  double time_s = 0;
+  double slowest_over_mean = 0;  // the slowest rank's stepping time over the mean, before
+};
+
 class RankExchange {
  public:
   virtual ~RankExchange() = default;
@@ -33,6 +40,10 @@ class RankExchange {
   // their ranks with their entries of `along` and the springs in `springs` that they are in, and
   // takes those sent here (springs merged, sorted).
   virtual void migrate(Particles& p, const std::vector<PerElement>& along, std::vector<PairSpring>& springs) = 0;
+  // At a neighbour list build, before migrate (every rank at the same step): may move the columns'
+  // faces, so that the ranks' stepping times even out once the elements have migrated.
+  virtual void rebalance(const Particles& p, long step, double time_s) = 0;
+  virtual std::vector<Rebalance> rebalances() const = 0;  // those made so far
   // Appends the ghosts to p's own elements, as the other ranks hold them now.
   virtual void add_ghosts(Particles& p) = 0;
   // How many ghosts follow the own elements now (0 between migrate and add_ghosts).

@@ -372,7 +372,10 @@ void Simulation::rebuild_neighbours(std::vector<PairSpring> springs, bool migrat
   const int history = contact_history_doubles(scene_.effects);
   if (history) along.push_back({&wall_history_, history * walls_.size()});
   if (history && !meshes_.empty()) along.push_back({&mesh_history_, kMeshSlots * kMeshSlotDoubles});
-  if (migrate) ranks_->migrate(particles_, along, springs);
+  if (migrate) {
+    ranks_->rebalance(particles_, steps_, time_s_);
+    ranks_->migrate(particles_, along, springs);
+  }
   sort_in_space();
   const int own = static_cast<int>(particles_.size());
   ranks_->add_ghosts(particles_);

@@ -9,9 +9,9 @@
    sample in run.json the one process's to 1e-9.
    With the GreenSand plugin: its run reader gives the two-rank stretch's pieces as the one
    snapshot of the one-process run (ids, positions, layers) and Void Fraction the same void.
-2. The whole run (fill, squeeze, hold) on 2, 3 and 4 ranks: each id once in every snapshot, the
-   element count kept, and the final void fraction within the spread of one-process runs of five
-   seeds on one and on two threads (round-off alone, one thread against two, moves this 300-element
+2. The whole run (fill, squeeze, hold) on 2, 3 and 4 ranks, and on 3 with --rebalance: each id
+   once in every snapshot, the element count kept, and the final void fraction within the spread
+   of one-process runs of five seeds on one and on two threads (round-off alone, one thread against two, moves this 300-element
    bed's final void by up to 0.01: the spread is that of seeds and round-off together).
 
     pvpython ranks_run.py GSDEM SCENE WORK_DIR PLUGIN|- MPIRUN...
@@ -136,10 +136,21 @@ for seed in range(1, 6):
             voids.append(j["final"]["void_fraction"])
 mean, sd = statistics.mean(voids), statistics.stdev(voids)
 print("one process, seeds 1-5 on 1 and 2 threads: final void %.4f +- %.4f" % (mean, sd))
-for ranks in (2, 3, 4):
-    out = work / ("whole_%d" % ranks)
-    j = run(out, ranks)
+# The last one rebalanced every 100 steps (whether it moves the columns depends on this machine's
+# timing): the same checks, and run.json's record of each move.
+for ranks, extra in ((2, ()), (3, ()), (4, ()), (3, ("--rebalance", "100"))):
+    out = work / ("whole_%d%s" % (ranks, "_rebalanced" if extra else ""))
+    j = run(out, ranks, extra=extra)
     check_snapshots(out, count)
+    moves = j["ranks"]["rebalances"]
+    if not extra and moves:
+        raise SystemExit("%d ranks, not asked to rebalance: run.json lists rebalances %s" % (ranks, moves))
+    for m in moves:
+        if not (m["step"] > 0 and m["time_s"] > 0 and m["slowest_over_mean"] > 1.1):
+            raise SystemExit("%d ranks: a rebalance recorded as %s" % (ranks, m))
+    if extra:
+        print("rebalanced every 100 steps: %d moves of the columns, slowest stepping over the mean %.2f at the end"
+              % (len(moves), j["ranks"]["slowest_stepping_over_mean"]))
     void = j["final"]["void_fraction"]
     layout = j["ranks"]
     if layout["count"] != ranks or sum(layout["elements"]) != count:

@@ -127,6 +127,70 @@ TEST_CASE("a squeeze on several ranks takes the one-rank run's steps, every elem
   CHECK(r.plate_pressure_Pa == Approx(a.plate_pressure_Pa).epsilon(1e-9));
 }
 
+TEST_CASE("columns rebalanced during a squeeze: the slow ranks give up elements, the run stays the one-rank run",
+          "[parallel][mpi]") {
+  const Communicator world = Communicator::world();
+  const Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, rolling, gravity"));
+  const Particles block = dense_block(s);
+  double top = 0, r_min = 1;
+  for (std::size_t i = 0; i < block.size(); ++i) {
+    top = std::max(top, block.pos[3 * i + 2] + block.radius[i]);
+    r_min = std::min(r_min, block.radius[i]);
+  }
+  Simulation alone(s, block);
+  const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+  ColumnExchange exchange(world, Columns(block.pos, block.id, world.size()), ghost_reach_m(s, table));
+  // Rank r steps as if its core were 1 + r times slower than the first rank's: a cost of its own
+  // elements times that (the clock would give this on such a machine).
+  Simulation* stepped = nullptr;
+  exchange.rebalance_by([&] { return (1.0 + world.rank()) * stepped->owned(); });
+  exchange.rebalance_every(50);
+  Simulation ranked(s, block, exchange);
+  stepped = &ranked;
+  for (Simulation* sim : {&alone, &ranked}) {
+    sim->plate().present = true;
+    sim->plate().z_m = top - 0.002;
+    sim->plate().vz_m_per_s = -0.2;
+  }
+  const int before = ranked.owned();
+  for (int k = 0; k < 500; ++k) {
+    alone.step();
+    ranked.step();
+  }
+  const std::vector<Rebalance> made = exchange.rebalances();
+  const std::vector<double> owned = world.gather_all(static_cast<double>(ranked.owned()));
+  INFO(world.size() << " ranks: " << made.size() << " rebalances; elements from " << before << " on this rank to "
+                    << ranked.owned());
+  if (world.size() == 1) {
+    CHECK(made.empty());  // one rank is always balanced
+  } else {
+    REQUIRE(!made.empty());
+    CHECK(made.front().slowest_over_mean > 1.1);
+    // The cost per element evens out: rank r holds about 1/(1 + r) of the first rank's elements.
+    double mean = 0, slowest = 0;
+    for (int r = 0; r < world.size(); ++r) {
+      const double cost = (1.0 + r) * owned[r];
+      mean += cost / world.size();
+      slowest = std::max(slowest, cost);
+    }
+    CHECK(slowest / mean < 1.15);
+    CHECK(owned[0] > owned[world.size() - 1]);
+  }
+  // Moving the faces moved elements between ranks, not in space: every id once, where one rank
+  // has it, to round-off.
+  const auto all = gathered(ranked, world);
+  CHECK(all.size() == block.size());
+  double worst_x = 0;
+  const Particles& p = alone.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto it = all.find(p.id[i]);
+    if (it == all.end()) continue;
+    for (int c = 0; c < 3; ++c) worst_x = std::max(worst_x, std::abs(it->second[c] - p.pos[3 * i + c]));
+  }
+  CHECK(worst_x <= 1e-9 * r_min);
+  CHECK(ranked.loads().plate_N == Approx(alone.loads().plate_N).epsilon(1e-9));
+}
+
 namespace {
 struct Recorder : RunObserver {
   std::vector<Sample> samples;

@@ -84,6 +84,33 @@ TEST_CASE("columns: the cut does not depend on the elements' order", "[parallel]
   }
 }
 
+TEST_CASE("columns cut by weight: each holds its share of the weight, to the element", "[parallel]") {
+  const Cloud c(3000, 0.05, 0.05);
+  for (int ranks : {2, 3, 4, 7}) {
+    // Equal weights cut as the counts do, to the element at each cut (a share of 428.67 elements
+    // is 429 by weight, and may be 428 by count).
+    const Columns counted(c.pos, c.id, ranks), weighed(c.pos, c.id, ranks, std::vector<double>(3000, 2.5));
+    std::vector<int> by_count(ranks, 0), by_weight(ranks, 0);
+    for (int i = 0; i < 3000; ++i) {
+      ++by_count[counted.owner(c.pos[3 * i], c.pos[3 * i + 1])];
+      ++by_weight[weighed.owner(c.pos[3 * i], c.pos[3 * i + 1])];
+    }
+    for (int r = 0; r < ranks; ++r) CHECK(std::abs(by_weight[r] - by_count[r]) <= std::ceil(std::log2(ranks)));
+    // The elements of the half x > 0 weigh three times as much (their rank steps three times as
+    // slowly): each column's weight is the mean, within the largest element's.
+    std::vector<double> weight(3000);
+    for (int i = 0; i < 3000; ++i) weight[i] = c.pos[3 * i] > 0 ? 3.0 : 1.0;
+    const Columns cut(c.pos, c.id, ranks, weight);
+    std::vector<double> held(ranks, 0.0);
+    for (int i = 0; i < 3000; ++i) held[cut.owner(c.pos[3 * i], c.pos[3 * i + 1])] += weight[i];
+    const double mean = std::accumulate(held.begin(), held.end(), 0.0) / ranks;
+    for (int r = 0; r < ranks; ++r) {
+      INFO(ranks << " ranks, rank " << r);
+      CHECK(std::abs(held[r] - mean) <= 3.0 * std::ceil(std::log2(ranks)));  // an element per cut it is behind
+    }
+  }
+}
+
 TEST_CASE("columns: a column's ghosts are the other columns' elements within reach, corners included", "[parallel]") {
   const Cloud c(3000, 0.05, 0.05);
   const Columns cols(c.pos, c.id, 4);
