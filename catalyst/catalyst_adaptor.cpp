@@ -6,6 +6,7 @@
 #include <vtkCPPythonScriptV2Pipeline.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
+#include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -132,8 +133,8 @@ struct CatalystAdaptor::Impl {
   }
 };
 
-CatalystAdaptor::CatalystAdaptor(const std::vector<std::string>& scripts, int ask_every_steps)
-    : impl_(std::make_unique<Impl>()), ask_every_steps_(std::max(1, ask_every_steps)) {
+CatalystAdaptor::CatalystAdaptor(const std::vector<std::string>& scripts, int ask_every_steps, Piece piece)
+    : impl_(std::make_unique<Impl>()), ask_every_steps_(std::max(1, ask_every_steps)), piece_(piece) {
   Impl& m = *impl_;
   m.on_error->SetCallback(collect_error);
   m.on_error->SetClientData(&m.errors);
@@ -256,7 +257,14 @@ void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
       p->SetGrid(pl.particles.update(m.particles, p));
     }
     if (w->GetIfGridIsNecessary()) {
-      if (!walls_fresh && (!m.walls || !update_walls_polydata(m.walls, sim, s))) m.walls = walls_polydata(sim, s);
+      if (!walls_fresh) {
+        if (piece_.rank == 0) {
+          if (!m.walls || !update_walls_polydata(m.walls, sim, s)) m.walls = walls_polydata(sim, s);
+        } else {  // the first rank's partition holds the surfaces; this one the sample alone
+          m.walls = vtkSmartPointer<vtkPolyData>::New();
+          m.walls->GetFieldData()->ShallowCopy(walls_polydata(sim, s)->GetFieldData());
+        }
+      }
       walls_fresh = true;
       w->SetGrid(pl.walls.update(m.walls, w));
     }

@@ -4,7 +4,10 @@
 // Two channels are offered to the scripts:
 //   particles  vtkPolyData of the output contract (particles_polydata, output_vtk.hpp)
 //   walls      flask and plate surfaces, field data with the sample (walls_polydata)
-// with the simulated time and the step number. Every step the adaptor asks the scripts whether
+// with the simulated time and the step number. On several ranks (mpirun) Catalyst runs on every
+// rank with ParaView's own MPI controller: each rank gives its own elements as its partition of
+// the particles channel, the first rank the walls' surfaces, and every rank the walls channel's
+// field data (the sample is the whole bed's, the same on every rank). Every step the adaptor asks the scripts whether
 // they want data (RequestDataDescription: a few C++ calls when no script is due, no VTK object is
 // built); only when one is due does it build the channels it asked for, and only the point
 // arrays it asked for.
@@ -13,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "output/piece.hpp"
 #include "step/simulation.hpp"
 
 namespace gsdem {
@@ -22,7 +26,7 @@ class CatalystAdaptor : public RunObserver {
   // Initializes Catalyst and loads one V2 pipeline per script. Throws std::runtime_error with the
   // script's own error (Python's message) if a script cannot be read or does not compile.
   // The scripts are asked on steps that are multiples of ask_every_steps only (output.catalyst_every_steps).
-  explicit CatalystAdaptor(const std::vector<std::string>& scripts, int ask_every_steps = 1);
+  explicit CatalystAdaptor(const std::vector<std::string>& scripts, int ask_every_steps = 1, Piece piece = {});
   ~CatalystAdaptor() override;  // finalizes the pipelines (catalyst_finalize) and Catalyst
   CatalystAdaptor(const CatalystAdaptor&) = delete;
   CatalystAdaptor& operator=(const CatalystAdaptor&) = delete;
@@ -43,6 +47,7 @@ class CatalystAdaptor : public RunObserver {
   long coprocessed_ = 0;
   long ask_every_steps_ = 1;
   bool initial_done_ = false;
+  Piece piece_;
 };
 
 }  // namespace gsdem

@@ -227,17 +227,6 @@ void warn_if_busy(int threads) {
                  load, cores, threads);
 }
 
-// What a run on several ranks cannot do yet, refused before anything is written.
-void check_runs_on_ranks(const Scene& scene, const Communicator& world) {
-  // ParaView's Catalyst itself runs on the ranks (each rank's elements a partition of the channel),
-  // but the scripts of pipelines/catalyst/ write their files and tables as one process would: every
-  // rank the same file.
-  if (!scene.catalyst_scripts.empty())
-    throw std::invalid_argument("--catalyst / output.catalyst: a run on " + std::to_string(world.size()) +
-                                " ranks has no Catalyst yet (the scripts would write their files on every rank); its "
-                                "snapshots (particles.pvd, in pieces) open in ParaView");
-}
-
 // What `gsdem run` is given.
 struct RunOptions {
   std::string scene_path, out_dir, restart_dir;
@@ -317,10 +306,7 @@ int cmd_run(const Communicator& world, const RunOptions& o) {
   std::optional<Particles> whole;  // the start packing, on every rank of several
   on_every_rank(world, [&] {
     scene = scene_to_run(o.scene_path, o.overrides, o.out_dir, o.catalyst_scripts, o.overwrite, restart_dir);
-    if (world.size() > 1) {
-      check_runs_on_ranks(scene, world);
-      whole = start_packing(scene);
-    }
+    if (world.size() > 1) whole = start_packing(scene);
   });
   Continued run;
   std::unique_ptr<ColumnExchange> exchange;  // the other ranks, on several
@@ -339,7 +325,8 @@ int cmd_run(const Communicator& world, const RunOptions& o) {
 #ifdef GSDEM_HAVE_CATALYST
   std::unique_ptr<CatalystAdaptor> catalyst;
   if (!scene.catalyst_scripts.empty()) {
-    catalyst = std::make_unique<CatalystAdaptor>(scene.catalyst_scripts, scene.catalyst_every_steps);
+    catalyst = std::make_unique<CatalystAdaptor>(scene.catalyst_scripts, scene.catalyst_every_steps,
+                                                 Piece{world.rank(), world.size()});
     observers.add(*catalyst);
   }
 #endif

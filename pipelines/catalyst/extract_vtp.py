@@ -10,7 +10,9 @@
 #   GSDEM_CATALYST_OUTPUT  folder of the extracts (default RUN_DIR/catalyst; gsdem sets
 #                          GSDEM_RUN_DIR to the run directory before loading the script)
 # Files: particles_SSSSSS.vtp and walls_SSSSSS.vtp (SSSSSS = solver step), particles.pvd and
-# walls.pvd (time = simulated time) that ParaView opens as time series.
+# walls.pvd (time = simulated time) that ParaView opens as time series. On R ranks (mpirun) each
+# rank writes its elements as particles_SSSSSS_RANK.vtp and the first rank their index
+# particles_SSSSSS.pvtp (VTK's parallel format), which particles.pvd lists, and the walls.
 #
 # The files are VTK XML PolyData, appended raw binary (what vtkXMLPolyDataWriter writes with
 # EncodeAppendedDataOff and no compressor; any VTK reader opens them), written by write_vtp below
@@ -22,8 +24,10 @@
 import os
 
 from paraview.simple import *  # noqa: F401,F403
-from paraview import catalyst
+from paraview import catalyst, servermanager
 
+_pm = servermanager.vtkProcessModule.GetProcessModule()
+RANK, RANKS = _pm.GetPartitionId(), _pm.GetNumberOfLocalPartitions()
 EVERY = int(os.environ.get("GSDEM_CATALYST_EVERY", "100"))
 OUT = os.environ.get("GSDEM_CATALYST_OUTPUT",
                      os.path.join(os.environ.get("GSDEM_RUN_DIR", "."), "catalyst"))
@@ -136,27 +140,65 @@ class _Collection:
         os.close(self.fd)
 
 
+def write_pvtp(path, data, pieces):
+    """Writes the index of a snapshot in pieces (VTK's parallel PolyData format): the arrays of
+    DATA (one piece, all pieces hold the same arrays) and the PIECES' file names."""
+    def arrays(tag, attributes):
+        out = ["<P%s>\n" % tag]
+        for i in range(attributes.GetNumberOfArrays()):
+            a = attributes.GetArray(i)
+            if a is not None:  # (no string arrays in the point data)
+                m = memoryview(a)
+                out.append('<PDataArray type="%s" Name="%s" NumberOfComponents="%d"/>\n'
+                           % (_XML_TYPE[m.format], a.GetName(), m.shape[1] if m.ndim == 2 else 1))
+        return out + ["</P%s>\n" % tag]
+
+    xml = ['<?xml version="1.0"?>\n<VTKFile type="PPolyData" version="1.0" byte_order="LittleEndian" '
+           'header_type="UInt64">\n<PPolyData GhostLevel="0">\n']
+    xml += arrays("PointData", data.GetPointData())
+    if data.GetPoints():
+        xml.append('<PPoints>\n<PDataArray type="%s" NumberOfComponents="3"/>\n</PPoints>\n'
+                   % _XML_TYPE[memoryview(data.GetPoints().GetData()).format])
+    xml += ['<Piece Source="%s"/>\n' % p for p in pieces]
+    xml.append("</PPolyData>\n</VTKFile>\n")
+    with open(path, "w") as f:
+        f.write("".join(xml))
+
+
 _channels = []  # (name, the producer's VTK object, its collection), set up in catalyst_initialize
 
 
 def catalyst_initialize():
     os.makedirs(OUT, exist_ok=True)
     for producer, name in ((particles, "particles"), (walls, "walls")):
+        if RANK != 0 and name == "walls":
+            continue  # the first rank's: the walls' surfaces are its partition
         # The producer's VTK object is looked up once: the look-up costs as much as a CSV row.
         _channels.append((name, producer.GetClientSideObject(),
-                          _Collection(os.path.join(OUT, name + ".pvd"))))
+                          _Collection(os.path.join(OUT, name + ".pvd")) if RANK == 0 else None))
 
 
 def catalyst_execute(info):
     for name, source, collection in _channels:
+        data = source.GetOutputDataObject(0)
         file = "%s_%06d.vtp" % (name, info.timestep)
+        pieces = RANKS > 1 and name == "particles"
         try:
-            write_vtp(os.path.join(OUT, file), source.GetOutputDataObject(0))
+            if pieces:
+                listed = ["%s_%06d_%d.vtp" % (name, info.timestep, r) for r in range(RANKS)]
+                write_vtp(os.path.join(OUT, listed[RANK]), data)
+                if RANK == 0:
+                    file = "%s_%06d.pvtp" % (name, info.timestep)
+                    write_pvtp(os.path.join(OUT, file), data, listed)
+            else:
+                write_vtp(os.path.join(OUT, file), data)
         except OSError as e:
             raise RuntimeError("extract_vtp: cannot write %s: %s" % (os.path.join(OUT, file), e))
-        collection.add(info.time, file)
+        if collection:
+            collection.add(info.time, file)
 
 
 def catalyst_finalize():
     for _, _, collection in _channels:
-        collection.close()
+        if collection:
+            collection.close()

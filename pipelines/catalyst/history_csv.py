@@ -9,12 +9,15 @@
 #   GSDEM_CATALYST_EVERY  steps between rows (default 100)
 #   GSDEM_CATALYST_CSV    the file (default RUN_DIR/catalyst/history_insitu.csv)
 # Only the small `walls` channel is requested (its field data carries the sample): the particle
-# data is not built for this script.
+# data is not built for this script. On several ranks (mpirun) every rank has the whole bed's
+# sample and the first rank writes the file.
 import csv
 import os
 
 from paraview.simple import *  # noqa: F401,F403
-from paraview import catalyst
+from paraview import catalyst, servermanager
+
+RANK = servermanager.vtkProcessModule.GetProcessModule().GetPartitionId()
 
 EVERY = int(os.environ.get("GSDEM_CATALYST_EVERY", "100"))
 PATH = os.environ.get("GSDEM_CATALYST_CSV",
@@ -42,6 +45,8 @@ def RequestDataDescription(datadescription):
 def catalyst_initialize():
     global _file, _writer, _walls_source
     _walls_source = walls.GetClientSideObject()
+    if RANK != 0:
+        return
     folder = os.path.dirname(PATH)
     if folder:
         os.makedirs(folder, exist_ok=True)
@@ -51,6 +56,8 @@ def catalyst_initialize():
 
 
 def catalyst_execute(info):
+    if RANK != 0:
+        return
     # The producer holds this step's data already (no pipeline update needed: that costs more
     # than the row itself).
     fd = _walls_source.GetOutputDataObject(0).GetFieldData()

@@ -12,11 +12,19 @@
 #   GSDEM_PLUGIN            path of GreenSand.so (else PV_PLUGIN_PATH and LoadDistributedPlugin)
 #   GSDEM_CATALYST_EVERY    steps between rows (default 1000)
 #   GSDEM_CATALYST_CSV      the file (default RUN_DIR/catalyst/plugin_void_fraction.csv)
+# One process only: the plugin's filters see the elements they are given, and on several ranks
+# (mpirun) each rank holds its own column's, so each would compute its column's void fraction and
+# miss the contacts across its faces. The script says so and stops the run before its first step.
 import csv
 import os
 
 from paraview.simple import *  # noqa: F401,F403
-from paraview import catalyst
+from paraview import catalyst, servermanager
+
+if servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions() > 1:
+    raise RuntimeError("plugin_void_fraction.py runs in one process: on several ranks each rank's filters would see "
+                       "its own column alone (the run's history.csv has the whole bed's void fraction; its snapshots "
+                       "open in ParaView, where the filters see the whole bed)")
 
 EVERY = int(os.environ.get("GSDEM_CATALYST_EVERY", "1000"))
 PATH = os.environ.get("GSDEM_CATALYST_CSV",

@@ -32,6 +32,18 @@ else()
   message(WARNING "xvfb-run not found: the Catalyst render test is skipped")
 endif()
 
+# The scripts on 2 ranks (mpirun), as CTest label mpi.
+if(GSDEM_WITH_MPI)
+  list(JOIN mpirun " " mpirun_line)  # tests/CMakeLists.txt's launcher and options
+  set(ranks_env "${catalyst_env};GSDEM_MPIRUN=${mpirun_line}")
+  if(TARGET GreenSand)
+    set(ranks_env "${ranks_env};GSDEM_PLUGIN=$<TARGET_FILE:GreenSand>")
+  endif()
+  add_test(NAME mpi.catalyst_ranks COMMAND ${GSDEM_PVPYTHON} ${driver} ranks ${catalyst_work})
+  set_tests_properties(mpi.catalyst_ranks PROPERTIES ENVIRONMENT "${ranks_env}" LABELS mpi PROCESSORS 2
+    PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 300)
+endif()
+
 # The plugin's filters inside a Catalyst script, when the plugin is part of this build.
 if(TARGET GreenSand)
   add_test(NAME catalyst.plugin COMMAND ${GSDEM_PVPYTHON} ${driver} plugin ${catalyst_work})

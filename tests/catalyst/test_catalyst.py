@@ -3,7 +3,8 @@ their products against the solver's own output.
 
     pvpython tests/catalyst/test_catalyst.py CASE WORKDIR
     CASE: extract | csv | cadence | render | same_as_vtp | write_vtp | script_error | syntax_error | import_error |
-          asks_nothing | live | live_no_gui | fields | plugin (GSDEM_PLUGIN = GreenSand.so)
+          asks_nothing | live | live_no_gui | fields | plugin (GSDEM_PLUGIN = GreenSand.so) |
+          ranks (GSDEM_MPIRUN = mpirun and its options; with GSDEM_PLUGIN, the plugin's script too)
 
 Environment: GSDEM_BIN (the gsdem program), GSDEM_SOURCE_DIR (the source tree). The render case
 needs an X server (CTest runs it under xvfb-run).
@@ -139,19 +140,15 @@ def case_extract(work):
     print("extract: %d extracts of %d particles at steps %s" % (len(files), N_PARTICLES, got))
 
 
-def case_csv(work):
-    out = os.path.join(work, "csv")
-    # history.csv every step, so that every in-situ row has its solver row at the same time.
-    csv_path = os.path.join(out, "insitu.csv")
-    p = run(out, [os.path.join(SCRIPTS, "history_csv.py")], ["--set", "output.history_every_s=1e-9"],
-            env={"GSDEM_CATALYST_EVERY": "100", "GSDEM_CATALYST_CSV": csv_path})
+def insitu_rows_as_history(out, csv_path, every):
+    """The rows history_csv.py wrote every EVERY steps into CSV_PATH are the rows of OUT's
+    history.csv (written every step) at the same times; their count."""
     steps = steps_of(out)
     with open(os.path.join(out, "history.csv")) as f:
         history = list(csv.DictReader(f))
     with open(csv_path) as f:
         insitu = list(csv.DictReader(f))
-    check(len(insitu) == steps // 100 + 1, "%d rows for %d steps" % (len(insitu), steps))
-    check("not a multiple" not in p.stderr, "a warning for a frequency the cadence divides")
+    check(len(insitu) == steps // every + 1, "%d rows for %d steps" % (len(insitu), steps))
     by_time = {}
     for row in history:
         by_time.setdefault(float(row["time_s"]), row)
@@ -169,7 +166,62 @@ def case_csv(work):
             a, b = float(row[name]), float(h[name])
             check(abs(a - b) <= 1e-9 * max(abs(a), abs(b)) + 1e-12,
                   "%s at t = %r: in situ %r, history.csv %r" % (name, t, a, b))
-    print("csv: %d rows equal to history.csv" % len(insitu))
+    return len(insitu)
+
+
+def case_csv(work):
+    out = os.path.join(work, "csv")
+    # history.csv every step, so that every in-situ row has its solver row at the same time.
+    csv_path = os.path.join(out, "insitu.csv")
+    p = run(out, [os.path.join(SCRIPTS, "history_csv.py")], ["--set", "output.history_every_s=1e-9"],
+            env={"GSDEM_CATALYST_EVERY": "100", "GSDEM_CATALYST_CSV": csv_path})
+    check("not a multiple" not in p.stderr, "a warning for a frequency the cadence divides")
+    print("csv: %d rows equal to history.csv" % insitu_rows_as_history(out, csv_path, 100))
+
+
+def case_ranks(work):
+    """The run on 2 ranks (GSDEM_MPIRUN: mpirun and its options): each rank gives its column's
+    elements, and the scripts are the same. history_csv.py's file is the first rank's, its rows
+    those of the run's history.csv (the samples are the whole bed's); extract_vtp.py writes each
+    extract in pieces with their index, which hold every id once; plugin_void_fraction.py, whose
+    filters would see one column each, stops the run with its reason."""
+    mpirun = os.environ["GSDEM_MPIRUN"].split() + ["-np", "2"]
+    # pvpython is an MPI program itself: its launcher's variables would make mpirun a part of it.
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "PMI_"))}
+    out = os.path.join(work, "ranks")
+    csv_path = os.path.join(out, "insitu.csv")
+    env.update({"GSDEM_CATALYST_EVERY": "50", "GSDEM_CATALYST_CSV": csv_path, "OMP_NUM_THREADS": "1"})
+    cmd = mpirun + command(out, [os.path.join(SCRIPTS, "history_csv.py"), os.path.join(SCRIPTS, "extract_vtp.py")],
+                           ["--set", "output.history_every_s=1e-9"])
+    p = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    print(" ".join(cmd), p.stdout, p.stderr, sep="\n")
+    check(p.returncode == 0, "gsdem on 2 ranks exited with %d" % p.returncode)
+    rows = insitu_rows_as_history(out, csv_path, 50)
+    from paraview.vtk.vtkIOXML import vtkXMLPPolyDataReader
+    indexes = sorted(glob.glob(os.path.join(out, "catalyst", "particles_*.pvtp")))
+    check(len(indexes) == rows, "%d extracts in pieces for %d rows" % (len(indexes), rows))
+    for f in indexes:
+        check(os.path.isfile(f[:-5] + "_1.vtp"), "%s: no second rank's piece" % f)
+        r = vtkXMLPPolyDataReader()
+        r.SetFileName(f)
+        r.Update()
+        d = r.GetOutput()
+        check(sorted(int(v[0]) for v in array(d, "id")) == list(range(N_PARTICLES)), "%s: not each id once" % f)
+        for name in ("radius", "velocity", "layer"):
+            array(d, name)
+    listed = [e.get("file") for e in ElementTree.parse(os.path.join(out, "catalyst", "particles.pvd")).getroot().iter("DataSet")]
+    check(listed == [os.path.basename(f) for f in indexes], "particles.pvd lists %s" % listed)
+    walls = glob.glob(os.path.join(out, "catalyst", "walls_*.vtp"))
+    check(len(walls) == rows and read_vtk(walls[0]).GetNumberOfPoints() > 0, "%d wall extracts" % len(walls))
+    plugin = os.environ.get("GSDEM_PLUGIN")
+    if plugin:
+        refused = subprocess.run(mpirun + command(os.path.join(work, "ranks_plugin"),
+                                                  [os.path.join(SCRIPTS, "plugin_void_fraction.py")]),
+                                 env=env, capture_output=True, text=True)
+        check(refused.returncode != 0 and "runs in one process" in refused.stderr,
+              "plugin_void_fraction.py on 2 ranks: exit %d, %s" % (refused.returncode, refused.stderr[-500:]))
+    print("ranks: %d in-situ rows equal to history.csv, %d extracts in 2 pieces each with every id once"
+          % (rows, len(indexes)))
 
 
 def case_render(work):
