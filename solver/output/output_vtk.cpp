@@ -401,6 +401,15 @@ std::string piece_name(const std::string& entry, int rank) {
   const fs::path e(entry);
   return (e.parent_path() / (e.stem().string() + "_" + std::to_string(rank) + ".vtp")).string();
 }
+
+// The index NAME_NNNNNN.pvtp that a piece file NAME_NNNNNN_RANK.vtp belongs to (piece_name's
+// inverse, file names alone), or "" for another file.
+std::string index_of_piece(const std::string& file) {
+  const std::size_t cut = file.rfind('_'), end = file.size() - 4;
+  const bool piece = cut != std::string::npos && file.size() > 4 && file.compare(end, 4, ".vtp") == 0 &&
+                     cut + 1 < end && file.find_first_not_of("0123456789", cut + 1) == end;
+  return piece ? file.substr(0, cut) + ".pvtp" : "";
+}
 }  // namespace
 
 PvdSeries::PvdSeries(std::string dir, std::string name, std::string compression, Entries entries, Piece piece,
@@ -420,18 +429,13 @@ PvdSeries::PvdSeries(std::string dir, std::string name, std::string compression,
     kept.insert(fs::path(file).filename().string());
   }
   if (piece_.rank != 0) return;  // the first rank's to clear and list
-  // What is kept: the snapshots listed, and each piece of those in pieces (NAME_NNNNNN_RANK.vtp of
-  // NAME_NNNNNN.pvtp, on whatever rank count wrote them).
-  const auto listed = [&](const std::string& file) {
-    if (kept.count(file)) return true;
-    const std::size_t cut = file.rfind('_');
-    return cut != std::string::npos && fs::path(file).extension() == ".vtp" &&
-           file.find_first_not_of("0123456789", cut + 1) == file.size() - 4 && cut + 1 < file.size() - 4 &&
-           kept.count(file.substr(0, cut) + ".pvtp");
-  };
+  // What is kept: the snapshots listed, and the pieces of those in pieces (on whatever rank count
+  // wrote them).
   fs::create_directories(fs::path(dir_) / name_);
-  for (const auto& e : fs::directory_iterator(fs::path(dir_) / name_))
-    if (!listed(e.path().filename().string())) fs::remove(e.path());
+  for (const auto& e : fs::directory_iterator(fs::path(dir_) / name_)) {
+    const std::string file = e.path().filename().string();
+    if (!kept.count(file) && !kept.count(index_of_piece(file))) fs::remove(e.path());
+  }
   write_collection();
 }
 

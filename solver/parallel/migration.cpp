@@ -39,9 +39,7 @@ void send_springs(std::vector<PairSpring>& springs, const std::unordered_map<std
   if (springs.size() == own) return;
   // This rank's first among equal keys: the stable sort keeps them ahead, unique keeps the first.
   std::stable_sort(springs.begin(), springs.end());
-  springs.erase(std::unique(springs.begin(), springs.end(),
-                            [](const PairSpring& x, const PairSpring& y) { return x.first == y.first && x.second == y.second; }),
-                springs.end());
+  springs.erase(std::unique(springs.begin(), springs.end(), PairSpring::same_pair), springs.end());
 }
 }  // namespace
 

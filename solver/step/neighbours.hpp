@@ -22,6 +22,7 @@ struct PairSpring {
   std::int64_t first, second;
   std::array<double, kDoubles> spring;
   bool operator<(const PairSpring& o) const { return first != o.first ? first < o.first : second < o.second; }
+  static bool same_pair(const PairSpring& a, const PairSpring& b) { return a.first == b.first && a.second == b.second; }
 };
 
 class NeighbourList {

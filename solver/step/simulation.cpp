@@ -182,9 +182,7 @@ std::unique_ptr<Simulation> Simulation::from_pieces(std::vector<Simulation> piec
   }
   // A contact across a face of the old columns was kept on both sides: the first piece's is taken.
   std::stable_sort(springs.begin(), springs.end());
-  springs.erase(std::unique(springs.begin(), springs.end(),
-                            [](const PairSpring& a, const PairSpring& b) { return a.first == b.first && a.second == b.second; }),
-                springs.end());
+  springs.erase(std::unique(springs.begin(), springs.end(), PairSpring::same_pair), springs.end());
   auto sim = std::make_unique<Simulation>(std::move(pieces.front()));
   sim->ranks_ = ranks;
   sim->particles_ = std::move(elements);

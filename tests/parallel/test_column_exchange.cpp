@@ -35,6 +35,21 @@ Particles dense_block(const Scene& s) {
   return p;
 }
 
+double top_of(const Particles& p) {
+  double top = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.pos[3 * i + 2] + p.radius[i]);
+  return top;
+}
+
+double smallest_radius(const Particles& p) { return *std::min_element(p.radius.begin(), p.radius.end()); }
+
+// The plate pressing down on a bed whose top is at top_m.
+void press(Simulation& sim, double top_m) {
+  sim.plate().present = true;
+  sim.plate().z_m = top_m - 0.002;
+  sim.plate().vz_m_per_s = -0.2;
+}
+
 // Every rank's own elements' positions and velocities by id, on every rank.
 std::map<std::int64_t, std::array<double, 6>> gathered(const Simulation& sim, const Communicator& world) {
   const Particles& p = sim.particles();
@@ -62,22 +77,14 @@ TEST_CASE("a squeeze on several ranks takes the one-rank run's steps, every elem
   const Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, rolling, gravity",
                                                     "time_step: {integrator: " + integrator + "}\n"));
   const Particles block = dense_block(s);
-  double top = 0, r_min = 1;
-  for (std::size_t i = 0; i < block.size(); ++i) {
-    top = std::max(top, block.pos[3 * i + 2] + block.radius[i]);
-    r_min = std::min(r_min, block.radius[i]);
-  }
+  const double top = top_of(block), r_min = smallest_radius(block);
   Simulation alone(s, block);
   const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
   ColumnExchange exchange(world, Columns(block.pos, block.id, world.size()), ghost_reach_m(s, table));
   Simulation ranked(s, block, exchange);
   CHECK(world.sum(static_cast<long>(ranked.owned())) == static_cast<long>(block.size()));
   if (world.size() > 1) CHECK(world.sum(static_cast<long>(exchange.ghosts().count())) > 0);
-  for (Simulation* sim : {&alone, &ranked}) {
-    sim->plate().present = true;
-    sim->plate().z_m = top - 0.002;  // pressing on the block's top
-    sim->plate().vz_m_per_s = -0.2;
-  }
+  for (Simulation* sim : {&alone, &ranked}) press(*sim, top);
   // 500 steps: 88 list builds, elements migrating on 2, 3 and 4 ranks. The difference is the sums'
   // order, amplified as the elements collide: 1e-15 of the smallest radius after 250 steps, 1e-13
   // after 500, 1e-9 after 1000, 1e-6 after 2000, as between one thread and two (docs/scale.md).
@@ -132,11 +139,7 @@ TEST_CASE("columns rebalanced during a squeeze: the slow ranks give up elements,
   const Communicator world = Communicator::world();
   const Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, rolling, gravity"));
   const Particles block = dense_block(s);
-  double top = 0, r_min = 1;
-  for (std::size_t i = 0; i < block.size(); ++i) {
-    top = std::max(top, block.pos[3 * i + 2] + block.radius[i]);
-    r_min = std::min(r_min, block.radius[i]);
-  }
+  const double top = top_of(block), r_min = smallest_radius(block);
   Simulation alone(s, block);
   const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
   ColumnExchange exchange(world, Columns(block.pos, block.id, world.size()), ghost_reach_m(s, table));
@@ -147,11 +150,7 @@ TEST_CASE("columns rebalanced during a squeeze: the slow ranks give up elements,
   exchange.rebalance_every(50);
   Simulation ranked(s, block, exchange);
   stepped = &ranked;
-  for (Simulation* sim : {&alone, &ranked}) {
-    sim->plate().present = true;
-    sim->plate().z_m = top - 0.002;
-    sim->plate().vz_m_per_s = -0.2;
-  }
+  for (Simulation* sim : {&alone, &ranked}) press(*sim, top);
   const int before = ranked.owned();
   for (int k = 0; k < 500; ++k) {
     alone.step();
