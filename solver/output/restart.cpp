@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -17,6 +18,31 @@ namespace {
 
 std::string on_ranks(int ranks) { return ranks == 1 ? "in one process" : "on " + std::to_string(ranks) + " ranks"; }
 
+// Opens a continued run's outputs with `open`, the first rank's first (it cuts the files back),
+// unless the first rank finds that the checkpoint is not of the run's outputs (a copy from another
+// run of the scene: ForeignHistory). Then every rank gets its message, said by the first rank,
+// and the caller takes an older checkpoint.
+std::string open_outputs(const Communicator& world, const std::function<void()>& open) {
+  std::string foreign;
+  on_every_rank(world, [&] {
+    if (!world.is_root()) return;
+    try {
+      open();
+    } catch (const ForeignHistory& e) {
+      foreign = e.what();
+    }
+  });
+  foreign = world.first_message(foreign);
+  if (foreign.empty()) {
+    on_every_rank(world, [&] {
+      if (!world.is_root()) open();
+    });
+  } else if (world.is_root()) {
+    std::fprintf(stderr, "gsdem: warning: %s; an older one is used\n", foreign.c_str());
+  }
+  return foreign;
+}
+
 // One process, from the checkpoints it wrote: the newest that reads back whole and was written
 // after the rows history.csv holds (one copied in from another run of the same scene was not).
 Continued continue_one_process(const Scene& scene, bool quiet) {
@@ -27,16 +53,14 @@ Continued continue_one_process(const Scene& scene, bool quiet) {
     std::vector<std::string> skipped;
     c = newest_checkpoint(dir, scene_checksum(scene), skipped, {}, at_most);
     for (const std::string& s : skipped) std::fprintf(stderr, "gsdem: warning: %s; an older one is used\n", s.c_str());
+    StateReader saved(c.state.data(), c.state.size());
     try {
-      StateReader saved(c.state.data(), c.state.size());
       run.sim = std::make_unique<Simulation>(scene, saved);
-      run.out = std::make_unique<RunDirectory>(dir, *run.sim, quiet, c, saved);
     } catch (const StateReadError& e) {
       throw CheckpointError("checkpoint " + c.path + " does not read back as a state of this scene: " + e.what());
-    } catch (const ForeignHistory& e) {
-      std::fprintf(stderr, "gsdem: warning: %s; an older one is used\n", e.what());
-      at_most = c.header.step - 1;
     }
+    if (!open_outputs({}, [&] { run.out = std::make_unique<RunDirectory>(dir, *run.sim, quiet, c, saved); }).empty())
+      at_most = c.header.step - 1;
   }
   if (c.header.threads != static_cast<std::uint32_t>(omp_get_max_threads()))
     std::fprintf(stderr,
@@ -54,24 +78,27 @@ Continued continue_one_process(const Scene& scene, bool quiet) {
 Continued continue_same_ranks(const Communicator& world, const Scene& scene, RankExchange& exchange, bool quiet) {
   const Piece piece{world.rank(), world.size()};
   Checkpoint c;
-  std::vector<std::string> skipped;
-  for (long long at_most = -1;;) {
-    on_every_rank(world, [&] {
-      skipped.clear();
-      c = newest_checkpoint(scene.output_dir, scene_checksum(scene), skipped, piece, at_most);
-    });
-    const long long agreed = std::llround(-world.max(-static_cast<double>(c.header.step)));
-    if (!world.any(c.header.step != agreed)) break;
-    at_most = agreed;
-  }
-  for (const std::string& s : skipped)
-    std::fprintf(stderr, "gsdem: rank %d: warning: %s; an older one is used\n", world.rank(), s.c_str());
-  StateReader saved(c.state.data(), c.state.size());
   Continued run;
-  run.sim = std::make_unique<Simulation>(scene, saved, exchange);
-  on_root_then_others(world, [&] {
-    run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, c, saved, world);
-  });
+  for (long long at_most = -1; !run.out;) {
+    std::vector<std::string> skipped;
+    for (;;) {
+      on_every_rank(world, [&] {
+        skipped.clear();
+        c = newest_checkpoint(scene.output_dir, scene_checksum(scene), skipped, piece, at_most);
+      });
+      const long long agreed = std::llround(-world.max(-static_cast<double>(c.header.step)));
+      if (!world.any(c.header.step != agreed)) break;
+      at_most = agreed;
+    }
+    for (const std::string& s : skipped)
+      std::fprintf(stderr, "gsdem: rank %d: warning: %s; an older one is used\n", world.rank(), s.c_str());
+    StateReader saved(c.state.data(), c.state.size());
+    run.sim = std::make_unique<Simulation>(scene, saved, exchange);
+    if (!open_outputs(world, [&] {
+          run.out = std::make_unique<RunDirectory>(scene.output_dir, *run.sim, quiet, c, saved, world);
+        }).empty())
+      at_most = c.header.step - 1;
+  }
   if (world.is_root() && c.header.threads != static_cast<std::uint32_t>(omp_get_max_threads()))
     std::fprintf(stderr, "gsdem: warning: the checkpoints were written on %u threads per rank; on %d the run continues, "
                  "equal to the uninterrupted one only to round-off\n", c.header.threads, omp_get_max_threads());
@@ -130,13 +157,11 @@ Continued continue_other_ranks(const Communicator& world, const Scene& scene, Ra
     });
     Continued run;
     run.sim = Simulation::from_pieces(std::move(pieces), clock_only ? 1 : 0, exchange);
-    try {
-      on_root_then_others(world, [&] {
-        run.out = std::make_unique<RunDirectory>(dir, *run.sim, quiet, saved.front(), readers.front(), world);
-      });
-    } catch (const ForeignHistory& e) {  // in one process (on several ranks, every rank stops)
-      std::fprintf(stderr, "gsdem: warning: %s; an older one is used\n", e.what());
-      passed_over.push_back(e.what());
+    const std::string foreign = open_outputs(world, [&] {
+      run.out = std::make_unique<RunDirectory>(dir, *run.sim, quiet, saved.front(), readers.front(), world);
+    });
+    if (!foreign.empty()) {
+      passed_over.push_back(foreign);
       continue;
     }
     if (!quiet && world.is_root())

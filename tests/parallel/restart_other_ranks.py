@@ -3,7 +3,8 @@
  - written on 2 ranks, continued on 3 and 4 ranks and in one process;
  - written in one process, continued on 2 ranks;
  - continued on 3 ranks, stopped again and continued on 2: the 3 ranks' checkpoints are the newest,
-   and they are the ones taken.
+   and they are the ones taken;
+ - on 3 ranks with another run's checkpoint as each rank's newest: it is named and passed over.
 Each continued run finishes with: history.csv the uninterrupted run's byte for byte up to the
 checkpoint, its next sample within 1e-9 (relative) of the uninterrupted run's, its final void within
 0.01 of it (round-off alone, as between thread counts, moves this 300-element bed's final void by up
@@ -131,4 +132,23 @@ shutil.copytree(work / "stopped_2", work / "twice")
 stopped_run(work / "twice", 3, 400, restart=True)
 continued(work / "twice", work / "twice_on_2", 2)
 same_run(ref[2], work / "twice_on_2", 3, 2, stopped=work / "twice")
+# A checkpoint of another run of the scene copied in as each rank's newest (the run continued on 3
+# ranks above: the same scene, other round-off, so other history rows): the first rank names it,
+# every rank passes over it, and the run continues from its own, byte for byte the run that never
+# stopped.
+ref3 = work / "ref_3"
+subprocess.run(command(ref3, 3), env=ENV, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+foreign = work / "foreign"
+shutil.copytree(ref3, foreign)
+for r in range(3):
+    own = foreign / "checkpoints" / ("rank_%d_of_3" % r)
+    sorted(own.glob("checkpoint_*.gsdc"))[-1].unlink()
+    shutil.copy(sorted((work / "on_3" / "checkpoints" / ("rank_%d_of_3" % r)).glob("checkpoint_*.gsdc"))[-1], own)
+done = subprocess.run(command(foreign, 3, restart=True), env=ENV, capture_output=True, text=True)
+if done.returncode != 0 or "is not of this run's outputs" not in done.stderr or "an older one is used" not in done.stderr:
+    raise SystemExit("a foreign checkpoint on 3 ranks: exit %d\n%s" % (done.returncode, done.stderr))
+for name in ("history.csv", "particles.pvd"):
+    if (foreign / name).read_bytes() != (ref3 / name).read_bytes():
+        raise SystemExit("a foreign checkpoint on 3 ranks: %s differs from the run that never stopped" % name)
+print("3 ranks: another run's checkpoint named and passed over, continued from the run's own: the same files")
 print("restart_other_ranks: passed")
