@@ -34,7 +34,7 @@ def render(run_json, out, size=(800, 600)):
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("input", help="run.json of a gsdem run")
     p.add_argument("output", help="PNG to write")
     p.add_argument("--size", type=int, nargs=2, default=(800, 600))

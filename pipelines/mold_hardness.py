@@ -3,7 +3,7 @@ pattern's face coloured by the solid fraction of the sand in a layer next to it 
 Hardness filter), and a cut through the mold at y = 0 coloured by the solid fraction of voxels
 (right; Void Fraction filter), at the run's last output (or --time-index).
 
-    Xvfb :99 -screen 0 1280x1024x24 -noreset & DISPLAY=:99 \\
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \\
     pvpython pipelines/mold_hardness.py RUN/run.json docs/images/pattern_step_hardness.png \\
         [--plugin build/lib/paraview-5.11/plugins/GreenSand/GreenSand.so] [--layer-mm 5] \\
         [--average-mm 5] [--voxel-mm 4] [--time-index -1] [--size 1400 600] [--csv OUT.csv]
@@ -169,7 +169,7 @@ def render(path, out, layer_mm=5.0, average_mm=5.0, voxel_mm=4.0, time_index=-1,
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("input", help="run.json of a gsdem run with a pattern")
     p.add_argument("output", help="PNG to write")
     p.add_argument("--plugin", help="path of GreenSand.so")

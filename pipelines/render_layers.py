@@ -118,11 +118,12 @@ def run_history(path):
         return list(csv.DictReader(f))
 
 
-def state_of(rows, t):
+def state_of(rows, t, time_is_step=False):
     """(title, plate height m or None) of the run at time t: its phase, plate pressure and void
-    fraction from the history row nearest t; only the time for a dump."""
+    fraction from the history row nearest t; only the time for a dump (its step, for a dump
+    without times: the LIGGGHTS reader's time_is_step)."""
     if not rows:
-        return "t = %.3g s" % t, None
+        return ("step %d" % round(t) if time_is_step else "t = %.3g s" % t), None
     k = min(range(len(rows)), key=lambda i: abs(float(rows[i]["time_s"]) - t))
     r = rows[k]
     phase, p_MPa = r["phase"], float(r["plate_pressure_Pa"]) / 1e6
@@ -165,7 +166,9 @@ def render(path, out, reference_index=None, time_index=-1, layers=5, size=(1200,
     if is_run:
         with open(path) as f:
             radius_m = float(json.load(f).get("flask", {}).get("radius_m", radius_m))
-    states = [state_of(rows, times[k]) for k in (reference_index, time_index)]
+    time_is_step = [a.GetDataInformation().GetFieldDataInformation().GetArrayInformation("time_is_step") is not None
+                    for a in at]
+    states = [state_of(rows, times[k], step) for k, step in zip((reference_index, time_index), time_is_step)]
     top_m = max([b[5] for b in bounds] + [z for _, z in states if z is not None])
     half_height_m = 0.5 * top_m + 0.004  # the whole bed and the plate, a margin below and above
     lut = layer_lut(layers)
@@ -211,7 +214,7 @@ def render(path, out, reference_index=None, time_index=-1, layers=5, size=(1200,
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("input", help="run.json of a gsdem run, or a LIGGGHTS/LAMMPS dump")
     p.add_argument("output", help="PNG to write")
     p.add_argument("--plugin", help="path of GreenSand.so")

@@ -88,7 +88,7 @@ def chart(path, result):
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("input", help="run.json of a gsdem run")
     p.add_argument("output", help="CSV to write")
     p.add_argument("--steps", type=int, nargs="+", help="output indices (default: end of fill, last)")

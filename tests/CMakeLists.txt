@@ -109,6 +109,11 @@ if(GSDEM_PVPYTHON)
   endif()
   add_test(NAME figures.study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/figures/test_study_figures.sh $<TARGET_FILE:gsdem>
     ${GSDEM_PVPYTHON} ${fig8_plugin})
+  # Each pipeline's --help says what it does in whole sentences: its docstring's first paragraph.
+  foreach(pipeline compaction_chart mold_hardness render_layers void_profile)
+    add_test(NAME pipelines.help_${pipeline} COMMAND ${GSDEM_PVPYTHON} ${PROJECT_SOURCE_DIR}/pipelines/${pipeline}.py --help)
+    set_tests_properties(pipelines.help_${pipeline} PROPERTIES PASS_REGULAR_EXPRESSION "[^ ]\\.\n\npositional arguments")
+  endforeach()
 endif()
 
 if(GSDEM_WITH_PLUGIN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/CMakeLists.txt)

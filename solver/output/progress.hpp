@@ -1,5 +1,5 @@
 // The progress line on the terminal during a run: phase, simulated time, plate pressure, void
-// fraction, speed and an upper bound of the remaining wall time. At most once a second.
+// fraction, speed and an estimate of the remaining wall time. At most once a second.
 #pragma once
 #include <chrono>
 

@@ -38,6 +38,14 @@ pc.check(pd.GetArray("id").GetValue(0) == 3 and abs(data.GetPoint(0)[0] - 0.3) <
 pc.check(pd.GetArray("velocity").GetComponent(0, 2) == -500.0, "vz of step 5000")
 pc.check(pd.GetArray("c_stress").GetNumberOfComponents() == 3, "c_stress[1..3] as a vector")
 pc.check(data.GetFieldData().GetArray("timestep").GetValue(0) == 5000, "field data timestep")
+pc.check(data.GetFieldData().GetArray("time_is_step") is None, "times in seconds with TimeStepSize")
+# Without TIME items or TimeStepSize the times are the steps, and the data says so.
+reader.TimeStepSize = 0
+reader.UpdatePipelineInformation()
+pc.check(list(reader.TimestepValues) == [0.0, 5000.0, 10000.0], "time = TIMESTEP: %s" % list(reader.TimestepValues))
+by_step = sm.Fetch(ForceTime(Input=reader, ForcedTime=5000, IgnorePipelineTime=1))
+pc.check(by_step.GetFieldData().GetArray("time_is_step").GetValue(0) == 1, "time_is_step without TIME or dt")
+reader.TimeStepSize = 1e-5
 cn = sm.Fetch(CoordinationNumber(Input=reader, Tolerance=0.0), idx=0)
 pc.check(cn.GetPointData().GetArray("coordination") is not None, "filters apply to a dump")
 

@@ -43,6 +43,7 @@ struct Snapshot
   long long Step = 0;
   long long Atoms = -1; // ITEM: NUMBER OF ATOMS (-1: none given)
   double Time = std::numeric_limits<double>::quiet_NaN(); // ITEM: TIME, when present
+  bool TimeIsStep = false; // no TIME and no TimeStepSize: its time is the step number
 };
 
 bool StartsWith(const std::string& s, const char* p)
@@ -304,7 +305,8 @@ int vtkLIGGGHTSDumpReader::RequestInformation(
   {
     if (std::isnan(s.Time))
     {
-      s.Time = this->TimeStepSize > 0 ? s.Step * this->TimeStepSize : static_cast<double>(s.Step);
+      s.TimeIsStep = !(this->TimeStepSize > 0);
+      s.Time = s.TimeIsStep ? static_cast<double>(s.Step) : s.Step * this->TimeStepSize;
     }
   }
   std::stable_sort(I.Snapshots.begin(), I.Snapshots.end(),
@@ -588,6 +590,14 @@ int vtkLIGGGHTSDumpReader::RequestData(
   step->SetName("timestep");
   step->InsertNextValue(snap.Step);
   output->GetFieldData()->AddArray(step);
+  if (snap.TimeIsStep)
+  {
+    // Says that the pipeline's times are step numbers, not seconds (figures title them so).
+    vtkNew<vtkIntArray> isStep;
+    isStep->SetName("time_is_step");
+    isStep->InsertNextValue(1);
+    output->GetFieldData()->AddArray(isStep);
+  }
   vtkNew<vtkDoubleArray> bounds;
   bounds->SetName("box_bounds");
   for (double b : box)
