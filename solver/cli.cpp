@@ -89,6 +89,11 @@ int cmd_psd(const std::string& sand, const std::string& sieve_file, int elements
     const std::vector<SieveClass> analysis = read_sieve_csv(sieve_file);
     if (!csv) print_sieve(sieve_file, analysis);
     classes = identify_elements(analysis, elements, volume, ElementLaw{});
+    for (const std::string& w : element_table_warnings(classes, analysis))
+      std::fprintf(stderr, "gsdem: warning: %s\n", w.c_str());
+    std::fprintf(stderr, "gsdem: a sand of your own has the paper's #650 bentonite cohesion until calibrated: in a "
+                 "scene with this sieve file, gsdem calibrate SCENE finds the strength that gives its fill the void "
+                 "fraction you measured (docs/calibration.md)\n");
   } else {
     const SandPreset& p = sand_preset(sand.empty() ? "650" : sand);
     const auto paper = paper_table(p.name, elements);
@@ -98,6 +103,8 @@ int cmd_psd(const std::string& sand, const std::string& sieve_file, int elements
       classes = *paper;
     } else {
       classes = identify_elements(p.sieve, elements, solid_volume > 0 ? solid_volume : p.solid_volume_m3, p.law);
+      for (const std::string& w : element_table_warnings(classes, p.sieve))
+        std::fprintf(stderr, "gsdem: warning: %s\n", w.c_str());
     }
     if (!csv) {
       print_sieve("Table 1, sand " + p.name, p.sieve);
@@ -152,6 +159,14 @@ void print_check(const Scene& s, int ranks) {
   std::printf("scene %s (%s)\n", s.name.c_str(), s.source.c_str());
   std::printf("sand %s, %d elements, element table: %s\n", s.sand.c_str(), total_count(s.classes), s.table.c_str());
   print_classes(s.classes, false);
+  std::vector<SieveClass> sieve;  // what the table was identified from
+  if (!s.sieve_file.empty()) sieve = read_sieve_csv(s.sieve_file);
+  else if (s.table == "identified") sieve = sand_preset(s.sand).sieve;
+  for (const std::string& w : element_table_warnings(s.classes, sieve)) std::printf("warning: %s\n", w.c_str());
+  if (!s.sieve_file.empty())
+    std::printf("note: a sand of your own has the paper's #650 bentonite cohesion until calibrated: gsdem calibrate "
+                "%s finds the strength that gives its fill the void fraction you measured (docs/calibration.md)\n",
+                s.source.c_str());
   std::string effects;
   for (const auto& e : effect_names(s.effects)) effects += (effects.empty() ? "" : ", ") + e;
   std::printf("effects: %s\n", effects.c_str());

@@ -87,6 +87,42 @@ std::vector<ElementClass> identify_elements(const std::vector<SieveClass>& sieve
   return classes;
 }
 
+std::vector<std::string> element_table_warnings(const std::vector<ElementClass>& classes,
+                                                const std::vector<SieveClass>& sieve) {
+  std::vector<std::string> out;
+  std::string empty;
+  for (const SieveClass& k : sieve) {
+    if (k.mass_percent <= 0) continue;
+    bool has = false;
+    for (const ElementClass& c : classes) has = has || std::abs(c.sieve_mm - k.sieve_mm) < 1e-9;
+    if (!has) {
+      char b[64];
+      std::snprintf(b, sizeof b, "%s%g mm (%g %%)", empty.empty() ? "" : ", ", k.sieve_mm, k.mass_percent);
+      empty += b;
+    }
+  }
+  if (!empty.empty())
+    out.push_back("no element comes from the sieve" + std::string(empty.find(',') == std::string::npos ? " " : "s ") +
+                  empty + ": too small a share of the elements at this count; their mass is spread over the other "
+                  "classes (more elements would give them some)");
+  double d_min = 0, d_max = 0;
+  for (const ElementClass& c : classes) {
+    if (c.count <= 0) continue;
+    d_min = d_min > 0 ? std::min(d_min, c.diameter_m) : c.diameter_m;
+    d_max = std::max(d_max, c.diameter_m);
+  }
+  if (d_min > 0 && d_max / d_min > kSizeRatioWarning) {
+    char b[320];
+    std::snprintf(b, sizeof b,
+                  "the largest element is %.3g times the smallest (%.3g mm against %.3g mm): the smallest set the "
+                  "time step (it shrinks with the diameter), so the run is the longer; merging the finest sieves "
+                  "into the next coarser one in the sieve file shortens it (sizes within %g:1 are the paper's)",
+                  d_max / d_min, d_max * 1e3, d_min * 1e3, kSizeRatioWarning);
+    out.push_back(b);
+  }
+  return out;
+}
+
 double total_volume_m3(const std::vector<ElementClass>& classes) {
   double v = 0;
   for (const auto& c : classes) v += c.count * kPi / 6 * std::pow(c.diameter_m, 3);

@@ -38,6 +38,14 @@ struct ElementClass {
 std::vector<ElementClass> identify_elements(const std::vector<SieveClass>& sieve, int element_count,
                                             double solid_volume_m3, const ElementLaw& law);
 
+// What a user should hear of an element table made from `sieve` (empty: the paper's own table):
+// sieves that got no element (their mass is spread over the others), and a largest-to-smallest
+// diameter ratio over kSizeRatioWarning (the smallest elements set the step, and with it the run's
+// cost). Empty when all is well.
+constexpr double kSizeRatioWarning = 4;
+std::vector<std::string> element_table_warnings(const std::vector<ElementClass>& classes,
+                                                const std::vector<SieveClass>& sieve = {});
+
 double total_volume_m3(const std::vector<ElementClass>& classes);
 int total_count(const std::vector<ElementClass>& classes);
 

@@ -137,3 +137,25 @@ TEST_CASE("a sieve CSV: the pan row, the sum of the percentages, cumulative data
   CHECK_THROWS_WITH(read_sieve_csv(path), Catch::Contains("cumulative"));
   std::remove(path.c_str());
 }
+
+TEST_CASE("an element table's warnings: a sieve without elements, sizes over 4:1", "[psd]") {
+  // The paper's sands at their tables' counts: sizes within 4:1, every sieve with elements.
+  for (const char* sand : {"650", "950", "silica"}) {
+    INFO(sand);
+    CHECK(element_table_warnings(identify(sand, 942), sand_preset(sand).sieve).empty());
+  }
+  // 0.3 % on an 8 mm sieve is about 0.02 of an element among 942; 1 % on a 0.5 mm sieve gives
+  // elements a sixth of the 3.2 mm ones' size.
+  const std::vector<SieveClass> own{{8.0, 0.3}, {3.2, 50}, {1.6, 48.7}, {0.5, 1.0}};
+  const std::vector<ElementClass> classes = identify_elements(own, 942, 7e-5, ElementLaw{});
+  const std::vector<std::string> w = element_table_warnings(classes, own);
+  REQUIRE(w.size() == 2);
+  CHECK_THAT(w[0], Catch::Contains("no element comes from the sieve 8 mm (0.3 %)"));
+  CHECK_THAT(w[1], Catch::Contains("the largest element is") && Catch::Contains("times the smallest"));
+  double d_min = 1, d_max = 0;
+  for (const ElementClass& c : classes) {
+    d_min = std::min(d_min, c.diameter_m);
+    d_max = std::max(d_max, c.diameter_m);
+  }
+  CHECK(d_max / d_min > kSizeRatioWarning);
+}
