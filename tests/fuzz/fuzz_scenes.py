@@ -192,16 +192,22 @@ def judge_run(rc, err, run_dir):
     return None
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+def fuzz_options(description, count, prefix):
+    """The fuzz scripts' command line (GSDEM --count N --seed S --keep DIR): the options, the seeded
+    generator and the folder of the mutants."""
+    ap = argparse.ArgumentParser(description=description)
     ap.add_argument("gsdem")
-    ap.add_argument("--count", type=int, default=500)
+    ap.add_argument("--count", type=int, default=count)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--keep", help="folder for the mutants (default: a temporary one)")
     a = ap.parse_args()
-    rng = random.Random(a.seed)
-    work = a.keep or tempfile.mkdtemp(prefix="gsdem-fuzz-")
+    work = a.keep or tempfile.mkdtemp(prefix=prefix)
     os.makedirs(work, exist_ok=True)
+    return a, random.Random(a.seed), work
+
+
+def main():
+    a, rng, work = fuzz_options(__doc__.split("\n")[0], 500, "gsdem-fuzz-")
     bases = {}
     for b in BASES:
         with open(os.path.join(EXAMPLES, b)) as f:

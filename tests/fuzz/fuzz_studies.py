@@ -10,33 +10,22 @@ another exit code.
 
     tests/fuzz/fuzz_studies.py build/bin/gsdem --count 200 --seed 1 [--keep DIR]
 """
-import argparse
 import copy
 import os
-import random
 import shutil
 import sys
-import tempfile
 
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from fuzz_scenes import EXAMPLES, dump, judge_refusal, mutate_text, mutate_tree, run  # noqa: E402
+from fuzz_scenes import EXAMPLES, dump, fuzz_options, judge_refusal, mutate_text, mutate_tree, run  # noqa: E402
 
 STUDIES = os.path.join(EXAMPLES, "studies")
 PLAN_SECONDS = 30
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("gsdem")
-    ap.add_argument("--count", type=int, default=200)
-    ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--keep", help="folder for the mutants (default: a temporary one)")
-    a = ap.parse_args()
-    rng = random.Random(a.seed)
-    work = a.keep or tempfile.mkdtemp(prefix="gsdem-fuzz-studies-")
-    os.makedirs(work, exist_ok=True)
+    a, rng, work = fuzz_options(__doc__.split("\n")[0], 200, "gsdem-fuzz-studies-")
     bases = {}
     for name in sorted(os.listdir(STUDIES)):
         if name.endswith(".yaml"):
