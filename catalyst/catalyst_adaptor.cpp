@@ -100,6 +100,7 @@ struct CatalystAdaptor::Impl {
   // The channels' data, kept from call to call and updated in place (making VTK objects anew cost
   // more than the rest of a CSV row: each vtkX::New() walks ParaView's object factories).
   vtkSmartPointer<vtkPolyData> particles, walls;
+  vtkSmartPointer<vtkPolyData> walls_fields;  // a rank but the first's walls channel: walls' field data alone
   // GSDEM_CATALYST_TIMING=1: time spent in the adaptor, on steps no script wanted (idle) and on
   // the others, printed when the run ends (bench/catalyst). Off: not a single clock read.
   bool timing = false;
@@ -257,16 +258,19 @@ void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
       p->SetGrid(pl.particles.update(m.particles, p));
     }
     if (w->GetIfGridIsNecessary()) {
-      if (!walls_fresh) {
-        if (piece_.rank == 0) {
-          if (!m.walls || !update_walls_polydata(m.walls, sim, s)) m.walls = walls_polydata(sim, s);
-        } else {  // the first rank's partition holds the surfaces; this one the sample alone
-          m.walls = vtkSmartPointer<vtkPolyData>::New();
-          m.walls->GetFieldData()->ShallowCopy(walls_polydata(sim, s)->GetFieldData());
-        }
+      // On every rank: the walls' loads are summed over the ranks as they are made.
+      if (!walls_fresh && (!m.walls || !update_walls_polydata(m.walls, sim, s))) {
+        m.walls = walls_polydata(sim, s);
+        m.walls_fields = nullptr;
       }
       walls_fresh = true;
-      w->SetGrid(pl.walls.update(m.walls, w));
+      // The first rank's partition holds the surfaces; the others' the sample alone, its field
+      // arrays shared with the kept walls (updated in place with them).
+      if (piece_.rank != 0 && !m.walls_fields) {
+        m.walls_fields = vtkSmartPointer<vtkPolyData>::New();
+        m.walls_fields->GetFieldData()->ShallowCopy(m.walls->GetFieldData());
+      }
+      w->SetGrid(pl.walls.update(piece_.rank == 0 ? m.walls : m.walls_fields, w));
     }
     const auto t1 = m.now();
     const int ok = pl.processor->CoProcess(dd);
