@@ -26,7 +26,10 @@ class ColumnExchange : public RankExchange {
   // the others wait less for it. A run's decomposition, and so its round-off, then depends on the
   // machine's timing: it no longer repeats itself bit for bit.
   static constexpr double kRebalanceAbove = 0.1;
-  void rebalance_every(long every_steps) { every_steps_ = every_steps; }
+  void rebalance_every(long every_steps) {
+    every_steps_ = every_steps;
+    traffic_.count_cpu = every_steps > 0;
+  }
   // The cost of this rank's steps since the last check from `cost` instead of the clock (tests).
   void rebalance_by(std::function<double()> cost) { cost_ = std::move(cost); }
   void rebalance(const Particles& p, long step, double time_s) override;

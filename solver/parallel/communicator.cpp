@@ -46,12 +46,12 @@ class Counted {
     if (!traffic_) return;
     traffic_->bytes_sent += bytes;
     start_ = std::chrono::steady_clock::now();
-    cpu_start_s_ = thread_cpu_s();
+    if (traffic_->count_cpu) cpu_start_s_ = thread_cpu_s();
   }
   ~Counted() {
     if (!traffic_) return;
     traffic_->wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    traffic_->cpu_s += thread_cpu_s() - cpu_start_s_;
+    if (traffic_->count_cpu) traffic_->cpu_s += thread_cpu_s() - cpu_start_s_;
   }
 
  private:

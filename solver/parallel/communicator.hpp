@@ -22,7 +22,8 @@ bool built_with_mpi();
 // messages to each other rank).
 struct Traffic {
   double wall_s = 0;
-  double cpu_s = 0;  // the calling thread's CPU time in them (MPI polls while it waits)
+  double cpu_s = 0;  // the calling thread's CPU time in them (MPI polls while it waits), when counted
+  bool count_cpu = false;  // (a system call per exchange: only for the rebalancing that reads it)
   double bytes_sent = 0;
 };
 
