@@ -216,6 +216,14 @@ if(GSDEM_WITH_MPI)
     set_tests_properties(mpi.run_ranks mpi.run_pattern_ranks mpi.restart_other_ranks PROPERTIES LABELS mpi TIMEOUT 600
                          PROCESSORS 4)
   endif()
+  # The GreenSand reader and filters under `mpirun pvbatch`: each rank its pieces, the numbers of one.
+  find_program(GSDEM_PVBATCH pvbatch)
+  if(GSDEM_PVBATCH AND TARGET GreenSand)
+    add_test(NAME mpi.pvbatch_ranks COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/pvbatch_ranks.sh ${mpirun} --
+             $<TARGET_FILE:gsdem> ${GSDEM_PVBATCH} $<TARGET_FILE:GreenSand> ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml
+             ${test_work_dir}/mpi_pvbatch_ranks)
+    set_tests_properties(mpi.pvbatch_ranks PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 4)
+  endif()
 endif()
 
 if(TARGET gsdem_catalyst AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/catalyst/CMakeLists.txt)

@@ -12,19 +12,15 @@
 #   GSDEM_PLUGIN            path of GreenSand.so (else PV_PLUGIN_PATH and LoadDistributedPlugin)
 #   GSDEM_CATALYST_EVERY    steps between rows (default 1000)
 #   GSDEM_CATALYST_CSV      the file (default RUN_DIR/catalyst/plugin_void_fraction.csv)
-# One process only: the plugin's filters see the elements they are given, and on several ranks
-# (mpirun) each rank holds its own column's, so each would compute its column's void fraction and
-# miss the contacts across its faces. The script says so and stops the run before its first step.
+# On several ranks (mpirun) each rank gives its column's elements: the filters sum over the ranks
+# (and find the contacts across the columns' faces), and the first rank writes the rows.
 import csv
 import os
 
 from paraview.simple import *  # noqa: F401,F403
 from paraview import catalyst, servermanager
 
-if servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions() > 1:
-    raise RuntimeError("plugin_void_fraction.py runs in one process: on several ranks each rank's filters would see "
-                       "its own column alone (the run's history.csv has the whole bed's void fraction; its snapshots "
-                       "open in ParaView, where the filters see the whole bed)")
+FIRST_RANK = servermanager.vtkProcessModule.GetProcessModule().GetPartitionId() == 0
 
 EVERY = int(os.environ.get("GSDEM_CATALYST_EVERY", "1000"))
 PATH = os.environ.get("GSDEM_CATALYST_CSV",
@@ -53,6 +49,8 @@ _writer = None
 
 def catalyst_initialize():
     global _file, _writer
+    if not FIRST_RANK:
+        return
     folder = os.path.dirname(PATH)
     if folder:
         os.makedirs(folder, exist_ok=True)
@@ -64,13 +62,15 @@ def catalyst_initialize():
 
 def catalyst_execute(info):
     # Built-in session (Catalyst in the solver's process): the filters' outputs are read directly.
-    void_fraction.UpdatePipeline(info.time)
+    # Every rank runs them (their sums are over the ranks); the table is the first rank's.
+    for source in (void_fraction, coordination, walls):
+        source.UpdatePipeline(info.time)
+    if not FIRST_RANK:
+        return
     table = void_fraction.GetClientSideObject().GetOutputDataObject(0)
     vf = table.GetColumnByName("void_fraction").GetValue(0)
-    coordination.UpdatePipeline(info.time)
     c = coordination.GetClientSideObject().GetOutputDataObject(0)
     mean_c = c.GetFieldData().GetArray("mean_coordination").GetValue(0)
-    walls.UpdatePipeline(info.time)
     fd = walls.GetClientSideObject().GetOutputDataObject(0).GetFieldData()
     _writer.writerow([repr(info.time), info.timestep, repr(vf), repr(mean_c),
                       repr(fd.GetArray("void_fraction").GetValue(0))])

@@ -183,8 +183,8 @@ def case_ranks(work):
     """The run on 2 ranks (GSDEM_MPIRUN: mpirun and its options): each rank gives its column's
     elements, and the scripts are the same. history_csv.py's file is the first rank's, its rows
     those of the run's history.csv (the samples are the whole bed's); extract_vtp.py writes each
-    extract in pieces with their index, which hold every id once; plugin_void_fraction.py, whose
-    filters would see one column each, stops the run with its reason."""
+    extract in pieces with their index, which hold every id once; plugin_void_fraction.py's
+    filters sum over the ranks: its rows (the first rank's) are the whole bed's, as in one process."""
     mpirun = os.environ["GSDEM_MPIRUN"].split() + ["-np", "2"]
     # pvpython is an MPI program itself: its launcher's variables would make mpirun a part of it.
     env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "PMI_"))}
@@ -215,11 +215,14 @@ def case_ranks(work):
     check(len(walls) == rows and read_vtk(walls[0]).GetNumberOfPoints() > 0, "%d wall extracts" % len(walls))
     plugin = os.environ.get("GSDEM_PLUGIN")
     if plugin:
-        refused = subprocess.run(mpirun + command(os.path.join(work, "ranks_plugin"),
-                                                  [os.path.join(SCRIPTS, "plugin_void_fraction.py")]),
-                                 env=env, capture_output=True, text=True)
-        check(refused.returncode != 0 and "runs in one process" in refused.stderr,
-              "plugin_void_fraction.py on 2 ranks: exit %d, %s" % (refused.returncode, refused.stderr[-500:]))
+        plugin_csv = os.path.join(work, "ranks_plugin", "plugin.csv")
+        env.update({"GSDEM_CATALYST_CSV": plugin_csv, "GSDEM_CATALYST_EVERY": "250"})
+        p = subprocess.run(mpirun + command(os.path.join(work, "ranks_plugin"),
+                                            [os.path.join(SCRIPTS, "plugin_void_fraction.py")]),
+                           env=env, capture_output=True, text=True)
+        check(p.returncode == 0, "plugin_void_fraction.py on 2 ranks: exit %d, %s" % (p.returncode, p.stderr[-500:]))
+        plugin_rows = plugin_rows_near_solver(os.path.join(work, "ranks_plugin"), plugin_csv, 250)
+        print("ranks: plugin_void_fraction.py's %d rows within 0.01 of the solver's void" % plugin_rows)
     print("ranks: %d in-situ rows equal to history.csv, %d extracts in 2 pieces each with every id once"
           % (rows, len(indexes)))
 
@@ -506,16 +509,22 @@ def case_plugin(work):
     csv_path = os.path.join(out, "plugin.csv")
     run(out, [os.path.join(SCRIPTS, "plugin_void_fraction.py")],
         env={"GSDEM_CATALYST_EVERY": "250", "GSDEM_CATALYST_CSV": csv_path})
+    print("plugin: %d rows, void fraction within 0.01 of the solver's" % plugin_rows_near_solver(out, csv_path, 250))
+
+
+def plugin_rows_near_solver(out, csv_path, every):
+    """plugin_void_fraction.py's rows: one every `every` steps, the plugin's void fraction within
+    0.01 of the solver's; how many."""
     with open(csv_path) as f:
         rows = list(csv.DictReader(f))
-    check(len(rows) == steps_of(out) // 250 + 1, "%d rows" % len(rows))
+    check(len(rows) == steps_of(out) // every + 1, "%d rows" % len(rows))
     for row in rows:
         a, b = float(row["plugin_void_fraction"]), float(row["solver_void_fraction"])
         # Same spheres, same flask; the plugin's region ends at the bed top or the plate,
         # whichever is lower, the solver's at the plate during the squeeze.
         check(abs(a - b) < 0.01, "step %s: plugin %r, solver %r" % (row["step"], a, b))
-        check(float(row["plugin_mean_coordination"]) >= 0, "coordination")
-    print("plugin: %d rows, void fraction within 0.01 of the solver's" % len(rows))
+        check(float(row["plugin_mean_coordination"]) > 0 or float(row["time_s"]) < 0.05, "coordination")
+    return len(rows)
 
 
 def case_cadence(work):

@@ -10,8 +10,8 @@ set(classes
 # alone): compiled in, so the plugin links nothing of the solver.
 vtk_module_add_module(GreenSandVTK
   CLASSES ${classes}
-  SOURCES GreenSandSphereVoxels.cxx GreenSandUtilities.cxx ${PROJECT_SOURCE_DIR}/solver/input/xml_markup.cpp
-  PRIVATE_HEADERS GreenSandSphereVoxels.h GreenSandUtilities.h)
+  SOURCES GreenSandRanks.cxx GreenSandSphereVoxels.cxx GreenSandUtilities.cxx ${PROJECT_SOURCE_DIR}/solver/input/xml_markup.cpp
+  PRIVATE_HEADERS GreenSandRanks.h GreenSandSphereVoxels.h GreenSandUtilities.h)
 vtk_module_include(GreenSandVTK PRIVATE ${PROJECT_SOURCE_DIR}/solver)
 
 # The per-particle loops are OpenMP-parallel: VTK's SMP back-end in Debian's ParaView is

@@ -1,5 +1,6 @@
 #include "vtkGreenSandCoordination.h"
 
+#include "GreenSandRanks.h"
 #include "GreenSandUtilities.h"
 
 #include "vtkCellArray.h"
@@ -14,6 +15,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStaticPointLocator.h"
 
@@ -27,6 +29,68 @@
 #endif
 
 vtkStandardNewMacro(vtkGreenSandCoordination);
+
+namespace
+{
+// On ranks, the other ranks' particles within `reach` of this rank's own (the ghosts): x, y, z, r
+// of each, and the rank it is on. Each rank offers the particles within reach of another rank's
+// bounds; all offers are gathered, and each keeps those within reach of its own bounds.
+void GatherGhosts(const greensand::Ranks& ranks, const std::vector<double>& x,
+  const std::vector<double>& r, double reach, std::vector<double>& ghosts, std::vector<int>& from)
+{
+  ghosts.clear();
+  from.clear();
+  if (ranks.Count() == 1)
+  {
+    return;
+  }
+  const size_t n = r.size();
+  std::vector<double> box(6);
+  for (int a = 0; a < 3; ++a)
+  {
+    box[2 * a] = std::numeric_limits<double>::max();
+    box[2 * a + 1] = -std::numeric_limits<double>::max();
+    for (size_t i = 0; i < n; ++i)
+    {
+      box[2 * a] = std::min(box[2 * a], x[3 * i + a] - reach);
+      box[2 * a + 1] = std::max(box[2 * a + 1], x[3 * i + a] + reach);
+    }
+  }
+  const std::vector<double> boxes = ranks.Gather(box);
+  auto within = [&](const double* p, int k) {
+    const double* b = &boxes[6 * k];
+    return p[0] >= b[0] && p[0] <= b[1] && p[1] >= b[2] && p[1] <= b[3] && p[2] >= b[4] &&
+      p[2] <= b[5];
+  };
+  const int me = ranks.Rank();
+  std::vector<double> offer;
+  for (size_t i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < ranks.Count(); ++k)
+    {
+      if (k != me && within(&x[3 * i], k))
+      {
+        offer.insert(offer.end(), { x[3 * i], x[3 * i + 1], x[3 * i + 2], r[i] });
+        break;
+      }
+    }
+  }
+  const std::vector<double> offers = ranks.Gather(offer);
+  size_t at = 0;
+  for (int k = 0; k < ranks.Count(); ++k)
+  {
+    const size_t end = at + static_cast<size_t>(ranks.Gathered()[k]);
+    for (; at < end; at += 4)
+    {
+      if (k != me && within(&offers[at], me))
+      {
+        ghosts.insert(ghosts.end(), offers.begin() + at, offers.begin() + at + 4);
+        from.push_back(k);
+      }
+    }
+  }
+}
+}
 
 vtkGreenSandCoordination::vtkGreenSandCoordination()
 {
@@ -49,17 +113,51 @@ int vtkGreenSandCoordination::RequestData(
   vtkPolyData* network = vtkPolyData::GetData(outputVector, 1);
   output->ShallowCopy(input);
 
+  // On ranks each holds its piece of the bed; the contacts across the pieces are found with the
+  // other ranks' particles within reach (ghosts), and the means are over all ranks.
+  const greensand::Ranks ranks;
   std::vector<double> r;
-  const vtkIdType n = input->GetNumberOfPoints();
-  if (n == 0 || !greensand::FlattenRadius(input, this->RadiusArrayName, r))
+  const bool mine = input->GetNumberOfPoints() > 0 &&
+    greensand::FlattenRadius(input, this->RadiusArrayName, r);
+  if (!ranks.Any(mine))
   {
     // Not a particle set (e.g. the walls block of a run): pass it through untouched.
     return 1;
   }
+  r.resize(mine ? r.size() : 0);
+  const vtkIdType n = static_cast<vtkIdType>(r.size());
   std::vector<double> x;
-  greensand::FlattenPoints(input, x);
-  const double rmax = *std::max_element(r.begin(), r.end());
+  if (mine)
+  {
+    greensand::FlattenPoints(input, x);
+  }
+  const double rmax = ranks.Max(n > 0 ? *std::max_element(r.begin(), r.end()) : 0.0);
   const double f = 1.0 + this->Tolerance;
+
+  // This rank's particles, then its ghosts: the pairs are searched among them all.
+  std::vector<double> ghosts;
+  std::vector<int> ghostRank;
+  GatherGhosts(ranks, x, r, 2.0 * rmax * f, ghosts, ghostRank);
+  vtkSmartPointer<vtkPolyData> searched = input;
+  if (ranks.Count() > 1)
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(n + static_cast<vtkIdType>(ghostRank.size()));
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      points->SetPoint(i, &x[3 * i]);
+    }
+    for (size_t g = 0; g < ghostRank.size(); ++g)
+    {
+      points->SetPoint(n + static_cast<vtkIdType>(g), &ghosts[4 * g]);
+      x.insert(x.end(), ghosts.begin() + 4 * g, ghosts.begin() + 4 * g + 3);
+      r.push_back(ghosts[4 * g + 3]);
+    }
+    searched = vtkSmartPointer<vtkPolyData>::New();
+    searched->SetPoints(points);
+  }
+  const vtkIdType all = static_cast<vtkIdType>(r.size());
 
   // Buckets of a static point locator at least one contact reach wide: every contact of a
   // particle is then in its own or one of the 26 neighbouring buckets (a cell list), so the
@@ -67,7 +165,7 @@ int vtkGreenSandCoordination::RequestData(
   // stay correct, they only hold more candidates).
   const double reach = 2.0 * rmax * f;
   double b[6];
-  input->GetBounds(b);
+  searched->GetBounds(b);
   int div[3];
   double cells = 1;
   for (int a = 0; a < 3; ++a)
@@ -75,7 +173,7 @@ int vtkGreenSandCoordination::RequestData(
     div[a] = std::max(1, static_cast<int>((b[2 * a + 1] - b[2 * a]) / reach));
     cells *= div[a];
   }
-  const double cap = 8.0 * static_cast<double>(n) + 1000.0;
+  const double cap = 8.0 * static_cast<double>(all) + 1000.0;
   if (cells > cap)
   {
     const double shrink = std::cbrt(cap / cells);
@@ -85,26 +183,31 @@ int vtkGreenSandCoordination::RequestData(
     }
   }
   vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(input);
+  locator->SetDataSet(searched);
   locator->AutomaticOff();
   locator->SetDivisions(div);
-  locator->BuildLocator();
-  locator->GetDivisions(div);
+  if (all > 0)
+  {
+    locator->BuildLocator();
+    locator->GetDivisions(div);
+  }
   const double* h = locator->GetSpacing();
-  for (int a = 0; a < 3; ++a)
+  int narrow = -1;
+  for (int a = 0; a < 3 && all > 0; ++a)
   {
     // One bucket along an axis holds everything; more must each be at least a reach wide.
-    if (div[a] > 1 && h[a] < reach)
-    {
-      vtkErrorMacro("Locator buckets narrower than the contact reach along axis " << a);
-      return 0;
-    }
+    narrow = div[a] > 1 && h[a] < reach ? a : narrow;
+  }
+  if (ranks.Any(narrow >= 0))
+  {
+    vtkErrorMacro("Locator buckets narrower than the contact reach along axis " << narrow);
+    return 0;
   }
 
   // The bucket lists copied once into flat arrays (CSR), so the pair loops touch plain memory.
-  const vtkIdType nb = static_cast<vtkIdType>(div[0]) * div[1] * div[2];
+  const vtkIdType nb = all > 0 ? static_cast<vtkIdType>(div[0]) * div[1] * div[2] : 0;
   std::vector<vtkIdType> start(static_cast<size_t>(nb) + 1, 0), members;
-  members.reserve(static_cast<size_t>(n));
+  members.reserve(static_cast<size_t>(all));
   {
     vtkNew<vtkIdList> ids;
     for (vtkIdType k = 0; k < nb; ++k)
@@ -153,6 +256,10 @@ int vtkGreenSandCoordination::RequestData(
       for (vtkIdType p = start[k]; p < start[k + 1]; ++p)
       {
         const vtkIdType i = members[p];
+        if (i >= n)
+        {
+          continue; // a ghost: its rank counts its contacts
+        }
         const double* xi = &x[3 * i];
         int c = 0;
         for (int dk = std::max(bk - 1, 0); dk <= std::min(bk + 1, nz - 1); ++dk)
@@ -171,7 +278,8 @@ int vtkGreenSandCoordination::RequestData(
               if (dx * dx + dy * dy + dz * dz < sum * sum && j != i)
               {
                 ++c;
-                if (wantNetwork && j > i)
+                // Each contact once: across ranks, the lower rank's.
+                if (wantNetwork && (j < n ? j > i : ranks.Rank() < ghostRank[j - n]))
                 {
                   mine.push_back(i);
                   mine.push_back(j);
@@ -195,6 +303,8 @@ int vtkGreenSandCoordination::RequestData(
     sum += count[i];
   }
   output->GetPointData()->AddArray(coord);
+  sum = ranks.Sum(sum);
+  const long long particles = ranks.Sum(static_cast<long long>(n));
 
   // Field data: copy the input's and add the means (a new object so the input is untouched).
   vtkNew<vtkFieldData> fd;
@@ -204,7 +314,7 @@ int vtkGreenSandCoordination::RequestData(
   }
   vtkNew<vtkDoubleArray> mean;
   mean->SetName("mean_coordination");
-  mean->InsertNextValue(static_cast<double>(sum) / static_cast<double>(n));
+  mean->InsertNextValue(static_cast<double>(sum) / static_cast<double>(particles));
   fd->AddArray(mean);
   vtkNew<vtkIdTypeArray> contacts;
   contacts->SetName("contacts");
@@ -218,14 +328,30 @@ int vtkGreenSandCoordination::RequestData(
   {
     cls = input->GetPointData()->GetArray("type");
   }
-  if (cls && cls->GetNumberOfComponents() == 1)
+  cls = cls && cls->GetNumberOfComponents() == 1 ? cls : nullptr;
+  if (ranks.Any(cls != nullptr))
   {
     std::map<long long, std::pair<long long, long long>> byClass; // class -> (n, sum)
-    for (vtkIdType i = 0; i < n; ++i)
+    for (vtkIdType i = 0; cls && i < n; ++i)
     {
       auto& e = byClass[static_cast<long long>(cls->GetComponent(i, 0))];
       e.first += 1;
       e.second += count[i];
+    }
+    if (ranks.Count() > 1)
+    {
+      std::vector<long long> mineByClass;
+      for (const auto& e : byClass)
+      {
+        mineByClass.insert(mineByClass.end(), { e.first, e.second.first, e.second.second });
+      }
+      const std::vector<long long> all = ranks.Gather(mineByClass);
+      byClass.clear();
+      for (size_t k = 0; k + 2 < all.size(); k += 3)
+      {
+        byClass[all[k]].first += all[k + 1];
+        byClass[all[k]].second += all[k + 2];
+      }
     }
     vtkNew<vtkIntArray> ids;
     ids->SetName("class_ids");
@@ -266,7 +392,7 @@ int vtkGreenSandCoordination::RequestData(
         distance->InsertNextValue(d);
       }
     }
-    network->SetPoints(input->GetPoints());
+    network->SetPoints(searched->GetPoints()); // on ranks with the ghosts, ends of contacts across
     network->SetLines(lines);
     network->GetCellData()->AddArray(overlap);
     network->GetCellData()->AddArray(distance);

@@ -1,5 +1,7 @@
 #include "vtkGreenSandLayers.h"
 
+#include "GreenSandRanks.h"
+
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
@@ -170,9 +172,12 @@ int vtkGreenSandLayers::RequestData(
   vtkDataObject* output = vtkDataObject::GetData(outputVector);
   const char* idName = this->IdArrayName;
 
-  // Are there ids at all? Without them every point set is taken as particles by index.
+  // Are there ids at all (on any rank)? Without them every point set is taken as particles by
+  // index.
+  const greensand::Ranks ranks;
   bool anyIds = false;
   ForEachPointSet(input, [&](vtkPointSet* ps) { anyIds = anyIds || IsParticles(ps, idName); });
+  anyIds = ranks.Any(anyIds);
   auto isParticles = [&](vtkPointSet* ps) {
     return anyIds ? IsParticles(ps, idName) : ps->GetNumberOfPoints() > 0;
   };
@@ -197,6 +202,13 @@ int vtkGreenSandLayers::RequestData(
         z.push_back(pts->GetComponent(i, 2));
       }
     });
+    // On ranks the layers are those of the whole bed, and an element may be on another rank at
+    // the time shown than at the reference: every rank keeps every id's layer.
+    if (ranks.Count() > 1)
+    {
+      allIds = ranks.Gather(allIds);
+      z = ranks.Gather(z);
+    }
     const size_t n = z.size();
     const int nl = this->NumberOfLayers;
     ref->Boundaries.assign(nl + 1, 0.0);

@@ -1,5 +1,6 @@
 #include "vtkGreenSandMoldHardness.h"
 
+#include "GreenSandRanks.h"
 #include "GreenSandUtilities.h"
 
 #include "vtkCellData.h"
@@ -13,6 +14,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
 
 #include <algorithm>
@@ -123,8 +125,11 @@ int vtkGreenSandMoldHardness::RequestData(
   vtkDataObject* surfaceInput =
     inputVector[1]->GetNumberOfInformationObjects() ? vtkDataObject::GetData(inputVector[1]) : nullptr;
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  // On ranks each holds its piece of the bed and the run reader gives the walls to the first:
+  // every rank's particles are gathered where the surface is.
+  const greensand::Ranks ranks;
   vtkPolyData* particles = greensand::FindParticles(input, this->RadiusArrayName);
-  if (!particles)
+  if (!ranks.Any(particles != nullptr))
   {
     vtkErrorMacro("No particles with a point-data array '"
       << (this->RadiusArrayName ? this->RadiusArrayName : "") << "' in the input.");
@@ -135,22 +140,46 @@ int vtkGreenSandMoldHardness::RequestData(
   {
     surface = greensand::FindWallSurface(surfaceInput ? surfaceInput : input);
   }
-  if (!surface)
+  surface = surface && surface->GetNumberOfCells() > 0 ? surface : nullptr;
+  if (!ranks.Any(surface != nullptr))
   {
     vtkErrorMacro("No surface: connect one to the Surface input, or give a run with its walls.");
     return 0;
   }
-  output->ShallowCopy(surface);
 
   std::vector<double> x, r;
-  greensand::FlattenPoints(particles, x);
-  greensand::FlattenRadius(particles, this->RadiusArrayName, r);
+  if (particles)
+  {
+    greensand::FlattenPoints(particles, x);
+    greensand::FlattenRadius(particles, this->RadiusArrayName, r);
+    x.resize(3 * r.size());
+  }
+  vtkSmartPointer<vtkPolyData> searched = particles;
+  if (ranks.Count() > 1)
+  {
+    x = ranks.Gather(x);
+    r = ranks.Gather(r);
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(static_cast<vtkIdType>(r.size()));
+    for (vtkIdType i = 0; i < static_cast<vtkIdType>(r.size()); ++i)
+    {
+      points->SetPoint(i, &x[3 * i]);
+    }
+    searched = vtkSmartPointer<vtkPolyData>::New();
+    searched->SetPoints(points);
+  }
+  if (!surface)
+  {
+    return 1; // another rank's piece holds the surface
+  }
+  output->ShallowCopy(surface);
   const vtkIdType n = static_cast<vtkIdType>(r.size());
   const double rmax = n ? *std::max_element(r.begin(), r.end()) : 0.0;
   vtkNew<vtkStaticPointLocator> locator;
   if (n > 0)
   {
-    locator->SetDataSet(particles);
+    locator->SetDataSet(searched);
     locator->SetNumberOfPointsPerBucket(4);
     locator->BuildLocator();
   }

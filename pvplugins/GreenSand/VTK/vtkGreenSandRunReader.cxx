@@ -222,18 +222,20 @@ vtkSmartPointer<vtkTable> ReadCSV(const std::string& path, std::string& problem)
 
 // A snapshot; with `only`, just those point arrays (the others are not even decompressed).
 // A run on several ranks wrote each snapshot in pieces: a .pvtp index and one .vtp per rank, read
-// as one. A file XmlProblem finds fault with gives an empty polydata and the problem.
-vtkSmartPointer<vtkPolyData> ReadVTP(
-  const std::string& path, std::string& problem, const std::vector<const char*>& only = {})
+// as one, or, as `piece` of `pieces` (ParaView on ranks), this piece's share of the files: VTK's
+// parallel reader hands each piece a contiguous run of them (a one-file snapshot is piece 0's).
+// A file XmlProblem finds fault with gives an empty polydata and the problem.
+vtkSmartPointer<vtkPolyData> ReadVTP(const std::string& path, std::string& problem,
+  const std::vector<const char*>& only = {}, int piece = 0, int pieces = 1)
 {
   problem = XmlProblem(path);
   if (!problem.empty())
   {
     return vtkSmartPointer<vtkPolyData>::New();
   }
-  const bool pieces = path.size() > 5 && path.compare(path.size() - 5, 5, ".pvtp") == 0;
+  const bool index = path.size() > 5 && path.compare(path.size() - 5, 5, ".pvtp") == 0;
   vtkSmartPointer<vtkXMLReader> reader;
-  if (pieces)
+  if (index)
   {
     reader = vtkSmartPointer<vtkXMLPPolyDataReader>::New();
   }
@@ -251,7 +253,7 @@ vtkSmartPointer<vtkPolyData> ReadVTP(
       reader->GetPointDataArraySelection()->EnableArray(name);
     }
   }
-  reader->Update();
+  reader->UpdatePiece(piece, pieces, 0);
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   pd->ShallowCopy(reader->GetOutputDataObject(0));
   return pd;
@@ -597,6 +599,12 @@ int vtkGreenSandRunReader::RequestInformation(
   }
 
   const std::vector<double>& t = I.Particles.Times;
+  for (int port = 0; port < 4; ++port)
+  {
+    // On ranks each reads its piece of the particles; the walls and tables are the first rank's.
+    vtkInformation* outInfo = outputVector->GetInformationObject(port);
+    outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
+  }
   for (int port = 0; port < 2 && !t.empty(); ++port) // particles and walls; the tables are whole
   {
     vtkInformation* outInfo = outputVector->GetInformationObject(port);
@@ -624,9 +632,24 @@ int vtkGreenSandRunReader::RequestData(
   const int ip = I.Particles.Index(t);
   const int iw = I.Walls.Index(t);
   const double actual = ip >= 0 ? I.Particles.Times[ip] : t;
+  // The piece each output is asked for (ParaView on ranks asks each rank for its own; alone, the
+  // one piece), and of how many the particles' is.
+  int piece[4];
+  for (int port = 0; port < 4; ++port)
+  {
+    vtkInformation* outInfo = outputVector->GetInformationObject(port);
+    piece[port] = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+      ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+      : 0;
+  }
+  vtkInformation* particlesInfo = outputVector->GetInformationObject(0);
+  const int pieces = particlesInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    ? std::max(1, particlesInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()))
+    : 1;
 
   std::string problem;
-  auto particles = ip >= 0 ? ReadVTP(I.Particles.Files[ip], problem) : vtkSmartPointer<vtkPolyData>::New();
+  auto particles = ip >= 0 ? ReadVTP(I.Particles.Files[ip], problem, {}, piece[0], pieces)
+                           : vtkSmartPointer<vtkPolyData>::New();
   if (!problem.empty())
   {
     vtkErrorMacro("Cannot read the snapshot at t = " << actual << " s: " << problem << ".");
@@ -637,6 +660,14 @@ int vtkGreenSandRunReader::RequestData(
   if (!problem.empty())
   {
     vtkWarningMacro("The walls at t = " << actual << " s are left out: " << problem << ".");
+  }
+  if (piece[1] > 0)
+  {
+    // The walls are drawn and their loads counted once: the other pieces keep their field data
+    // (the plate's height, the loads) for the filters that read it.
+    auto fieldsOnly = vtkSmartPointer<vtkPolyData>::New();
+    fieldsOnly->GetFieldData()->ShallowCopy(walls->GetFieldData());
+    walls = fieldsOnly;
   }
   if (this->LayersDuringFill)
   {
@@ -689,10 +720,16 @@ int vtkGreenSandRunReader::RequestData(
   {
     o->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), actual);
   }
-  if (I.History)
+  if (I.History) // the tables are the first piece's (the others append no rows)
   {
-    vtkTable::GetData(outputVector, 2)->ShallowCopy(I.History);
-    vtkTable::GetData(outputVector, 3)->ShallowCopy(Compaction(I.History));
+    if (piece[2] == 0)
+    {
+      vtkTable::GetData(outputVector, 2)->ShallowCopy(I.History);
+    }
+    if (piece[3] == 0)
+    {
+      vtkTable::GetData(outputVector, 3)->ShallowCopy(Compaction(I.History));
+    }
   }
   return 1;
 }

@@ -13,6 +13,9 @@
  * Output port 3: vtkTable, the compaction curve: the squeeze and hold rows of history.csv with
  * plate_pressure_MPa first, then void_fraction, bottom/side_pressure_MPa, plate_z_mm, time_s, phase.
  * Time steps are the physical times (s) of particles.pvd.
+ * In parallel (ParaView on ranks, asking each for its piece) each piece reads its share of a
+ * snapshot's files (a run on ranks wrote one per rank); the walls' surfaces and the tables are
+ * piece 0's, the other pieces' walls carry the field data alone.
  * File names come from run.json's "outputs" object; the contract's names are the fallback.
  */
 #ifndef vtkGreenSandRunReader_h

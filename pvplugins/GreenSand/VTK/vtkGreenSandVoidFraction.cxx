@@ -1,11 +1,13 @@
 #include "vtkGreenSandVoidFraction.h"
 
+#include "GreenSandRanks.h"
 #include "GreenSandSphereVoxels.h"
 #include "GreenSandUtilities.h"
 
 #include "vtkCellData.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
+#include "vtkExtentTranslator.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
@@ -64,6 +66,70 @@ vtkSmartPointer<vtkDoubleArray> Scalar(const char* name, double v)
   a->SetName(name);
   a->InsertNextValue(v);
   return a;
+}
+
+// Values every rank must measure alike, taken from the ranks that know them (NaN where a rank
+// does not: one whose piece holds no particles, or not the walls).
+void Agree(const greensand::Ranks& ranks, double* values, int count)
+{
+  const double unknown = -std::numeric_limits<double>::max();
+  for (int k = 0; k < count; ++k)
+  {
+    values[k] = std::isnan(values[k]) ? unknown : values[k];
+  }
+  ranks.Max(values, count);
+  for (int k = 0; k < count; ++k)
+  {
+    values[k] = values[k] == unknown ? std::numeric_limits<double>::quiet_NaN() : values[k];
+  }
+}
+
+// The block of the voxel grid (point extent) a rank shows: the one ParaView asks of the rank's
+// piece (VTK's block split). Every rank shows its own block, so that the pipeline, which runs the
+// filter again on a rank whose image lacks the extent asked for, runs it on all ranks or none.
+void RankBlock(const greensand::Ranks& ranks, const int dims[3], int block[6])
+{
+  int whole[6] = { 0, dims[0], 0, dims[1], 0, dims[2] };
+  vtkNew<vtkExtentTranslator> split;
+  split->PieceToExtentThreadSafe(
+    ranks.Rank(), ranks.Count(), 0, whole, block, vtkExtentTranslator::BLOCK_MODE, 0);
+}
+
+// The voxels' solid volumes (m^3, z fastest, the whole grid) as the image's cells within `block`
+// (a point extent): solid and void fraction.
+void FillVoxels(vtkImageData* voxels, const greensand::VoxelGrid& g, const std::vector<double>& vol,
+  int block[6])
+{
+  voxels->SetOrigin(g.Origin);
+  voxels->SetSpacing(g.Spacing);
+  voxels->SetExtent(block);
+  const vtkIdType cells = voxels->GetNumberOfCells();
+  vtkNew<vtkDoubleArray> sf;
+  sf->SetName("solid_fraction");
+  sf->SetNumberOfTuples(cells);
+  vtkNew<vtkDoubleArray> vf;
+  vf->SetName("void_fraction");
+  vf->SetNumberOfTuples(cells);
+  const double cell = g.Spacing[0] * g.Spacing[1] * g.Spacing[2];
+  const int ny = g.Dims[1], nz = g.Dims[2];
+  const vtkIdType mx = block[1] - block[0], my = block[3] - block[2];
+  for (int ix = block[0]; ix < block[1]; ++ix)
+  {
+    for (int iy = block[2]; iy < block[3]; ++iy)
+    {
+      const double* column = &vol[(static_cast<size_t>(ix) * ny + iy) * nz];
+      for (int iz = block[4]; iz < block[5]; ++iz)
+      {
+        // Deposit's z-fastest order to VTK's x-fastest cell order.
+        const vtkIdType k = (ix - block[0]) + mx * ((iy - block[2]) + my * (iz - block[4]));
+        sf->SetValue(k, column[iz] / cell);
+        vf->SetValue(k, 1.0 - column[iz] / cell);
+      }
+    }
+  }
+  voxels->GetCellData()->AddArray(sf);
+  voxels->GetCellData()->AddArray(vf);
+  voxels->GetCellData()->SetActiveScalars("void_fraction");
 }
 }
 
@@ -152,37 +218,52 @@ int vtkGreenSandVoidFraction::RequestData(
   vtkImageData* voxels = vtkImageData::GetData(outputVector, 1);
   vtkTable* profile = vtkTable::GetData(outputVector, 2);
 
+  // On ranks each holds its piece of the bed: the sums below are over all of them, and a piece
+  // without particles (more ranks than a run's pieces) takes part with none.
+  const greensand::Ranks ranks;
   vtkPolyData* particles = greensand::FindParticles(input, this->RadiusArrayName);
-  if (!particles)
+  if (!ranks.Any(particles != nullptr))
   {
     vtkErrorMacro("No particles with a point-data array '"
       << (this->RadiusArrayName ? this->RadiusArrayName : "") << "' in the input.");
     return 0;
   }
+  vtkNew<vtkPolyData> none;
+  if (!particles)
+  {
+    auto* piece = vtkPolyData::SafeDownCast(input); // the run reader's empty piece: its field data
+    particles = piece ? piece : none.Get();
+  }
+  // The tables, of the whole bed, are the first rank's (ParaView appends the ranks' rows when it
+  // gathers them: the others give none).
+  const bool first = ranks.Rank() == 0;
   vtkPolyData* walls = wallsInput ? greensand::FindWalls(wallsInput) : greensand::FindWalls(input);
 
   std::vector<double> x, r;
   greensand::FlattenPoints(particles, x);
   greensand::FlattenRadius(particles, this->RadiusArrayName, r);
-  const vtkIdType n = particles->GetNumberOfPoints();
+  const vtkIdType n = static_cast<vtkIdType>(r.size());
+  const long long total = ranks.Sum(static_cast<long long>(n));
 
-  // Extent of the spheres themselves (the default box) and the top of the bed.
-  double ext[6] = { 0, 0, 0, 0, 0, 0 };
-  if (n > 0)
+  // Extent of the spheres themselves (the default box) and the top of the bed, over all ranks.
+  double lo[3], hi[3];
+  std::fill(lo, lo + 3, std::numeric_limits<double>::max());
+  std::fill(hi, hi + 3, -std::numeric_limits<double>::max());
+  for (vtkIdType i = 0; i < n; ++i)
   {
     for (int a = 0; a < 3; ++a)
     {
-      ext[2 * a] = std::numeric_limits<double>::max();
-      ext[2 * a + 1] = -std::numeric_limits<double>::max();
+      lo[a] = std::min(lo[a], x[3 * i + a] - r[i]);
+      hi[a] = std::max(hi[a], x[3 * i + a] + r[i]);
     }
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        ext[2 * a] = std::min(ext[2 * a], x[3 * i + a] - r[i]);
-        ext[2 * a + 1] = std::max(ext[2 * a + 1], x[3 * i + a] + r[i]);
-      }
-    }
+  }
+  ranks.Min(lo, 3);
+  ranks.Max(hi, 3);
+  double ext[6] = { 0, 0, 0, 0, 0, 0 };
+  for (int a = 0; a < 3 && total > 0; ++a)
+  {
+    ext[2 * a] = lo[a];
+    ext[2 * a + 1] = hi[a];
   }
   const double bedTop = ext[5];
 
@@ -209,14 +290,19 @@ int vtkGreenSandVoidFraction::RequestData(
     }
   }
   // A box flask (run.json's flask: shape box): its width along x and depth along y.
-  const double flaskW = greensand::FieldValue(particles->GetFieldData(), "flask_width_m", nan);
-  const double flaskD = greensand::FieldValue(particles->GetFieldData(), "flask_depth_m", nan);
+  vtkFieldData* fields = particles->GetFieldData();
+  double known[] = { plateZ, flaskR, greensand::FieldValue(fields, "flask_width_m", nan),
+    greensand::FieldValue(fields, "flask_depth_m", nan),
+    greensand::FieldValue(fields, "flask_height_m", nan),
+    greensand::FieldValue(fields, "pattern_volume_m3", nan) };
+  Agree(ranks, known, 6);
+  plateZ = known[0];
+  flaskR = known[1];
+  const double flaskW = known[2], flaskD = known[3];
   // No bed yet (the first outputs of a fill): up to the plate, else the flask's top.
-  const double emptyTop = std::isnan(plateZ)
-    ? greensand::FieldValue(particles->GetFieldData(), "flask_height_m", 0.0)
-    : plateZ;
+  const double emptyTop = std::isnan(plateZ) ? (std::isnan(known[4]) ? 0.0 : known[4]) : plateZ;
   const double autoTop =
-    n == 0 ? emptyTop : (std::isnan(plateZ) ? bedTop : std::min(plateZ, bedTop));
+    total == 0 ? emptyTop : (std::isnan(plateZ) ? bedTop : std::min(plateZ, bedTop));
 
   Region region;
   if (this->RegionMode == AUTO && !std::isnan(flaskW) && !std::isnan(flaskD))
@@ -244,23 +330,28 @@ int vtkGreenSandVoidFraction::RequestData(
   if (this->RegionMode == AUTO)
   {
     // The patterns standing in the flask take their volume from it, as the solver counts.
-    region.Excluded = greensand::FieldValue(particles->GetFieldData(), "pattern_volume_m3", 0.0);
+    region.Excluded = std::isnan(known[5]) ? 0.0 : known[5];
   }
   if (!(region.Volume() > 0))
   {
-    if (n > 0)
+    if (total > 0)
     {
       vtkErrorMacro("The void-fraction region is empty (check the radius, height or bounds).");
       return 0;
     }
     // Nothing to measure yet: NaN values, an all-zero grid of the announced size.
-    global->AddColumn(Scalar("void_fraction", nan));
+    if (first)
+    {
+      global->AddColumn(Scalar("void_fraction", nan));
+    }
     if (this->ComputeVoxels)
     {
       int dims[3];
       bool fromSize = false;
       this->VoxelCounts(dims, fromSize);
-      voxels->SetDimensions(dims[0] + 1, dims[1] + 1, dims[2] + 1);
+      int block[6];
+      RankBlock(ranks, dims, block);
+      voxels->SetExtent(block);
       vtkNew<vtkDoubleArray> sf;
       sf->SetName("solid_fraction");
       sf->SetNumberOfTuples(voxels->GetNumberOfCells());
@@ -282,6 +373,8 @@ int vtkGreenSandVoidFraction::RequestData(
       ++inside;
     }
   }
+  solid = ranks.Sum(solid);
+  inside = static_cast<vtkIdType>(ranks.Sum(static_cast<long long>(inside)));
   const double regionVolume = region.Volume();
   const double voidFraction = 1.0 - solid / regionVolume;
   double time = nan;
@@ -293,6 +386,7 @@ int vtkGreenSandVoidFraction::RequestData(
   {
     time = input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP());
   }
+  Agree(ranks, &time, 1);
 
   vtkNew<vtkFieldData> fd;
   fd->AddArray(Scalar("void_fraction", voidFraction));
@@ -303,7 +397,7 @@ int vtkGreenSandVoidFraction::RequestData(
     region.B[5] - region.B[4], region.Cylinder ? region.R : 0.0, static_cast<double>(inside) };
   const char* names[] = { "time_s", "void_fraction", "solid_fraction", "solid_volume_m3",
     "region_volume_m3", "region_height_m", "region_radius_m", "particles_in_region" };
-  for (int k = 0; k < 8; ++k)
+  for (int k = 0; k < 8 && first; ++k)
   {
     global->AddColumn(Scalar(names[k], values[k]));
   }
@@ -330,7 +424,7 @@ int vtkGreenSandVoidFraction::RequestData(
     const long long nv = g.Size();
     std::vector<double> vol(static_cast<size_t>(nv), 0.0);
     // Columns no wider than a voxel, so a column strip meets at most two voxels.
-    const double rmax = n > 0 ? *std::max_element(r.begin(), r.end()) : 0.0;
+    const double rmax = ranks.Max(n > 0 ? *std::max_element(r.begin(), r.end()) : 0.0);
     const int samples = std::min(256, std::max(this->SamplesPerDiameter,
       static_cast<int>(std::ceil(2.0 * rmax / hmin))));
     greensand::SphereColumns columns(samples);
@@ -366,34 +460,10 @@ int vtkGreenSandVoidFraction::RequestData(
         vol[k] += p[k];
       }
     }
-    voxels->SetOrigin(g.Origin);
-    voxels->SetSpacing(g.Spacing);
-    voxels->SetDimensions(g.Dims[0] + 1, g.Dims[1] + 1, g.Dims[2] + 1);
-    vtkNew<vtkDoubleArray> sf;
-    sf->SetName("solid_fraction");
-    sf->SetNumberOfTuples(nv);
-    vtkNew<vtkDoubleArray> vf;
-    vf->SetName("void_fraction");
-    vf->SetNumberOfTuples(nv);
-    const double cell = g.Spacing[0] * g.Spacing[1] * g.Spacing[2];
-    const int nx = g.Dims[0], ny = g.Dims[1], nz = g.Dims[2];
-    for (int ix = 0; ix < nx; ++ix)
-    {
-      for (int iy = 0; iy < ny; ++iy)
-      {
-        const double* column = &vol[(static_cast<size_t>(ix) * ny + iy) * nz];
-        for (int iz = 0; iz < nz; ++iz)
-        {
-          // Deposit's z-fastest order to VTK's x-fastest cell order.
-          const vtkIdType k = ix + static_cast<vtkIdType>(nx) * (iy + static_cast<vtkIdType>(ny) * iz);
-          sf->SetValue(k, column[iz] / cell);
-          vf->SetValue(k, 1.0 - column[iz] / cell);
-        }
-      }
-    }
-    voxels->GetCellData()->AddArray(sf);
-    voxels->GetCellData()->AddArray(vf);
-    voxels->GetCellData()->SetActiveScalars("void_fraction");
+    ranks.Sum(vol.data(), nv); // a sphere's volume lands in the voxels whatever piece holds it
+    int block[6];
+    RankBlock(ranks, g.Dims, block);
+    FillVoxels(voxels, g, vol, block);
     voxels->SetFieldData(fd);
   }
 
@@ -417,18 +487,19 @@ int vtkGreenSandVoidFraction::RequestData(
         slab[k] += greensand::SlabVolume(p[2], r[i], z0 + k * dz, z0 + (k + 1) * dz);
       }
     }
+    ranks.Sum(slab.data(), ns);
     const char* cols[] = { "z_m", "z_bottom_m", "z_top_m", "solid_fraction", "void_fraction" };
     std::vector<vtkSmartPointer<vtkDoubleArray>> arrays;
     for (const char* c : cols)
     {
       auto a = vtkSmartPointer<vtkDoubleArray>::New();
       a->SetName(c);
-      a->SetNumberOfTuples(ns);
+      a->SetNumberOfTuples(first ? ns : 0);
       arrays.push_back(a);
       profile->AddColumn(a);
     }
     const double sliceVolume = region.Area() * dz;
-    for (int k = 0; k < ns; ++k)
+    for (int k = 0; k < (first ? ns : 0); ++k)
     {
       arrays[0]->SetValue(k, z0 + (k + 0.5) * dz);
       arrays[1]->SetValue(k, z0 + k * dz);
