@@ -79,7 +79,8 @@ def render(path, out, layer_mm=5.0, average_mm=5.0, voxel_mm=4.0, time_index=-1,
         sys.exit("mold_hardness: the run has no pattern (no walls cells with wall = 3)")
     if csv:
         np.savetxt(csv, cells, delimiter=",", header="x_m,y_m,z_m,normal_z,area_m2,solid_fraction,pressure_Pa", comments="")
-    faces = cells[cells[:, 3] > -0.5]  # not the base, which stands on the bottom plate
+    # Not the base, which stands on the bottom plate, nor a face with no sand by it (NaN).
+    faces = cells[(cells[:, 3] > -0.5) & ~np.isnan(cells[:, 5])]
     mean = float(np.sum(faces[:, 5] * faces[:, 4]) / np.sum(faces[:, 4]))
     soft = faces[np.argmin(faces[:, 5])]
 
@@ -93,7 +94,7 @@ def render(path, out, layer_mm=5.0, average_mm=5.0, voxel_mm=4.0, time_index=-1,
     cut.SliceType = "Plane"
     cut.SliceType.Origin = [0, 0, 0]
     cut.SliceType.Normal = [0, 1, 0]
-    section = Slice(Input=hardness)  # the pattern's and the flask's outline in the cut
+    section = Slice(Input=walls)  # the pattern's and the flask's outline in the cut
     section.SliceType = "Plane"
     section.SliceType.Origin = [0, -1e-3 * 0.01, 0]
     section.SliceType.Normal = [0, 1, 0]
@@ -111,8 +112,9 @@ def render(path, out, layer_mm=5.0, average_mm=5.0, voxel_mm=4.0, time_index=-1,
     d = Show(pattern, view)
     ColorBy(d, ("CELLS", "solid_fraction"))
     d.LookupTable = lut
-    floor = Show(Threshold(Input=hardness, Scalars=["CELLS", "wall"], LowerThreshold=-0.5, UpperThreshold=0.5), view)
-    ColorBy(floor, None)
+    # The flask's bottom from the walls (Mold Hardness hides the cells it did not measure).
+    floor = Show(Threshold(Input=walls, Scalars=["CELLS", "wall"], LowerThreshold=-0.5, UpperThreshold=0.5), view)
+    floor.ColorArrayName = ["POINTS", ""]  # one colour
     floor.AmbientColor = floor.DiffuseColor = [0.85, 0.85, 0.85]
     view.CameraFocalPoint = [0, 0, 0.01]
     view.CameraPosition = [0.05, -0.16, 0.12]
@@ -135,7 +137,7 @@ def render(path, out, layer_mm=5.0, average_mm=5.0, voxel_mm=4.0, time_index=-1,
     ColorBy(d, ("CELLS", "solid_fraction"))
     d.LookupTable = lut
     lines = Show(section, view)
-    ColorBy(lines, None)
+    lines.ColorArrayName = ["POINTS", ""]
     lines.AmbientColor = lines.DiffuseColor = [0, 0, 0]
     lines.LineWidth = 2.0
     view.CameraFocalPoint = [0, 0, plate_m / 2]

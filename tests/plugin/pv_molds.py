@@ -6,6 +6,8 @@ as the solver counts; pipelines/mold_hardness.py renders its picture.
 Usage: pvpython pv_molds.py PLUGIN WORKDIR GSDEM SCENE PIPELINES (exit 77 without the solver)"""
 import json
 import math
+
+import numpy
 import os
 import subprocess
 import sys
@@ -46,9 +48,22 @@ hardness = MoldHardness(Input=particles_at, Surface=walls_at, Wall=3, LayerThick
 hardness.UpdatePipeline(t)
 h = sm.Fetch(hardness)
 solid = vtk_to_numpy(h.GetCellData().GetArray("solid_fraction"))
+wall = vtk_to_numpy(h.GetCellData().GetArray("wall"))  # its cells: the walls' cut up (CellSize)
 assert all(math.isnan(v) for v in solid[wall != 3]), "cells other than the pattern's measured"
 on = solid[wall == 3]
-assert 0.2 < float(on.mean()) < 0.8, on.mean()
+measured = on[~numpy.isnan(on)]
+# The pattern's faces in the sand are measured; those with no sand by them (its base on the
+# flask's bottom) are left out, NaN and hidden.
+assert len(measured) > 0.5 * len(on), (len(measured), len(on))
+ghosts = vtk_to_numpy(h.GetCellData().GetArray("vtkGhostType"))
+assert ((ghosts != 0) == numpy.isnan(solid)).all(), "the cells left out are not the hidden ones"
+assert 0.2 < float(measured.mean()) < 0.8, measured.mean()
+# Given the run's particles alone and its defaults, it reads the walls of their time and measures
+# the pattern (the run has one): the same cells and numbers.
+alone = sm.Fetch(MoldHardness(Input=particles_at, LayerThickness=0.008, AveragingRadius=0.005))
+same = vtk_to_numpy(alone.GetCellData().GetArray("solid_fraction"))
+assert len(same) == len(solid) and numpy.array_equal(numpy.isnan(same), numpy.isnan(solid)), "other cells"
+assert numpy.allclose(same[~numpy.isnan(same)], solid[~numpy.isnan(solid)], rtol=0, atol=1e-12)
 
 vf = VoidFraction(Input=particles_at, Walls=walls_at, ComputeVoxels=0, ComputeProfile=0)
 vf.UpdatePipeline(t)

@@ -265,9 +265,10 @@
         triangles), the layer is the prism from the cell out to Layer Thickness along its
         normal, on the side with more solid (the other is inside the pattern or behind the
         wall); its solid fraction is the share of sample points, Sample Spacing apart, inside a
-        sphere. Adds cell data `solid_fraction`, `void_fraction` and, with a Grain Density,
-        `bulk_density_kg_per_m3`; NaN on the cells not measured (Wall: 3 measures the
-        patterns only). Colour the surface by `solid_fraction`: soft spots show light.
+        sphere (the cost grows with the surface's area over the spacing squared). Adds cell data
+        `solid_fraction`, `void_fraction` and, with a Grain Density, `bulk_density_kg_per_m3`;
+        the cells not measured (Wall: by default the patterns when there are any) or with no
+        sand by them are hidden. Colour the surface by `solid_fraction`: soft spots show light.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
@@ -290,7 +291,8 @@
         <Hints>
           <Optional />
         </Hints>
-        <Documentation>The surface to paint (walls.pvd, or an STL); empty: the run's walls.</Documentation>
+        <Documentation>The surface to paint (walls.pvd, or an STL); empty: the run's walls (of
+          the particles' time).</Documentation>
       </InputProperty>
       <StringVectorProperty name="RadiusArrayName" command="SetRadiusArrayName"
                             number_of_elements="1" default_values="radius">
@@ -306,16 +308,25 @@
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Distance between sample points (m); 0: a twelfth of the layer.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="Wall" command="SetWall" number_of_elements="1" default_values="-1">
+      <IntVectorProperty name="Wall" command="SetWall" number_of_elements="1" default_values="-2">
         <EnumerationDomain name="enum">
+          <Entry value="-2" text="Patterns, else all" />
           <Entry value="-1" text="All cells" />
           <Entry value="0" text="Bottom" />
           <Entry value="1" text="Side" />
           <Entry value="2" text="Plate" />
           <Entry value="3" text="Patterns" />
         </EnumerationDomain>
-        <Documentation>Only the cells whose cell data `wall` is this.</Documentation>
+        <Documentation>Only the cells whose cell data `wall` is this; by default the patterns'
+          cells when the run has patterns, else every cell.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="CellSize" command="SetCellSize"
+                            number_of_elements="1" default_values="0.01">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>The surface's cells cut into triangles no longer than this (m), each
+          painted on its own: a flask's side shows the hardness by height, not one mean over the
+          sand and the empty flask above it. 0: the surface's own cells.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="AveragingRadius" command="SetAveragingRadius"
                             number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" />

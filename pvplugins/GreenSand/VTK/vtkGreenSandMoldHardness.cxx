@@ -3,6 +3,7 @@
 #include "GreenSandRanks.h"
 #include "GreenSandUtilities.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -16,12 +17,21 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkXMLPolyDataReader.h"
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 vtkStandardNewMacro(vtkGreenSandMoldHardness);
 
@@ -43,6 +53,7 @@ void vtkGreenSandMoldHardness::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LayerThickness: " << this->LayerThickness << "\n";
   os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
   os << indent << "Wall: " << this->Wall << "\n";
+  os << indent << "CellSize: " << this->CellSize << "\n";
   os << indent << "AveragingRadius: " << this->AveragingRadius << "\n";
   os << indent << "GrainDensity: " << this->GrainDensity << "\n";
 }
@@ -68,6 +79,115 @@ Vec Cross(const Vec& a, const Vec& b)
   return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
 }
 double Norm(const Vec& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+
+// Points of a triangle that stand for equal shares of its area: N = 4 area / h^2 of them (at
+// least one), whatever its shape, spread evenly over it by a low-discrepancy sequence, Roberts'
+// R2 (M. Roberts, "The unreasonable effectiveness of quasirandom sequences", 2018: the k-th point
+// of the unit square is frac(1/2 + k (1/g, 1/g^2)), g the plastic number), folded into the
+// triangle. A long thin strip of a flask's side costs what its area does, and is sampled all
+// along its length; a regular grid (m x m sub-triangles) would cost (length / h)^2 with m from its
+// longest edge, or leave a strip's length coarse with m from its area, and alias with a lattice.
+// The points do not depend on the triangle's winding (b and c are taken in a fixed order): a
+// surface turned over is sampled at the same points.
+void TriangleSamples(const Vec& a, const Vec& b0, const Vec& c0, double h, std::vector<Vec>& out)
+{
+  out.clear();
+  const bool swap = c0 < b0; // std::array's lexicographic order
+  const Vec& b = swap ? c0 : b0;
+  const Vec& c = swap ? b0 : c0;
+  const Vec ab = Sub(b, a), ac = Sub(c, a);
+  const double area = 0.5 * Norm(Cross(ab, ac));
+  const long long n = std::max(1LL, static_cast<long long>(std::ceil(4 * area / (h * h) - 1e-9)));
+  const double g = 1.32471795724474602596; // x^3 = x + 1
+  const double step[2] = { 1 / g, 1 / (g * g) };
+  for (long long k = 0; k < n; ++k)
+  {
+    double u = 0.5 + step[0] * static_cast<double>(k), v = 0.5 + step[1] * static_cast<double>(k);
+    u -= std::floor(u);
+    v -= std::floor(v);
+    if (u + v > 1) // the square's other half, folded onto the triangle
+    {
+      u = 1 - u;
+      v = 1 - v;
+    }
+    out.push_back({ a[0] + u * ab[0] + v * ac[0], a[1] + u * ab[1] + v * ac[1], a[2] + u * ab[2] + v * ac[2] });
+  }
+}
+
+// The surface as triangles no longer than `size` along any edge: each cell fanned into triangles,
+// and each triangle cut at the middle of its longest edge until it is short enough (an edge's
+// middle made once for the triangles on either side of it). A cell keeps its cell data in its
+// pieces. A flask's side, a few strips as tall as the flask, is then painted by height, not by a
+// mean over the sand and the empty flask above it.
+vtkSmartPointer<vtkPolyData> Refined(vtkPolyData* surface, double size)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->DeepCopy(surface->GetPoints());
+  vtkNew<vtkCellArray> triangles;
+  vtkCellData* from = surface->GetCellData();
+  vtkCellData* to = out->GetCellData();
+  to->CopyAllocate(from);
+  std::map<std::pair<vtkIdType, vtkIdType>, vtkIdType> middles;
+  const auto middle = [&](vtkIdType i, vtkIdType j) {
+    const auto key = std::minmax(i, j);
+    auto it = middles.find(key);
+    if (it != middles.end())
+    {
+      return it->second;
+    }
+    Vec a, b;
+    points->GetPoint(i, a.data());
+    points->GetPoint(j, b.data());
+    const vtkIdType m = points->InsertNextPoint(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]));
+    middles.emplace(key, m);
+    return m;
+  };
+  vtkNew<vtkIdList> corners;
+  std::vector<std::array<vtkIdType, 3>> pending;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    surface->GetCellPoints(c, corners);
+    for (vtkIdType k = 1; k + 1 < corners->GetNumberOfIds(); ++k)
+    {
+      pending.push_back({ corners->GetId(0), corners->GetId(k), corners->GetId(k + 1) });
+    }
+    while (!pending.empty())
+    {
+      const std::array<vtkIdType, 3> t = pending.back();
+      pending.pop_back();
+      int longest = 0;
+      double length = 0;
+      for (int e = 0; e < 3; ++e)
+      {
+        Vec a, b;
+        points->GetPoint(t[e], a.data());
+        points->GetPoint(t[(e + 1) % 3], b.data());
+        const double l = Norm(Sub(b, a));
+        if (l > length)
+        {
+          length = l;
+          longest = e;
+        }
+      }
+      if (length <= size)
+      {
+        to->CopyData(from, c, triangles->InsertNextCell(3, t.data()));
+        continue;
+      }
+      // Cut from the opposite corner to the longest edge's middle: two triangles, the same winding.
+      const vtkIdType p = t[longest], q = t[(longest + 1) % 3], o = t[(longest + 2) % 3];
+      const vtkIdType m = middle(p, q);
+      pending.push_back({ p, m, o });
+      pending.push_back({ m, q, o });
+    }
+  }
+  out->SetPoints(points);
+  out->SetPolys(triangles);
+  out->GetFieldData()->ShallowCopy(surface->GetFieldData());
+  return out;
+}
 
 // Each measured cell's value, the area-weighted mean over the measured cells whose centres are
 // within `radius` and whose normals are within 45 degrees of its own.
@@ -140,10 +260,22 @@ int vtkGreenSandMoldHardness::RequestData(
   {
     surface = greensand::FindWallSurface(surfaceInput ? surfaceInput : input);
   }
+  vtkNew<vtkXMLPolyDataReader> wallsReader;
+  vtkStringArray* wallsFile = particles
+    ? vtkStringArray::SafeDownCast(particles->GetFieldData()->GetAbstractArray("walls_file"))
+    : nullptr;
+  if (!surface && wallsFile && wallsFile->GetNumberOfValues() > 0 && ranks.Rank() == 0)
+  {
+    // The run reader's particles alone: the walls of their time, which it names.
+    wallsReader->SetFileName(wallsFile->GetValue(0).c_str());
+    wallsReader->Update();
+    surface = wallsReader->GetOutput();
+  }
   surface = surface && surface->GetNumberOfCells() > 0 ? surface : nullptr;
   if (!ranks.Any(surface != nullptr))
   {
-    vtkErrorMacro("No surface: connect one to the Surface input, or give a run with its walls.");
+    vtkErrorMacro("No surface: connect one to the Surface input, or give a run's particles (the "
+                  "run reader's first output), whose walls are then read.");
     return 0;
   }
 
@@ -172,6 +304,12 @@ int vtkGreenSandMoldHardness::RequestData(
   if (!surface)
   {
     return 1; // another rank's piece holds the surface
+  }
+  vtkSmartPointer<vtkPolyData> refined;
+  if (this->CellSize > 0)
+  {
+    refined = Refined(surface, this->CellSize);
+    surface = refined;
   }
   output->ShallowCopy(surface);
   const vtkIdType n = static_cast<vtkIdType>(r.size());
@@ -208,33 +346,39 @@ int vtkGreenSandMoldHardness::RequestData(
     }
   }
 
-#pragma omp parallel
+  // Wall Auto: the patterns' cells when there are any, else every cell.
+  int only = this->Wall;
+  if (only == AUTO)
+  {
+    only = ALL;
+    for (vtkIdType c = 0; wall && c < cells && only == ALL; ++c)
+    {
+      only = static_cast<int>(wall->GetTuple1(c)) == 3 ? 3 : ALL;
+    }
+  }
+  long long surfacePoints = 0; // the points sampled on the surface (each through the layer)
+  std::atomic<vtkIdType> done(0);
+#pragma omp parallel reduction(+ : surfacePoints)
   {
     vtkNew<vtkIdList> near;
-    // Whether a point is inside a sphere.
-    const auto inSand = [&](const Vec& p)
-    {
-      locator->FindPointsWithinRadius(rmax, p.data(), near);
-      for (vtkIdType k = 0; k < near->GetNumberOfIds(); ++k)
-      {
-        const vtkIdType i = near->GetId(k);
-        const double dx = p[0] - x[3 * i], dy = p[1] - x[3 * i + 1], dz = p[2] - x[3 * i + 2];
-        if (dx * dx + dy * dy + dz * dz < r[i] * r[i])
-        {
-          return true;
-        }
-      }
-      return false;
-    };
+    std::vector<Vec> points;
+    const double depth = 0.5 * t;
 #pragma omp for schedule(dynamic, 16)
     for (vtkIdType c = 0; c < cells; ++c)
     {
-      if (n == 0 || (this->Wall >= 0 && (!wall || static_cast<int>(wall->GetTuple1(c)) != this->Wall)))
+#ifdef _OPENMP
+      if (omp_get_thread_num() == 0)
+#endif
+      {
+        this->UpdateProgress(static_cast<double>(done.load()) / cells); // the GUI's progress bar
+      }
+      ++done;
+      if (n == 0 || (only != ALL && (!wall || static_cast<int>(wall->GetTuple1(c)) != only)))
       {
         continue;
       }
-      // The cell as triangles; each sampled by the centroids of its m x m equal sub-triangles,
-      // at depthSamples heights through the layer, on both sides.
+      // The cell as triangles, each sampled by points standing for equal shares of its area, at
+      // depthSamples heights through the layer, on both sides.
       const vtkIdType* corner = corners.data() + start[c];
       const vtkIdType nv = start[c + 1] - start[c];
       double inside[2] = { 0, 0 }, samples = 0;
@@ -245,8 +389,7 @@ int vtkGreenSandMoldHardness::RequestData(
         surface->GetPoint(corner[0], a.data());
         surface->GetPoint(corner[k], b.data());
         surface->GetPoint(corner[k + 1], d.data());
-        const Vec ab = Sub(b, a), ad = Sub(d, a);
-        Vec normal = Cross(ab, ad);
+        Vec normal = Cross(Sub(b, a), Sub(d, a));
         const double twiceArea = Norm(normal);
         if (!(twiceArea > 0))
         {
@@ -256,48 +399,46 @@ int vtkGreenSandMoldHardness::RequestData(
         {
           v /= twiceArea;
         }
-        const double longest = std::max({ Norm(ab), Norm(ad), Norm(Sub(d, b)) });
-        const int m = std::max(1, static_cast<int>(std::ceil(longest / h - 1e-9)));
-        // Each sample stands for an equal share of the triangle's area: weight by the area.
-        const double weight = 0.5 * twiceArea / (static_cast<double>(m) * m);
+        TriangleSamples(a, b, d, h, points);
+        surfacePoints += static_cast<long long>(points.size());
+        const double weight = 0.5 * twiceArea / static_cast<double>(points.size());
         area[c] += 0.5 * twiceArea;
         for (int e = 0; e < 3; ++e)
         {
           weighted[e] += 0.5 * twiceArea * (a[e] + b[e] + d[e]) / 3;
           normalSum[e] += 0.5 * twiceArea * normal[e];
         }
-        const auto sample = [&](double u, double v)
+        for (const Vec& q : points)
         {
-          Vec q;
-          for (int e = 0; e < 3; ++e)
-          {
-            q[e] = a[e] + u * ab[e] + v * ad[e];
-          }
           for (int s = 0; s < 2; ++s)
           {
+            // The spheres that can hold a point of this column through the layer, found once.
             const double side = s == 0 ? 1.0 : -1.0;
-            for (int z = 0; z < depthSamples; ++z)
+            const Vec mid = { q[0] + side * depth * normal[0], q[1] + side * depth * normal[1],
+              q[2] + side * depth * normal[2] };
+            locator->FindPointsWithinRadius(rmax + depth, mid.data(), near);
+            const vtkIdType found = near->GetNumberOfIds();
+            for (int z = 0; z < depthSamples && found > 0; ++z)
             {
               const double off = side * t * (z + 0.5) / depthSamples;
               const Vec p = { q[0] + off * normal[0], q[1] + off * normal[1], q[2] + off * normal[2] };
-              inside[s] += weight * inSand(p);
+              for (vtkIdType m = 0; m < found; ++m)
+              {
+                const vtkIdType i = near->GetId(m);
+                const double dx = p[0] - x[3 * i], dy = p[1] - x[3 * i + 1], dz = p[2] - x[3 * i + 2];
+                if (dx * dx + dy * dy + dz * dz < r[i] * r[i])
+                {
+                  inside[s] += weight;
+                  break;
+                }
+              }
             }
           }
           samples += weight * depthSamples;
-        };
-        for (int i = 0; i < m; ++i)
-        {
-          for (int j = 0; i + j < m; ++j)
-          {
-            sample((i + 1.0 / 3) / m, (j + 1.0 / 3) / m);
-            if (i + j < m - 1)
-            {
-              sample((i + 2.0 / 3) / m, (j + 2.0 / 3) / m);
-            }
-          }
         }
       }
-      if (samples > 0)
+      // No sand on either side (a wall above the bed): left out, as the cells not measured.
+      if (samples > 0 && std::max(inside[0], inside[1]) > 0)
       {
         solid[c] = std::max(inside[0], inside[1]) / samples;
         const double len = Norm(normalSum);
@@ -322,12 +463,25 @@ int vtkGreenSandMoldHardness::RequestData(
   {
     a->SetNumberOfTuples(cells);
   }
+  // The cells left out (not measured, or no sand by them) are NaN and hidden: drawn, they would
+  // take the colour map's NaN colour, which reads as a value.
+  vtkNew<vtkUnsignedCharArray> mask;
+  mask->SetName(vtkDataSetAttributes::GhostArrayName());
+  mask->SetNumberOfTuples(cells);
+  double measuredArea = 0, solidArea = 0;
   for (vtkIdType c = 0; c < cells; ++c)
   {
     solidArray->SetValue(c, solid[c]);
     voidArray->SetValue(c, 1 - solid[c]);
     density->SetValue(c, solid[c] * this->GrainDensity);
+    mask->SetValue(c, std::isnan(solid[c]) ? vtkDataSetAttributes::HIDDENCELL : 0);
+    if (!std::isnan(solid[c]))
+    {
+      measuredArea += area[c];
+      solidArea += area[c] * solid[c];
+    }
   }
+  output->GetCellData()->AddArray(mask);
   output->GetCellData()->AddArray(solidArray);
   output->GetCellData()->AddArray(voidArray);
   if (this->GrainDensity > 0)
@@ -339,5 +493,13 @@ int vtkGreenSandMoldHardness::RequestData(
   thickness->SetName("layer_thickness_m");
   thickness->InsertNextValue(t);
   output->GetFieldData()->AddArray(thickness);
+  vtkNew<vtkDoubleArray> mean;
+  mean->SetName("mean_solid_fraction"); // over the measured cells, by area
+  mean->InsertNextValue(measuredArea > 0 ? solidArea / measuredArea : std::numeric_limits<double>::quiet_NaN());
+  output->GetFieldData()->AddArray(mean);
+  vtkNew<vtkDoubleArray> sampled;
+  sampled->SetName("surface_sample_points"); // the cost: each sampled through the layer, both sides
+  sampled->InsertNextValue(static_cast<double>(surfacePoints));
+  output->GetFieldData()->AddArray(sampled);
   return 1;
 }

@@ -8,16 +8,22 @@
  * (a gsdem run's walls: the flask, the plate and the patterns' triangles), the layer is the
  * prism from the cell out to LayerThickness along its normal, on the side where the sand is
  * (of the two sides the one with more solid: the other is inside the pattern or behind the
- * wall). Its solid fraction is the share of sample points, on a lattice SampleSpacing apart
- * through the prism, that fall inside a sphere. Spheres are found through a static point
- * locator, so the cost grows with the sample points and the spheres near each.
+ * wall). Its solid fraction is the share of sample points inside a sphere: over each triangle
+ * four points per SampleSpacing squared of its area, spread evenly (a low-discrepancy sequence),
+ * each at heights SampleSpacing apart through the layer. The cost is the surface's area over
+ * the spacing squared, whatever its triangles' shapes; the spheres by each point are found once
+ * through a static point locator.
  *
- * Output: the surface with cell data `solid_fraction`, `void_fraction` (1 - solid) and, when
+ * The surface: the Surface input, else the walls in the input, else the walls' file that the
+ * run reader names in its particles' field data (`walls_file`): a run's particles alone suffice.
+ *
+ * Output: the surface (its cells cut into triangles no longer than CellSize) with cell data `solid_fraction`, `void_fraction` (1 - solid) and, when
  * GrainDensity > 0, `bulk_density_kg_per_m3` (the sand's density in the layer, what a mold
- * hardness tester reads as hardness); NaN on cells not measured (Wall selects one kind of wall
- * by the cell data `wall`: 3 for the patterns). Field data `layer_thickness_m`. With an
- * AveragingRadius, each value is the area-weighted mean over the cells near it that face the
- * same way.
+ * hardness tester reads as hardness); NaN and hidden (vtkGhostType) on cells not measured (Wall
+ * selects one kind of wall by the cell data `wall`: 3 for the patterns) or with no sand by
+ * them. Field data `layer_thickness_m`, `mean_solid_fraction` (over the measured cells, by
+ * area) and `surface_sample_points`. With an AveragingRadius, each value is the area-weighted
+ * mean over the cells near it that face the same way.
  */
 #ifndef vtkGreenSandMoldHardness_h
 #define vtkGreenSandMoldHardness_h
@@ -44,9 +50,21 @@ public:
   vtkSetClampMacro(SampleSpacing, double, 0.0, 1e9);
   vtkGetMacro(SampleSpacing, double);
 
-  /// Only the cells whose cell data `wall` is this (3: the patterns); -1: every cell.
+  /// Only the cells whose cell data `wall` is this (3: the patterns); ALL (-1): every cell; AUTO
+  /// (-2, the default): the patterns' cells when there are any, else every cell.
+  enum
+  {
+    AUTO = -2,
+    ALL = -1
+  };
   vtkSetMacro(Wall, int);
   vtkGetMacro(Wall, int);
+
+  /// The surface's cells cut into triangles no longer than this (m) along any edge, each painted
+  /// on its own: a flask's side, a few strips as tall as the flask, shows the hardness by height.
+  /// 0: the surface's own cells. Default 0.01 (about one of the paper's elements).
+  vtkSetClampMacro(CellSize, double, 0.0, 1e9);
+  vtkGetMacro(CellSize, double);
 
   /// Each cell's value averaged, by area, over the cells whose centres are within this (m) and
   /// that face the same way (normals within 45 degrees): what a hardness tester's footprint
@@ -68,7 +86,8 @@ protected:
   char* RadiusArrayName = nullptr;
   double LayerThickness = 0.005;
   double SampleSpacing = 0.0;
-  int Wall = -1;
+  int Wall = AUTO;
+  double CellSize = 0.01;
   double AveragingRadius = 0.0;
   double GrainDensity = 0.0;
 

@@ -678,6 +678,14 @@ int vtkGreenSandRunReader::RequestData(
 
   vtkFieldData* fd = particles->GetFieldData();
   SetScalar(fd, "time_s", actual);
+  if (iw >= 0)
+  {
+    // Where the walls of this time are: Mold Hardness given the particles alone reads them.
+    vtkNew<vtkStringArray> wallsFile;
+    wallsFile->SetName("walls_file");
+    wallsFile->InsertNextValue(I.Walls.Files[iw]);
+    fd->AddArray(wallsFile);
+  }
   if (!std::isnan(I.FlaskRadius))
   {
     SetScalar(fd, "flask_radius_m", I.FlaskRadius);

@@ -5,7 +5,8 @@
  * Output port 0: the particles (vtkPolyData) of particles.pvd for the requested time (the last
  * output at or before it), with field data `time_s`, `flask_radius_m`, `flask_height_m` (from
  * run.json) and `plate_z_m` (from the walls' field data, else history.csv at that time), which
- * the Void Fraction filter uses to find the flask below the plate. `layer` is the active
+ * the Void Fraction filter uses to find the flask below the plate, and `walls_file` (the walls'
+ * snapshot of that time, which Mold Hardness reads when it is given the particles alone). `layer` is the active
  * scalars; with LayersDuringFill (default on) the outputs written during the fill, whose files
  * say -1, get each element's layer of the end of the fill (by id).
  * Output port 1: the walls (vtkPolyData) of walls.pvd at that time.
