@@ -3,8 +3,9 @@
 # along its axis (the half nearer the camera removed), each element a true-size sphere coloured by
 # its layer (the `layer` array: five equal-count layers from the heights at the end of the fill,
 # bottom blue to top red, the GreenSand plugin's colours), the flask wall and plate behind with
-# their cut edges in black (the plate is seen edge on), a legend, and the state in the caption;
-# the view frames the bed and the plate, so a squeezed bed fills the frame. Writes a PNG.
+# their cut edges in black (the plate is seen edge on), a legend, and the state in the caption
+# above the flask; the view frames the flask once for the whole run (the bed and the plate's
+# travel stay inside it), so the images of a run line up. Writes a PNG.
 #
 #   xvfb-run -a gsdem run SCENE --catalyst pipelines/catalyst/render_layers.py
 #
@@ -96,7 +97,7 @@ label = Text(registrationName="label")
 label_display = Show(label, view)
 label_display.Color = [0.0, 0.0, 0.0]
 label_display.FontSize = max(12, SIZE[1] // 45)
-label_display.WindowLocation = "Upper Left Corner"
+label_display.WindowLocation = "Upper Left Corner"  # above the flask: the frame leaves it room
 
 png = CreateExtractor("PNG", view, registrationName="layers_png")
 png.Trigger = "TimeStep"
@@ -110,23 +111,35 @@ options.GlobalTrigger = "TimeStep"
 options.GlobalTrigger.Frequency = EVERY
 
 
+# The camera, set at the first image and kept: side view, z up, the flask's width and height (the
+# bed and the plate's travel are inside it) in the lower part of the image, the caption's room
+# above it, the legend's on the right.
+_framed = False
+
+
+def frame_the_flask():
+    global _framed
+    x0, x1, _, _, _, z1 = walls.GetDataInformation().GetBounds()
+    z0 = -0.003
+    caption = 0.16  # of the image's height, above the flask
+    # Half the visible height: the flask's height below the caption, and 1.3 flask widths across.
+    scale = max(0.5 * (z1 - z0) / (1 - caption), 0.65 * (x1 - x0) * SIZE[1] / float(SIZE[0]))
+    zc = z1 + 2 * caption * scale - scale  # the flask's top at the caption's lower edge
+    xc = 0.5 * (x0 + x1) + 0.12 * (x1 - x0)
+    view.CameraFocalPoint = [xc, 0.0, zc]
+    view.CameraPosition = [xc, -10.0 * (z1 - z0), zc]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    view.CameraParallelScale = scale
+    _framed = True
+
+
 def catalyst_execute(info):
-    # Side view, z up, framing the flask's width and the bed and the plate (not the empty flask
-    # above them): the caption's room above, the legend's on the right.
     walls.UpdatePipeline(info.time)
     particles.UpdatePipeline(info.time)
-    x0, x1 = walls.GetDataInformation().GetBounds()[0:2]
+    if not _framed:
+        frame_the_flask()
     fd = walls.GetClientSideObject().GetOutputDataObject(0).GetFieldData()
     phase = fd.GetAbstractArray("phase").GetValue(0)
-    top = particles.GetDataInformation().GetBounds()[5] + 0.005
-    if phase != "fill":
-        top = max(top, fd.GetArray("plate_z_m").GetValue(0) + 0.003)
-    z0, z1 = -0.003, top
-    xc, zc = 0.5 * (x0 + x1), 0.5 * (z0 + z1) + 0.06 * (z1 - z0)
-    view.CameraFocalPoint = [xc + 0.12 * (x1 - x0), 0.0, zc]
-    view.CameraPosition = [xc + 0.12 * (x1 - x0), -10.0 * (z1 - z0), zc]
-    view.CameraViewUp = [0.0, 0.0, 1.0]
-    view.CameraParallelScale = 0.58 * max(z1 - z0, 1.3 * (x1 - x0) * SIZE[1] / float(SIZE[0]))
     pressure = fd.GetArray("plate_pressure_Pa").GetValue(0)
     vf = fd.GetArray("void_fraction").GetValue(0)
     label.Text = "t = %.4f s  step %d  (%s)\nplate %.3g MPa, void fraction %.3f" % (

@@ -24,7 +24,7 @@ GSDEM = os.environ["GSDEM_BIN"]
 SCRIPTS = os.path.join(SOURCE, "pipelines", "catalyst")
 TEST_SCRIPTS = os.path.join(SOURCE, "tests", "catalyst", "scripts")
 SCENE = os.path.join(SOURCE, "examples", "tiny-squeeze.yaml")
-# tiny-squeeze cut short: 0.004 s of fill, 0.002 s of squeeze, 0.0002 s of hold (1562 steps).
+# tiny-squeeze cut short: 0.004 s of fill, 0.002 s of squeeze, 0.0002 s of hold (about 350 steps).
 SHORT = ["--set", "phases.0.min_time_s=0.004", "--set", "phases.0.max_time_s=0.004",
          "--set", "phases.1.max_time_s=0.002", "--set", "phases.2.max_time_s=0.0002"]
 N_PARTICLES = 300
@@ -230,11 +230,14 @@ def case_ranks(work):
 def case_render(work):
     out = os.path.join(work, "render")
     run(out, [os.path.join(SCRIPTS, "render_layers.py")],
-        env={"GSDEM_CATALYST_EVERY": "500", "GSDEM_CATALYST_SIZE": "400 500"})
+        env={"GSDEM_CATALYST_EVERY": "50", "GSDEM_CATALYST_SIZE": "400 500"})
     steps = steps_of(out)
+    with open(os.path.join(out, "run.json")) as f:
+        fill_steps = json.load(f)["phases"][0]["steps"]
     files = sorted(glob.glob(os.path.join(out, "catalyst", "layers_*.png")))
-    check(len(files) == steps // 500 + 1, "%d PNGs for %d steps" % (len(files), steps))
+    check(len(files) == steps // 50 + 1 and len(files) > 3, "%d PNGs for %d steps" % (len(files), steps))
     from paraview.vtk.vtkIOImage import vtkPNGReader
+    frames = set()
     for f in files:
         r = vtkPNGReader()
         r.SetFileName(f)
@@ -254,18 +257,34 @@ def case_render(work):
         red = [c for c in colours if c[0] > c[1] + 100 and c[0] > c[2] + 100]
         sand = [c for c in colours if c[0] > c[1] > c[2] + 30 and c[0] < c[2] + 110]
         step = int(re.search(r"layers_(\d+)\.png", f).group(1))
-        if step >= 1100:  # the fill ends at 0.004 s, step 1007
+        if step > fill_steps:
             check(blue and red, "%s: layer colours missing" % f)
         else:
             check(sand and not blue, "%s: fill colour missing" % f)
         black = [c for c in colours if max(c) < 60]
         check(black, "%s: the flask's and plate's edges (black) missing" % f)
-        # The bed fills the frame: coloured pixels over most of the image's height.
-        rows = [j for j in range(0, dims[1], 4) for i in range(0, int(0.7 * dims[0]), 4)
-                if max(scalars.GetTuple(j * dims[0] + i)[:3]) - min(scalars.GetTuple(j * dims[0] + i)[:3]) > 60]
-        check(rows and (max(rows) - min(rows)) > 0.5 * dims[1],
-              "%s: the bed covers %d of %d rows" % (f, max(rows) - min(rows) if rows else 0, dims[1]))
-    print("render: %d PNGs of 400 x 500" % len(files))
+        # Framed once: the flask's side walls (dark vertical lines over a third of the height or
+        # more) in the same columns in every image, below the caption's strip at the top, where
+        # the caption is.
+        def dark(i, j):
+            return max(scalars.GetTuple(j * dims[0] + i)[:3]) < 60
+        strip = int(0.84 * dims[1])  # rows from the bottom: the caption's strip above this
+        walls = tuple(i for i in range(dims[0]) if sum(dark(i, j) for j in range(0, strip, 2)) > strip / 6)
+        check(walls, "%s: no flask side walls" % f)
+        frames.add(walls)
+        def line_top(i):  # the top row of the column's longest run of dark pixels: the wall's line
+            best, top, run = 0, 0, 0
+            for j in range(dims[1]):
+                run = run + 1 if dark(i, j) else 0
+                if run > best:
+                    best, top = run, j
+            return top
+        wall_top = max(line_top(i) for i in walls)
+        check(wall_top < strip, "%s: the flask reaches row %d of the caption's strip (from %d)" % (f, wall_top, strip))
+        check(any(dark(i, j) for j in range(strip, dims[1]) for i in range(0, dims[0] // 2)),
+              "%s: no caption above the flask" % f)
+    check(len(frames) == 1, "the flask's walls move between the images: columns %s" % sorted(frames))
+    print("render: %d PNGs of 400 x 500, framed once, the caption above the flask" % len(files))
 
 
 def case_same_as_vtp(work):
