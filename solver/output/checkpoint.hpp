@@ -23,7 +23,8 @@ namespace gsdem {
 struct Scene;
 
 // Raised with the version's layout changes: an older checkpoint is refused, not misread.
-constexpr std::uint32_t kCheckpointVersion = 4;  // 4: a rank's columns (they move when rebalanced)
+// 4: a rank's columns (they move when rebalanced); 5: its ghosts' neighbouring ranks
+constexpr std::uint32_t kCheckpointVersion = 5;
 
 class CheckpointError : public std::runtime_error {
  public:

@@ -11,6 +11,19 @@ double Column::distance_m(double x, double y) const {
   return std::hypot(dx, dy);
 }
 
+double Column::distance_m(const Column& other) const {
+  const double dx = std::max({other.x_lo - x_hi, 0.0, x_lo - other.x_hi});
+  const double dy = std::max({other.y_lo - y_hi, 0.0, y_lo - other.y_hi});
+  return std::hypot(dx, dy);
+}
+
+std::vector<int> Columns::neighbours(int rank, double reach_m) const {
+  std::vector<int> out;
+  for (int r = 0; r < ranks(); ++r)
+    if (r != rank && columns_[r].distance_m(columns_[rank]) < reach_m) out.push_back(r);
+  return out;
+}
+
 Columns::Columns(const std::vector<double>& pos, const std::vector<std::int64_t>& id, int ranks)
     : Columns(pos, id, ranks, {}) {}
 

@@ -25,6 +25,8 @@ struct Column {
   bool contains(double x, double y) const { return x >= x_lo && x < x_hi && y >= y_lo && y < y_hi; }
   // How far (m) a point is from the column in the cross-section: 0 inside.
   double distance_m(double x, double y) const;
+  // How far (m) the nearest points of two columns are apart: 0 for columns that touch.
+  double distance_m(const Column& other) const;
 };
 
 class Columns {
@@ -43,6 +45,9 @@ class Columns {
   int ranks() const { return static_cast<int>(columns_.size()); }
   const Column& column(int rank) const { return columns_[rank]; }
   int owner(double x, double y) const;
+  // The ranks (in order) whose columns are within reach_m of rank's: the only ones that can hold
+  // its ghosts or keep its elements as theirs. Mutual: r is rank's when rank is r's.
+  std::vector<int> neighbours(int rank, double reach_m) const;
   // The elements (indices into pos) that `rank` keeps as ghosts: owned by another rank and within
   // reach_m of its column.
   std::vector<int> ghosts(int rank, const std::vector<double>& pos, double reach_m) const;

@@ -132,6 +132,42 @@ std::vector<std::vector<double>> Communicator::exchange(const std::vector<std::v
   return from_rank;
 }
 
+std::vector<std::vector<double>> Communicator::exchange(const std::vector<std::vector<double>>& to_rank,
+                                                       const std::vector<int>& partners) const {
+  if (static_cast<int>(to_rank.size()) != size_)
+    throw std::logic_error("Communicator::exchange: one message per rank is needed");
+  if (size_ == 1) return to_rank;
+  std::vector<char> partner(size_, 0);
+  for (int r : partners) partner.at(r) = 1;
+  for (int r = 0; r < size_; ++r)
+    if (!partner[r] && r != rank_ && !to_rank[r].empty())
+      throw std::logic_error("Communicator::exchange: a message to rank " + std::to_string(r) + ", not a partner");
+  double bytes = 0;
+  for (int r : partners) bytes += 8.0 * to_rank[r].size();
+  const Counted counted(traffic_, bytes);
+  // The counts first, then the data; each rank's messages to a partner arrive in the order sent.
+  const int n = static_cast<int>(partners.size());
+  std::vector<int> send_count(n), recv_count(n);
+  std::vector<MPI_Request> requests(2 * static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    send_count[k] = static_cast<int>(to_rank[partners[k]].size());
+    MPI_Irecv(&recv_count[k], 1, MPI_INT, partners[k], 1, MPI_COMM_WORLD, &requests[2 * k]);
+    MPI_Isend(&send_count[k], 1, MPI_INT, partners[k], 1, MPI_COMM_WORLD, &requests[2 * k + 1]);
+  }
+  MPI_Waitall(2 * n, requests.data(), MPI_STATUSES_IGNORE);
+  std::vector<std::vector<double>> from_rank(size_);
+  from_rank[rank_] = to_rank[rank_];
+  for (int k = 0; k < n; ++k) {
+    from_rank[partners[k]].resize(recv_count[k]);
+    MPI_Irecv(from_rank[partners[k]].data(), recv_count[k], MPI_DOUBLE, partners[k], 2, MPI_COMM_WORLD,
+              &requests[2 * k]);
+    MPI_Isend(to_rank[partners[k]].data(), send_count[k], MPI_DOUBLE, partners[k], 2, MPI_COMM_WORLD,
+              &requests[2 * k + 1]);
+  }
+  MPI_Waitall(2 * n, requests.data(), MPI_STATUSES_IGNORE);
+  return from_rank;
+}
+
 void Communicator::sum(std::vector<double>& values) const {
   if (size_ == 1 || values.empty()) return;
   const Counted counted(traffic_, 8.0 * values.size());
@@ -180,6 +216,10 @@ bool Communicator::any(bool value) const { return value; }
 std::vector<std::vector<double>> Communicator::exchange(const std::vector<std::vector<double>>& to_rank) const {
   if (to_rank.size() != 1) throw std::logic_error("Communicator::exchange: one message per rank is needed");
   return to_rank;
+}
+std::vector<std::vector<double>> Communicator::exchange(const std::vector<std::vector<double>>& to_rank,
+                                                       const std::vector<int>&) const {
+  return exchange(to_rank);
 }
 void Communicator::sum(std::vector<double>&) const {}
 void Communicator::max(std::vector<double>&) const {}

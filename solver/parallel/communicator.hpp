@@ -70,6 +70,12 @@ class Communicator {
   // Each rank sends to_rank[r] to rank r (to_rank has size() entries, empty ones too) and gets what
   // each rank sent it, by rank.
   std::vector<std::vector<double>> exchange(const std::vector<std::vector<double>>& to_rank) const;
+  // The same between neighbours alone: each rank sends to_rank[r] to each of its `partners` and
+  // gets what they sent it (the others' entries empty both ways). The partners must be mutual (r
+  // lists this rank when it lists r): messages go point to point, so a rank's cost grows with its
+  // neighbours, not with the ranks of the job.
+  std::vector<std::vector<double>> exchange(const std::vector<std::vector<double>>& to_rank,
+                                            const std::vector<int>& partners) const;
 
  private:
   Communicator(int rank, int size) : rank_(rank), size_(size) {}

@@ -11,16 +11,16 @@ void Ghosts::build(Particles& p, const Columns& columns, double reach_m, const C
                            std::to_string(comm.size()) + " ranks");
   owned_ = static_cast<int>(p.size());
   send_.assign(comm.size(), {});
+  // Only the columns within reach of this one can want its elements, or have elements it wants.
+  partners_ = columns.neighbours(comm.rank(), reach_m);
   std::vector<std::vector<double>> to_rank(comm.size());
-  // Each element to every other column it is within reach of (R columns per element: a few ranks;
-  // thousands would ask for the columns' neighbours first).
   for (int i = 0; i < owned_; ++i)
-    for (int r = 0; r < comm.size(); ++r)
-      if (r != comm.rank() && columns.column(r).distance_m(p.pos[3 * i], p.pos[3 * i + 1]) < reach_m) {
+    for (int r : partners_)
+      if (columns.column(r).distance_m(p.pos[3 * i], p.pos[3 * i + 1]) < reach_m) {
         send_[r].push_back(i);
         p.append_row(i, to_rank[r]);
       }
-  const std::vector<std::vector<double>> from_rank = comm.exchange(to_rank);
+  const std::vector<std::vector<double>> from_rank = comm.exchange(to_rank, partners_);
   for (const std::vector<double>& rows : from_rank) {
     if (rows.size() % Particles::row_doubles()) throw std::runtime_error("Ghosts::build: a damaged message");
     for (std::size_t at = 0; at < rows.size();) at = p.add_row(rows, at);
@@ -38,7 +38,7 @@ void Ghosts::refresh(Particles& p, const Communicator& comm) const {
     for (int i : send_[r])
       for (const std::vector<double>* a : {&p.pos, &p.vel, &p.omega}) m.insert(m.end(), a->begin() + 3 * i, a->begin() + 3 * i + 3);
   }
-  const std::vector<std::vector<double>> from_rank = comm.exchange(to_rank);
+  const std::vector<std::vector<double>> from_rank = comm.exchange(to_rank, partners_);
   // The ghosts are in the order they came in at the build: by rank, each in its sender's order.
   std::size_t g = owned_;
   for (const std::vector<double>& m : from_rank)

@@ -1,7 +1,8 @@
 // Ghosts: each rank's copies of the other columns' elements within the largest pair reach of its
 // column (parallel/columns.hpp), appended after its own elements, so the pairs that cross a column
 // face are found and evaluated on both sides. They are made at each neighbour list build (after the
-// migration) and their motion refreshed from their owners at every step.
+// migration) and their motion refreshed from their owners at every step, in messages to and from
+// the neighbouring columns alone (point to point: a rank's cost does not grow with the job's ranks).
 #pragma once
 #include <vector>
 
@@ -35,12 +36,13 @@ class Ghosts {
   // What a checkpoint keeps (step/state_archive.hpp): the refreshes go on sending the same elements.
   template <class Archive>
   void archive(Archive& a) {
-    a(owned_, count_, send_);
+    a(owned_, count_, send_, partners_);
   }
 
  private:
   int owned_ = 0, count_ = 0;
   std::vector<std::vector<int>> send_;  // per rank: the own elements it keeps as ghosts, in order
+  std::vector<int> partners_;           // the ranks whose columns are within reach: whom it talks to
 };
 
 }  // namespace gsdem

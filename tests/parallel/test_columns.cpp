@@ -66,6 +66,33 @@ TEST_CASE("columns: four ranks on a square cross-section are 2 x 2, a long box i
   }
 }
 
+TEST_CASE("columns: a column's neighbours are the columns within reach, mutual, corners included", "[parallel]") {
+  const Cloud square(4000, 0.05, 0.05);
+  const Columns four(square.pos, square.id, 4);  // 2 x 2: every column touches the three others
+  for (int r = 0; r < 4; ++r) CHECK(four.neighbours(r, 1e-3).size() == 3);
+  const Cloud strip(8000, 0.40, 0.02);  // 8:1 on 8 ranks: a row of columns, each about 50 mm wide
+  const Columns eight(strip.pos, strip.id, 8);
+  for (int r = 0; r < 8; ++r) {
+    const std::vector<int> near = eight.neighbours(r, 1e-3), far = eight.neighbours(r, 0.06);
+    // Within 1 mm: the columns on either side; within 60 mm, the next ones too.
+    CHECK(near.size() == ((r == 0 || r == 7) ? 1u : 2u));
+    CHECK(far.size() > near.size());
+    for (int q : far) {
+      CHECK(eight.column(r).distance_m(eight.column(q)) < 0.06);
+      const std::vector<int> theirs = eight.neighbours(q, 0.06);
+      CHECK(std::find(theirs.begin(), theirs.end(), r) != theirs.end());
+    }
+  }
+  // Every ghost a column keeps is owned by one of its neighbours.
+  for (int r = 0; r < 8; ++r) {
+    const std::vector<int> near = eight.neighbours(r, 0.011);
+    for (int i : eight.ghosts(r, strip.pos, 0.011)) {
+      const int owner = eight.owner(strip.pos[3 * i], strip.pos[3 * i + 1]);
+      CHECK(std::find(near.begin(), near.end(), owner) != near.end());
+    }
+  }
+}
+
 TEST_CASE("columns: the cut does not depend on the elements' order", "[parallel]") {
   Cloud c(1000, 0.05, 0.05);
   const Columns before(c.pos, c.id, 5);

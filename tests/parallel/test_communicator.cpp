@@ -4,6 +4,8 @@
 // a failure on one rank does not leave the others waiting.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "parallel/communicator.hpp"
 
 using namespace gsdem;
@@ -52,6 +54,34 @@ TEST_CASE("communicator: exchange delivers each rank's message to its rank, empt
   REQUIRE(got.size() == static_cast<std::size_t>(R));
   for (int q = 0; q < R; ++q) CHECK(got[q] == message(q, r));
   CHECK_THROWS_AS(world.exchange(std::vector<std::vector<double>>(R + 1)), std::logic_error);
+}
+
+TEST_CASE("communicator: exchange between neighbours alone delivers what they sent, nothing else", "[parallel][mpi]") {
+  const Communicator world = Communicator::world();
+  const int R = world.size(), r = world.rank();
+  // A ring: each rank's partners are the ranks before and after it (one neighbour on 2 ranks).
+  std::vector<int> partners;
+  for (int q : {(r + R - 1) % R, (r + 1) % R})
+    if (q != r && std::find(partners.begin(), partners.end(), q) == partners.end()) partners.push_back(q);
+  std::sort(partners.begin(), partners.end());
+  auto message = [](int from, int to) {  // from + 1 values; from's own message to itself too
+    return std::vector<double>(static_cast<std::size_t>(from + 1), 10.0 * from + to);
+  };
+  std::vector<std::vector<double>> to_rank(R);
+  for (int q : partners) to_rank[q] = message(r, q);
+  to_rank[r] = message(r, r);
+  const std::vector<std::vector<double>> got = world.exchange(to_rank, partners);
+  REQUIRE(got.size() == static_cast<std::size_t>(R));
+  for (int q = 0; q < R; ++q) {
+    const bool partner = std::find(partners.begin(), partners.end(), q) != partners.end();
+    CHECK(got[q] == (partner || q == r ? message(q, r) : std::vector<double>{}));
+  }
+  // A message to a rank that is not a partner is a mistake, said before anything is sent.
+  if (R > 3) {
+    std::vector<std::vector<double>> stray(R);
+    stray[(r + 2) % R] = {1.0};
+    CHECK_THROWS_AS(world.exchange(stray, partners), std::logic_error);
+  }
 }
 
 TEST_CASE("communicator: the first rank's message that is not empty reaches every rank", "[parallel][mpi]") {
