@@ -10,6 +10,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pv_common as pc
 from paraview.simple import *
+from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkIOImage import vtkPNGReader
 
 plugin, work, gsdem, scene = sys.argv[1:5]
@@ -83,6 +84,72 @@ pc.check(all(a < b for a, b in zip(mean, mean[1:])), "layers in order from the b
          % ["%.0f" % m for m in mean])
 pc.check(max(rows[4]) - min(rows[0]) > 1.5 * (max(cols) - min(cols)),
          "the falling bed seen from the side: taller than wide")
+
+# Coordination Number shown with the defaults: its spheres coloured by what it computed, with the
+# colour bar on, not by its input's layers. The same view as the first look's but for that: the
+# spheres' pixels must change colour. At the end of the run, where the coordination varies.
+scene = GetAnimationScene()
+scene.UpdateAnimationUsingDataTimeSteps()
+scene.AnimationTime = run.TimestepValues[-1]
+Render(view)
+SaveScreenshot(png, view, ImageResolution=[600, 800])
+reader.Modified()
+reader.Update()
+layers_image = vtkImageData()
+layers_image.DeepCopy(reader.GetOutput())
+Hide(run, view)
+coordination = CoordinationNumber(Input=run)
+shown = Show(coordination, view)
+pc.check(shown.Representation == "Point Gaussian" and shown.ColorArrayName[1] == "coordination",
+         "Coordination Number coloured by coordination: %s" % list(shown.ColorArrayName))
+coordination_lut = GetColorTransferFunction("coordination")
+pc.check(GetScalarBar(coordination_lut, view).Visibility == 1, "the coordination colour bar shown")
+data_range = coordination.PointData["coordination"].GetRange()
+lut_range = (coordination_lut.RGBPoints[0], coordination_lut.RGBPoints[-4])
+pc.check(data_range[1] > data_range[0] and lut_range == tuple(data_range),
+         "the colour map over coordination's range %s: %s" % (data_range, lut_range))
+Render(view)
+png = os.path.join(work, "first_look_coordination.png")
+SaveScreenshot(png, view, ImageResolution=[600, 800])
+reader.SetFileName(png)
+reader.Modified()
+reader.Update()
+now = reader.GetOutput().GetPointData().GetScalars()
+before = layers_image.GetPointData().GetScalars()
+spheres_px = changed = 0
+for j in range(0, h, 2):
+    for i in range(0, w // 2, 2):  # the bed's side (the colour bar is on the right)
+        k = j * w + i
+        if layer_of(*(before.GetComponent(k, c) for c in range(3))) is None:
+            continue  # background or walls in the first look
+        spheres_px += 1
+        changed += max(abs(now.GetComponent(k, c) - before.GetComponent(k, c)) for c in range(3)) > 60
+pc.check(spheres_px > 100 and changed > 0.3 * spheres_px,
+         "the coordination picture differs from the layers': %d of %d sphere pixels" % (changed, spheres_px))
+Hide(coordination, view)
+
+# Layer Colouring with the defaults: referenced to the first output at or after the end of the
+# fill (the run reader says when), so its layers are the solver's own (five equal-count layers of
+# the settled bed, by id).
+import json
+from paraview import servermanager as sm
+from vtkmodules.util.numpy_support import vtk_to_numpy
+with open(os.path.join(out, "run.json")) as f:
+    fill_end = json.load(f)["phases"][0]["end_s"]
+times = list(run.TimestepValues)
+expected = min(t for t in times if t >= fill_end - 1e-12)
+layering = LayerColouring(Input=run)
+layering.UpdatePipeline(times[-1])
+coloured = sm.Fetch(layering)
+reference = coloured.GetFieldData().GetArray("layer_reference_time").GetValue(0)
+pc.check(abs(reference - expected) < 1e-12, "the layers' reference at the fill's end, t = %.6f s: %.6f" % (expected, reference))
+solver_layer = sm.Fetch(run)
+ids = vtk_to_numpy(coloured.GetPointData().GetArray("id"))
+mine = dict(zip(ids, vtk_to_numpy(coloured.GetPointData().GetArray("layer"))))
+theirs = dict(zip(vtk_to_numpy(solver_layer.GetPointData().GetArray("id")),
+                  vtk_to_numpy(solver_layer.GetPointData().GetArray("layer"))))
+same = sum(1 for i in ids if mine[i] == theirs[i])
+pc.check(same == len(ids), "Layer Colouring's layers are the solver's: %d of %d" % (same, len(ids)))
 
 # The compaction output: a line chart of void fraction against plate pressure in MPa.
 chart = CreateView("XYChartView")

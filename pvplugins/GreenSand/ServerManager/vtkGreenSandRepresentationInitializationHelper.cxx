@@ -9,6 +9,7 @@
 #include "vtkPVDataInformation.h"
 #include "vtkPVXMLElement.h"
 #include "vtkSMProperty.h"
+#include "vtkSMPVRepresentationProxy.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxySelectionModel.h"
 #include "vtkSMSessionProxyManager.h"
@@ -29,6 +30,14 @@ std::string Look(vtkPVXMLElement* xml)
 {
   const char* look = xml ? xml->GetAttribute("look") : nullptr;
   return look ? look : "";
+}
+
+// The point array the spheres are coloured by: the look's `colour` (what the filter computed,
+// e.g. coordination) when the data have it, else `layer`.
+std::string ColourArray(vtkPVXMLElement* xml)
+{
+  const char* colour = xml ? xml->GetAttribute("colour") : nullptr;
+  return colour ? colour : "layer";
 }
 
 // The point array `name` of the representation's input, or null.
@@ -159,7 +168,12 @@ void vtkGreenSandRepresentationInitializationHelper::PostInitializeProxy(
     set.PointArray("SetScaleArray", "radius");
     set.Set("UseScaleFunction", 0);
     set.Set("GaussianRadius", 1.0); // radius x 1: true size
-    if (InputPointArray(proxy, "layer"))
+    const std::string colour = ColourArray(xml);
+    if (InputPointArray(proxy, colour.c_str()))
+    {
+      set.PointArray("ColorArrayName", colour.c_str());
+    }
+    else if (InputPointArray(proxy, "layer"))
     {
       set.PointArray("ColorArrayName", "layer");
     }
@@ -203,6 +217,24 @@ void vtkGreenSandRepresentationInitializationHelper::RegisterProxy(
   vtkSMPropertyHelper colour(proxy, "ColorArrayName", /*quiet=*/true);
   const char* array = colour.GetInputArrayNameToProcess();
   vtkPVArrayInformation* layer = InputPointArray(proxy, "layer");
+  if (array && std::strcmp(array, "layer") != 0 && ColourArray(xml) == array)
+  {
+    // What the filter computed (coordination): its own colour map over its range, with its bar.
+    vtkNew<vtkSMTransferFunctionManager> luts;
+    vtkSMProxy* lut = luts->GetColorTransferFunction(array, proxy->GetSessionProxyManager());
+    if (lut)
+    {
+      vtkSMPropertyHelper(proxy, "LookupTable").Set(lut);
+      proxy->UpdateVTKObjects();
+      vtkSMPVRepresentationProxy::RescaleTransferFunctionToDataRange(proxy, false, true);
+      vtkSMProxySelectionModel* active = proxy->GetSessionProxyManager()->GetSelectionModel("ActiveView");
+      if (vtkSMProxy* view = active ? active->GetCurrentProxy() : nullptr)
+      {
+        vtkSMPVRepresentationProxy::SetScalarBarVisibility(proxy, view, true);
+      }
+    }
+    return;
+  }
   if (!layer || !array || std::strcmp(array, "layer") != 0)
   {
     return;

@@ -57,7 +57,8 @@
         <Documentation>One line cell per contact (empty unless GenerateContactNetwork).</Documentation>
       </OutputPort>
       <Hints>
-        <Representation view="RenderView" type="GreenSandParticlesRepresentation" port="0" />
+        <!-- Shown as its input's spheres, coloured by what it computed, with the colour bar. -->
+        <Representation view="RenderView" type="GreenSandCoordinationRepresentation" port="0" />
         <ShowInMenu category="Green Sand" />
       </Hints>
     </SourceProxy>
@@ -241,11 +242,17 @@
           height). Equal height: layers of equal thickness between the lowest and highest
           centre.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ReferenceAtFillEnd" command="SetReferenceAtFillEnd"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>On a gsdem run, the reference at the first output at or after the end of
+          the fill (the sand all in, before the squeeze), which the run reader knows. Off, or on
+          other data: Reference Time Index.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ReferenceTimeIndex" command="SetReferenceTimeIndex"
                          number_of_elements="1" default_values="0">
         <Documentation>Index of the reference time step among the input's steps (0 = first,
-          -1 = last, -2 the one before...). For a gsdem squeeze use the step at the end of the
-          fill.</Documentation>
+          -1 = last, -2 the one before...), when the reference is not the fill's end.</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="IdArrayName" command="SetIdArrayName" number_of_elements="1"
                             default_values="id">

@@ -105,6 +105,13 @@
         <InitializationHelper class="vtkGreenSandRepresentationInitializationHelper" look="spheres" />
       </Hints>
     </PVRepresentationProxy>
+    <PVRepresentationProxy name="GreenSandCoordinationRepresentation" class="vtkPVCompositeRepresentation"
+                           processes="client|renderserver|dataserver"
+                           base_proxygroup="representations" base_proxyname="GeometryRepresentation">
+      <Hints>
+        <InitializationHelper class="vtkGreenSandRepresentationInitializationHelper" look="spheres" colour="coordination" />
+      </Hints>
+    </PVRepresentationProxy>
     <PVRepresentationProxy name="GreenSandWallsRepresentation" class="vtkPVCompositeRepresentation"
                            processes="client|renderserver|dataserver"
                            base_proxygroup="representations" base_proxyname="GeometryRepresentation">

@@ -1,6 +1,7 @@
 #include "vtkGreenSandLayers.h"
 
 #include "GreenSandRanks.h"
+#include "vtkGreenSandRunReader.h"
 
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
@@ -132,6 +133,25 @@ int vtkGreenSandLayers::RequestInformation(
   return this->Superclass::RequestInformation(request, inputVector, outputVector);
 }
 
+double vtkGreenSandLayers::FillEndUpstream()
+{
+  // The run reader's information, up the first inputs (ParaView puts a filter of its own after
+  // each output of a reader, which does not pass the key on).
+  vtkAlgorithm* a = this;
+  for (int depth = 0; depth < 16 && a && a->GetNumberOfInputPorts() > 0 &&
+       a->GetNumberOfInputConnections(0) > 0;
+       ++depth)
+  {
+    vtkInformation* info = a->GetInputInformation(0, 0);
+    if (info && info->Has(vtkGreenSandRunReader::FILL_END_TIME()))
+    {
+      return info->Get(vtkGreenSandRunReader::FILL_END_TIME());
+    }
+    a = a->GetInputAlgorithm(0, 0);
+  }
+  return std::nan("");
+}
+
 int vtkGreenSandLayers::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -147,6 +167,13 @@ int vtkGreenSandLayers::RequestUpdateExtent(
     // First pass: ask for the reference step.
     const double* steps = inInfo->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
     int k = this->ReferenceTimeIndex < 0 ? nt + this->ReferenceTimeIndex : this->ReferenceTimeIndex;
+    const double end = this->ReferenceAtFillEnd ? this->FillEndUpstream() : std::nan("");
+    if (!std::isnan(end))
+    {
+      // The first output at or after the fill's end.
+      const double eps = 1e-9 * std::max(1.0, std::fabs(end)); // the files' digits
+      k = static_cast<int>(std::lower_bound(steps, steps + nt, end - eps) - steps);
+    }
     k = std::min(std::max(k, 0), nt - 1);
     this->ReferencePass = true;
     inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), steps[k]);
@@ -346,5 +373,6 @@ void vtkGreenSandLayers::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfLayers: " << this->NumberOfLayers << "\n";
   os << indent << "LayerMode: " << this->LayerMode << "\n";
   os << indent << "ReferenceTimeIndex: " << this->ReferenceTimeIndex << "\n";
+  os << indent << "ReferenceAtFillEnd: " << this->ReferenceAtFillEnd << "\n";
   os << indent << "IdArrayName: " << (this->IdArrayName ? this->IdArrayName : "(none)") << "\n";
 }

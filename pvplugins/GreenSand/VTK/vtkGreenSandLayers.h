@@ -3,8 +3,10 @@
  * @brief Colours a packing in N horizontal layers fixed at a reference time step.
  *
  * Each particle is put in one of NumberOfLayers layers (default 5, as the paper's Fig. 8) by
- * its centre height at the reference time step (ReferenceTimeIndex, default 0 = the first;
- * -1 = the last), layers of equal particle count (default) or of equal height. The filter asks
+ * its centre height at the reference time step: on a gsdem run the first output at or after the
+ * end of the fill (ReferenceAtFillEnd, default on: the layers the paper colours, once the sand is
+ * in), else ReferenceTimeIndex (0 = the first; -1 = the last), layers of equal particle count
+ * (default) or of equal height. The filter asks
  * its input for the reference step itself (a second pass through the pipeline), remembers the
  * layer of each `id`, and at every other time gives each particle the layer its id had at the
  * reference: the layers follow the sand as it is squeezed. Without an `id` array the point
@@ -43,9 +45,16 @@ public:
   vtkSetClampMacro(LayerMode, int, EQUAL_COUNT, EQUAL_HEIGHT);
   vtkGetMacro(LayerMode, int);
 
-  /// Index into the input's time steps; -1 is the last. Ignored for data without time.
+  /// Index into the input's time steps; -1 is the last. Ignored for data without time, and for a
+  /// gsdem run with ReferenceAtFillEnd.
   vtkSetMacro(ReferenceTimeIndex, int);
   vtkGetMacro(ReferenceTimeIndex, int);
+
+  /// The reference at the first output at or after the end of the fill, when the input says when
+  /// that was (the gsdem run reader's FILL_END_TIME). Default on.
+  vtkSetMacro(ReferenceAtFillEnd, bool);
+  vtkGetMacro(ReferenceAtFillEnd, bool);
+  vtkBooleanMacro(ReferenceAtFillEnd, bool);
 
   vtkSetStringMacro(IdArrayName);
   vtkGetStringMacro(IdArrayName);
@@ -61,10 +70,13 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  // When the fill ended (s), from a gsdem run reader up the pipeline; NaN without one.
+  double FillEndUpstream();
 
   int NumberOfLayers = 5;
   int LayerMode = EQUAL_COUNT;
   int ReferenceTimeIndex = 0;
+  bool ReferenceAtFillEnd = true;
   char* IdArrayName = nullptr;
 
 private:

@@ -6,6 +6,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
+#include "vtkInformationDoubleKey.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkDataArraySelection.h"
@@ -37,6 +38,7 @@
 #include <sys/stat.h>
 
 vtkStandardNewMacro(vtkGreenSandRunReader);
+vtkInformationKeyMacro(vtkGreenSandRunReader, FILL_END_TIME, Double);
 
 namespace
 {
@@ -406,6 +408,10 @@ struct vtkGreenSandRunReader::Internals
   // The time of the fill's last history row (the layers are fixed then), NaN without one.
   double FillEnd() const
   {
+    if (!std::isnan(this->FillEndS))
+    {
+      return this->FillEndS;
+    }
     auto* time = this->History ? vtkDoubleArray::SafeDownCast(this->History->GetColumnByName("time_s")) : nullptr;
     auto* phase = this->History ? vtkStringArray::SafeDownCast(this->History->GetColumnByName("phase")) : nullptr;
     double end = std::numeric_limits<double>::quiet_NaN();
@@ -466,6 +472,7 @@ struct vtkGreenSandRunReader::Internals
   double FlaskWidth = std::numeric_limits<double>::quiet_NaN(); // a box flask's, along x
   double FlaskDepth = std::numeric_limits<double>::quiet_NaN(); // along y
   double PatternVolume = 0;                                     // m^3 of the patterns in it
+  double FillEndS = std::numeric_limits<double>::quiet_NaN();   // run.json's fill phase's end
 
   // plate_z_m at time t, linear in history.csv's time_s (NaN without a history).
   double PlateZ(double t) const
@@ -561,6 +568,14 @@ int vtkGreenSandRunReader::RequestInformation(
     return 0;
   }
   const std::string &particles = files[0], &walls = files[1], &history = files[2];
+  for (const Json::Value& phase : root["phases"]) // a run's phases, as far as it got
+  {
+    if (phase.isObject() && phase["type"].isString() && phase["type"].asString() == "fill" &&
+      phase["end_s"].isNumeric())
+    {
+      I.FillEndS = phase["end_s"].asDouble();
+    }
+  }
   const Json::Value& flask = root["flask"];
   if (flask.isObject())
   {
@@ -605,9 +620,18 @@ int vtkGreenSandRunReader::RequestInformation(
     vtkInformation* outInfo = outputVector->GetInformationObject(port);
     outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
   }
+  const double fillEnd = I.FillEnd();
   for (int port = 0; port < 2 && !t.empty(); ++port) // particles and walls; the tables are whole
   {
     vtkInformation* outInfo = outputVector->GetInformationObject(port);
+    if (std::isnan(fillEnd))
+    {
+      outInfo->Remove(FILL_END_TIME());
+    }
+    else
+    {
+      outInfo->Set(FILL_END_TIME(), fillEnd);
+    }
     outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), t.data(), static_cast<int>(t.size()));
     const double range[2] = { t.front(), t.back() };
     outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);

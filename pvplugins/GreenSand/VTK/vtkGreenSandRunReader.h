@@ -27,6 +27,8 @@
 
 #include <memory>
 
+class vtkInformationDoubleKey;
+
 class GREENSANDVTK_EXPORT vtkGreenSandRunReader : public vtkPolyDataAlgorithm
 {
 public:
@@ -45,6 +47,10 @@ public:
 
   /// 1 if the file is a JSON object naming gsdem outputs (or sits beside particles.pvd).
   int CanReadFile(const char* fname);
+
+  /// In the outputs' information, when the run has filled: the time (s) the fill ended (run.json's
+  /// fill phase, else the last fill row of history.csv). Layer Colouring takes its reference there.
+  static vtkInformationDoubleKey* FILL_END_TIME();
 
 protected:
   vtkGreenSandRunReader();
