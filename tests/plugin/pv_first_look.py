@@ -128,6 +128,34 @@ pc.check(spheres_px > 100 and changed > 0.3 * spheres_px,
          "the coordination picture differs from the layers': %d of %d sphere pixels" % (changed, spheres_px))
 Hide(coordination, view)
 
+# Void Fraction shown with the defaults: its voxels as the cut through the flask's axis, coloured
+# by the void fraction with its colour bar, seen from the side; its tables in a spreadsheet.
+void = VoidFraction(Input=run)
+voxels = Show(OutputPort(void, 1), view)
+pc.check(voxels.Representation == "Slice" and voxels.SliceMode == "XZ Plane",
+         "the voxels as the cut through the axis: %s, %s" % (voxels.Representation, voxels.SliceMode))
+pc.check(list(voxels.ColorArrayName) == ["CELLS", "void_fraction"], "coloured by void_fraction: %s" % list(voxels.ColorArrayName))
+pc.check(GetScalarBar(GetColorTransferFunction("void_fraction"), view).Visibility == 1, "the void fraction colour bar shown")
+Render(view)
+png = os.path.join(work, "first_look_voxels.png")
+SaveScreenshot(png, view, ImageResolution=[600, 800])
+reader.SetFileName(png)
+reader.Modified()
+reader.Update()
+cut = reader.GetOutput().GetPointData().GetScalars()
+tones = set()
+for j in range(0, h, 4):
+    for i in range(0, w // 2, 4):
+        rgb = tuple(int(cut.GetComponent(j * w + i, c)) for c in range(3))
+        if rgb != (255, 255, 255):
+            tones.add(rgb)
+pc.check(len(tones) > 10, "the cut is drawn in the colour map's tones, not as an outline: %d colours" % len(tones))
+Hide(OutputPort(void, 1), view)
+sheet = CreateView("SpreadSheetView")
+table = Show(void, sheet)
+pc.check(table is not None, "the void fraction's table shown in a spreadsheet")
+Delete(sheet)
+
 # Layer Colouring with the defaults: referenced to the first output at or after the end of the
 # fill (the run reader says when), so its layers are the solver's own (five equal-count layers of
 # the settled bed, by id).

@@ -40,16 +40,18 @@ std::string ColourArray(vtkPVXMLElement* xml)
   return colour ? colour : "layer";
 }
 
-// The point array `name` of the representation's input, or null.
-vtkPVArrayInformation* InputPointArray(vtkSMProxy* repr, const char* name)
+// What the representation's input holds, or null.
+vtkPVDataInformation* InputInformation(vtkSMProxy* repr)
 {
   vtkSMPropertyHelper input(repr, "Input", /*quiet=*/true);
   auto* source = vtkSMSourceProxy::SafeDownCast(input.GetAsProxy());
-  if (!source)
-  {
-    return nullptr;
-  }
-  vtkPVDataInformation* info = source->GetDataInformation(input.GetOutputPort());
+  return source ? source->GetDataInformation(input.GetOutputPort()) : nullptr;
+}
+
+// The point array `name` of the representation's input, or null.
+vtkPVArrayInformation* InputPointArray(vtkSMProxy* repr, const char* name)
+{
+  vtkPVDataInformation* info = InputInformation(repr);
   return info ? info->GetArrayInformation(name, vtkDataObject::POINT) : nullptr;
 }
 
@@ -85,11 +87,12 @@ public:
       vtkSMPropertyHelper(this->Proxy, name).Set(rgb, 3);
     }
   }
-  void PointArray(const char* name, const char* array) const
+  void PointArray(const char* name, const char* array) const { this->Array(name, vtkDataObject::POINT, array); }
+  void Array(const char* name, int association, const char* array) const
   {
     if (this->Free(name))
     {
-      vtkSMPropertyHelper(this->Proxy, name).SetInputArrayToProcess(vtkDataObject::POINT, array);
+      vtkSMPropertyHelper(this->Proxy, name).SetInputArrayToProcess(association, array);
     }
   }
 };
@@ -178,6 +181,19 @@ void vtkGreenSandRepresentationInitializationHelper::PostInitializeProxy(
       set.PointArray("ColorArrayName", "layer");
     }
   }
+  else if (look == "voxels")
+  {
+    // Void Fraction's voxels: the slice through the flask's axis (y = 0, the grid's middle),
+    // seen from the side, coloured by the void fraction.
+    set.Set("Representation", "Slice");
+    set.Set("SliceMode", 7); // XZ Plane
+    if (vtkPVDataInformation* info = InputInformation(proxy))
+    {
+      const int* extent = info->GetExtent();
+      set.Set("Slice", std::max(0, (extent[3] - extent[2]) / 2));
+    }
+    set.Array("ColorArrayName", vtkDataObject::CELL, ColourArray(xml).c_str());
+  }
   else if (look == "walls")
   {
     const double grey[3] = { 0.75, 0.75, 0.78 };
@@ -209,7 +225,8 @@ void vtkGreenSandRepresentationInitializationHelper::PostInitializeProxy(
 void vtkGreenSandRepresentationInitializationHelper::RegisterProxy(
   vtkSMProxy* proxy, vtkPVXMLElement* xml)
 {
-  if (Look(xml) != "spheres")
+  const std::string look = Look(xml);
+  if (look != "spheres" && look != "voxels")
   {
     return;
   }
@@ -219,7 +236,8 @@ void vtkGreenSandRepresentationInitializationHelper::RegisterProxy(
   vtkPVArrayInformation* layer = InputPointArray(proxy, "layer");
   if (array && std::strcmp(array, "layer") != 0 && ColourArray(xml) == array)
   {
-    // What the filter computed (coordination): its own colour map over its range, with its bar.
+    // What the filter computed (coordination, the void fraction): its own colour map over its
+    // range, with its bar.
     vtkNew<vtkSMTransferFunctionManager> luts;
     vtkSMProxy* lut = luts->GetColorTransferFunction(array, proxy->GetSessionProxyManager());
     if (lut)

@@ -199,6 +199,10 @@
         <Documentation>Table of void fraction in horizontal slices.</Documentation>
       </OutputPort>
       <Hints>
+        <!-- The tables in a spreadsheet, the voxels as a coloured cut through the axis. -->
+        <View type="SpreadSheetView" port="0" />
+        <Representation view="RenderView" type="GreenSandVoxelsRepresentation" port="1" />
+        <View type="SpreadSheetView" port="2" />
         <ShowInMenu category="Green Sand" />
       </Hints>
     </SourceProxy>

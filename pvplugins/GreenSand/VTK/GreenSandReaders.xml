@@ -112,6 +112,13 @@
         <InitializationHelper class="vtkGreenSandRepresentationInitializationHelper" look="spheres" colour="coordination" />
       </Hints>
     </PVRepresentationProxy>
+    <PVRepresentationProxy name="GreenSandVoxelsRepresentation" class="vtkPVCompositeRepresentation"
+                           processes="client|renderserver|dataserver"
+                           base_proxygroup="representations" base_proxyname="UniformGridRepresentation">
+      <Hints>
+        <InitializationHelper class="vtkGreenSandRepresentationInitializationHelper" look="voxels" colour="void_fraction" />
+      </Hints>
+    </PVRepresentationProxy>
     <PVRepresentationProxy name="GreenSandWallsRepresentation" class="vtkPVCompositeRepresentation"
                            processes="client|renderserver|dataserver"
                            base_proxygroup="representations" base_proxyname="GeometryRepresentation">
