@@ -90,7 +90,11 @@ def render(path, out, layer_mm=5.0, average_mm=5.0, voxel_mm=4.0, time_index=-1,
            max(1, round(plate_m / (voxel_mm * 1e-3)))]
     vf = VoidFraction(Input=at, Walls=walls, Divisions=div, ComputeProfile=0)
     vf.UpdatePipeline(t)
-    cut = Slice(Input=OutputPort(vf, 1))
+    # The voxels with sand in them: those inside the pattern (no sand at all) left out, not drawn
+    # as the softest colour.
+    sand = Threshold(Input=OutputPort(vf, 1), Scalars=["CELLS", "solid_fraction"], LowerThreshold=1e-9,
+                     UpperThreshold=1.0)
+    cut = Slice(Input=sand)
     cut.SliceType = "Plane"
     cut.SliceType.Origin = [0, 0, 0]
     cut.SliceType.Normal = [0, 1, 0]
@@ -125,6 +129,9 @@ def render(path, out, layer_mm=5.0, average_mm=5.0, voxel_mm=4.0, time_index=-1,
     bar.Title = "solid fraction"
     bar.ComponentTitle = ""
     bar.TitleColor = bar.LabelColor = [0, 0, 0]
+    # One number format for the ticks and the range's ends (ParaView's defaults mix 8.0e-01 and 0.7).
+    bar.AutomaticLabelFormat = 0
+    bar.LabelFormat = bar.RangeLabelFormat = "%-#.2f"
     bar.Visibility = 1
     Render(view)
     left = os.path.join(tmp, "face.png")
