@@ -10,7 +10,6 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pv_common as pc
 from paraview.simple import *
-from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkIOImage import vtkPNGReader
 
 plugin, work, gsdem, scene = sys.argv[1:5]
@@ -57,15 +56,19 @@ pc.check(walls.Opacity < 0.5, "translucent walls (opacity %.2f)" % walls.Opacity
 Render(view)
 pc.check(list(view.CameraViewUp) == [0.0, 0.0, 1.0], "a side view with z up: %s" % list(view.CameraViewUp))
 
+def screenshot(name):
+    """The view saved as WORKDIR/NAME and read back: its width, height and RGB(A) pixels."""
+    png = os.path.join(work, name)
+    SaveScreenshot(png, view, ImageResolution=[600, 800])
+    reader = vtkPNGReader()
+    reader.SetFileName(png)
+    reader.Update()
+    width, height, _ = reader.GetOutput().GetDimensions()
+    return width, height, reader.GetOutput().GetPointData().GetScalars()
+
+
 # The first output (the fill's start) is coloured by the layers the elements end the fill in.
-png = os.path.join(work, "first_look.png")
-SaveScreenshot(png, view, ImageResolution=[600, 800])
-reader = vtkPNGReader()
-reader.SetFileName(png)
-reader.Update()
-img = reader.GetOutput()
-w, h, _ = img.GetDimensions()
-px = img.GetPointData().GetScalars()
+w, h, px = screenshot("first_look.png")
 rows = {k: [] for k in range(5)}
 cols = []
 for j in range(0, h, 2):
@@ -92,11 +95,7 @@ scene = GetAnimationScene()
 scene.UpdateAnimationUsingDataTimeSteps()
 scene.AnimationTime = run.TimestepValues[-1]
 Render(view)
-SaveScreenshot(png, view, ImageResolution=[600, 800])
-reader.Modified()
-reader.Update()
-layers_image = vtkImageData()
-layers_image.DeepCopy(reader.GetOutput())
+before = screenshot("first_look_end.png")[2]
 Hide(run, view)
 coordination = CoordinationNumber(Input=run)
 shown = Show(coordination, view)
@@ -109,13 +108,7 @@ lut_range = (coordination_lut.RGBPoints[0], coordination_lut.RGBPoints[-4])
 pc.check(data_range[1] > data_range[0] and lut_range == tuple(data_range),
          "the colour map over coordination's range %s: %s" % (data_range, lut_range))
 Render(view)
-png = os.path.join(work, "first_look_coordination.png")
-SaveScreenshot(png, view, ImageResolution=[600, 800])
-reader.SetFileName(png)
-reader.Modified()
-reader.Update()
-now = reader.GetOutput().GetPointData().GetScalars()
-before = layers_image.GetPointData().GetScalars()
+now = screenshot("first_look_coordination.png")[2]
 spheres_px = changed = 0
 for j in range(0, h, 2):
     for i in range(0, w // 2, 2):  # the bed's side (the colour bar is on the right)
@@ -137,12 +130,7 @@ pc.check(voxels.Representation == "Slice" and voxels.SliceMode == "XZ Plane",
 pc.check(list(voxels.ColorArrayName) == ["CELLS", "void_fraction"], "coloured by void_fraction: %s" % list(voxels.ColorArrayName))
 pc.check(GetScalarBar(GetColorTransferFunction("void_fraction"), view).Visibility == 1, "the void fraction colour bar shown")
 Render(view)
-png = os.path.join(work, "first_look_voxels.png")
-SaveScreenshot(png, view, ImageResolution=[600, 800])
-reader.SetFileName(png)
-reader.Modified()
-reader.Update()
-cut = reader.GetOutput().GetPointData().GetScalars()
+cut = screenshot("first_look_voxels.png")[2]
 tones = set()
 for j in range(0, h, 4):
     for i in range(0, w // 2, 4):

@@ -5,6 +5,7 @@
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -84,6 +85,21 @@ void FlattenPoints(vtkPolyData* pd, std::vector<double>& xyz)
   {
     a->GetTuple(i, &xyz[3 * i]);
   }
+}
+
+vtkSmartPointer<vtkPolyData> PointCloud(const std::vector<double>& xyz)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->SetPoint(i, &xyz[3 * i]);
+  }
+  auto cloud = vtkSmartPointer<vtkPolyData>::New();
+  cloud->SetPoints(points);
+  return cloud;
 }
 
 bool FlattenRadius(vtkPolyData* pd, const char* radiusName, std::vector<double>& r)

@@ -2,6 +2,8 @@
 #ifndef GreenSandUtilities_h
 #define GreenSandUtilities_h
 
+#include "vtkSmartPointer.h"
+
 #include <string>
 #include <vector>
 
@@ -29,6 +31,9 @@ double FieldValue(vtkFieldData* fd, const char* name, double fallback);
 // vtkDataArray's virtual accessors (points may be float or double in the input files).
 void FlattenPoints(vtkPolyData* pd, std::vector<double>& xyz);
 bool FlattenRadius(vtkPolyData* pd, const char* radiusName, std::vector<double>& r);
+// The other way: points (double) at the flat xyz, a polydata of points only (for a locator over
+// particles gathered from other ranks).
+vtkSmartPointer<vtkPolyData> PointCloud(const std::vector<double>& xyz);
 
 // The text without leading and trailing white space (CSV cells, dump lines).
 std::string Trim(const std::string& s);

@@ -15,7 +15,6 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStaticPointLocator.h"
 
@@ -141,21 +140,12 @@ int vtkGreenSandCoordination::RequestData(
   vtkSmartPointer<vtkPolyData> searched = input;
   if (ranks.Count() > 1)
   {
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    points->SetNumberOfPoints(n + static_cast<vtkIdType>(ghostRank.size()));
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      points->SetPoint(i, &x[3 * i]);
-    }
     for (size_t g = 0; g < ghostRank.size(); ++g)
     {
-      points->SetPoint(n + static_cast<vtkIdType>(g), &ghosts[4 * g]);
       x.insert(x.end(), ghosts.begin() + 4 * g, ghosts.begin() + 4 * g + 3);
       r.push_back(ghosts[4 * g + 3]);
     }
-    searched = vtkSmartPointer<vtkPolyData>::New();
-    searched->SetPoints(points);
+    searched = greensand::PointCloud(x);
   }
   const vtkIdType all = static_cast<vtkIdType>(r.size());
 

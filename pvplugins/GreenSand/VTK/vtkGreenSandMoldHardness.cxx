@@ -291,15 +291,7 @@ int vtkGreenSandMoldHardness::RequestData(
   {
     x = ranks.Gather(x);
     r = ranks.Gather(r);
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    points->SetNumberOfPoints(static_cast<vtkIdType>(r.size()));
-    for (vtkIdType i = 0; i < static_cast<vtkIdType>(r.size()); ++i)
-    {
-      points->SetPoint(i, &x[3 * i]);
-    }
-    searched = vtkSmartPointer<vtkPolyData>::New();
-    searched->SetPoints(points);
+    searched = greensand::PointCloud(x);
   }
   if (!surface)
   {
