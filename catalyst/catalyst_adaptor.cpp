@@ -1,4 +1,5 @@
 #include "catalyst_adaptor.hpp"
+#include "catalyst_module.hpp"
 
 #include <vtkCPDataDescription.h>
 #include <vtkCPInputDataDescription.h>
@@ -285,3 +286,9 @@ void CatalystAdaptor::coprocess(const Simulation& sim, PhaseType phase) {
 }
 
 }  // namespace gsdem
+
+// The module's entry point (catalyst_module.hpp): the program finds it with dlsym.
+extern "C" gsdem::RunObserver* gsdem_catalyst_open(const std::vector<std::string>& scripts, int ask_every_steps,
+                                                   gsdem::Piece piece) {
+  return new gsdem::CatalystAdaptor(scripts, ask_every_steps, piece);
+}

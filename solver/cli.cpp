@@ -36,7 +36,7 @@
 #include "study/study_runner.hpp"
 #include "study/study_slurm.hpp"
 #ifdef GSDEM_HAVE_CATALYST
-#include "catalyst_adaptor.hpp"
+#include "catalyst_module.hpp"
 #endif
 
 using namespace gsdem;
@@ -338,10 +338,9 @@ int cmd_run(const Communicator& world, const RunOptions& o) {
   ObserverList observers;
   observers.add(out);
 #ifdef GSDEM_HAVE_CATALYST
-  std::unique_ptr<CatalystAdaptor> catalyst;
+  std::unique_ptr<RunObserver> catalyst;
   if (!scene.catalyst_scripts.empty()) {
-    catalyst = std::make_unique<CatalystAdaptor>(scene.catalyst_scripts, scene.catalyst_every_steps,
-                                                 Piece{world.rank(), world.size()});
+    catalyst = open_catalyst(scene.catalyst_scripts, scene.catalyst_every_steps, Piece{world.rank(), world.size()});
     observers.add(*catalyst);
   }
 #endif

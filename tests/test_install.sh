@@ -10,6 +10,14 @@ cmake --install "$build" --prefix "$prefix" > "$prefix.log"
 "$prefix/bin/gsdem" check "$prefix/share/gsdem/examples/squeeze-650.yaml" > /dev/null
 test -f "$prefix/share/gsdem/pipelines/figures/study_figures.py"
 test -f "$prefix/share/gsdem/examples/studies/sands.yaml"
+# The Catalyst module is loaded from PREFIX/lib when a run asks for it: a short run with a script.
+if [ -f "$prefix/lib/libgsdem_catalyst.so" ]; then
+  run=$prefix/run-catalyst
+  GSDEM_CATALYST_EVERY=10 GSDEM_CATALYST_CSV=$run/insitu.csv "$prefix/bin/gsdem" run \
+    "$prefix/share/gsdem/examples/two-sphere-impact.yaml" -o "$run" --quiet \
+    --catalyst "$prefix/share/gsdem/pipelines/catalyst/history_csv.py"
+  [ "$(wc -l < "$run/insitu.csv")" -gt 2 ] || { echo "the installed Catalyst module wrote no rows"; exit 1; }
+fi
 if [ "${3:-}" = with-plugin ]; then
   test -f "$prefix/lib/paraview-5.11/plugins/GreenSand/GreenSand.so"
 fi

@@ -20,11 +20,11 @@ INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 
 
 def stage_of_header(name):
-    """The stage of an included header: its folder under solver/, or catalyst's adaptor."""
+    """The stage of an included header: its folder under solver/, or catalyst's adaptor and module."""
     head = name.split("/")[0]
     if head in RANK:
         return head
-    if name == "catalyst_adaptor.hpp":
+    if name in ("catalyst_adaptor.hpp", "catalyst_module.hpp"):
         return "catalyst"
     return None
 
