@@ -18,7 +18,7 @@ add_library(gsdem_core
   scene/integration_scheme.cpp
   contact/contact_damping.cpp contact/contact_table.cpp
   step/neighbours.cpp step/spatial_sort.cpp step/insertion.cpp step/forces.cpp step/integrator.cpp
-  step/diagnostics.cpp step/guards.cpp step/time_step.cpp step/simulation.cpp step/phases.cpp step/walls.cpp
+  step/diagnostics.cpp step/guards.cpp step/time_step.cpp step/simulation.cpp step/run_estimate.cpp step/phases.cpp step/walls.cpp
   step/mesh_wall.cpp
   parallel/columns.cpp parallel/communicator.cpp parallel/migration.cpp parallel/ghosts.cpp
   parallel/column_exchange.cpp)

@@ -29,6 +29,7 @@
 #include "scene/sand_presets.hpp"
 #include "scene/scene.hpp"
 #include "step/diagnostics.hpp"
+#include "step/run_estimate.hpp"
 #include "step/simulation.hpp"
 #include "study/calibration.hpp"
 #include "study/study.hpp"
@@ -153,7 +154,46 @@ void print_ranks(const Scene& s, const ContactTable& t, const Particles& packing
   std::printf("  (how mpirun -np %d gsdem run cuts the run)\n", ranks);
 }
 
-void print_check(const Scene& s, int ranks) {
+// A wall time as a person says it: 9 s, 4.2 min, 3.1 h, 2.5 days.
+std::string human_duration(double s) {
+  char text[32];
+  if (s < 60) std::snprintf(text, sizeof text, "%.2g s", s);
+  else if (s < 3600) std::snprintf(text, sizeof text, "%.2g min", s / 60);
+  else if (s < 2 * 86400) std::snprintf(text, sizeof text, "%.2g h", s / 3600);
+  else std::snprintf(text, sizeof text, "%.2g days", s / 86400);
+  return text;
+}
+
+// The expected run (step/run_estimate.hpp): each phase's simulated time, the steps, and the wall time
+// at the cost per element-step measured on the scene's first steps.
+void print_estimate(const Scene& s, const TimeStepInfo& dt, const Particles& start, bool timed, int ranks) {
+  const std::vector<PhaseEstimate> phases = expected_phases(s, dt, bed_top_m(start));
+  double simulated_s = 0;
+  std::string each;
+  for (const PhaseEstimate& e : phases) {
+    simulated_s += e.duration_s;
+    char one[64];
+    std::snprintf(one, sizeof one, "%s%s %.3g s", each.empty() ? "" : ", ", phase_name(e.type), e.duration_s);
+    each += one;
+  }
+  const double steps = expected_steps(phases);
+  std::printf("expected: %.3g s simulated (%s), %.3g steps", simulated_s, each.c_str(), steps);
+  if (!timed) {
+    std::printf("\n");
+    return;
+  }
+  const StepCost cost = measure_step_cost(s, start, 0.2);
+  const double wall_s = expected_wall_s(s, phases, cost, static_cast<long>(start.size()));
+  std::printf(", about %s of wall time on %d thread%s%s\n", human_duration(wall_s).c_str(), cost.threads,
+              cost.threads == 1 ? "" : "s", ranks > 1 ? " in one process" : "");
+  char patterns[48] = "";
+  if (!s.patterns.empty()) std::snprintf(patterns, sizeof patterns, ", x %.3g for its patterns", kPatternCost);
+  std::printf("  (an estimate, 0.9-1.5 times the run on the examples' squeezes: %.3g ns per element-step measured on the scene's "
+              "first %ld steps, x %.3g for a bed in contact%s; docs/performance.md)\n",
+              cost.element_step_s * 1e9, cost.steps, kDenseOverStartCost, patterns);
+}
+
+void print_check(const Scene& s, int ranks, bool timed) {
   const ContactTable t = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
   const TimeStepInfo dt = resolve_time_step(s, t);
   std::printf("scene %s (%s)\n", s.name.c_str(), s.source.c_str());
@@ -222,12 +262,14 @@ void print_check(const Scene& s, int ranks) {
   bytes += 8 * 4 * half.x() * half.y() / (probe_m * probe_m) + 4 * (8.0 * n + 4096);
   for (const Pattern& p : s.patterns) bytes += 300.0 * p.mesh.triangles.size();
   std::printf("\nat most %.3g s simulated, %.3g steps, %.3g particle-steps; memory about %.1f MB (beyond the "
-              "libraries' 220 MB)\n", max_time, steps,
+              "program's 55 MB; ParaView Catalyst, when a run asks for it, loads 170 MB more)\n", max_time, steps,
               steps * n, bytes / 1e6);
+  const Particles packing = start ? *start : initial_packing(s);
+  print_estimate(s, dt, packing, timed, ranks);
   std::printf("output: %s every %.3g s, history every %.3g s, ", s.output_dir.c_str(), s.output_every_s, s.history_every_s);
   if (s.checkpoint_every_s > 0) std::printf("checkpoints every %.3g s (gsdem run --restart)\n", s.checkpoint_every_s);
   else std::printf("checkpoints only when stopped by a signal\n");
-  if (ranks > 1) print_ranks(s, t, start ? *start : initial_packing(s), ranks);
+  if (ranks > 1) print_ranks(s, t, packing, ranks);
 }
 
 // The threads meet at every step (a few tens of microseconds apart): on a machine whose cores are
@@ -535,6 +577,11 @@ int main(int argc, char** argv) {
   int check_ranks = 1;
   check->add_option("--ranks", check_ranks, "also say what each of R ranks (MPI) would hold: its column, elements and ghosts")
       ->check(CLI::Range(1, 100000));
+  int check_threads = 0;
+  check->add_option("--threads", check_threads, "OpenMP threads the wall time is estimated for (default: as gsdem run)")
+      ->check(kCount);
+  bool check_untimed = false;
+  check->add_flag("--no-timing", check_untimed, "leave out the wall-time estimate (it steps the scene for 0.2 s)");
 
   auto* run = app.add_subcommand("run", "run a scene");
   RunOptions run_options;
@@ -601,7 +648,8 @@ int main(int argc, char** argv) {
   try {
     if (*psd) return cmd_psd(sand, sieve, elements, solid_volume, mass, density, table, csv);
     if (*check) {
-      print_check(load_scene(scene_path, overrides), check_ranks);
+      if (check_threads > 0) omp_set_num_threads(check_threads);
+      print_check(load_scene(scene_path, overrides), check_ranks, !check_untimed);
       return 0;
     }
     if (*run) return cmd_run(world, run_options);

@@ -2,6 +2,9 @@
 // fraction, speed and an estimate of the remaining wall time. At most once a second.
 #pragma once
 #include <chrono>
+#include <vector>
+
+#include "step/run_estimate.hpp"
 
 namespace gsdem {
 
@@ -19,6 +22,8 @@ class Progress {
   bool quiet_;
   std::chrono::steady_clock::time_point start_, last_{};
   bool printed_ = false;
+  std::vector<PhaseEstimate> expected_;  // from the first update on
+  long first_step_ = 0;                  // the steps before this process's first update
 };
 
 }  // namespace gsdem

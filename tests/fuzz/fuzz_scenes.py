@@ -234,7 +234,7 @@ def main():
         scene = os.path.join(work, "mutant-%04d.yaml" % n)
         with open(scene, "w") as f:
             f.write(text)
-        rc, out, err = run([a.gsdem, "check", scene], CHECK_SECONDS)
+        rc, out, err = run([a.gsdem, "check", scene, "--no-timing"], CHECK_SECONDS)  # the short run below steps it
         problem = None
         if rc == 0:
             accepted += 1
