@@ -7,6 +7,8 @@
 #             of docs/molds.md "Where the mold is soft"                           (about 3 minutes)
 #   estimate  bench/estimate.sh: what gsdem check expects against the runs
 #             (bench/estimate.md, docs/performance.md "What check expects")       (about 6 minutes)
+#   calibration  the cohesion of every scene of the paper's studies (scripts/calibrate_scenes.sh:
+#             docs/calibration/)                                                   (about 1 hour)
 #   studies   the paper's Fig. 5-8 and docs/studies/ (pipelines/figures/all_figures.sh)  (about 1 hour)
 #   accuracy  examples/studies/accuracy.yaml: docs/images/accuracy_pareto.png and
 #             docs/studies/accuracy/                                               (about 20 minutes)
@@ -24,9 +26,9 @@ while [ $# -gt 0 ]; do
   case $1 in
     --build) build=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    run|molds|estimate|studies|accuracy|million) groups+=("$1"); shift ;;
-    *) echo "make_docs_figures: unknown group or option '$1' (run, molds, estimate, studies, accuracy, million)" >&2; exit 2 ;;
+    -h|--help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    run|molds|estimate|calibration|studies|accuracy|million) groups+=("$1"); shift ;;
+    *) echo "make_docs_figures: unknown group or option '$1' (run, molds, estimate, calibration, studies, accuracy, million)" >&2; exit 2 ;;
   esac
 done
 [ ${#groups[@]} -gt 0 ] || groups=(run molds)
@@ -116,6 +118,8 @@ PY
 }
 
 group_estimate() { "$root/bench/estimate.sh" "$build"; }
+
+group_calibration() { "$root/scripts/calibrate_scenes.sh" "$build"; }
 
 group_studies() {
   "$root/pipelines/figures/all_figures.sh" "$build" "$out/studies"
