@@ -157,8 +157,8 @@ void print_ranks(const Scene& s, const ContactTable& t, const Particles& packing
 // A wall time as a person says it: 9 s, 4.2 min, 3.1 h, 2.5 days.
 std::string human_duration(double s) {
   char text[32];
-  if (s < 60) std::snprintf(text, sizeof text, "%.2g s", s);
-  else if (s < 3600) std::snprintf(text, sizeof text, "%.2g min", s / 60);
+  if (s < 60) std::snprintf(text, sizeof text, "%.3g s", s);
+  else if (s < 3600) std::snprintf(text, sizeof text, "%.3g min", s / 60);
   else if (s < 2 * 86400) std::snprintf(text, sizeof text, "%.2g h", s / 3600);
   else std::snprintf(text, sizeof text, "%.2g days", s / 86400);
   return text;
@@ -430,9 +430,13 @@ int cmd_run(const Communicator& world, const RunOptions& o) {
   const auto& phases = sim.phases_done();
   const Sample last = sim.sample(phases.empty() ? PhaseType::kFill : phases.back().type);  // on every rank
   if (!root) return 0;
-  std::printf("gsdem: done, %ld steps, %.3f s simulated\n", sim.steps(), sim.time_s());
+  double wall_s = 0;
+  for (const auto& p : phases) wall_s += p.wall_s;
+  std::printf("gsdem: done, %ld steps, %.3f s simulated in %s of wall time\n", sim.steps(), sim.time_s(),
+              human_duration(wall_s).c_str());
   for (const auto& p : phases)
-    std::printf("  %-8s %.4f - %.4f s, ended by %s\n", phase_name(p.type), p.start_s, p.end_s, p.ended_by.c_str());
+    std::printf("  %-8s %.4f - %.4f s, ended by %s (%ld steps)\n", phase_name(p.type), p.start_s, p.end_s,
+                p.ended_by.c_str(), p.steps);
   std::printf("  final: plate pressure %.4g Pa, void fraction %.4f, mean coordination %.2f\n", last.plate_pressure_Pa,
               last.void_fraction, last.mean_coordination);
   std::printf("outputs in %s: run.json, history.csv, particles.pvd, walls.pvd, scene.yaml\n",
