@@ -52,7 +52,9 @@ pc.check(spheres.ColorArrayName[1] == "layer", "coloured by layer")
 lut = GetColorTransferFunction("layer")
 pc.check(lut.InterpretValuesAsCategories == 1 and lut.Annotations[1] == "layer 4 (top)",
          "categorical layer colours, the top layer first in the legend: %s" % list(lut.Annotations)[:2])
-pc.check(walls.Opacity < 0.5, "translucent walls (opacity %.2f)" % walls.Opacity)
+wall_opacity = GetOpacityTransferFunction("wall")
+pc.check(GetColorTransferFunction("wall").EnableOpacityMapping == 1 and wall_opacity.Points[1] < 0.5,
+         "a see-through flask (opacity %.2f by kind)" % wall_opacity.Points[1])
 Render(view)
 pc.check(list(view.CameraViewUp) == [0.0, 0.0, 1.0], "a side view with z up: %s" % list(view.CameraViewUp))
 
@@ -88,12 +90,35 @@ pc.check(all(a < b for a, b in zip(mean, mean[1:])), "layers in order from the b
 pc.check(max(rows[4]) - min(rows[0]) > 1.5 * (max(cols) - min(cols)),
          "the falling bed seen from the side: taller than wide")
 
-# Coordination Number shown with the defaults: its spheres coloured by what it computed, with the
-# colour bar on, not by its input's layers. The same view as the first look's but for that: the
-# spheres' pixels must change colour. At the end of the run, where the coordination varies.
+# The walls by kind: the flask see-through, the plate solid steel grey. Alone at the run's end
+# (the hold, the plate on the bed) the plate's grey is drawn, dark against the white behind the
+# see-through flask; at the fill's end, before the plate, it is not.
+pc.check(list(walls.ColorArrayName) == ["CELLS", "wall"], "the walls coloured by kind: %s" % list(walls.ColorArrayName))
+Hide(run, view)
+
+
+def plate_pixels():
+    """Pixels of the plate's steel grey: grey (no hue) and dark, where the flask over white is light."""
+    w, h, px = screenshot("walls.png")
+    n = 0
+    for k in range(0, w * h, 3):
+        rgb = [px.GetComponent(k, c) for c in range(3)]
+        n += max(rgb) < 170 and max(rgb) - min(rgb) < 30
+    return n / float(w * h / 3)
+
+
+at_fill_end = plate_pixels()
 scene = GetAnimationScene()
 scene.UpdateAnimationUsingDataTimeSteps()
 scene.AnimationTime = run.TimestepValues[-1]
+at_end = plate_pixels()
+pc.check(at_end > 0.01 and at_fill_end < 0.002,
+         "the plate drawn: %.1f %% of the image at the end, %.2f %% before it" % (100 * at_end, 100 * at_fill_end))
+Show(run, view)
+
+# Coordination Number shown with the defaults: its spheres coloured by what it computed, with the
+# colour bar on, not by its input's layers. The same view as the first look's but for that: the
+# spheres' pixels must change colour. At the end of the run, where the coordination varies.
 Render(view)
 before = screenshot("first_look_end.png")[2]
 Hide(run, view)
@@ -102,7 +127,10 @@ shown = Show(coordination, view)
 pc.check(shown.Representation == "Point Gaussian" and shown.ColorArrayName[1] == "coordination",
          "Coordination Number coloured by coordination: %s" % list(shown.ColorArrayName))
 coordination_lut = GetColorTransferFunction("coordination")
-pc.check(GetScalarBar(coordination_lut, view).Visibility == 1, "the coordination colour bar shown")
+bar = GetScalarBar(coordination_lut, view)
+pc.check(bar.Visibility == 1, "the coordination colour bar shown")
+pc.check(bar.AutomaticLabelFormat == 0 and bar.LabelFormat == bar.RangeLabelFormat == "%-#.1f",
+         "one number format on its ticks and ends: %s, %s" % (bar.LabelFormat, bar.RangeLabelFormat))
 data_range = coordination.PointData["coordination"].GetRange()
 lut_range = (coordination_lut.RGBPoints[0], coordination_lut.RGBPoints[-4])
 pc.check(data_range[1] > data_range[0] and lut_range == tuple(data_range),
@@ -174,4 +202,17 @@ pc.check(curve.UseIndexForXAxis == 0 and curve.XArrayName == "plate_pressure_MPa
          "compaction chart against plate_pressure_MPa")
 pc.check(list(curve.SeriesVisibility) == ["void_fraction"], "the void fraction series only: %s"
          % list(curve.SeriesVisibility))
+pc.check(chart.BottomAxisTitle == "plate pressure (MPa)" and chart.LeftAxisTitle == "void fraction",
+         "the chart's axes titled: %r, %r" % (chart.BottomAxisTitle, chart.LeftAxisTitle))
+
+# Mold Hardness shown with the defaults (here on the flask's walls: the run has no pattern): the
+# surface coloured by its solid fraction, with its bar in one format.
+SetActiveView(view)
+hardness = MoldHardness(Input=run)
+surface = Show(hardness, view)
+pc.check(list(surface.ColorArrayName) == ["CELLS", "solid_fraction"],
+         "Mold Hardness coloured by solid_fraction: %s" % list(surface.ColorArrayName))
+bar = GetScalarBar(GetColorTransferFunction("solid_fraction"), view)
+pc.check(bar.Visibility == 1 and bar.AutomaticLabelFormat == 0 and bar.LabelFormat == bar.RangeLabelFormat == "%-#.2f",
+         "its colour bar, one format: %s, %s" % (bar.LabelFormat, bar.RangeLabelFormat))
 print("first look checks passed")

@@ -15,6 +15,7 @@
 #include "vtkSMSessionProxyManager.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkSMTransferFunctionManager.h"
+#include "vtkSMTransferFunctionProxy.h"
 
 #include <algorithm>
 #include <cmath>
@@ -53,6 +54,20 @@ vtkPVArrayInformation* InputPointArray(vtkSMProxy* repr, const char* name)
 {
   vtkPVDataInformation* info = InputInformation(repr);
   return info ? info->GetArrayInformation(name, vtkDataObject::POINT) : nullptr;
+}
+
+// The cell array `name` of the representation's input, or null.
+vtkPVArrayInformation* InputCellArray(vtkSMProxy* repr, const char* name)
+{
+  vtkPVDataInformation* info = InputInformation(repr);
+  return info ? info->GetArrayInformation(name, vtkDataObject::CELL) : nullptr;
+}
+
+// The active view, or null.
+vtkSMProxy* ActiveView(vtkSMSessionProxyManager* pxm)
+{
+  vtkSMProxySelectionModel* active = pxm ? pxm->GetSelectionModel("ActiveView") : nullptr;
+  return active ? active->GetCurrentProxy() : nullptr;
 }
 
 // Sets a property only if nobody set it since the proxy was created (a user's choice wins).
@@ -130,12 +145,96 @@ void SetLayerColours(vtkSMProxy* lut, int n)
   lut->UpdateVTKObjects();
 }
 
+// The wall kinds of the walls' cell array `wall` (docs/output.md: 0 bottom, 1 side, 2 plate,
+// 3 pattern): the flask light grey and see-through, the plate steel grey and the patterns wood,
+// both solid, so that the plate shows where it presses on the bed. A colour map of four bands over
+// -0.5..3.5 with an opacity by band (ParaView maps opacities for surfaces only in this mode, not
+// for categories).
+void SetWallColours(vtkSMProxy* lut)
+{
+  const double rgb[] = { -0.5, 0.75, 0.75, 0.78, 1.5, 0.75, 0.75, 0.78, 1.5, 0.40, 0.43, 0.48, 2.5, 0.40, 0.43, 0.48,
+    2.5, 0.80, 0.62, 0.42, 3.5, 0.80, 0.62, 0.42 };
+  vtkSMPropertyHelper(lut, "IndexedLookup").Set(0);
+  vtkSMPropertyHelper(lut, "RGBPoints").Set(rgb, 24);
+  vtkSMPropertyHelper(lut, "Discretize").Set(1);
+  vtkSMPropertyHelper(lut, "NumberOfTableValues").Set(4);
+  vtkSMPropertyHelper(lut, "AutomaticRescaleRangeMode").Set(-1);  // "Never": the kinds stay put
+  const char* annotations[] = { "0", "bottom", "1", "side", "2", "plate", "3", "pattern" };
+  vtkSMPropertyHelper names(lut, "Annotations");
+  names.SetNumberOfElements(8);
+  for (unsigned int k = 0; k < 8; ++k)
+  {
+    names.Set(k, annotations[k]);
+  }
+  vtkSMPropertyHelper(lut, "EnableOpacityMapping").Set(1);
+  if (vtkSMProxy* opacity = vtkSMPropertyHelper(lut, "ScalarOpacityFunction").GetAsProxy())
+  {
+    const double points[] = { -0.5, 0.2, 0.5, 0, 1.5, 0.2, 0.5, 0, 1.5001, 1, 0.5, 0, 3.5, 1, 0.5, 0 };
+    vtkSMPropertyHelper(opacity, "Points").Set(points, 16);
+    opacity->UpdateVTKObjects();
+  }
+  lut->UpdateVTKObjects();
+}
+
+// One number format on the colour bar, its range's ends as its ticks (ParaView's default writes
+// the ends as 8.0e-01 beside ticks of 0.7): the look's `format`, e.g. %-#.2f.
+void SetBarFormat(vtkSMProxy* lut, vtkSMProxy* view, const char* format)
+{
+  vtkSMProxy* bar = format ? vtkSMTransferFunctionProxy::FindScalarBarRepresentation(lut, view) : nullptr;
+  if (!bar)
+  {
+    return;
+  }
+  vtkSMPropertyHelper(bar, "AutomaticLabelFormat").Set(0);
+  vtkSMPropertyHelper(bar, "LabelFormat").Set(format);
+  vtkSMPropertyHelper(bar, "RangeLabelFormat").Set(format);
+  bar->UpdateVTKObjects();
+}
+
+// The compaction chart's axes titled, in the chart view it is shown in: the active one, or else
+// a chart view with nothing in it yet (a representation does not know its view before it is
+// added to it); a title someone gave is kept.
+void TitleCompactionAxes(vtkSMSessionProxyManager* pxm)
+{
+  if (!pxm)
+  {
+    return;
+  }
+  vtkSMProxy* chart = ActiveView(pxm);
+  if (!chart || std::strcmp(chart->GetXMLName(), "XYChartView") != 0)
+  {
+    chart = nullptr;
+    for (int k = 0, n = static_cast<int>(pxm->GetNumberOfProxies("views")); k < n && !chart; ++k)
+    {
+      vtkSMProxy* view = pxm->GetProxy("views", pxm->GetProxyName("views", k));
+      if (view && std::strcmp(view->GetXMLName(), "XYChartView") == 0 &&
+        vtkSMPropertyHelper(view, "Representations").GetNumberOfElements() == 0)
+      {
+        chart = view;
+      }
+    }
+  }
+  if (!chart)
+  {
+    return;
+  }
+  const char* titles[][2] = { { "BottomAxisTitle", "plate pressure (MPa)" }, { "LeftAxisTitle", "void fraction" } };
+  for (const auto& title : titles)
+  {
+    const char* now = vtkSMPropertyHelper(chart, title[0]).GetAsString();
+    if (!now || !*now)
+    {
+      vtkSMPropertyHelper(chart, title[0]).Set(title[1]);
+    }
+  }
+  chart->UpdateVTKObjects();
+}
+
 // A render view that still has ParaView's first camera (looking down -z, y up) is turned to a
-// side view with z up: a flask is seen from the side.
+// side view with z up: a flask is seen from the side, a little from above.
 void SideView(vtkSMSessionProxyManager* pxm)
 {
-  vtkSMProxySelectionModel* active = pxm ? pxm->GetSelectionModel("ActiveView") : nullptr;
-  vtkSMProxy* view = active ? active->GetCurrentProxy() : nullptr;
+  vtkSMProxy* view = ActiveView(pxm);
   if (!view || !view->GetProperty("CameraViewUp") || !view->GetProperty("CameraPosition"))
   {
     return;
@@ -149,8 +248,10 @@ void SideView(vtkSMSessionProxyManager* pxm)
   {
     return;
   }
-  const double distance = pos[2] - focal[2];
-  const double side[3] = { focal[0], focal[1] - distance, focal[2] };
+  // From a little above (15 degrees), so that the bed's top and the plate on it are seen.
+  const double distance = pos[2] - focal[2], elevation = 15 * M_PI / 180;
+  const double side[3] = { focal[0], focal[1] - distance * std::cos(elevation),
+    focal[2] + distance * std::sin(elevation) };
   const double z_up[3] = { 0, 0, 1 };
   vtkSMPropertyHelper(view, "CameraPosition").Set(side, 3);
   vtkSMPropertyHelper(view, "CameraViewUp").Set(z_up, 3);
@@ -194,12 +295,21 @@ void vtkGreenSandRepresentationInitializationHelper::PostInitializeProxy(
     }
     set.Array("ColorArrayName", vtkDataObject::CELL, ColourArray(xml).c_str());
   }
+  else if (look == "surface" && InputCellArray(proxy, ColourArray(xml).c_str()))
+  {
+    // Mold Hardness: the surface coloured by what it computed.
+    set.Array("ColorArrayName", vtkDataObject::CELL, ColourArray(xml).c_str());
+  }
   else if (look == "walls")
   {
     const double grey[3] = { 0.75, 0.75, 0.78 };
     set.Set("Opacity", 0.25);
     set.Set("AmbientColor", grey);
     set.Set("DiffuseColor", grey);
+    if (InputCellArray(proxy, "wall"))
+    {
+      set.Array("ColorArrayName", vtkDataObject::CELL, "wall");
+    }
   }
   else if (look == "compaction")
   {
@@ -226,29 +336,46 @@ void vtkGreenSandRepresentationInitializationHelper::RegisterProxy(
   vtkSMProxy* proxy, vtkPVXMLElement* xml)
 {
   const std::string look = Look(xml);
-  if (look != "spheres" && look != "voxels")
+  vtkSMSessionProxyManager* pxm = proxy->GetSessionProxyManager();
+  vtkSMPropertyHelper colour(proxy, "ColorArrayName", /*quiet=*/true);
+  const char* array = colour.GetInputArrayNameToProcess();
+  vtkNew<vtkSMTransferFunctionManager> luts;
+  if (look == "compaction")
+  {
+    TitleCompactionAxes(pxm);
+    return;
+  }
+  if (look == "walls" && array && std::strcmp(array, "wall") == 0)
+  {
+    if (vtkSMProxy* lut = luts->GetColorTransferFunction("wall", pxm))
+    {
+      SetWallColours(lut);
+      vtkSMPropertyHelper(proxy, "LookupTable").Set(lut);
+      vtkSMPropertyHelper(proxy, "Opacity").Set(1.0);  // the kinds' opacities instead
+      proxy->UpdateVTKObjects();
+    }
+    return;
+  }
+  if (look != "spheres" && look != "voxels" && look != "surface")
   {
     return;
   }
-  SideView(proxy->GetSessionProxyManager());
-  vtkSMPropertyHelper colour(proxy, "ColorArrayName", /*quiet=*/true);
-  const char* array = colour.GetInputArrayNameToProcess();
+  SideView(pxm);
   vtkPVArrayInformation* layer = InputPointArray(proxy, "layer");
   if (array && std::strcmp(array, "layer") != 0 && ColourArray(xml) == array)
   {
-    // What the filter computed (coordination, the void fraction): its own colour map over its
-    // range, with its bar.
-    vtkNew<vtkSMTransferFunctionManager> luts;
-    vtkSMProxy* lut = luts->GetColorTransferFunction(array, proxy->GetSessionProxyManager());
+    // What the filter computed (coordination, the void fraction, the hardness): its own colour
+    // map over its range, with its bar in one number format.
+    vtkSMProxy* lut = luts->GetColorTransferFunction(array, pxm);
     if (lut)
     {
       vtkSMPropertyHelper(proxy, "LookupTable").Set(lut);
       proxy->UpdateVTKObjects();
       vtkSMPVRepresentationProxy::RescaleTransferFunctionToDataRange(proxy, false, true);
-      vtkSMProxySelectionModel* active = proxy->GetSessionProxyManager()->GetSelectionModel("ActiveView");
-      if (vtkSMProxy* view = active ? active->GetCurrentProxy() : nullptr)
+      if (vtkSMProxy* view = ActiveView(pxm))
       {
         vtkSMPVRepresentationProxy::SetScalarBarVisibility(proxy, view, true);
+        SetBarFormat(lut, view, xml->GetAttribute("format"));
       }
     }
     return;
@@ -259,8 +386,7 @@ void vtkGreenSandRepresentationInitializationHelper::RegisterProxy(
   }
   // As many layers as the data have (the solver's output.layers, Layer Colouring's count).
   const int n = std::max(1, static_cast<int>(std::lround(layer->GetComponentRange(0)[1])) + 1);
-  vtkNew<vtkSMTransferFunctionManager> luts;
-  vtkSMProxy* lut = luts->GetColorTransferFunction("layer", proxy->GetSessionProxyManager());
+  vtkSMProxy* lut = luts->GetColorTransferFunction("layer", pxm);
   if (!lut)
   {
     return;

@@ -352,6 +352,8 @@
           `bulk_density_kg_per_m3`; 0: not computed.</Documentation>
       </DoubleVectorProperty>
       <Hints>
+        <!-- The surface coloured by the hardness, with its bar. -->
+        <Representation view="RenderView" type="GreenSandHardnessRepresentation" port="0" />
         <ShowInMenu category="Green Sand" />
       </Hints>
     </SourceProxy>

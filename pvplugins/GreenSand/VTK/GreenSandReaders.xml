@@ -109,14 +109,21 @@
                            processes="client|renderserver|dataserver"
                            base_proxygroup="representations" base_proxyname="GeometryRepresentation">
       <Hints>
-        <InitializationHelper class="vtkGreenSandRepresentationInitializationHelper" look="spheres" colour="coordination" />
+        <InitializationHelper class="vtkGreenSandRepresentationInitializationHelper" look="spheres" colour="coordination" format="%-#.1f" />
       </Hints>
     </PVRepresentationProxy>
     <PVRepresentationProxy name="GreenSandVoxelsRepresentation" class="vtkPVCompositeRepresentation"
                            processes="client|renderserver|dataserver"
                            base_proxygroup="representations" base_proxyname="UniformGridRepresentation">
       <Hints>
-        <InitializationHelper class="vtkGreenSandRepresentationInitializationHelper" look="voxels" colour="void_fraction" />
+        <InitializationHelper class="vtkGreenSandRepresentationInitializationHelper" look="voxels" colour="void_fraction" format="%-#.2f" />
+      </Hints>
+    </PVRepresentationProxy>
+    <PVRepresentationProxy name="GreenSandHardnessRepresentation" class="vtkPVCompositeRepresentation"
+                           processes="client|renderserver|dataserver"
+                           base_proxygroup="representations" base_proxyname="GeometryRepresentation">
+      <Hints>
+        <InitializationHelper class="vtkGreenSandRepresentationInitializationHelper" look="surface" colour="solid_fraction" format="%-#.2f" />
       </Hints>
     </PVRepresentationProxy>
     <PVRepresentationProxy name="GreenSandWallsRepresentation" class="vtkPVCompositeRepresentation"

@@ -404,6 +404,8 @@ struct vtkGreenSandRunReader::Internals
   // id -> layer at the end of the fill, read once from that snapshot (empty: not read yet).
   std::unordered_map<vtkIdType, int> LayerOfId;
   bool LayersRead = false;
+  // The snapshot the particles and the walls were last read at, as each output asked (-2: none).
+  int Produced[2] = { -2, -2 };
 
   // The time of the fill's last history row (the layers are fixed then), NaN without one.
   double FillEnd() const
@@ -643,16 +645,34 @@ int vtkGreenSandRunReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   Internals& I = *this->Internal;
+  // The time asked: of the output that asks for another snapshot than it was last given, else
+  // of the particles. ParaView may update one output alone (the walls, with the particles
+  // hidden): the other's request is then an old one.
+  const auto snapshot = [&I](double time) {
+    return I.Particles.Times.empty() ? I.Walls.Index(time) : I.Particles.Index(time);
+  };
   double t = I.Particles.Times.empty() ? 0.0 : I.Particles.Times.front();
-  for (int port = 0; port < 2; ++port) // the time asked of the particles, else of the walls
+  bool asked = false;
+  for (int port = 0; port < 2; ++port)
   {
     vtkInformation* outInfo = outputVector->GetInformationObject(port);
-    if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    if (!outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
     {
-      t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+      continue;
+    }
+    const double time = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    const bool renewed = snapshot(time) != I.Produced[port];
+    if (!asked || renewed)
+    {
+      t = time;
+      asked = true;
+    }
+    if (renewed)
+    {
       break;
     }
   }
+  I.Produced[0] = I.Produced[1] = snapshot(t);
   const int ip = I.Particles.Index(t);
   const int iw = I.Walls.Index(t);
   const double actual = ip >= 0 ? I.Particles.Times[ip] : t;
