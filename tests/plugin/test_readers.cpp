@@ -491,6 +491,27 @@ TEST_CASE("run reader: particles, walls and history of a run directory", "[plugi
   CHECK(vtkPolyData::SafeDownCast(r->GetOutputDataObject(0))->GetNumberOfPoints() == 27);
 }
 
+TEST_CASE("run reader: the walls updated alone are those of the time they ask for", "[plugin][readers]")
+{
+  // ParaView updates the walls alone when the particles are hidden: the particles' request is
+  // then an old one, and the walls must not be read at its time.
+  const std::string run = dir + "/run-walls-alone";
+  WriteRun(run);
+  vtkNew<vtkGreenSandRunReader> r;
+  r->SetFileName((run + "/run.json").c_str());
+  r->UpdateTimeStep(0.0); // both outputs at the first snapshot
+  const auto plate = [&r] {
+    return vtkPolyData::SafeDownCast(r->GetOutputDataObject(1))->GetFieldData()->GetArray("plate_z_m")->GetComponent(0, 0);
+  };
+  CHECK(plate() == Approx(0.1));
+  r->GetOutputInformation(1)->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), 0.02);
+  r->Update(1);
+  CHECK(plate() == Approx(0.08));
+  // And the particles asked again for their own time get it back.
+  r->UpdateTimeStep(0.0);
+  CHECK(vtkPolyData::SafeDownCast(r->GetOutputDataObject(0))->GetNumberOfPoints() == 8);
+}
+
 TEST_CASE("run reader: the fill's outputs get each element's layer of the end of the fill", "[plugin][readers]")
 {
   // Two outputs of 8 elements, stored in opposite orders: during the fill (layer -1, as the
