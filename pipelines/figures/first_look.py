@@ -25,6 +25,7 @@ def fill_end_s(run_json):
 def render(run_json, out, size=(500, 700)):
     run = OpenDataFile(run_json)
     view = GetActiveViewOrCreate("RenderView")
+    view.ViewSize = list(size)  # framed for the image's shape by the first render's camera reset
     Show(run, view)
     Show(OutputPort(run, 1), view)
     scene = GetAnimationScene()
