@@ -60,6 +60,10 @@ endif()
 if(GSDEM_WITH_CATALYST AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/catalyst/CMakeLists.txt)
   add_subdirectory(catalyst)
 endif()
+option(GSDEM_WITH_PYTHON "Build the Python module (import gsdem; needs pybind11)" ${gsdem_paraview_parts})
+if(GSDEM_WITH_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
+endif()
 
 # The pipelines (pvpython) and the example scenes and studies, beside the program.
 if(GSDEM_WITH_VTK)

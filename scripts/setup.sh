@@ -20,6 +20,8 @@ packages=(
   libcgns-dev libpugixml-dev libfmt-dev
   # the mutated-scene test (tests/fuzz/); the study figures (pipelines/figures/, matplotlib in pvpython)
   python3 python3-yaml python3-matplotlib
+  # the Python module (python/: import gsdem) and its tests
+  pybind11-dev python3-numpy python3-pytest
   # off-screen rendering for pvpython tests
   xvfb xauth libgl1-mesa-dri
 )

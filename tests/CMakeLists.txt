@@ -244,6 +244,19 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(fuzz.studies PROPERTIES LABELS fuzz TIMEOUT 900)
 endif()
 
+# The Python module (python/): pytest in python3 (tests/python/test_gsdem.py), and pvpython.
+if(TARGET gsdem_python AND Python3_Interpreter_FOUND)
+  set(python_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GSDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};GSDEM_BIN=$<TARGET_FILE:gsdem>")
+  add_test(NAME python.module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.module PROPERTIES LABELS python ENVIRONMENT "${python_env}" TIMEOUT 600)
+  find_program(GSDEM_PVPYTHON_FOR_MODULE pvpython)
+  if(GSDEM_PVPYTHON_FOR_MODULE)
+    add_test(NAME python.pvpython COMMAND ${GSDEM_PVPYTHON_FOR_MODULE} ${CMAKE_CURRENT_SOURCE_DIR}/python/pvpython_gsdem.py
+             ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml)
+    set_tests_properties(python.pvpython PROPERTIES LABELS python ENVIRONMENT "${python_env}" PASS_REGULAR_EXPRESSION "PASS")
+  endif()
+endif()
+
 # Runs on two threads killed and continued (kill -9 at random moments, tests/output/kill_restart.sh).
 add_test(NAME output.kill_restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output/kill_restart.sh $<TARGET_FILE:gsdem>
          ${PROJECT_SOURCE_DIR}/examples/tiny-squeeze.yaml 6)

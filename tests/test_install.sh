@@ -18,6 +18,15 @@ if [ -f "$prefix/lib/libgsdem_catalyst.so" ]; then
     --catalyst "$prefix/share/gsdem/pipelines/catalyst/history_csv.py"
   [ "$(wc -l < "$run/insitu.csv")" -gt 2 ] || { echo "the installed Catalyst module wrote no rows"; exit 1; }
 fi
+# The Python module, from PREFIX/lib/python3/dist-packages.
+if [ -d "$prefix/lib/python3/dist-packages/gsdem" ]; then
+  PYTHONPATH=$prefix/lib/python3/dist-packages python3 -c "
+import gsdem
+s = gsdem.Scene.load('$prefix/share/gsdem/examples/two-sphere-impact.yaml')
+sim = gsdem.Simulation(s, threads=1)
+sim.advance(steps=10)
+assert sim.steps == 10, sim.steps"
+fi
 if [ "${3:-}" = with-plugin ]; then
   test -f "$prefix/lib/paraview-5.11/plugins/GreenSand/GreenSand.so"
 fi

@@ -124,7 +124,10 @@ struct Particles {
     std::vector<T> out(old_of_new.size() * width);
     for (std::size_t k = 0; k < old_of_new.size(); ++k)
       for (int c = 0; c < width; ++c) out[width * k + c] = a[width * static_cast<std::size_t>(old_of_new[k]) + c];
-    a.swap(out);
+    // Copied back where the count stays, so that the arrays keep their memory (the Python
+    // module's numpy views of them stay valid).
+    if (out.size() == a.size()) std::copy(out.begin(), out.end(), a.begin());
+    else a.swap(out);
   }
 
   Eigen::Map<Eigen::Vector3d> x(std::size_t i) { return Eigen::Map<Eigen::Vector3d>(&pos[3 * i]); }

@@ -571,7 +571,7 @@ double Simulation::plate_pressure_Pa() const {
   return plate_.present ? loads_.plate_N / cross_section_m2(scene_.flask) : 0.0;
 }
 
-void Simulation::run(RunObserver& obs) {
+void Simulation::begin(RunObserver& obs) {
   const PhaseType first = scene_.phases.empty() ? PhaseType::kFill : scene_.phases.front().type;
   const Sample start = sample(first);
   obs.on_sample(*this, start);
@@ -579,14 +579,23 @@ void Simulation::run(RunObserver& obs) {
   obs.on_snapshot(*this, start);
   position_.next_sample_s = scene_.history_every_s;
   position_.next_snapshot_s = scene_.output_every_s;
+}
+
+void Simulation::run(RunObserver& obs) {
+  begin(obs);
   resume(obs);
 }
 
 void Simulation::resume(RunObserver& obs) {
-  for (; position_.phase < scene_.phases.size(); ++position_.phase) {
-    run_phase(scene_.phases[position_.phase], obs);
-    position_.phase_started = false;
+  while (resume_phase(obs)) {
   }
+}
+
+bool Simulation::resume_phase(RunObserver& obs) {
+  if (position_.phase >= scene_.phases.size()) return false;
+  run_phase(scene_.phases[position_.phase], obs);
+  position_.phase_started = false;
+  return ++position_.phase < scene_.phases.size();
 }
 
 void Simulation::run_phase(const Phase& ph, RunObserver& obs) {

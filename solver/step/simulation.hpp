@@ -143,9 +143,15 @@ class Simulation {
   static std::unique_ptr<Simulation> from_pieces(std::vector<Simulation> pieces, std::size_t first_taken,
                                                  RankExchange* ranks);
 
-  void run(RunObserver& observer);
+  void run(RunObserver& observer);  // begin, then resume
+  // The start of a run: its first sample and snapshot (step 0), and the cadences set.
+  void begin(RunObserver& observer);
   // The rest of the run from where it is (a restored run: its next step); run() starts with it.
+  // An observer's exception from on_resumable leaves it where resume can go on again (a paused
+  // run: the Python module's advance).
   void resume(RunObserver& observer);
+  // The rest of the current phase only; false once every phase has run.
+  bool resume_phase(RunObserver& observer);
   void save_state(StateWriter& out) const;
   const RunPosition& position() const { return position_; }
   // The threads a step of this run is split among (fewer than OpenMP's for small runs).

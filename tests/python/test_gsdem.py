@@ -1,0 +1,152 @@
+"""The Python module (python/gsdem_module.cpp, python/gsdem/__init__.py), under pytest:
+
+    PYTHONPATH=build/python GSDEM_SOURCE_DIR=$PWD GSDEM_BIN=build/bin/gsdem python3 -m pytest tests/python
+
+Scenes from files and dicts, their check and echo, errors as exceptions naming key and line, a
+run stepped from Python (phases, steps, simulated time) with its state as read-only numpy views,
+and the same run as the program's, bit for bit.
+"""
+import os
+import re
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+import yaml
+
+import gsdem
+
+SRC = os.environ.get("GSDEM_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+GSDEM = os.environ.get("GSDEM_BIN", os.path.join(SRC, "build", "bin", "gsdem"))
+TINY = os.path.join(SRC, "examples", "tiny-squeeze.yaml")
+
+
+def test_scene_load_with_overrides_echoes_them():
+    scene = gsdem.Scene.load(TINY, set={"material.friction": 0.4, "seed": 3})
+    echo = yaml.safe_load(scene.echo())
+    assert echo["material"]["friction"] == 0.4
+    assert echo["seed"] == 3
+    assert scene.name == "tiny-squeeze" and scene.elements == 300
+
+
+def test_scene_from_a_dict_is_the_scene_from_its_file():
+    with open(TINY) as f:
+        as_dict = yaml.safe_load(f)
+    assert gsdem.Scene(as_dict).echo() == gsdem.Scene.load(TINY).echo()
+
+
+def test_check_reports_what_the_program_says():
+    report = gsdem.Scene.load(TINY).check()
+    assert report["elements"] == sum(c["count"] for c in report["classes"]) == 300
+    assert [p["type"] for p in report["phases"]] == ["fill", "squeeze", "hold"]
+    assert report["time_step"]["adaptive"] and report["time_step"]["dt_s"] < report["time_step"]["max_dt_s"]
+    # The program's own check prints the same expected steps (3 significant digits).
+    out = subprocess.run([GSDEM, "check", TINY, "--no-timing"], capture_output=True, text=True, check=True).stdout
+    printed = float(re.search(r"expected: .* s simulated \(.*\), ([0-9.e+]+) steps", out).group(1))
+    assert report["expected_steps"] == pytest.approx(printed, rel=5e-3)
+    assert report["expected_steps"] < report["max_steps"]
+
+
+def test_a_bad_scene_raises_scene_error_with_key_and_line():
+    bad = os.path.join(SRC, "tests", "fixtures", "bad_scenes", "negative_friction.yaml")
+    with pytest.raises(gsdem.SceneError) as caught:
+        gsdem.Scene.load(bad)
+    e = caught.value
+    assert (e.key, e.line) == ("material.friction", 3)
+    assert e.message == "must not be negative, got -0.2"
+    # The program's message, word for word.
+    p = subprocess.run([GSDEM, "check", bad], capture_output=True, text=True)
+    assert p.returncode == 2 and p.stderr.strip() == "gsdem: error: " + str(e)
+    # An override as well, and a SceneError is a ValueError.
+    with pytest.raises(ValueError, match="material.friction: must not be negative"):
+        gsdem.Scene.load(TINY, set={"material.friction": -1})
+    with pytest.raises(gsdem.SceneError) as caught:
+        gsdem.Scene({"sand": {"preset": "650", "elements": 10}, "phases": [{"type": "fill"}]})
+    assert caught.value.key == "effects" and caught.value.line is None
+    assert str(caught.value).startswith("scene 'given as a dict': effects: required")
+
+
+def test_advance_by_steps_and_by_time_and_a_phase():
+    sim = gsdem.Simulation(gsdem.Scene.load(TINY), threads=1)
+    assert sim.phase == "fill" and sim.steps == 0
+    sim.advance(steps=250)
+    assert sim.steps == 250
+    t = sim.time_s
+    sim.advance(time_s=0.01)
+    assert 0.01 <= sim.time_s - t < 0.01 + 2e-5  # to the first step at or past it
+    sim.run_phase()  # the rest of the fill
+    assert sim.phase == "squeeze"
+    assert sim.sample()["void_fraction"] == pytest.approx(0.6, abs=0.03)
+    with pytest.raises(ValueError):
+        sim.advance()
+    sim.run()
+    assert sim.finished and sim.phase is None
+    assert sim.sample()["plate_pressure_Pa"] == pytest.approx(0.98e6, rel=0.05)
+
+
+def test_the_state_as_read_only_live_numpy_views():
+    sim = gsdem.Simulation(gsdem.Scene.load(TINY), threads=1)
+    pos, ids, radii, layers = sim.positions, sim.ids, sim.radii, sim.layers
+    assert pos.shape == (300, 3) and pos.dtype == np.float64
+    assert sorted(ids) == list(range(300))
+    assert radii.shape == (300,) and np.all(radii > 0)
+    with pytest.raises(ValueError):
+        pos[0, 0] = 1.0  # read-only
+    z_before = pos[:, 2].mean()
+    sim.run_phase()  # the fill: the bed falls
+    # The same arrays, no copy, now showing the settled bed (sorted anew in memory: by id).
+    assert pos[:, 2].mean() < z_before - 0.01
+    assert set(np.unique(layers)) == set(range(5))
+    order = np.argsort(ids)
+    assert np.array_equal(sim.positions[order], pos[order])
+    assert np.all(np.abs(sim.velocities) < 5) and sim.forces.shape == (300, 3)
+
+
+def test_the_gil_is_released_while_it_steps():
+    sim = gsdem.Simulation(gsdem.Scene.load(TINY), threads=1)
+    worker = threading.Thread(target=lambda: sim.advance(steps=5000))
+    ticks = 0
+    worker.start()
+    while worker.is_alive():
+        ticks += 1
+        time.sleep(0.001)
+    worker.join()
+    assert sim.steps == 5000
+    assert ticks > 10  # Python ran beside the stepping
+
+
+def test_a_run_from_python_is_the_programs_bit_for_bit(tmp_path):
+    scene = gsdem.Scene.load(TINY)
+    mine, theirs = tmp_path / "python", tmp_path / "cli"
+    sim = gsdem.Simulation(scene, output=str(mine), threads=1)
+    sim.advance(steps=1000)  # paused on the way, in pieces: still the same run
+    sim.run_phase()
+    sim.run()
+    subprocess.run([GSDEM, "run", TINY, "-o", str(theirs), "--threads", "1", "--quiet"], check=True)
+    assert (mine / "history.csv").read_bytes() == (theirs / "history.csv").read_bytes()
+    import json
+    a, b = (json.load(open(d / "run.json")) for d in (mine, theirs))
+    assert a["status"] == b["status"] == "finished"
+    assert a["final"] == b["final"] and a["steps"] == b["steps"]
+    assert sim.sample()["void_fraction"] == b["final"]["void_fraction"]
+    # The views equal the last snapshot the program wrote.
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    last = sorted((theirs / "particles").glob("*.vtp"))[-1]
+    r = vtkXMLPolyDataReader()
+    r.SetFileName(str(last))
+    r.Update()
+    out = r.GetOutput()
+    file_ids = vtk_to_numpy(out.GetPointData().GetArray("id"))
+    file_pos = vtk_to_numpy(out.GetPoints().GetData())
+    assert np.array_equal(file_pos[np.argsort(file_ids)], sim.positions[np.argsort(sim.ids)])
+
+
+def test_a_run_directory_that_holds_another_run_is_refused(tmp_path):
+    (tmp_path / "x").mkdir()
+    (tmp_path / "x" / "notes.txt").write_text("mine")
+    with pytest.raises(RuntimeError, match="not empty and holds no gsdem run"):
+        gsdem.Simulation(gsdem.Scene.load(TINY), output=str(tmp_path / "x"))
+    assert (tmp_path / "x" / "notes.txt").read_text() == "mine"
