@@ -10,7 +10,7 @@ set(gsdem_python_dir ${CMAKE_BINARY_DIR}/python/gsdem)
 pybind11_add_module(gsdem_python NO_EXTRAS gsdem_module.cpp)  # NO_EXTRAS: no LTO (a slow link)
 set_target_properties(gsdem_python PROPERTIES OUTPUT_NAME _gsdem LIBRARY_OUTPUT_DIRECTORY ${gsdem_python_dir}
   INSTALL_RPATH "$ORIGIN/../../..")
-target_link_libraries(gsdem_python PRIVATE gsdem::io)
+target_link_libraries(gsdem_python PRIVATE gsdem::io gsdem_study)
 target_compile_options(gsdem_python PRIVATE -Wall -Wextra)
 # The package's Python files beside the module, in the build tree as once installed.
 configure_file(gsdem/__init__.py ${gsdem_python_dir}/__init__.py COPYONLY)

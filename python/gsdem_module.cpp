@@ -2,12 +2,14 @@
 // its state as numpy arrays. The package around it is python/gsdem/__init__.py; docs/python.md
 // is its guide, tests/python/test_gsdem.py its tests.
 #include <omp.h>
+#include <pybind11/iostream.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <csignal>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -16,7 +18,10 @@
 
 #include "contact/contact_table.hpp"
 #include "input/snapshot_reader.hpp"
+#include "output/restart.hpp"
 #include "output/run_directory.hpp"
+#include "output/stop_signal.hpp"
+#include "parallel/communicator.hpp"
 #include "scene/effects.hpp"
 #include "scene/psd.hpp"
 #include "scene/scene.hpp"
@@ -25,6 +30,10 @@
 #include "step/run_estimate.hpp"
 #include "step/simulation.hpp"
 #include "step/time_step.hpp"
+#include "study/calibration.hpp"
+#include "study/study.hpp"
+#include "study/study_aggregate.hpp"
+#include "study/study_runner.hpp"
 
 namespace py = pybind11;
 using namespace gsdem;
@@ -121,11 +130,30 @@ py::dict check_report(const Scene& s) {
   return r;
 }
 
-// Stops Simulation::resume at a resumable point: when the step or time asked is reached,
-// on_resumable throws this.
+// Stops Simulation::resume at a resumable point: when the step or time asked is reached, or a
+// callback says so, on_resumable throws this.
 struct Paused {};
 
-// The observers of a run stepped from Python: its run directory (if any), and the pause.
+// The history.csv rows of this process's run: each sample's quantities, by column.
+struct History {
+  std::vector<std::string> names;  // time_s, then sample_quantities' (phase apart)
+  std::vector<std::vector<double>> columns;
+  std::vector<std::string> phases;
+  void add(const Sample& s) {
+    const auto q = sample_quantities(s);
+    if (names.empty()) {
+      names.push_back("time_s");
+      for (const auto& [name, value] : q) names.push_back(name);
+      columns.resize(names.size());
+    }
+    columns[0].push_back(s.time_s);
+    for (std::size_t k = 0; k < q.size(); ++k) columns[k + 1].push_back(q[k].second);
+    phases.push_back(phase_name(s.phase));
+  }
+};
+
+// The observers of a run stepped from Python: its run directory (if any), the history, the
+// callback, Ctrl-C, and the pause.
 class Stepper : public RunObserver {
  public:
   explicit Stepper(RunDirectory* out) : out_(out) {}
@@ -134,6 +162,8 @@ class Stepper : public RunObserver {
   }
   void on_sample(const Simulation& s, const Sample& x) override {
     if (out_) out_->on_sample(s, x);
+    history.add(x);
+    sampled_ = true;
   }
   void on_snapshot(const Simulation& s, const Sample& x) override {
     if (out_) out_->on_snapshot(s, x);
@@ -142,14 +172,28 @@ class Stepper : public RunObserver {
     if (out_) out_->on_phase_end(s, x);
   }
   void on_resumable(const Simulation& s) override {
+    // A run directory stops at Ctrl-C with a checkpoint; without one the run stops here.
     if (out_) out_->on_resumable(s);
+    else if (const int signal = stop_signal())
+      throw RunStopped(signal, "stopped by " + std::string(signal == SIGINT ? "SIGINT" : "SIGTERM") + " at " +
+                                   std::to_string(s.time_s()) + " s simulated (step " + std::to_string(s.steps()) + ")");
+    if (callback && !callback.is_none() && (every_steps > 0 ? s.steps() % every_steps == 0 : sampled_)) {
+      sampled_ = false;
+      py::gil_scoped_acquire held;
+      if (py::object said = callback(self); !said.is_none() && !said.cast<bool>()) throw Paused{};
+    }
     if (s.steps() >= until_step || s.time_s() >= until_time_s - 1e-3 * s.dt_s()) throw Paused{};
   }
   long until_step = std::numeric_limits<long>::max();
   double until_time_s = INFINITY;
+  py::object callback, self;  // callback(self) every every_steps steps, or after every sample (0)
+  long every_steps = 0;
+  History history;
+  void detach() { out_ = nullptr; }  // the run directory is closed
 
  private:
   RunDirectory* out_;
+  bool sampled_ = false;
 };
 
 // A run of a scene, stepped from Python: all of it (run), a phase (run_phase), or a number of
@@ -165,28 +209,41 @@ class PySimulation {
     if (output) out_ = std::make_unique<RunDirectory>(scene_.output_dir, *sim_, /*quiet=*/true, overwrite);
     stepper_ = std::make_unique<Stepper>(out_.get());
   }
+  // The run of run_dir continued from its newest checkpoint (gsdem run SCENE --restart DIR).
+  static std::unique_ptr<PySimulation> restart(const Scene& scene, const std::string& run_dir, std::optional<int> threads) {
+    if (threads) omp_set_num_threads(*threads);
+    std::unique_ptr<PySimulation> p(new PySimulation(scene));
+    set_output_directory(p->scene_, run_dir);
+    Continued c = continue_run(Communicator{}, p->scene_, nullptr, /*quiet=*/true);
+    p->sim_ = std::move(c.sim);
+    p->out_ = std::move(c.out);
+    p->stepper_ = std::make_unique<Stepper>(p->out_.get());
+    p->begun_ = true;
+    return p;
+  }
 
   bool finished() const { return sim_->position().phase >= scene_.phases.size(); }
 
-  void run() { go(std::numeric_limits<long>::max(), INFINITY, false); }
-  void run_phase() { go(std::numeric_limits<long>::max(), INFINITY, true); }
-  void advance(std::optional<long> steps, std::optional<double> time_s) {
-    if (steps.has_value() == time_s.has_value()) throw py::value_error("advance: give steps=N or time_s=T, one of them");
-    if (steps) go(sim_->steps() + *steps, INFINITY, false);
-    else go(std::numeric_limits<long>::max(), sim_->time_s() + *time_s, false);
-  }
-
-  const Simulation& sim() const { return *sim_; }
-
- private:
-  // Steps (the GIL released) until the step or time asked, the phase's end (one_phase) or the
-  // run's; the run directory is finished with the run, or with the error that stopped it.
-  void go(long until_step, double until_time_s, bool one_phase) {
+  // Steps (the GIL released) until the step or time asked, the phase's end (one_phase), the
+  // callback's False or the run's end; the run directory is finished with the run, or with the
+  // error that stopped it. Ctrl-C stops it (with a checkpoint in the run directory) as
+  // KeyboardInterrupt.
+  void go(py::object self, long until_step, double until_time_s, bool one_phase, py::object callback,
+          std::optional<long> every_steps) {
     if (finished()) return;
+    if (stopped_with_directory_)
+      throw std::runtime_error("the run of " + scene_.output_dir + " was stopped; continue it with "
+                               "gsdem.Simulation.restart(scene, \"" + scene_.output_dir + "\")");
+    if (every_steps && *every_steps <= 0) throw py::value_error("every_steps must be positive");
     stepper_->until_step = until_step;
     stepper_->until_time_s = until_time_s;
+    stepper_->callback = callback;
+    stepper_->self = self;
+    stepper_->every_steps = every_steps.value_or(0);
+    std::optional<std::string> stopped;
     {
       py::gil_scoped_release free;
+      const CaughtStopSignals caught;
       try {
         if (!begun_) {
           begun_ = true;
@@ -195,19 +252,43 @@ class PySimulation {
         if (one_phase) sim_->resume_phase(*stepper_);
         else sim_->resume(*stepper_);
       } catch (const Paused&) {
+      } catch (const RunStopped& e) {
+        if (out_) {
+          // Its checkpoint and outputs written, the directory is let go (a restart takes it).
+          out_->stopped(*sim_, e);
+          stepper_->detach();
+          out_.reset();
+          stopped_with_directory_ = true;
+        }
+        stopped = e.what();
+      } catch (const py::error_already_set&) {
+        throw;  // the callback's exception: the run is paused where it raised it
       } catch (const std::exception& e) {
         if (out_) out_->finish(*sim_, e.what());
         throw;
       }
     }
+    stepper_->callback = py::none();
+    stepper_->self = py::none();
+    if (stopped) {
+      PyErr_SetString(PyExc_KeyboardInterrupt, stopped->c_str());
+      throw py::error_already_set();
+    }
     if (finished() && out_) out_->finish(*sim_);
   }
 
+  const Simulation& sim() const { return *sim_; }
+  const History& history() const { return stepper_->history; }
+  const std::string& output_dir() const { return scene_.output_dir; }
+  bool writes() const { return out_ != nullptr; }
+
+ private:
+  explicit PySimulation(const Scene& scene) : scene_(scene) {}
   Scene scene_;
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<RunDirectory> out_;
   std::unique_ptr<Stepper> stepper_;
-  bool begun_ = false;
+  bool begun_ = false, stopped_with_directory_ = false;
 };
 
 // A read-only numpy view of n rows of `columns` values of T at `data`, kept alive by `owner`.
@@ -232,11 +313,94 @@ py::dict sample_dict(const Sample& s) {
   return d;
 }
 
+// A study's runs as records: group, label, status, error and every metric (NaN where not known).
+py::list study_records(const Study& study) {
+  py::list out;
+  for (const RunResult& r : collect_study(study)) {
+    py::dict d;
+    d["group"] = r.group;
+    d["label"] = r.label;
+    d["status"] = r.status;
+    d["error"] = r.error;
+    for (const auto& [name, value] : r.values) d[name.c_str()] = value;
+    out.append(d);
+  }
+  return out;
+}
+
+py::dict calibration_dict(const Calibration& c) {
+  const auto point = [](const CalibrationPoint& p) {
+    py::dict d;
+    d["strength"] = p.strength;
+    d["seeds"] = p.seeds;
+    d["fill_voids"] = p.fill_voids;
+    d["mean"] = p.mean;
+    d["sd"] = p.sd;
+    return d;
+  };
+  py::list points;
+  for (const CalibrationPoint& p : c.points) points.append(point(p));
+  py::dict d;
+  d["key"] = c.strength_key;
+  d["strength"] = c.best.strength;
+  d["fill_void"] = c.best.mean;
+  d["fill_void_sd"] = c.best.sd;
+  d["converged"] = c.converged;
+  d["best"] = point(c.best);
+  d["points"] = points;
+  return d;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_gsdem, m) {
   m.doc() = "gsdem: green-sand squeeze molding by DEM (docs/python.md)";
   py::register_exception<SceneError>(m, "SceneError", PyExc_ValueError);
+
+  // Studies and calibration, which run the gsdem program as processes (study/): its path is the
+  // package's to give (gsdem/__init__.py finds it beside the module).
+  m.def(
+      "_study_run",
+      [](const std::string& path, const std::string& out, int jobs, const std::string& program) {
+        const Study study = load_study(path, out);
+        StudyOutcome outcome;
+        {
+          py::scoped_ostream_redirect progress(std::cout, py::module_::import("sys").attr("stdout"));
+          py::gil_scoped_release free;
+          outcome = run_study(study, std::max(1, jobs), program, std::cout);
+        }
+        py::dict d;
+        d["done_before"] = outcome.done_before;
+        d["ran"] = outcome.ran;
+        d["failed"] = outcome.failed;
+        d["runs"] = study_records(study);
+        return d;
+      },
+      py::arg("path"), py::arg("out"), py::arg("jobs"), py::arg("program"));
+  m.def(
+      "_study_collect",
+      [](const std::string& path, const std::string& out) { return study_records(load_study(path, out)); },
+      py::arg("path"), py::arg("out"));
+  m.def(
+      "_calibrate",
+      [](const std::string& scene_path, const py::dict& set, double target_fill_void, double tolerance, int seeds,
+         const std::string& out, int jobs, const std::string& program, const std::string& write) {
+        CalibrationTarget target;
+        target.fill_void = target_fill_void;
+        target.tolerance = tolerance;
+        target.seeds = seeds;
+        const std::vector<std::string> overrides = overrides_of(set);
+        Calibration c;
+        {
+          py::scoped_ostream_redirect progress(std::cout, py::module_::import("sys").attr("stdout"));
+          py::gil_scoped_release free;
+          c = calibrate_cohesion(scene_path, overrides, target, out, std::max(1, jobs), program, std::cout);
+        }
+        if (!write.empty()) write_calibrated_scene(scene_path, overrides, c, target, write);
+        return calibration_dict(c);
+      },
+      py::arg("scene_path"), py::arg("set"), py::arg("target_fill_void"), py::arg("tolerance"), py::arg("seeds"),
+      py::arg("out"), py::arg("jobs"), py::arg("program"), py::arg("write"));
 
   py::class_<Scene>(m, "Scene", "A scene: its file read and checked, every default resolved (docs/scene.md).")
       .def(py::init([](const py::dict& d) {
@@ -259,6 +423,7 @@ PYBIND11_MODULE(_gsdem, m) {
       .def("check", &check_report, "What gsdem check says of the scene, as a dict.")
       .def("echo", [](const Scene& s) { return yaml_text(s.resolved_yaml); }, "The resolved scene as YAML.")
       .def_property_readonly("name", [](const Scene& s) { return s.name; })
+      .def_property_readonly("source", [](const Scene& s) { return s.source; }, "the file it was read from")
       .def_property_readonly("elements", [](const Scene& s) { return total_count(s.classes); })
       .def("__repr__", [](const Scene& s) {
         return "<gsdem.Scene '" + s.name + "', " + std::to_string(total_count(s.classes)) + " elements>";
@@ -268,10 +433,60 @@ PYBIND11_MODULE(_gsdem, m) {
       .def(py::init<const Scene&, const std::optional<std::string>&, std::optional<int>, bool>(), py::arg("scene"),
            py::arg("output") = py::none(), py::arg("threads") = py::none(), py::arg("overwrite") = false,
            "output: a run directory to write as gsdem run -o does (none: nothing written); threads: OpenMP's.")
-      .def("run", &PySimulation::run, "The rest of the run, to its last phase's end.")
-      .def("run_phase", &PySimulation::run_phase, "The rest of the current phase.")
-      .def("advance", &PySimulation::advance, py::arg("steps") = py::none(), py::arg("time_s") = py::none(),
-           "Steps on for steps=N steps or time_s=T of simulated time (or to the run's end).")
+      .def_static("restart", &PySimulation::restart, py::arg("scene"), py::arg("run_dir"), py::arg("threads") = py::none(),
+                  "The run of run_dir continued from its newest checkpoint, as gsdem run SCENE --restart DIR.")
+      .def(
+          "run",
+          [](py::object self, py::object callback, std::optional<long> every_steps) {
+            self.cast<PySimulation&>().go(self, std::numeric_limits<long>::max(), INFINITY, false, callback, every_steps);
+          },
+          py::arg("callback") = py::none(), py::arg("every_steps") = py::none(),
+          "The rest of the run, to its last phase's end. callback(sim) after every sample (or every_steps "
+          "steps); returning False pauses the run there.")
+      .def(
+          "run_phase",
+          [](py::object self, py::object callback, std::optional<long> every_steps) {
+            self.cast<PySimulation&>().go(self, std::numeric_limits<long>::max(), INFINITY, true, callback, every_steps);
+          },
+          py::arg("callback") = py::none(), py::arg("every_steps") = py::none(), "The rest of the current phase.")
+      .def(
+          "advance",
+          [](py::object self, std::optional<long> steps, std::optional<double> time_s, py::object callback,
+             std::optional<long> every_steps) {
+            PySimulation& p = self.cast<PySimulation&>();
+            if (steps.has_value() == time_s.has_value())
+              throw py::value_error("advance: give steps=N or time_s=T, one of them");
+            if (steps) p.go(self, p.sim().steps() + *steps, INFINITY, false, callback, every_steps);
+            else p.go(self, std::numeric_limits<long>::max(), p.sim().time_s() + *time_s, false, callback, every_steps);
+          },
+          py::arg("steps") = py::none(), py::arg("time_s") = py::none(), py::arg("callback") = py::none(),
+          py::arg("every_steps") = py::none(),
+          "Steps on for steps=N steps or time_s=T of simulated time (or to the run's end).")
+      .def_property_readonly("history", [](const PySimulation& p) {
+        py::dict d;
+        const History& h = p.history();
+        for (std::size_t k = 0; k < h.names.size(); ++k) d[h.names[k].c_str()] = py::array(py::cast(h.columns[k]));
+        d["phase"] = py::cast(h.phases);
+        return d;
+      }, "history.csv's rows of this run so far (of this process: a continued run's start from its file), by column")
+      .def_property_readonly("walls", [](const PySimulation& p) {
+        const Simulation& sim = p.sim();
+        const auto& phases = sim.scene().phases;
+        const Sample s = sim.sample(phases.empty() ? PhaseType::kFill
+                                                   : phases[std::min(sim.position().phase, phases.size() - 1)].type,
+                                    /*with_contacts=*/false);
+        py::dict d;
+        d["plate_present"] = sim.plate().present;
+        d["plate_z_m"] = sim.plate().z_m;
+        d["plate_speed_m_per_s"] = sim.plate().vz_m_per_s;
+        d["plate_pressure_Pa"] = s.plate_pressure_Pa;
+        d["side_pressure_Pa"] = s.side_pressure_Pa;
+        d["bottom_pressure_Pa"] = s.bottom_pressure_Pa;
+        return d;
+      }, "the plate (present, height, speed) and the walls' pressures after the last step")
+      .def_property_readonly("output", [](const PySimulation& p) -> py::object {
+        return p.writes() ? py::object(py::str(p.output_dir())) : py::object(py::none());
+      })
       .def_property_readonly("finished", &PySimulation::finished)
       .def_property_readonly("time_s", [](const PySimulation& p) { return p.sim().time_s(); })
       .def_property_readonly("steps", [](const PySimulation& p) { return p.sim().steps(); })

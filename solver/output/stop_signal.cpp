@@ -20,4 +20,16 @@ void catch_stop_signals() {
 
 int stop_signal() { return g_stop_signal; }
 
+CaughtStopSignals::CaughtStopSignals() {
+  g_stop_signal = 0;
+  interrupt_ = std::signal(SIGINT, ask_to_stop);
+  terminate_ = std::signal(SIGTERM, ask_to_stop);
+}
+
+CaughtStopSignals::~CaughtStopSignals() {
+  std::signal(SIGINT, interrupt_);
+  std::signal(SIGTERM, terminate_);
+  g_stop_signal = 0;
+}
+
 }  // namespace gsdem

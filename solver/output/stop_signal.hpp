@@ -11,6 +11,21 @@ namespace gsdem {
 void catch_stop_signals();
 int stop_signal();  // the signal that asked the run to stop, or 0
 
+// The same for the span of a run inside a host program (the Python module, whose interpreter has
+// handlers of its own): caught as above from construction, none pending; the host's handlers back
+// at destruction.
+class CaughtStopSignals {
+ public:
+  CaughtStopSignals();
+  ~CaughtStopSignals();
+  CaughtStopSignals(const CaughtStopSignals&) = delete;
+  CaughtStopSignals& operator=(const CaughtStopSignals&) = delete;
+
+ private:
+  void (*interrupt_)(int);
+  void (*terminate_)(int);
+};
+
 // Thrown at the step where the run stopped, once its checkpoint is written.
 class RunStopped : public std::runtime_error {
  public:

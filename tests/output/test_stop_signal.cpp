@@ -37,3 +37,28 @@ TEST_CASE("a first SIGINT or SIGTERM asks the run to stop; a second ends the pro
     CHECK(WTERMSIG(status) == signal);
   }
 }
+
+namespace {
+volatile std::sig_atomic_t g_host_saw = 0;
+extern "C" void host_handler(int signal) { g_host_saw = signal; }
+}  // namespace
+
+TEST_CASE("a run inside a host program catches the signals for its span, then gives the host's back",
+          "[stop_signal]") {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::signal(SIGINT, host_handler);
+    {
+      const CaughtStopSignals caught;
+      std::raise(SIGINT);
+      if (stop_signal() != SIGINT || g_host_saw != 0) _exit(1);  // the run's, not the host's
+    }
+    if (stop_signal() != 0) _exit(2);  // nothing pending after
+    std::raise(SIGINT);
+    _exit(g_host_saw == SIGINT ? 0 : 3);  // the host's handler back
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+}

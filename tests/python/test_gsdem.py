@@ -150,3 +150,92 @@ def test_a_run_directory_that_holds_another_run_is_refused(tmp_path):
     with pytest.raises(RuntimeError, match="not empty and holds no gsdem run"):
         gsdem.Simulation(gsdem.Scene.load(TINY), output=str(tmp_path / "x"))
     assert (tmp_path / "x" / "notes.txt").read_text() == "mine"
+
+
+def test_a_callback_after_every_sample_or_every_n_steps_may_pause_the_run(tmp_path):
+    sim = gsdem.Simulation(gsdem.Scene.load(TINY), output=str(tmp_path / "run"), threads=1)
+    seen = []
+    sim.run_phase(callback=lambda s: seen.append(s.time_s))  # after every history row
+    assert len(seen) > 100 and all(b > a for a, b in zip(seen, seen[1:]))
+    steps = []
+    sim.advance(steps=1000, callback=lambda s: steps.append(s.steps), every_steps=250)
+    assert np.all(np.diff(steps) == 250) and steps[-1] % 250 == 0
+    # Returning False pauses the run there: the squeeze stopped as the plate first bears 10 kPa.
+    sim.run(callback=lambda s: s.walls["plate_pressure_Pa"] < 1e4, every_steps=10)
+    assert not sim.finished and sim.phase == "squeeze"
+    assert 1e4 <= sim.walls["plate_pressure_Pa"] < 1e5 and sim.walls["plate_present"]
+    # An exception in it pauses the run too, and reaches the caller.
+    with pytest.raises(ZeroDivisionError):
+        sim.advance(steps=100, callback=lambda s: 1 / 0, every_steps=10)
+    sim.run()
+    assert sim.finished
+
+
+def test_the_history_is_history_csv_by_column(tmp_path):
+    sim = gsdem.Simulation(gsdem.Scene.load(TINY), output=str(tmp_path / "run"), threads=1)
+    sim.run()
+    h = sim.history
+    with open(tmp_path / "run" / "history.csv") as f:
+        header = f.readline().strip().split(",")
+        rows = [line.strip().split(",") for line in f]
+    assert len(h["time_s"]) == len(rows)
+    assert list(h["phase"]) == [r[header.index("phase")] for r in rows]
+    for name in ("time_s", "void_fraction", "plate_pressure_Pa", "mean_coordination"):
+        assert np.allclose(h[name], [float(r[header.index(name)]) for r in rows], rtol=1e-9, atol=0)
+
+
+def test_ctrl_c_stops_with_a_checkpoint_and_restart_continues_it_bit_for_bit(tmp_path):
+    import json
+    import signal
+    scene = gsdem.Scene.load(TINY)
+    run = tmp_path / "stopped"
+    sim = gsdem.Simulation(scene, output=str(run), threads=1)
+    sim.advance(steps=3000)
+    # Ctrl-C as the terminal sends it, during the next stretch of steps.
+    with pytest.raises(KeyboardInterrupt, match="stopped by SIGINT at .* the checkpoint"):
+        sim.advance(steps=50000, callback=lambda s: os.kill(os.getpid(), signal.SIGINT) if s.steps == 4000 else None,
+                    every_steps=1000)
+    assert json.load(open(run / "run.json"))["status"] == "stopped"
+    with pytest.raises(RuntimeError, match="restart"):
+        sim.run()
+    again = gsdem.Simulation.restart(scene, str(run), threads=1)
+    assert again.steps > 4000
+    again.run()
+    subprocess.run([GSDEM, "run", TINY, "-o", str(tmp_path / "whole"), "--threads", "1", "--quiet"], check=True)
+    a, b = (json.load(open(d / "run.json")) for d in (run, tmp_path / "whole"))
+    assert a["status"] == "finished" and a["final"] == b["final"] and a["steps"] == b["steps"]
+
+
+def test_to_vtk_gives_the_elements_with_the_contracts_arrays():
+    sim = gsdem.Simulation(gsdem.Scene.load(TINY), threads=1)
+    sim.advance(steps=100)
+    pd = gsdem.to_vtk(sim)
+    assert pd.GetNumberOfPoints() == pd.GetNumberOfVerts() == 300
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    assert np.array_equal(vtk_to_numpy(pd.GetPoints().GetData()), sim.positions)
+    for name in ("id", "radius", "layer", "velocity", "force"):
+        assert pd.GetPointData().GetArray(name) is not None, name
+    assert np.array_equal(vtk_to_numpy(pd.GetPointData().GetArray("id")), sim.ids)
+
+
+def test_a_study_runs_and_collects_as_records(tmp_path):
+    path = os.path.join(SRC, "examples", "studies", "tiny.yaml")
+    out = str(tmp_path / "tiny")
+    done = gsdem.study.run(path, jobs=2, out=out)
+    assert done["ran"] == 4 and done["failed"] == []
+    records = gsdem.study.collect(path, out=out)
+    assert [r["status"] for r in records] == ["finished"] * 4
+    assert {r["group"] for r in records} == {"walls-mu-0.3", "walls-mu-0.6"}
+    assert all(0.2 < r["final_void"] < 0.4 for r in records), [r["final_void"] for r in records]
+    assert gsdem.study.run(path, jobs=2, out=out)["done_before"] == 4  # resumable: nothing left
+
+
+def test_calibrate_finds_the_cohesion_of_the_fill_void(tmp_path):
+    scene = gsdem.Scene.load(TINY)
+    c = gsdem.calibrate(scene, target_fill_void=0.60, tolerance=0.01, seeds=2, out=str(tmp_path / "cal"), jobs=2,
+                        write=str(tmp_path / "calibrated.yaml"))
+    assert c["key"] == "material.cohesion_strength_N_per_m"
+    assert c["converged"] and abs(c["fill_void"] - 0.60) <= 0.01
+    assert len(c["points"]) >= 1 and c["strength"] > 0
+    calibrated = gsdem.Scene.load(str(tmp_path / "calibrated.yaml"))
+    assert yaml.safe_load(calibrated.echo())["material"]["cohesion_strength_N_per_m"] == pytest.approx(c["strength"])
