@@ -127,6 +127,7 @@ py::dict check_report(const Scene& s) {
   r["phases"] = expected;
   r["expected_steps"] = expected_steps(phases);
   r["max_steps"] = phases_max_time_s(s) / dt.dt_s;
+  r["memory_MB"] = expected_memory_bytes(s) / 1e6;
   return r;
 }
 

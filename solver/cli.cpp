@@ -248,19 +248,7 @@ void print_check(const Scene& s, int ranks, bool timed) {
   const double max_time = phases_max_time_s(s);
   const double steps = max_time / dt.dt_s;  // adaptive: at most
   const int n = total_count(s.classes);
-  // Per element: ~25 doubles of state, ~12 neighbour entries (an index and the contact history),
-  // the walls' contact history, force/torque buffers per thread.
-  const double history_bytes = 8.0 * contact_history_doubles(s.effects);
-  double bytes = n * (25.0 * 8 + 12 * (4 + history_bytes) + flask_walls(s.flask).size() * history_bytes + omp_get_max_threads() * 48.0);
-  // The grids: the bed surface's probes (a double each, at a quarter of the smallest radius), the
-  // neighbour cells (a few ints per element); the patterns' triangles (vertices, normals, their
-  // grid: about 300 bytes each).
-  double d_min = INFINITY;
-  for (const ElementClass& c : s.classes) d_min = std::min(d_min, c.diameter_m);
-  const double probe_m = probe_grid_spacing_m(s.flask, d_min / 8);
-  const Eigen::Vector2d half = footprint_half_size_m(s.flask);
-  bytes += 8 * 4 * half.x() * half.y() / (probe_m * probe_m) + 4 * (8.0 * n + 4096);
-  for (const Pattern& p : s.patterns) bytes += 300.0 * p.mesh.triangles.size();
+  const double bytes = expected_memory_bytes(s);
   std::printf("\nat most %.3g s simulated, %.3g steps, %.3g particle-steps; memory about %.1f MB (beyond the "
               "program's 55 MB; ParaView Catalyst, when a run asks for it, loads 170 MB more)\n", max_time, steps,
               steps * n, bytes / 1e6);

@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "scene/effects.hpp"
+#include "step/diagnostics.hpp"
+#include "step/walls.hpp"
 #include "step/simulation.hpp"
 
 namespace gsdem {
@@ -68,6 +70,25 @@ double remaining_steps(const std::vector<PhaseEstimate>& phases, std::size_t pha
 double expected_wall_s(const Scene& s, const std::vector<PhaseEstimate>& phases, const StepCost& cost, long elements) {
   const double dense = kDenseOverStartCost * (s.patterns.empty() ? 1.0 : kPatternCost);
   return expected_steps(phases) * static_cast<double>(elements) * cost.element_step_s * dense;
+}
+
+double expected_memory_bytes(const Scene& s) {
+  const double n = total_count(s.classes);
+  // Per element: ~25 doubles of state, ~12 neighbour entries (an index and the contact history),
+  // the walls' contact history, force/torque buffers per thread.
+  const double history_bytes = 8.0 * contact_history_doubles(s.effects);
+  double bytes = n * (25.0 * 8 + 12 * (4 + history_bytes) + flask_walls(s.flask).size() * history_bytes +
+                      omp_get_max_threads() * 48.0);
+  // The grids: the bed surface's probes (a double each, at a quarter of the smallest radius), the
+  // neighbour cells (a few ints per element); the patterns' triangles (vertices, normals, their
+  // grid: about 300 bytes each).
+  double d_min = INFINITY;
+  for (const ElementClass& c : s.classes) d_min = std::min(d_min, c.diameter_m);
+  const double probe_m = probe_grid_spacing_m(s.flask, d_min / 8);
+  const Eigen::Vector2d half = footprint_half_size_m(s.flask);
+  bytes += 8 * 4 * half.x() * half.y() / (probe_m * probe_m) + 4 * (8.0 * n + 4096);
+  for (const Pattern& p : s.patterns) bytes += 300.0 * p.mesh.triangles.size();
+  return bytes;
 }
 
 StepCost measure_step_cost(const Scene& s, Particles start, double budget_s) {

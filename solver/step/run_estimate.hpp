@@ -55,6 +55,10 @@ struct StepCost {
 };
 StepCost measure_step_cost(const Scene& s, Particles start, double budget_s);
 constexpr double kDenseOverStartCost = 2.4;
+
+// The memory a run of the scene takes beyond the program's (bytes) on the threads OpenMP is
+// given: the elements' state, their neighbour lists and contact histories, the grids, the patterns.
+double expected_memory_bytes(const Scene& s);
 constexpr double kPatternCost = 1.9;
 // The expected wall time (s) of the phases at the measured cost.
 double expected_wall_s(const Scene& s, const std::vector<PhaseEstimate>& phases, const StepCost& cost, long elements);

@@ -47,6 +47,8 @@ def test_check_reports_what_the_program_says():
     printed = float(re.search(r"expected: .* s simulated \(.*\), ([0-9.e+]+) steps", out).group(1))
     assert report["expected_steps"] == pytest.approx(printed, rel=5e-3)
     assert report["expected_steps"] < report["max_steps"]
+    memory = float(re.search(r"memory about ([0-9.]+) MB", out).group(1))
+    assert report["memory_MB"] == pytest.approx(memory, abs=0.05)
 
 
 def test_a_bad_scene_raises_scene_error_with_key_and_line():

@@ -85,3 +85,14 @@ TEST_CASE("a step's cost is measured over at least 20 steps of the scene's start
   CHECK(c.element_step_s > 1e-9);
   CHECK(c.element_step_s < 1e-3);
 }
+
+TEST_CASE("a run's memory: some hundreds of bytes per element, as bench/scale.md measured (620)") {
+  const Scene small = load_scene(test::example("squeeze-650.yaml"));
+  const Scene large = load_scene(test::example("squeeze-650.yaml"), {"sand.elements=9420"});
+  const double per_element = (expected_memory_bytes(large) - expected_memory_bytes(small)) / (9420 - 942);
+  CHECK(per_element > 310);
+  CHECK(per_element < 1240);
+  // Without friction's and cohesion's springs, less.
+  const Scene bare = load_scene(test::example("squeeze-650.yaml"), {"effects=[hcss, gravity]"});
+  CHECK(expected_memory_bytes(bare) < expected_memory_bytes(small));
+}
