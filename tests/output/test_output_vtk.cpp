@@ -140,9 +140,9 @@ TEST_CASE("particles data updated in place equals particles data made anew", "[o
                                               "phases: [{type: fill, max_time_s: 0.004}]\n"));
   Simulation sim(s);
   auto kept = particles_polydata(sim, sim.sample(PhaseType::kFill));
-  const void* storage = sim.particles().vel.data();
+  const std::vector<std::int64_t> order = sim.particles().id;
   for (int k = 0; k < 400; ++k) sim.step();  // falling: neighbour lists rebuilt, storage re-ordered
-  REQUIRE(sim.particles().vel.data() != storage);  // (what the kept arrays must follow)
+  REQUIRE(sim.particles().id != order);  // (what the kept arrays must follow)
   const Sample now = sim.sample(PhaseType::kFill);
   REQUIRE(update_particles_polydata(kept, sim, now));
   auto fresh = particles_polydata(sim, now);
