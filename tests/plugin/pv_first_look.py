@@ -215,4 +215,17 @@ pc.check(list(surface.ColorArrayName) == ["CELLS", "solid_fraction"],
 bar = GetScalarBar(GetColorTransferFunction("solid_fraction"), view)
 pc.check(bar.Visibility == 1 and bar.AutomaticLabelFormat == 0 and bar.LabelFormat == bar.RangeLabelFormat == "%-#.2f",
          "its colour bar, one format: %s, %s" % (bar.LabelFormat, bar.RangeLabelFormat))
+# Its picture: the walls painted in the colour map's tones, where the walls alone are grey.
+for shown_before in GetSources().values():
+    if shown_before is not hardness:
+        Hide(shown_before, view)
+Render(view)
+painted = screenshot("first_look_hardness.png")[2]
+tones = set()
+for j in range(0, h, 4):
+    for i in range(0, w // 2, 4):
+        rgb = tuple(int(painted.GetComponent(j * w + i, c)) for c in range(3))
+        if max(rgb) - min(rgb) > 40:  # coloured, not the white background or a grey
+            tones.add(rgb)
+pc.check(len(tones) > 10, "the walls painted by their hardness: %d colours" % len(tones))
 print("first look checks passed")
