@@ -15,6 +15,15 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 # cmake --install build --prefix PREFIX: PREFIX/bin/gsdem finds its libraries in PREFIX/lib.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
+# ccache when there (scripts/setup.sh installs it), its cache in the build tree: the core-alone
+# test's second build of the core (tests/core_alone.sh, GSDEM_CCACHE_DIR = this one's) then takes
+# the objects this build compiled instead of compiling them again.
+find_program(GSDEM_CCACHE ccache)
+set(GSDEM_CCACHE_DIR ${CMAKE_BINARY_DIR}/ccache CACHE PATH "ccache's cache for this build")
+if(GSDEM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_DIR=${GSDEM_CCACHE_DIR} ${GSDEM_CCACHE})
+endif()
+
 # ParaView brings its bundled VTK (VTK:: targets); do not mix with libvtk9-dev.
 find_package(ParaView QUIET)
 # The core library (scene, contact, step) needs no VTK; the stages above it (reading surfaces and

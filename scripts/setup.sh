@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake git pkg-config
+  build-essential cmake git pkg-config ccache
   # solver
   libeigen3-dev libcli11-dev catch2 libyaml-cpp-dev nlohmann-json3-dev libomp-dev
   # a run on several ranks (mpirun) and its tests

@@ -9,7 +9,9 @@ rm -rf "$build"
 mkdir -p "$build"
 log=$build/core_alone.log
 step() { echo "core_alone: $*"; "$@" >>"$log" 2>&1 || { tail -n 40 "$log"; echo "core_alone: failed: $*"; exit 1; }; }
-step cmake -S "$src" -B "$build" -DGSDEM_WITH_VTK=OFF -DCMAKE_DISABLE_FIND_PACKAGE_ParaView=ON
+# ccache's cache of the full build beside it (CMakeLists.txt): the core's objects are not compiled again.
+step cmake -S "$src" -B "$build" -DGSDEM_WITH_VTK=OFF -DCMAKE_DISABLE_FIND_PACKAGE_ParaView=ON \
+  -DGSDEM_CCACHE_DIR="$(dirname "$build")/ccache"
 step cmake --build "$build" -j2
 [ -x "$build/bin/gsdem" ] && { echo "core_alone: the program was built without VTK"; exit 1; }
 if ldd "$build/bin/gsdem_core_tests" | grep -i vtk; then echo "core_alone: the core's tests link VTK"; exit 1; fi
