@@ -13,7 +13,6 @@
 #include <limits>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 
 #include "contact/contact_table.hpp"
@@ -224,6 +223,11 @@ class PySimulation {
   }
 
   bool finished() const { return sim_->position().phase >= scene_.phases.size(); }
+  // The phase a sample of now belongs to: the current one, the last once the run is done.
+  PhaseType sample_phase() const {
+    const auto& phases = scene_.phases;
+    return phases.empty() ? PhaseType::kFill : phases[std::min(sim_->position().phase, phases.size() - 1)].type;
+  }
 
   // Steps (the GIL released) until the step or time asked, the phase's end (one_phase), the
   // callback's False or the run's end; the run directory is finished with the run, or with the
@@ -472,10 +476,7 @@ PYBIND11_MODULE(_gsdem, m) {
       }, "history.csv's rows of this run so far (of this process: a continued run's start from its file), by column")
       .def_property_readonly("walls", [](const PySimulation& p) {
         const Simulation& sim = p.sim();
-        const auto& phases = sim.scene().phases;
-        const Sample s = sim.sample(phases.empty() ? PhaseType::kFill
-                                                   : phases[std::min(sim.position().phase, phases.size() - 1)].type,
-                                    /*with_contacts=*/false);
+        const Sample s = sim.sample(p.sample_phase(), /*with_contacts=*/false);
         py::dict d;
         d["plate_present"] = sim.plate().present;
         d["plate_z_m"] = sim.plate().z_m;
@@ -521,9 +522,5 @@ PYBIND11_MODULE(_gsdem, m) {
         const Particles& q = self.cast<const PySimulation&>().sim().particles();
         return view(q.layer.data(), q.size(), 1, self);
       }, "(N,) the layer of each element from the end of the fill on (-1 before)")
-      .def("sample", [](const PySimulation& p) {
-        const auto& phases = p.sim().scene().phases;
-        const std::size_t k = std::min(p.sim().position().phase, phases.size() - 1);
-        return sample_dict(p.sim().sample(phases.empty() ? PhaseType::kFill : phases[k].type));
-      }, "The state's sample as history.csv has it: void_fraction, plate_pressure_Pa, ...");
+      .def("sample", [](const PySimulation& p) { return sample_dict(p.sim().sample(p.sample_phase())); }, "The state's sample as history.csv has it: void_fraction, plate_pressure_Pa, ...");
 }

@@ -54,18 +54,14 @@ std::vector<PhaseEstimate> expected_phases(const Scene& s, const TimeStepInfo& d
   return out;
 }
 
-double expected_steps(const std::vector<PhaseEstimate>& phases) {
-  double steps = 0;
-  for (const PhaseEstimate& e : phases) steps += e.steps();
-  return steps;
-}
-
 double remaining_steps(const std::vector<PhaseEstimate>& phases, std::size_t phase, double time_in_phase_s) {
   double steps = 0;
   for (std::size_t k = phase; k < phases.size(); ++k)
     steps += (k == phase ? std::max(phases[k].duration_s - time_in_phase_s, 0.0) : phases[k].duration_s) / phases[k].dt_s;
   return steps;
 }
+
+double expected_steps(const std::vector<PhaseEstimate>& phases) { return remaining_steps(phases, 0, 0.0); }
 
 double expected_wall_s(const Scene& s, const std::vector<PhaseEstimate>& phases, const StepCost& cost, long elements) {
   const double dense = kDenseOverStartCost * (s.patterns.empty() ? 1.0 : kPatternCost);
