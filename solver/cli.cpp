@@ -19,6 +19,7 @@
 #include "input/snapshot_reader.hpp"
 #include "input/surface_file.hpp"
 #include "output/checkpoint.hpp"
+#include "output/progress.hpp"
 #include "output/restart.hpp"
 #include "output/run_directory.hpp"
 #include "parallel/column_exchange.hpp"
@@ -152,16 +153,6 @@ void print_ranks(const Scene& s, const ContactTable& t, const Particles& packing
     std::printf("  a bed this small gains little on %d ranks: each would step more than half its elements again as "
                 "ghosts\n", ranks);
   std::printf("  (how mpirun -np %d gsdem run cuts the run)\n", ranks);
-}
-
-// A wall time as a person says it: 9 s, 4.2 min, 3.1 h, 2.5 days.
-std::string human_duration(double s) {
-  char text[32];
-  if (s < 60) std::snprintf(text, sizeof text, "%.3g s", s);
-  else if (s < 3600) std::snprintf(text, sizeof text, "%.3g min", s / 60);
-  else if (s < 2 * 86400) std::snprintf(text, sizeof text, "%.2g h", s / 3600);
-  else std::snprintf(text, sizeof text, "%.2g days", s / 86400);
-  return text;
 }
 
 // The expected run (step/run_estimate.hpp): each phase's simulated time, the steps, and the wall time

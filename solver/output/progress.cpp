@@ -9,6 +9,15 @@
 
 namespace gsdem {
 
+std::string human_duration(double s) {
+  char text[32];
+  if (s < 60) std::snprintf(text, sizeof text, "%.3g s", s);
+  else if (s < 3600) std::snprintf(text, sizeof text, "%.3g min", s / 60);
+  else if (s < 2 * 86400) std::snprintf(text, sizeof text, "%.2g h", s / 3600);
+  else std::snprintf(text, sizeof text, "%.2g days", s / 86400);
+  return text;
+}
+
 double Progress::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }

@@ -2,11 +2,16 @@
 // fraction, speed and an estimate of the remaining wall time. At most once a second.
 #pragma once
 #include <chrono>
+#include <string>
 #include <vector>
 
 #include "step/run_estimate.hpp"
 
 namespace gsdem {
+
+// A wall time as a person says it: 7.96 s, 4.2 min, 3.1 h, 2.5 days (gsdem run's and check's
+// lines, a study's progress).
+std::string human_duration(double s);
 
 class Simulation;
 struct Sample;

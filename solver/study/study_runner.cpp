@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "output/checkpoint.hpp"
+#include "output/progress.hpp"
 #include "output/run_directory.hpp"
 #include "scene/scene.hpp"
 
@@ -68,14 +69,6 @@ std::string failure_of(const StudyRun& run, int status) {
   if (!last.empty()) return last;
   return WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
                              : "exit status " + std::to_string(WEXITSTATUS(status));
-}
-
-std::string duration(double s) {
-  char b[64];
-  if (s < 90) std::snprintf(b, sizeof b, "%.0f s", s);
-  else if (s < 5400) std::snprintf(b, sizeof b, "%.0f min", s / 60);
-  else std::snprintf(b, sizeof b, "%.1f h", s / 3600);
-  return b;
 }
 
 pid_t spawn(const std::vector<std::string>& argv, const std::string& log) {
@@ -167,7 +160,7 @@ StudyOutcome run_study(const Study& study, int jobs, const std::string& gsdem, s
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     progress << "  [" << ended << "/" << todo.size() << "] " << r.label << (to_continue.count(&r) ? " (continued)" : "")
              << (ok ? " finished" : " FAILED") << " in "
-             << duration(took);
+             << human_duration(took);
     if (ok) {
       ++out.ran;
       const nlohmann::json j = read_run_json(r.directory);
@@ -177,11 +170,11 @@ StudyOutcome run_study(const Study& study, int jobs, const std::string& gsdem, s
       progress << ": " << out.failed.back().second;
     }
     const std::size_t left = todo.size() - ended;
-    if (left > 0) progress << "; about " << duration(run_seconds / elements_ended * elements_left / jobs) << " left";
+    if (left > 0) progress << "; about " << human_duration(run_seconds / elements_ended * elements_left / jobs) << " left";
     progress << std::endl;
   }
   progress << "study " << study.name << ": " << out.ran << " ran, " << out.failed.size() << " failed, "
-           << out.done_before << " finished earlier, " << duration(std::chrono::duration<double>(Clock::now() - start).count())
+           << out.done_before << " finished earlier, " << human_duration(std::chrono::duration<double>(Clock::now() - start).count())
            << std::endl;
   for (const auto& [label, error] : out.failed) progress << "  failed: " << label << ": " << error << std::endl;
   return out;
