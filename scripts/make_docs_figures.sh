@@ -40,7 +40,7 @@ commit=$(git -C "$root" rev-parse --short HEAD)
 dirty=$(git -C "$root" status --porcelain -- solver catalyst pvplugins pipelines | head -n 1)
 [ -z "$dirty" ] || commit="$commit+changes"
 solver_tree=$(git -C "$root" rev-parse HEAD:solver)
-pvbatch() { "$root/tests/plugin/with_xvfb.sh" 180 pvpython "$@" --plugin "$plugin"; }
+pvpython_with_plugin() { "$root/tests/plugin/with_xvfb.sh" 180 pvpython "$@" --plugin "$plugin"; }
 
 # A run of an example under OUT, again only if it is unfinished or the solver changed since.
 run_example() {  # name
@@ -83,10 +83,10 @@ PY
 group_run() {
   run_example squeeze-650
   local r=$out/squeeze-650/run.json
-  pvbatch "$root/pipelines/render_layers.py" "$r" "$images/layers.png" --size 1000 700
-  pvbatch "$root/pipelines/figures/first_look.py" "$r" "$images/first_look.png"
-  pvbatch "$root/pipelines/compaction_chart.py" "$r" "$images/compaction_chart.png"
-  pvbatch "$root/pipelines/void_profile.py" "$r" "$out/squeeze-650-profile.csv" --png "$images/void_profile.png"
+  pvpython_with_plugin "$root/pipelines/render_layers.py" "$r" "$images/layers.png" --size 1000 700
+  pvpython_with_plugin "$root/pipelines/figures/first_look.py" "$r" "$images/first_look.png"
+  pvpython_with_plugin "$root/pipelines/compaction_chart.py" "$r" "$images/compaction_chart.png"
+  pvpython_with_plugin "$root/pipelines/void_profile.py" "$r" "$out/squeeze-650-profile.csv" --png "$images/void_profile.png"
   made run layers.png first_look.png compaction_chart.png void_profile.png
 }
 
@@ -94,7 +94,7 @@ group_molds() {
   local name
   for name in step pocket; do
     run_example "pattern-$name"
-    pvbatch "$root/pipelines/mold_hardness.py" "$out/pattern-$name/run.json" "$images/pattern_${name}_hardness.png" \
+    pvpython_with_plugin "$root/pipelines/mold_hardness.py" "$out/pattern-$name/run.json" "$images/pattern_${name}_hardness.png" \
       --csv "$out/pattern-$name-cells.csv"
   done
   # The table between its two marks in docs/molds.md (numpy: pvpython's).
