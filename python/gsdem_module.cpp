@@ -26,6 +26,7 @@
 #include "scene/scene.hpp"
 #include "scene/scene_error.hpp"
 #include "step/diagnostics.hpp"
+#include "step/forces.hpp"
 #include "step/run_estimate.hpp"
 #include "step/simulation.hpp"
 #include "step/time_step.hpp"
@@ -522,5 +523,26 @@ PYBIND11_MODULE(_gsdem, m) {
         const Particles& q = self.cast<const PySimulation&>().sim().particles();
         return view(q.layer.data(), q.size(), 1, self);
       }, "(N,) the layer of each element from the end of the fill on (-1 before)")
+      .def("contacts", [](const PySimulation& p) {
+        const Simulation& sim = p.sim();
+        const std::vector<TouchingPair> pairs = touching_pairs(sim.particles(), sim.neighbours(), sim.contact_table());
+        py::array_t<int> i(pairs.size()), j(pairs.size()), flat(pairs.size());
+        py::array_t<double> overlap(pairs.size()), energy(pairs.size());
+        for (std::size_t k = 0; k < pairs.size(); ++k) {
+          i.mutable_at(k) = pairs[k].i;
+          j.mutable_at(k) = pairs[k].j;
+          overlap.mutable_at(k) = pairs[k].overlap_m;
+          energy.mutable_at(k) = pairs[k].elastic_energy_J;
+          flat.mutable_at(k) = pairs[k].flat_shells;
+        }
+        py::dict d;
+        d["i"] = i;
+        d["j"] = j;
+        d["overlap_m"] = overlap;
+        d["elastic_energy_J"] = energy;
+        d["flat_shells"] = flat;
+        return d;
+      }, "The element pairs in contact now: i, j (rows of positions), overlap_m, elastic_energy_J (what "
+         "their shells store) and flat_shells (0-2, how many of the two are pressed flat), as numpy arrays")
       .def("sample", [](const PySimulation& p) { return sample_dict(p.sim().sample(p.sample_phase())); }, "The state's sample as history.csv has it: void_fraction, plate_pressure_Pa, ...");
 }

@@ -371,4 +371,17 @@ ContactStats contact_stats(const Particles& p, const NeighbourList& list, std::v
   return s;
 }
 
+std::vector<TouchingPair> touching_pairs(const Particles& p, const NeighbourList& list, const ContactTable& table) {
+  std::vector<TouchingPair> out;
+  for (int i = 0; i < static_cast<int>(p.size()); ++i)
+    for (int k = list.begin(i); k < list.end(i); ++k) {
+      const int j = list.partner(k);
+      const double overlap = p.radius[i] + p.radius[j] - (p.x(i) - p.x(j)).norm();
+      if (!(overlap > 0)) continue;
+      const HcssPair& law = table.between(p.cls[i], p.cls[j]).hcss;
+      out.push_back({i, j, overlap, hcss_energy(law, overlap), (overlap > law.first_flat_m) + (overlap > law.both_flat_m)});
+    }
+  return out;
+}
+
 }  // namespace gsdem

@@ -95,4 +95,14 @@ struct ContactStats {
 // `coordination`) and the deepest overlaps.
 ContactStats contact_stats(const Particles& p, const NeighbourList& list, std::vector<int>& coordination);
 
+// One element pair in contact (their shells overlap) and what its shells store: for analyses of a
+// bed's structure between samples, outside the step (the Python module's Simulation.contacts()).
+struct TouchingPair {
+  int i = 0, j = 0;             // storage indices, i < j in the list's order
+  double overlap_m = 0;         // R_i + R_j - |x_i - x_j| > 0
+  double elastic_energy_J = 0;  // the integral of the HCSS normal force over the overlap (hcss_energy)
+  int flat_shells = 0;          // of the pair's two shells, how many are pressed flat (HcssPair's slopes)
+};
+std::vector<TouchingPair> touching_pairs(const Particles& p, const NeighbourList& list, const ContactTable& table);
+
 }  // namespace gsdem

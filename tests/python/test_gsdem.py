@@ -106,6 +106,24 @@ def test_the_state_as_read_only_live_numpy_views():
     assert np.all(np.abs(sim.velocities) < 5) and sim.forces.shape == (300, 3)
 
 
+def test_contacts_are_every_touching_pair_with_its_stored_energy():
+    sim = gsdem.Simulation(gsdem.Scene.load(TINY), threads=1)
+    sim.run_phase()  # the settled fill
+    c = sim.contacts()
+    x, r = sim.positions, sim.radii
+    # Every pair of the bed whose spheres overlap, found by brute force, is listed once.
+    d = np.linalg.norm(x[:, None, :] - x[None, :, :], axis=2)
+    gap = d - (r[:, None] + r[None, :])
+    touching = {(a, b) for a, b in zip(*np.nonzero(np.triu(gap < 0, k=1)))}
+    listed = {(min(a, b), max(a, b)) for a, b in zip(c["i"], c["j"])}
+    assert len(listed) == len(c["i"]) == len(touching) == sim.sample()["contacts"] > 300
+    assert listed == touching
+    assert np.allclose(c["overlap_m"], -gap[c["i"], c["j"]], rtol=1e-12, atol=0)
+    # Pressed shells store energy in every contact; a loose fill's weight presses none flat.
+    assert np.all(c["elastic_energy_J"] > 0)
+    assert np.all(c["flat_shells"] == 0)
+
+
 def test_the_gil_is_released_while_it_steps():
     sim = gsdem.Simulation(gsdem.Scene.load(TINY), threads=1)
     worker = threading.Thread(target=lambda: sim.advance(steps=5000))

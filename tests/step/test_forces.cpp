@@ -38,6 +38,38 @@ TEST_CASE("contact_stats counts touching pairs only and measures the deepest ove
   CHECK(l.size() == 2);  // pairs 0-1 and 0-2; 1 and 2 are too far apart
 }
 
+TEST_CASE("touching_pairs lists the pairs in contact with the energy their shells store", "[forces]") {
+  const Scene s = test::scene_from(test::base_scene("hcss"));
+  const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+  const ElementClass& c = s.classes[2];
+  const double R = c.diameter_m / 2, t = c.shell_m;  // the law's shell: the table's column
+  Particles p;
+  test::place(p, s, 2, Eigen::Vector3d(0, 0, 0.05));
+  test::place(p, s, 2, Eigen::Vector3d(2 * R - 1e-5, 0, 0.05));       // shells overlap by 1e-5 m
+  test::place(p, s, 2, Eigen::Vector3d(0, 2 * R + 1e-4, 0.05));       // within the skin, apart
+  test::place(p, s, 2, Eigen::Vector3d(0, 0, 0.05 - 2 * R + 2.5 * t));  // both shells flat, 0.5 t more
+  NeighbourList l(0.5e-3, 0, 0);
+  l.build(p);
+  const std::vector<TouchingPair> pairs = touching_pairs(p, l, table);
+  REQUIRE(pairs.size() == 2);
+  // Two equal bodies in series: k_s / 2 up to the overlap 2t where both shells are flat, k_c / 2 on.
+  const double ks = c.shell_stiffness_N_per_m / 2, kc = c.core_stiffness_N_per_m / 2;
+  for (const TouchingPair& q : pairs) {
+    CHECK(q.i == 0);
+    if (q.j == 1) {
+      CHECK(q.overlap_m == Approx(1e-5).epsilon(1e-6));
+      CHECK(q.elastic_energy_J == Approx(0.5 * ks * 1e-10).epsilon(1e-6));
+      CHECK(q.flat_shells == 0);
+    } else {
+      CHECK(q.j == 3);
+      CHECK(q.overlap_m == Approx(2.5 * t).epsilon(1e-6));
+      // The shells' work to flat, the flat shells' force over the core's 0.5 t, the core's own.
+      CHECK(q.elastic_energy_J == Approx(0.5 * ks * 4 * t * t + ks * 2 * t * 0.5 * t + 0.5 * kc * 0.25 * t * t).epsilon(1e-6));
+      CHECK(q.flat_shells == 2);  // equal shells go flat together
+    }
+  }
+}
+
 TEST_CASE("threads get contiguous shares of equal work, counted in list entries and contacts", "[forces]") {
   // A column of 400 elements, far apart in the bottom half and overlapping in the top half: the
   // top particles own a touching pair each (cost 1 + 1 entry + 1 contact = 3, the bottom ones 1),
