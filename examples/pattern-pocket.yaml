@@ -13,7 +13,7 @@ material:
   density_kg_per_m3: 2185
   restitution: 0.5
   friction: 0.5
-  cohesion_strength_N_per_m: 160.0  # as examples/squeeze-650.yaml (docs/calibration.md)
+  cohesion_strength_N_per_m: 320  # as examples/squeeze-650.yaml (docs/calibration.md)
   cohesion_rupture_ratio: 0.5
 walls:
   restitution: 0.5

@@ -9,7 +9,7 @@ material:
   density_kg_per_m3: 2185
   restitution: 0.5
   friction: 0.5
-  cohesion_strength_N_per_m: 160.0  # fill void 0.60: docs/calibration.md (gsdem calibrate)
+  cohesion_strength_N_per_m: 320  # fill void 0.60: docs/calibration.md (gsdem calibrate)
   cohesion_rupture_ratio: 0.5
 walls:
   restitution: 0.5

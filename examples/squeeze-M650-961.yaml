@@ -6,7 +6,7 @@ sand: {preset: "M650", elements: 961}
 material:
   restitution: 0.5
   friction: 0.5
-  cohesion_strength_N_per_m: 320.0  # fill void 0.60: docs/calibration.md (gsdem calibrate)
+  cohesion_strength_N_per_m: 320  # fill void 0.60: docs/calibration.md (gsdem calibrate)
   cohesion_rupture_ratio: 0.5
 walls: {restitution: 0.5, friction: 0.3}
 effects: [hcss, damping, friction, cohesion, gravity]

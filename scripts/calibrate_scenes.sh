@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Calibrates the bentonite cohesion of every scene in the paper's studies (examples/studies/) to a
-# fill void fraction of 0.60 (docs/calibration.md): gsdem calibrate per scene, seeds 1-3.
-# Writes docs/calibration/NAME.json (every strength tried) and docs/calibration/results.md.
-# Resumable (the fill runs stay in out/calibrate/). Usage: scripts/calibrate_scenes.sh [build dir]
+# fill void fraction of 0.60 (docs/calibration.md): gsdem calibrate per scene, seeds 1-5 (the seeds
+# of the studies: a fill's void varies by about 0.006 from seed to seed, so the mean of three would
+# miss the tolerance by chance). Writes docs/calibration/NAME.json (every strength tried) and
+# docs/calibration/results.md, and the strength into the example of each scene calibrated without
+# overrides. Resumable (the fill runs stay in out/calibrate/).
+# Usage: scripts/calibrate_scenes.sh [build dir]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 gsdem=${1:-$root/build}/bin/gsdem
@@ -25,12 +28,22 @@ scenes=(
 )
 for entry in "${scenes[@]}"; do
   IFS='|' read -r name scene set more <<< "$entry"
-  args=("$root/examples/$scene" -o "$root/out/calibrate/$name" --seeds 3)
+  args=("$root/examples/$scene" -o "$root/out/calibrate/$name" --seeds 5)
   [ -n "$set" ] && args+=(--set "$set")
   [ -n "$more" ] && read -ra extra <<< "$more" && args+=("${extra[@]}")
   echo "== $name"
   "$gsdem" calibrate "${args[@]}" || echo "$name: not calibrated (see above)"
   cp "$root/out/calibrate/$name/calibration.json" "$docs/$name.json"
+  # The example carries its own scene's strength; a row with overrides only reports its own.
+  [ -z "$set" ] && python3 - "$docs/$name.json" "$root/examples/$scene" <<'PY'
+import json, re, sys
+strength = json.load(open(sys.argv[1]))["cohesion_strength_N_per_m"]
+text = open(sys.argv[2]).read()
+new, n = re.subn(r"(cohesion_strength_N_per_m: *)[0-9.eE+-]+", r"\g<1>%g" % strength, text, count=1)
+if n != 1:
+    sys.exit("%s: no cohesion_strength_N_per_m to set" % sys.argv[2])
+open(sys.argv[2], "w").write(new)
+PY
 done
 {
   echo "# Cohesion calibrated to a fill void fraction of 0.60"
@@ -44,7 +57,7 @@ PY
 )
   echo "\`scripts/calibrate_scenes.sh\`, commit $(git -C "$root" rev-parse --short HEAD), $(date -u '+%Y-%m-%d'): $cost."
   echo
-  echo "| scene | overrides | cohesion_strength_N_per_m | fill void (mean of seeds 1-3) | sd | tolerance | strengths tried | by the probe's mean surface |"
+  echo "| scene | overrides | cohesion_strength_N_per_m | fill void (mean of seeds 1-5) | sd | tolerance | strengths tried | by the probe's mean surface |"
   echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
   for entry in "${scenes[@]}"; do
     IFS='|' read -r name scene set more <<< "$entry"

@@ -7,17 +7,21 @@
 #             of docs/molds.md "Where the mold is soft"                           (about 3 minutes)
 #   estimate  bench/estimate.sh: what gsdem check expects against the runs
 #             (bench/estimate.md, docs/performance.md "What check expects")       (about 6 minutes)
-#   calibration  the cohesion of every scene of the paper's studies (scripts/calibrate_scenes.sh:
-#             docs/calibration/)                                                   (about 1 hour)
-#   studies   the paper's Fig. 5-8 and docs/studies/ (pipelines/figures/all_figures.sh)  (about 1 hour)
+#   calibration  the cohesion of every scene of the paper's studies, into docs/calibration/ and the
+#             examples (scripts/calibrate_scenes.sh); before the groups below  (about 10 minutes)
+#   studies   the paper's Fig. 5-8 and docs/studies/ (pipelines/figures/all_figures.sh)  (about 45 minutes)
+#   fig7      what decides how straight Fig. 7's curves are: the rearrangement measured in the
+#             squeezes (pipelines/figures/rearrangement.py) and the sensitivity studies
+#             (examples/studies/fig7-sensitivity*.yaml), docs/studies/ and docs/images/fig7_*.png
+#                                                                                 (about 1 hour)
 #   accuracy  examples/studies/accuracy.yaml: docs/images/accuracy_pareto.png and
 #             docs/studies/accuracy/                                               (about 20 minutes)
 #   million   bench/plugin/million.sh: a million elements opened in ParaView,
 #             docs/images/million_first_look.png                                   (about 2 minutes)
 #
-# Resumable: a run is kept (under OUT, default out/docs) while the solver's sources are those it
-# was made with, and the studies continue where they stopped. docs/images/README.md records, for
-# each image, the group that made it and the commit it came from.
+# Resumable: a run is kept (under OUT, default out/docs) while the solver's sources and its example
+# are those it was made with, and the studies continue where they stopped. docs/images/README.md
+# records, for each image, the group that made it and the commit it came from.
 # Usage: scripts/make_docs_figures.sh [--build DIR] [--out DIR] [GROUP...]   (default: run molds)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -26,9 +30,9 @@ while [ $# -gt 0 ]; do
   case $1 in
     --build) build=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    -h|--help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    run|molds|estimate|calibration|studies|accuracy|million) groups+=("$1"); shift ;;
-    *) echo "make_docs_figures: unknown group or option '$1' (run, molds, estimate, calibration, studies, accuracy, million)" >&2; exit 2 ;;
+    -h|--help) sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    run|molds|estimate|calibration|studies|fig7|accuracy|million) groups+=("$1"); shift ;;
+    *) echo "make_docs_figures: unknown group or option '$1' (run, molds, estimate, calibration, studies, fig7, accuracy, million)" >&2; exit 2 ;;
   esac
 done
 [ ${#groups[@]} -gt 0 ] || groups=(run molds)
@@ -42,17 +46,19 @@ dirty=$(git -C "$root" status --porcelain -- solver catalyst pvplugins pipelines
 solver_tree=$(git -C "$root" rev-parse HEAD:solver)
 pvpython_with_plugin() { "$root/tests/plugin/with_xvfb.sh" 180 pvpython "$@" --plugin "$plugin"; }
 
-# A run of an example under OUT, again only if it is unfinished or the solver changed since.
+# A run of an example under OUT, again only if it is unfinished or the solver or the example
+# changed since.
 run_example() {  # name
-  local dir=$out/$1
-  if [ -f "$dir/run.json" ] && [ "$(cat "$dir/solver_tree" 2>/dev/null)" = "$solver_tree" ] &&
+  local dir=$out/$1 made_by
+  made_by="$solver_tree $(git -C "$root" hash-object "$root/examples/$1.yaml")"
+  if [ -f "$dir/run.json" ] && [ "$(cat "$dir/made_by" 2>/dev/null)" = "$made_by" ] &&
      python3 -c "import json, sys; sys.exit(json.load(open('$dir/run.json'))['status'] != 'finished')"; then
     echo "make_docs_figures: $1: the run of this solver is there"
     return
   fi
   echo "make_docs_figures: $1: running (gsdem run examples/$1.yaml, 2 threads)"
   "$gsdem" run "$root/examples/$1.yaml" -o "$dir" --overwrite --threads 2 --quiet
-  echo "$solver_tree" > "$dir/solver_tree"
+  echo "$made_by" > "$dir/made_by"
 }
 
 # docs/images/README.md: one row per image, the group and commit that made it.
@@ -124,6 +130,22 @@ group_calibration() { "$root/scripts/calibrate_scenes.sh" "$build"; }
 group_studies() {
   "$root/pipelines/figures/all_figures.sh" "$build" "$out/studies"
   made studies fig5_element_counts.png fig6_sands.png fig7_linearity.png fig8_layers.png
+}
+
+group_fig7() {
+  local figures=$root/pipelines/figures python=${PYTHON:-/usr/bin/python3}  # Debian's, with numpy and matplotlib
+  PYTHONPATH="$build/python" "$python" "$figures/rearrangement.py" run "$out/rearrangement"
+  mkdir -p "$root/docs/studies/rearrangement"
+  "$python" "$figures/rearrangement.py" plot "$out/rearrangement" "$images/fig7_rearrangement.png" \
+    --table "$root/docs/studies/rearrangement/summary.csv"
+  for s in fig7-sensitivity fig7-sensitivity-950; do
+    "$gsdem" study "$root/examples/studies/$s.yaml" -o "$out/studies/$s" || echo "make_docs_figures: $s: some runs failed"
+    mkdir -p "$root/docs/studies/$s"
+    cp "$out/studies/$s"/{groups.csv,runs.csv} "$root/docs/studies/$s/"
+    "$python" "$figures/fig7_sensitivity.py" "$out/studies/$s" "$images/${s//-/_}.png" \
+      --csv "$root/docs/studies/$s/sensitivity.csv"
+  done
+  made fig7 fig7_rearrangement.png fig7_sensitivity.png fig7_sensitivity_950.png
 }
 
 group_accuracy() {
