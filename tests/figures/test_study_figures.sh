@@ -30,6 +30,20 @@ json.dump(s, open(sys.argv[2], "w"))
 PY
 for g in walls-mu-0.3 walls-mu-0.6; do ln -s "$work/tiny/$g" "$work/rows/$g"; done
 "$pvpython" "$figures" fig5 "$work/rows" "$work/fig5rows.png"
+# The sensitivity figure: the tiny study's groups as one setting of a sand (X, walls-mu-0.6) and of
+# its one-size twin (MX, walls-mu-0.3); its difference is Fig. 7's two R^2 (linearity.csv).
+mkdir -p "$work/pair"
+"$pvpython" - "$work/tiny/study.json" "$work/pair/study.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+names = {"walls-mu-0.6": "X-default", "walls-mu-0.3": "MX-default"}
+for g in s["groups"] + s["runs"]:
+    g["group"] = names[g["group"]]
+json.dump(s, open(sys.argv[2], "w"))
+PY
+for g in walls-mu-0.3 walls-mu-0.6; do ln -s "$work/tiny/$g" "$work/pair/$g"; done  # the runs keep their paths
+"$pvpython" "$src/pipelines/figures/fig7_sensitivity.py" "$work/pair" "$work/fig7s.png" --csv "$work/fig7s.csv"
+pngs+=(fig7s:640x1400)
 if [ -n "$plugin" ]; then
   "$src/tests/plugin/with_xvfb.sh" 140 "$pvpython" "$src/pipelines/figures/fig8_layers.py" "$work/tiny" "$work/fig8.png" \
     --groups walls-mu-0.3 walls-mu-0.6 --plugin "$plugin"
@@ -57,4 +71,8 @@ for arg in sys.argv[2:]:
 rows = list(csv.DictReader(open(work + "/linearity.csv")))
 assert [r["group"] for r in rows] == ["walls-mu-0.3", "walls-mu-0.6"], rows
 assert all(0.5 < float(r["r2_line_mean"]) <= 1 for r in rows), rows
+r2 = {r["group"]: float(r["r2_line_mean"]) for r in rows}
+pair = list(csv.DictReader(open(work + "/fig7s.csv")))
+assert [p["setting"] for p in pair] == ["default"], pair
+assert abs(float(pair[0]["difference"]) - (r2["walls-mu-0.6"] - r2["walls-mu-0.3"])) < 2e-5, (pair, r2)
 PY
