@@ -182,7 +182,9 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
     int found = 0;
     for (int k = 0; k < mesh_count && found < kMaxContacts; ++k) {
       if (!meshes[k].present) continue;
-      const int got = meshes[k].contacts(b.x, b.radius_m + T.wall[b.cls].range_m, mc + found, kMaxContacts - found);
+      const MeshCandidates& near = ctx.mesh_candidates[k];
+      const int got = meshes[k].contacts(b.x, b.radius_m + T.wall[b.cls].range_m, near.of(b.i), near.count(b.i),
+                                         mc + found, kMaxContacts - found);
       std::fill(mesh_of + found, mesh_of + found + got, k);
       found += got;
     }

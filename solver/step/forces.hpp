@@ -23,6 +23,7 @@ struct ForceContext {
   std::vector<double>& wall_history;  // 3 doubles per wall of the table per particle with friction, else empty
   const std::vector<MeshWall>& meshes;
   std::vector<double>& mesh_history;  // kMeshSlots x kMeshSlotDoubles per particle with friction and meshes, else empty
+  const std::vector<MeshCandidates>& mesh_candidates;  // per mesh, each particle's triangles within reach
   double dt_s;
   double look_ahead_s;  // the adaptive step's look-ahead (step/time_step.hpp)
 };

@@ -101,23 +101,45 @@ MeshWall::MeshWall(const SurfaceMesh& mesh, double reach_m) : vertex_count_(stat
   for (const auto& l : listed) cell_triangles_.insert(cell_triangles_.end(), l.begin(), l.end());
 }
 
-int MeshWall::contacts(const Eigen::Vector3d& x, double reach_m, MeshContact* out, int max_out) const {
-  const Eigen::Vector3d p = x - offset_m;
+int MeshWall::cell_of(const Eigen::Vector3d& p) const {
   std::array<int, 3> cell;
   for (int d = 0; d < 3; ++d) {
     const double c = std::floor((p[d] - origin_[d]) / cell_m_);
-    if (!(c >= 0 && c < dims_[d])) return 0;  // off the grid: no triangle within reach
+    if (!(c >= 0 && c < dims_[d])) return -1;  // off the grid: no triangle within its reach
     cell[d] = static_cast<int>(c);
   }
-  const std::size_t k = (static_cast<std::size_t>(cell[2]) * dims_[1] + cell[1]) * dims_[0] + cell[0];
-  // The candidates: every listed triangle's nearest feature within reach (some 30 with 2.5 mm
-  // triangles and 5 mm elements; all of them, however fine the mesh: the rules below need every
-  // triangle around an edge). Per thread, reused: no allocation once grown.
+  return static_cast<int>((static_cast<std::size_t>(cell[2]) * dims_[1] + cell[1]) * dims_[0] + cell[0]);
+}
+
+int MeshWall::contacts(const Eigen::Vector3d& x, double reach_m, MeshContact* out, int max_out) const {
+  const int k = cell_of(x - offset_m);
+  if (k < 0) return 0;
+  return contacts(x, reach_m, cell_triangles_.data() + cell_start_[k], cell_start_[k + 1] - cell_start_[k], out,
+                  max_out);
+}
+
+void MeshWall::candidates(const Eigen::Vector3d& x, double reach_m, double margin_m, std::vector<int>& out) const {
+  const Eigen::Vector3d p = x - offset_m;
+  const int k = cell_of(p);
+  if (k < 0) return;
+  for (int e = cell_start_[k]; e < cell_start_[k + 1]; ++e) {
+    const MeshTriangle& t = triangles_[cell_triangles_[e]];
+    const double beyond = reach_m + margin_m + t.bounding_radius_m;
+    if ((p - t.centre).squaredNorm() < beyond * beyond) out.push_back(cell_triangles_[e]);
+  }
+}
+
+int MeshWall::contacts(const Eigen::Vector3d& x, double reach_m, const int* candidates, int count, MeshContact* out,
+                       int max_out) const {
+  const Eigen::Vector3d p = x - offset_m;
+  // The candidates: every one's nearest feature within reach (some 30 with 2.5 mm triangles and
+  // 5 mm elements; all of them, however fine the mesh: the rules below need every triangle around
+  // an edge). Per thread, reused: no allocation once grown.
   thread_local std::vector<MeshContact> found, keep;
   found.clear();
   keep.clear();
-  for (int e = cell_start_[k]; e < cell_start_[k + 1]; ++e) {
-    const int ti = cell_triangles_[e];
+  for (int e = 0; e < count; ++e) {
+    const int ti = candidates[e];
     const MeshTriangle& t = triangles_[ti];
     // Most triangles a cell lists are out of this centre's reach: a sphere test first.
     const double beyond = reach_m + t.bounding_radius_m;

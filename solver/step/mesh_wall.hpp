@@ -15,7 +15,9 @@
 //
 // The triangles are found through a cell grid over the mesh: an element looks at the one cell its
 // centre is in, which lists every triangle within reach of a centre anywhere in it. The cost grows
-// with the triangles near elements, not with the mesh.
+// with the triangles near elements, not with the mesh. In the force loop an element does not look
+// the grid up at every step: its candidates (MeshCandidates) are listed with its neighbour list,
+// within the list's skin, and met in the grid's order, so the contacts are the same.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -68,6 +70,14 @@ class MeshWall {
   // The contacts of a sphere centred at x (world frame) with surface points closer than reach_m
   // (at most the grid's reach); at most `max_out` of them, the nearest. Returns the count.
   int contacts(const Eigen::Vector3d& x, double reach_m, MeshContact* out, int max_out) const;
+  // The same among `count` candidate triangles (in ascending order, as candidates() lists them),
+  // which must hold every triangle within reach_m of x.
+  int contacts(const Eigen::Vector3d& x, double reach_m, const int* candidates, int count, MeshContact* out,
+               int max_out) const;
+  // Appends to `out` the triangles a sphere centred within margin_m of x may meet within reach_m
+  // (reach_m + margin_m at most the grid's reach): those whose bounding sphere is within
+  // reach_m + margin_m of x, in ascending order.
+  void candidates(const Eigen::Vector3d& x, double reach_m, double margin_m, std::vector<int>& out) const;
 
   const std::vector<MeshTriangle>& triangles() const { return triangles_; }
   int vertex_count() const { return vertex_count_; }
@@ -87,6 +97,18 @@ class MeshWall {
   double cell_m_ = 1;
   std::array<int, 3> dims_{0, 0, 0};
   std::vector<int> cell_start_, cell_triangles_;
+  int cell_of(const Eigen::Vector3d& p) const;  // p in the mesh's frame; -1 off the grid
+};
+
+// For each element, the triangles of one mesh it may meet until its neighbour list is built again
+// (MeshWall::candidates around the element's centre of that build, a margin of the list's skin):
+// the elements move less than half the skin before the list is rebuilt, and the list is rebuilt
+// (Simulation::list_mesh_candidates) once the mesh has moved a quarter of it.
+struct MeshCandidates {
+  std::vector<int> start, triangles;  // element i's: triangles[start[i] .. start[i + 1])
+  Eigen::Vector3d offset_m = Eigen::Vector3d::Zero();  // the mesh's offset when they were listed
+  const int* of(int i) const { return triangles.data() + start[i]; }
+  int count(int i) const { return start[i + 1] - start[i]; }
 };
 
 // The tangential springs of an element's mesh contacts, kept from step to step. A contact that

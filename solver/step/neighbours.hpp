@@ -56,6 +56,8 @@ class NeighbourList {
   int partner(int k) const { return partner_[k]; }
   double* history(int k) { return history_.data() + static_cast<std::size_t>(k) * history_doubles_; }
   int builds() const { return builds_; }
+  // Where particle i was when the list was built (3 doubles, m): it stays within half the skin.
+  const double* built_at(int i) const { return ref_pos_.data() + 3 * static_cast<std::size_t>(i); }
   double skin_m() const { return skin_m_; }
   // The list as built, with its history and the positions it was built at (a checkpoint: the pair
   // order is the force sums' order, so a restored run continues bit for bit only with this list).

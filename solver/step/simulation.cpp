@@ -67,13 +67,13 @@ Simulation::Simulation(const Scene& scene, Particles particles, bool start, Rank
       integrator_(scene.scheme, Eigen::Vector3d(0, 0, (scene.effects & kGravity) ? -scene.gravity_m_per_s2 : 0.0)),
       walls_(flask_walls(scene.flask)) {
   // The patterns' grids list the triangles within reach of the largest element with the walls'
-  // largest force range.
+  // largest force range, and the neighbour list's skin (MeshCandidates).
   double reach_m = 0;
   for (const ElementClass& c : scene.classes) reach_m = std::max(reach_m, c.diameter_m / 2);
   double range_m = 0;
   for (const PairParams& w : table_.wall) range_m = std::max(range_m, w.range_m);
   for (const Pattern& pattern : scene.patterns) {
-    meshes_.emplace_back(pattern.mesh, reach_m + range_m);
+    meshes_.emplace_back(pattern.mesh, reach_m + range_m + scene.skin_m);
     meshes_.back().first_triangle = mesh_triangles_;
     mesh_triangles_ += static_cast<int>(meshes_.back().triangles().size());
   }
@@ -134,6 +134,7 @@ void Simulation::restore(StateReader& saved) {
   if (!problem.empty()) throw StateReadError("the saved state holds " + problem);
   agree_on_elements();
   phase_clock_ = std::chrono::steady_clock::now();
+  mesh_candidates_build_ = -1;  // listed again from the restored list
   // Another thread count splits the step anew (advance): the run goes on, equal only to round-off.
   if (static_cast<int>(shares.size()) == step_threads()) {
     shares_.resize(shares.size());
@@ -272,8 +273,9 @@ void Simulation::advance(bool integrate) {
   const double dt = dt_now_s_, previous_dt = dt_previous_s_;
   // Looking ahead by the longest step: the next one may be longer than this one.
   place_walls();
-  ForceContext ctx{particles_, neighbours_, table_, walls_, scene_.material, wall_history_, meshes_, mesh_history_, dt,
-                   kLookAheadSteps * dt_.max_dt_s};
+  if (!meshes_.empty()) list_mesh_candidates();
+  ForceContext ctx{particles_, neighbours_, table_, walls_, scene_.material, wall_history_, meshes_, mesh_history_,
+                   mesh_candidates_, dt, kLookAheadSteps * dt_.max_dt_s};
   std::vector<char> moved(threads, 0);
   // A rank's ghosts move as their owners do: refreshed once the owners have moved, after the
   // step's integration (velocity Verlet moves them before the forces, in the parallel region: its
@@ -392,6 +394,30 @@ void Simulation::sort_in_space() {
   if (!wall_history_.empty()) Particles::permute_array(old_of_new, 3 * walls_.size(), wall_history_);
   if (!mesh_history_.empty()) Particles::permute_array(old_of_new, kMeshSlots * kMeshSlotDoubles, mesh_history_);
   if (!ranks_) neighbours_.renumber(new_of_old);  // on a rank of several, the list is built by ids
+}
+
+void Simulation::list_mesh_candidates() {
+  const double skin_m = neighbours_.skin_m();
+  bool stale = mesh_candidates_build_ != neighbours_.builds() || mesh_candidates_.size() != meshes_.size();
+  for (std::size_t k = 0; !stale && k < meshes_.size(); ++k)
+    stale = (meshes_[k].offset_m - mesh_candidates_[k].offset_m).norm() >= skin_m / 4;
+  if (!stale) return;
+  // Around each element's centre of the list's build, which it stays within half the skin of; with
+  // the mesh a quarter of it from where it is now, a margin of the whole skin holds both.
+  const int n = owned();
+  mesh_candidates_.resize(meshes_.size());
+  for (std::size_t k = 0; k < meshes_.size(); ++k) {
+    MeshCandidates& c = mesh_candidates_[k];
+    c.offset_m = meshes_[k].offset_m;
+    c.start.assign(n + 1, 0);
+    c.triangles.clear();
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Map<const Eigen::Vector3d> built_at(neighbours_.built_at(i));
+      meshes_[k].candidates(built_at, particles_.radius[i] + table_.wall[particles_.cls[i]].range_m, skin_m, c.triangles);
+      c.start[i + 1] = static_cast<int>(c.triangles.size());
+    }
+  }
+  mesh_candidates_build_ = neighbours_.builds();
 }
 
 void Simulation::place_walls() {

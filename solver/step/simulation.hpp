@@ -214,6 +214,7 @@ class Simulation {
   double plate_pressure_Pa() const;  // the instantaneous plate pressure, 0 without the plate
   void sort_in_space();  // re-order the particles by cell, before each neighbour list build
   void place_walls();    // the plate's wall and the patterns where the plate and the clock say
+  void list_mesh_candidates();  // again after a list build, or once a pattern has moved a quarter of the skin
   // The members the scene decides; with `start`, also the first neighbour list and forces (a
   // restore reads them instead).
   Simulation(const Scene& scene, Particles particles, bool start, RankExchange* ranks = nullptr);
@@ -252,6 +253,9 @@ class Simulation {
   WallTable walls_;  // the flask's and the plate's (the plate's wall follows plate_ at each step)
   std::vector<MeshWall> meshes_;
   std::vector<double> mesh_history_;  // the mesh contacts' springs (mesh_wall.hpp), with friction
+  // Each element's candidate triangles of each mesh, and the list build they were made at.
+  std::vector<MeshCandidates> mesh_candidates_;
+  int mesh_candidates_build_ = -1;
   int mesh_triangles_ = 0;
   Plate plate_;
   WallLoads loads_;

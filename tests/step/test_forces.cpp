@@ -149,7 +149,8 @@ std::array<double, kMaxAnalyticWalls> one_step_forces(const Scene& s, const Cont
   std::vector<double> wall_history(contact_history_doubles(s.effects) * walls.size() * p.size(), 0.0);
   std::vector<MeshWall> meshes;
   std::vector<double> mesh_history;
-  ForceContext ctx{p, list, table, walls, s.material, wall_history, meshes, mesh_history, 1e-6, 1e-5};
+  std::vector<MeshCandidates> candidates;
+  ForceContext ctx{p, list, table, walls, s.material, wall_history, meshes, mesh_history, candidates, 1e-6, 1e-5};
   const ForceKernel kernel = select_force_kernel(s.effects);
   for (ThreadShare& share : shares) kernel(ctx, share);
   gather_spills(p, shares, 1);

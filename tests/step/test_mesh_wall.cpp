@@ -3,6 +3,9 @@
 // where it is the same surface: a triangulated plane is the bottom, a triangulated corner is the box's.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <random>
+
 #include "step/mesh_wall.hpp"
 #include "step/simulation.hpp"
 #include "support.hpp"
@@ -309,4 +312,42 @@ TEST_CASE("elastic elements bouncing on a pattern's faces, edges and corners con
   INFO("max relative energy error " << worst << ", " << on_pattern << " contacts with the pattern sampled");
   REQUIRE(on_pattern > 100);  // they did hit the pattern, some 30 times
   CHECK(worst < 1e-4);
+}
+
+TEST_CASE("an element's candidate triangles give the contacts the grid gives while it stays within the margin", "[mesh_wall][surface_file]") {
+  // The step pattern (faces, ridges, corners, 2.5 mm triangles) in a grid of 5 mm reach with a
+  // 1 mm margin: spheres of 3 mm reach listed at random points around it, then met at random points
+  // up to the margin away, find the same contacts, bit for bit, as the grid's own look-up there.
+  SurfaceMesh mesh = read_surface_mesh(test::example("patterns/step.stl"));
+  for (V& x : mesh.vertices) x *= 1e-3;  // mm
+  const double reach = 3e-3, margin = 1e-3;
+  MeshWall wall(mesh, reach + margin + 1e-3);
+  wall.offset_m = V(0.001, -0.002, 0.0005);  // a mesh moved off its own frame
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+  for (const V& x : mesh.vertices) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  int met = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const V at = wall.offset_m + (lo + hi) / 2 + 0.5 * (hi - lo + V::Constant(4e-3)).cwiseProduct(V(u(rng), u(rng), u(rng)));
+    std::vector<int> near;
+    wall.candidates(at, reach, margin, near);
+    REQUIRE(std::is_sorted(near.begin(), near.end()));
+    V step(u(rng), u(rng), u(rng));
+    const V x = at + (0.999 * margin * std::abs(u(rng)) / step.norm()) * step;
+    MeshContact by_grid[8], by_list[8];
+    const int n = wall.contacts(x, reach, by_grid, 8);
+    REQUIRE(wall.contacts(x, reach, near.data(), static_cast<int>(near.size()), by_list, 8) == n);
+    for (int c = 0; c < n; ++c) {
+      CHECK(by_list[c].triangle == by_grid[c].triangle);
+      CHECK(by_list[c].feature_id == by_grid[c].feature_id);
+      CHECK(by_list[c].distance_m == by_grid[c].distance_m);
+      CHECK(by_list[c].normal == by_grid[c].normal);
+    }
+    met += n > 0;
+  }
+  CHECK(met > 300);  // most points are near the surface, not in the air around it
 }
