@@ -1,7 +1,11 @@
 // The YAML reading shared by scene and study files: keys used, refused by name and line.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "scene/yaml_reader.hpp"
 
@@ -81,14 +85,20 @@ TEST_CASE("the record: what was read, defaults included, sections and list eleme
 }
 
 TEST_CASE("a text that is not YAML is refused in a writer's words, with its line; a long value shown short", "[yaml_reader]") {
-  const auto refusal = [](const std::string& text) {
-    std::ofstream("bad_yaml.yaml") << text;
+  // A file of this process's own in the temporary directory, removed again: nothing left behind,
+  // and the test programs that share this test can run at once.
+  const std::string file =
+      (std::filesystem::temp_directory_path() / ("gsdem_test_bad_yaml_" + std::to_string(::getpid()) + ".yaml")).string();
+  const auto refusal = [&](const std::string& text) {
+    std::ofstream(file) << text;
+    std::string said = "accepted";
     try {
-      load_yaml_file("bad_yaml.yaml", "scene");
+      load_yaml_file(file, "scene");
     } catch (const SceneError& e) {
-      return std::string(e.what());
+      said = e.what();
     }
-    return std::string("accepted");
+    std::filesystem::remove(file);
+    return said;
   };
   CHECK_THAT(refusal("a: {b: 1\nc: 2\n"), Contains("line") && Contains("a '{' without its closing '}'"));
   CHECK_THAT(refusal("a: [1, 2\n"), Contains("a '[' without its closing ']'"));
