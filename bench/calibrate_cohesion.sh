@@ -18,7 +18,7 @@ out=$here/calibration.md
   echo "| cohesion_strength_N_per_m | pull of two 5.07 mm elements / their weight | seed 1 | seed 2 | seed 3 | mean |"
   echo "| --- | --- | --- | --- | --- | --- |"
 } > "$out"
-for c in 0 40 80 160 320; do
+for c in 0 40 80 160 320 640; do
   effects='[hcss, damping, friction, cohesion, gravity]'
   [ "$c" = 0 ] && effects='[hcss, damping, friction, gravity]'
   vals=()

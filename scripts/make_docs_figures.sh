@@ -44,6 +44,7 @@ commit=$(git -C "$root" rev-parse --short HEAD)
 dirty=$(git -C "$root" status --porcelain -- solver catalyst pvplugins pipelines | head -n 1)
 [ -z "$dirty" ] || commit="$commit+changes"
 solver_tree=$(git -C "$root" rev-parse HEAD:solver)
+python=${PYTHON:-/usr/bin/python3}  # Debian's, with numpy and matplotlib (setup.sh), whatever python3 is first on the PATH
 pvpython_with_plugin() { "$root/tests/plugin/with_xvfb.sh" 180 pvpython "$@" --plugin "$plugin"; }
 
 # A run of an example under OUT, again only if it is unfinished or the solver or the example
@@ -133,7 +134,7 @@ group_studies() {
 }
 
 group_fig7() {
-  local figures=$root/pipelines/figures python=${PYTHON:-/usr/bin/python3}  # Debian's, with numpy and matplotlib
+  local figures=$root/pipelines/figures
   PYTHONPATH="$build/python" "$python" "$figures/rearrangement.py" run "$out/rearrangement"
   mkdir -p "$root/docs/studies/rearrangement"
   "$python" "$figures/rearrangement.py" plot "$out/rearrangement" "$images/fig7_rearrangement.png" \
@@ -152,7 +153,7 @@ group_accuracy() {
   "$gsdem" study "$root/examples/studies/accuracy.yaml" -o "$out/studies/accuracy" --jobs 2 ||
     echo "make_docs_figures: accuracy: some runs failed"
   mkdir -p "$root/docs/studies/accuracy"
-  python3 "$root/pipelines/figures/accuracy_pareto.py" "$out/studies/accuracy" "$images/accuracy_pareto.png" \
+  "$python" "$root/pipelines/figures/accuracy_pareto.py" "$out/studies/accuracy" "$images/accuracy_pareto.png" \
     --table "$root/docs/studies/accuracy/table.md"
   made accuracy accuracy_pareto.png
 }
