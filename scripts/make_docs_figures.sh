@@ -9,11 +9,11 @@
 #             (bench/estimate.md, docs/performance.md "What check expects")       (about 6 minutes)
 #   calibration  the cohesion of every scene of the paper's studies, into docs/calibration/ and the
 #             examples (scripts/calibrate_scenes.sh); before the groups below  (about 10 minutes)
-#   studies   the paper's Fig. 5-8 and docs/studies/ (pipelines/figures/all_figures.sh)  (about 45 minutes)
+#   studies   the paper's Fig. 5-8 and docs/studies/ (pipelines/figures/all_figures.sh)  (about 20 minutes)
 #   fig7      what decides how straight Fig. 7's curves are: the rearrangement measured in the
 #             squeezes (pipelines/figures/rearrangement.py) and the sensitivity studies
 #             (examples/studies/fig7-sensitivity*.yaml), docs/studies/ and docs/images/fig7_*.png
-#                                                                                 (about 1 hour)
+#                                                                              (about 35 minutes)
 #   accuracy  examples/studies/accuracy.yaml: docs/images/accuracy_pareto.png and
 #             docs/studies/accuracy/                                               (about 20 minutes)
 #   million   bench/plugin/million.sh: a million elements opened in ParaView,

@@ -4,7 +4,7 @@
 # 3181 elements with the stiffness per diameter of Table 2's (k proportional to d_e, the same
 # stress-strain curve at any element count). Every scene's cohesion is calibrated to a fill void
 # fraction of 0.60 (docs/calibration.md).
-#   gsdem study examples/studies/element-counts.yaml      (about 35 minutes on 2 cores)
+#   gsdem study examples/studies/element-counts.yaml      (about 11 minutes on 2 cores)
 name: element-counts
 set: {output.every_s: 0.05}   # snapshots every 50 ms are enough for a study
 sweep: {seed: [1, 2, 3, 4, 5]}

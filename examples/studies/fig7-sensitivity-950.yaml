@@ -2,7 +2,7 @@
 # the paper's trend does show at the examples' settings (docs/studies.md): the settings that moved
 # #650 against M650 most, three seeds each; cohesion halved and doubled from each sand's own
 # calibrated strength (#950 640 N/m, M950 320).
-#   gsdem study examples/studies/fig7-sensitivity-950.yaml   (about 15 minutes on 2 cores)
+#   gsdem study examples/studies/fig7-sensitivity-950.yaml   (about 16 minutes on 2 cores)
 name: fig7-sensitivity-950
 set: {output.every_s: 0.05}
 sweep: {seed: [1, 2, 3]}

@@ -4,7 +4,7 @@
 # (docs/studies.md). Each of friction, rolling resistance, cohesion strength, restitution and plate
 # speed moved one at a time to either end of a plausible range, five seeds each, both sands;
 # pipelines/figures/fig7_sensitivity.py draws the R^2 of each and their difference.
-#   gsdem study examples/studies/fig7-sensitivity.yaml       (about 15 minutes on 2 cores)
+#   gsdem study examples/studies/fig7-sensitivity.yaml       (about 11 minutes on 2 cores)
 name: fig7-sensitivity
 set: {output.every_s: 0.05}
 sweep: {seed: [1, 2, 3, 4, 5]}

@@ -1,7 +1,7 @@
 # The paper's Fig. 6 and 7: void fraction against plate pressure for silica, #650 and #950 (sands
 # with a size distribution) and the mono-size M650 and M950, five random placements each; every
 # scene's cohesion is calibrated to a fill void fraction of 0.60 (docs/calibration.md).
-#   gsdem study examples/studies/sands.yaml      (about 15 minutes on 2 cores)
+#   gsdem study examples/studies/sands.yaml      (about 7 minutes on 2 cores)
 name: sands
 set: {output.every_s: 0.05}
 sweep: {seed: [1, 2, 3, 4, 5]}

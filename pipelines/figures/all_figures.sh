@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The paper's Fig. 5-8 from the studies up: runs examples/studies/element-counts.yaml and sands.yaml
-# (what is left of them: they are resumable; about an hour on 2 cores from nothing), then draws the
+# (what is left of them: they are resumable; about 20 minutes on 2 cores from nothing), then draws the
 # figures into docs/images/ and copies the aggregates into docs/studies/.
 # Usage: pipelines/figures/all_figures.sh [build dir] [out dir]
 set -euo pipefail

@@ -102,8 +102,9 @@ class MeshWall {
 
 // For each element, the triangles of one mesh it may meet until its neighbour list is built again
 // (MeshWall::candidates around the element's centre of that build, a margin of the list's skin):
-// the elements move less than half the skin before the list is rebuilt, and the list is rebuilt
-// (Simulation::list_mesh_candidates) once the mesh has moved a quarter of it.
+// an element moves less than half the skin before its list is rebuilt, and the candidates are
+// listed again (Simulation::list_mesh_candidates) with each list, or once the mesh has moved a
+// quarter of the skin.
 struct MeshCandidates {
   std::vector<int> start, triangles;  // element i's: triangles[start[i] .. start[i + 1])
   Eigen::Vector3d offset_m = Eigen::Vector3d::Zero();  // the mesh's offset when they were listed
