@@ -69,6 +69,17 @@ def screenshot(name):
     return width, height, reader.GetOutput().GetPointData().GetScalars()
 
 
+def tones(pixels, width, height, counted):
+    """The distinct RGB colours that `counted` keeps, of every 4th pixel of the image's left half."""
+    found = set()
+    for j in range(0, height, 4):
+        for i in range(0, width // 2, 4):
+            rgb = tuple(int(pixels.GetComponent(j * width + i, c)) for c in range(3))
+            if counted(rgb):
+                found.add(rgb)
+    return found
+
+
 # The first output (the fill's start) is coloured by the layers the elements end the fill in.
 w, h, px = screenshot("first_look.png")
 rows = {k: [] for k in range(5)}
@@ -158,14 +169,8 @@ pc.check(voxels.Representation == "Slice" and voxels.SliceMode == "XZ Plane",
 pc.check(list(voxels.ColorArrayName) == ["CELLS", "void_fraction"], "coloured by void_fraction: %s" % list(voxels.ColorArrayName))
 pc.check(GetScalarBar(GetColorTransferFunction("void_fraction"), view).Visibility == 1, "the void fraction colour bar shown")
 Render(view)
-cut = screenshot("first_look_voxels.png")[2]
-tones = set()
-for j in range(0, h, 4):
-    for i in range(0, w // 2, 4):
-        rgb = tuple(int(cut.GetComponent(j * w + i, c)) for c in range(3))
-        if rgb != (255, 255, 255):
-            tones.add(rgb)
-pc.check(len(tones) > 10, "the cut is drawn in the colour map's tones, not as an outline: %d colours" % len(tones))
+cut_tones = tones(screenshot("first_look_voxels.png")[2], w, h, lambda rgb: rgb != (255, 255, 255))
+pc.check(len(cut_tones) > 10, "the cut is drawn in the colour map's tones, not as an outline: %d colours" % len(cut_tones))
 Hide(OutputPort(void, 1), view)
 sheet = CreateView("SpreadSheetView")
 table = Show(void, sheet)
@@ -220,12 +225,7 @@ for shown_before in GetSources().values():
     if shown_before is not hardness:
         Hide(shown_before, view)
 Render(view)
-painted = screenshot("first_look_hardness.png")[2]
-tones = set()
-for j in range(0, h, 4):
-    for i in range(0, w // 2, 4):
-        rgb = tuple(int(painted.GetComponent(j * w + i, c)) for c in range(3))
-        if max(rgb) - min(rgb) > 40:  # coloured, not the white background or a grey
-            tones.add(rgb)
-pc.check(len(tones) > 10, "the walls painted by their hardness: %d colours" % len(tones))
+# Coloured, not the white background or a grey.
+wall_tones = tones(screenshot("first_look_hardness.png")[2], w, h, lambda rgb: max(rgb) - min(rgb) > 40)
+pc.check(len(wall_tones) > 10, "the walls painted by their hardness: %d colours" % len(wall_tones))
 print("first look checks passed")
