@@ -385,8 +385,8 @@ void Simulation::rebuild_neighbours(std::vector<PairSpring> springs, bool migrat
 void Simulation::sort_in_space() {
   double r_max = 0;
   for (double r : particles_.radius) r_max = std::max(r_max, r);
-  // Cells of half the largest pair reach: thinner z layers, so the band of particles that a
-  // thread's slab shares with the one below it (ThreadShare::shared_end) is thinner too.
+  // Cells of half the largest pair reach: thinner layers of cells, so the band of particles that a
+  // thread's slab shares with the one before it (ThreadShare::shared_end) is thinner too.
   const std::vector<int> old_of_new = spatial_order(particles_, (2 * r_max + scene_.skin_m) / 2);
   std::vector<int> new_of_old(old_of_new.size());
   for (std::size_t k = 0; k < old_of_new.size(); ++k) new_of_old[old_of_new[k]] = static_cast<int>(k);
