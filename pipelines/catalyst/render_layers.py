@@ -14,16 +14,26 @@
 #   GSDEM_CATALYST_EVERY   steps between images (default 1000)
 #   GSDEM_CATALYST_OUTPUT  folder of the images (default RUN_DIR/catalyst)
 #   GSDEM_CATALYST_SIZE    image size "W H" in pixels (default "800 1000")
+#   GSDEM_CATALYST_SPHERES how the elements are drawn: "impostors" (ParaView's Point Gaussian
+#                          spheres, the default in one process: a quad per element) or "glyphs"
+#                          (polygon spheres, the default on several ranks: opaque, so ParaView
+#                          composites the ranks' images by depth. It composites Point Gaussian
+#                          spheres region by region instead, and a sphere that crosses a region's
+#                          face is cut along it.)
 # Files: layers_SSSSSS.png (SSSSSS = solver step).
 import os
 
 from paraview.simple import *  # noqa: F401,F403
-from paraview import catalyst
+from paraview import catalyst, servermanager
 
 EVERY = int(os.environ.get("GSDEM_CATALYST_EVERY", "1000"))
 OUT = os.environ.get("GSDEM_CATALYST_OUTPUT",
                      os.path.join(os.environ.get("GSDEM_RUN_DIR", "."), "catalyst"))
 SIZE = [int(v) for v in os.environ.get("GSDEM_CATALYST_SIZE", "800 1000").split()]
+RANKS = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+SPHERES = os.environ.get("GSDEM_CATALYST_SPHERES", "glyphs" if RANKS > 1 else "impostors")
+if SPHERES not in ("impostors", "glyphs"):
+    raise ValueError("GSDEM_CATALYST_SPHERES: '%s' is neither impostors nor glyphs" % SPHERES)
 # The GreenSand plugin's layer colours (vtkGreenSandLayers), bottom to top.
 COLOURS = [(44, 123, 182), (77, 175, 74), (255, 217, 47), (253, 141, 60), (215, 25, 28)]
 
@@ -63,13 +73,21 @@ for k in reversed(range(len(COLOURS))):
 lut.Annotations = annotations + ["-1", "filling (no layers yet)"]
 lut.IndexedColors = colours + [0.80, 0.70, 0.52]
 
-spheres = Show(cut_particles, view)
-spheres.SetRepresentationType("Point Gaussian")
-spheres.ShaderPreset = "Sphere"
-spheres.ScaleByArray = 1
-spheres.SetScaleArray = ["POINTS", "radius"]
-spheres.UseScaleFunction = 0
-spheres.GaussianRadius = 1.0
+if SPHERES == "impostors":
+    spheres = Show(cut_particles, view)
+    spheres.SetRepresentationType("Point Gaussian")
+    spheres.ShaderPreset = "Sphere"
+    spheres.ScaleByArray = 1
+    spheres.SetScaleArray = ["POINTS", "radius"]
+    spheres.UseScaleFunction = 0
+    spheres.GaussianRadius = 1.0
+else:  # the glyph source's sphere has radius 0.5: scaled by twice the element's radius
+    glyphs = Glyph(Input=cut_particles, GlyphType="Sphere", ScaleArray=["POINTS", "radius"], ScaleFactor=2.0,
+                   GlyphMode="All Points", OrientationArray=["POINTS", "No orientation array"])
+    glyphs.GlyphType.ThetaResolution = 16
+    glyphs.GlyphType.PhiResolution = 12
+    spheres = Show(glyphs, view)
+    spheres.SetRepresentationType("Surface")
 ColorBy(spheres, ("POINTS", "layer"))
 spheres.LookupTable = lut
 

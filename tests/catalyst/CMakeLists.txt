@@ -42,6 +42,13 @@ if(GSDEM_WITH_MPI)
   add_test(NAME mpi.catalyst_ranks COMMAND ${GSDEM_PVPYTHON} ${driver} ranks ${catalyst_work})
   set_tests_properties(mpi.catalyst_ranks PROPERTIES ENVIRONMENT "${ranks_env}" LABELS mpi PROCESSORS 2
     PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 300)
+  if(GSDEM_XVFB_RUN)  # the in-situ render on 2 ranks against one process's
+    add_test(NAME mpi.catalyst_render_ranks
+      COMMAND ${GSDEM_XVFB_RUN} -a -n 191 -s "-screen 0 1280x1024x24 -noreset"
+              ${GSDEM_PVPYTHON} ${driver} ranks_render ${catalyst_work})
+    set_tests_properties(mpi.catalyst_render_ranks PROPERTIES ENVIRONMENT "${ranks_env}" LABELS mpi PROCESSORS 2
+      PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 300)
+  endif()
 endif()
 
 # The plugin's filters inside a Catalyst script, when the plugin is part of this build.

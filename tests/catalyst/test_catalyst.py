@@ -4,7 +4,8 @@ their products against the solver's own output.
     pvpython tests/catalyst/test_catalyst.py CASE WORKDIR
     CASE: extract | csv | cadence | render | same_as_vtp | write_vtp | script_error | syntax_error | import_error |
           asks_nothing | live | live_no_gui | fields | plugin (GSDEM_PLUGIN = GreenSand.so) |
-          ranks (GSDEM_MPIRUN = mpirun and its options; with GSDEM_PLUGIN, the plugin's script too)
+          ranks (GSDEM_MPIRUN = mpirun and its options; with GSDEM_PLUGIN, the plugin's script too) |
+          ranks_render (GSDEM_MPIRUN; needs an X server)
 
 Environment: GSDEM_BIN (the gsdem program), GSDEM_SOURCE_DIR (the source tree). The render case
 needs an X server (CTest runs it under xvfb-run).
@@ -225,6 +226,48 @@ def case_ranks(work):
         print("ranks: plugin_void_fraction.py's %d rows within 0.01 of the solver's void" % plugin_rows)
     print("ranks: %d in-situ rows equal to history.csv, %d extracts in 2 pieces each with every id once"
           % (rows, len(indexes)))
+
+
+def case_ranks_render(work):
+    """render_layers.py on 2 ranks (GSDEM_MPIRUN) draws what it draws in one process: ParaView
+    composites the ranks' polygon spheres by depth. Its last image against the one process's,
+    pixel by pixel: they differ only where the round-off between the runs moves a sphere's edge.
+    The Point Gaussian spheres (GSDEM_CATALYST_SPHERES=impostors), which ParaView composites region
+    by region, are cut along the regions' faces on 2 ranks: their images differ many times more."""
+    mpirun = os.environ["GSDEM_MPIRUN"].split() + ["-np", "2"]
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "PMI_"))}
+    env.update({"GSDEM_CATALYST_EVERY": "1000000", "GSDEM_CATALYST_SIZE": "400 500", "OMP_NUM_THREADS": "1"})
+    script = [os.path.join(SCRIPTS, "render_layers.py")]
+
+    def last_image(out, launcher, spheres):
+        e = dict(env, GSDEM_CATALYST_SPHERES=spheres)
+        p = subprocess.run(launcher + command(out, script), env=e, capture_output=True, text=True)
+        check(p.returncode == 0, "%s on %s: exit %d, %s" % (spheres, out, p.returncode, p.stderr[-800:]))
+        files = sorted(glob.glob(os.path.join(out, "catalyst", "layers_*.png")))
+        check(files, "%s: no image" % out)
+        from paraview.vtk.vtkIOImage import vtkPNGReader
+        r = vtkPNGReader()
+        r.SetFileName(files[-1])
+        r.Update()
+        s = r.GetOutput().GetPointData().GetScalars()
+        return [s.GetTuple(k)[:3] for k in range(s.GetNumberOfTuples())]
+
+    def differing(a, b):
+        """Pixels of the bed's side (the legend is on the right) that differ, but for the black
+        lines of the flask's edges, which fall a pixel apart between the two (not the spheres)."""
+        return sum(1 for k in range(len(a)) if k % 400 < 280 and max(a[k]) >= 60 and max(b[k]) >= 60
+                   and max(abs(u - v) for u, v in zip(a[k], b[k])) > 40)
+
+    counts = {}
+    for spheres in ("glyphs", "impostors"):
+        one = last_image(os.path.join(work, "render_one_" + spheres), [], spheres)
+        two = last_image(os.path.join(work, "render_two_" + spheres), mpirun, spheres)
+        counts[spheres] = differing(one, two)
+    print("ranks_render: pixels differing between 1 process and 2 ranks: glyphs %(glyphs)d, impostors %(impostors)d"
+          % counts)
+    check(counts["glyphs"] < 100, "the glyphs' image on 2 ranks differs from one process's in %d pixels" % counts["glyphs"])
+    check(counts["impostors"] > 5 * max(counts["glyphs"], 20),
+          "the impostors' seam is not seen (%d pixels): the comparison would miss one" % counts["impostors"])
 
 
 def case_render(work):
