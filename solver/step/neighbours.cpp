@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <omp.h>
 #include <stdexcept>
 #include <string>
 
@@ -39,30 +40,39 @@ bool NeighbourList::needs_rebuild(const Particles& p, int begin, int end) const 
 void NeighbourList::renumber(const std::vector<int>& new_of_old) {
   const int n = static_cast<int>(start_.size()) - 1;
   if (n <= 0) return;
+  // Each pair goes to the row of its new smaller index: counted per row, placed, then each row
+  // sorted by partner (linear in the pairs but for the rows' few entries each).
   struct Entry {
-    int a, b, k;
+    int b, k;
     bool flipped;
   };
-  std::vector<Entry> e;
-  e.reserve(partner_.size());
-  for (int i = 0; i < n; ++i)
-    for (int k = start_[i]; k < start_[i + 1]; ++k) {
-      const int a = new_of_old[i], b = new_of_old[partner_[k]];
-      e.push_back(a < b ? Entry{a, b, k, false} : Entry{b, a, k, true});
-    }
-  std::sort(e.begin(), e.end(), [](const Entry& x, const Entry& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
   new_start_.assign(n + 1, 0);
+  for (int i = 0; i < n; ++i)
+    for (int k = start_[i]; k < start_[i + 1]; ++k) ++new_start_[std::min(new_of_old[i], new_of_old[partner_[k]]) + 1];
+  std::partial_sum(new_start_.begin(), new_start_.end(), new_start_.begin());
+  std::vector<Entry> e(partner_.size());
+  {
+    std::vector<int> fill(new_start_.begin(), new_start_.end() - 1);
+    for (int i = 0; i < n; ++i)
+      for (int k = start_[i]; k < start_[i + 1]; ++k) {
+        const int a = new_of_old[i], b = new_of_old[partner_[k]];
+        e[fill[std::min(a, b)]++] = a < b ? Entry{b, k, false} : Entry{a, k, true};
+      }
+  }
   new_partner_.resize(e.size());
   new_history_.resize(e.size() * history_doubles_);
-  for (std::size_t q = 0; q < e.size(); ++q) {
-    ++new_start_[e[q].a + 1];
-    new_partner_[q] = e[q].b;
-    // The history is i's displacement relative to j: swapping the roles flips its sign.
-    const double sign = e[q].flipped ? -1.0 : 1.0;
-    for (int h = 0; h < history_doubles_; ++h)
-      new_history_[q * history_doubles_ + h] = sign * history_[static_cast<std::size_t>(e[q].k) * history_doubles_ + h];
+  for (int row = 0; row < n; ++row) {
+    std::sort(e.begin() + new_start_[row], e.begin() + new_start_[row + 1],
+              [](const Entry& x, const Entry& y) { return x.b < y.b; });
+    for (int q = new_start_[row]; q < new_start_[row + 1]; ++q) {
+      new_partner_[q] = e[q].b;
+      // The history is i's displacement relative to j: swapping the roles flips its sign.
+      const double sign = e[q].flipped ? -1.0 : 1.0;
+      for (int h = 0; h < history_doubles_; ++h)
+        new_history_[static_cast<std::size_t>(q) * history_doubles_ + h] =
+            sign * history_[static_cast<std::size_t>(e[q].k) * history_doubles_ + h];
+    }
   }
-  std::partial_sum(new_start_.begin(), new_start_.end(), new_start_.begin());
   start_.swap(new_start_);
   partner_.swap(new_partner_);
   history_.swap(new_history_);
@@ -79,7 +89,9 @@ void NeighbourList::build(const Particles& p, int rows) {
   new_history_.assign(new_partner_.size() * history_doubles_, 0.0);
   if (history_doubles_ > 0) {
     const bool have_old = static_cast<int>(start_.size()) == n + 1;
-    for (int i = 0; have_old && i < n; ++i) {
+    // Each row its own: in parallel, as the rows were listed.
+#pragma omp parallel for schedule(static) num_threads(std::max(1, std::min(omp_get_max_threads(), n / kRowsPerThread)))
+    for (int i = 0; i < (have_old ? n : 0); ++i) {
       int a = start_[i], b = new_start_[i];
       while (a < start_[i + 1] && b < new_start_[i + 1]) {
         if (partner_[a] < new_partner_[b]) {
@@ -199,28 +211,44 @@ void NeighbourList::list_pairs(const Particles& p, int rows) {
     for (int i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = i;
   }
 
+  // The rows in contiguous ranges, one a thread (each row is its own: the list is the same for any
+  // thread count), each range's partners in a buffer of its own, then one after the other.
   const double skin_range = extra_range_m_ + skin_m_;
-  for (int i = 0; i < rows; ++i) {
-    const int row_begin = static_cast<int>(new_partner_.size());
-    const int cx = cell_coord(i, 0), cy = cell_coord(i, 1), cz = cell_coord(i, 2);
-    for (int z = std::max(0, cz - 1); z <= std::min(dims[2] - 1, cz + 1); ++z)
-      for (int y = std::max(0, cy - 1); y <= std::min(dims[1] - 1, cy + 1); ++y)
-        for (int x = std::max(0, cx - 1); x <= std::min(dims[0] - 1, cx + 1); ++x) {
-          const int c = (z * dims[1] + y) * dims[0] + x;
-          for (int s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
-            const int j = order_[s];
-            if (j <= i) continue;
-            const double dx = p.pos[3 * j] - p.pos[3 * i], dy = p.pos[3 * j + 1] - p.pos[3 * i + 1],
-                         dz = p.pos[3 * j + 2] - p.pos[3 * i + 2];
-            const double cut = p.radius[i] + p.radius[j] + skin_range;
-            if (dx * dx + dy * dy + dz * dz < cut * cut) new_partner_.push_back(j);
+  const int threads = std::max(1, std::min(omp_get_max_threads(), rows / kRowsPerThread));
+  row_parts_.resize(threads);
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    std::vector<int>& out = row_parts_[t];
+    out.clear();
+    for (int i = static_cast<int>(static_cast<long>(rows) * t / threads);
+         i < static_cast<int>(static_cast<long>(rows) * (t + 1) / threads); ++i) {
+      const std::size_t row_begin = out.size();
+      const int cx = cell_coord(i, 0), cy = cell_coord(i, 1), cz = cell_coord(i, 2);
+      const double* xi = &p.pos[3 * static_cast<std::size_t>(i)];
+      const double ri = p.radius[i];
+      for (int z = std::max(0, cz - 1); z <= std::min(dims[2] - 1, cz + 1); ++z)
+        for (int y = std::max(0, cy - 1); y <= std::min(dims[1] - 1, cy + 1); ++y)
+          for (int x = std::max(0, cx - 1); x <= std::min(dims[0] - 1, cx + 1); ++x) {
+            const int c = (z * dims[1] + y) * dims[0] + x;
+            for (int s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
+              const int j = order_[s];
+              if (j <= i) continue;
+              const double* xj = &p.pos[3 * static_cast<std::size_t>(j)];
+              const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
+              const double cut = ri + p.radius[j] + skin_range;
+              if (dx * dx + dy * dy + dz * dz < cut * cut) out.push_back(j);
+            }
           }
-        }
-    std::sort(new_partner_.begin() + row_begin, new_partner_.end());
-    new_start_[i + 1] = static_cast<int>(new_partner_.size());
+      std::sort(out.begin() + row_begin, out.end());
+      new_start_[i + 1] = static_cast<int>(out.size() - row_begin);  // the row's length, for now
+    }
   }
-  std::fill(new_start_.begin() + rows + 1, new_start_.end(), static_cast<int>(new_partner_.size()));
-
+  std::partial_sum(new_start_.begin(), new_start_.begin() + rows + 1, new_start_.begin());
+  std::fill(new_start_.begin() + rows + 1, new_start_.end(), new_start_[rows]);
+  new_partner_.resize(new_start_[rows]);
+  auto at = new_partner_.begin();
+  for (const std::vector<int>& part : row_parts_) at = std::copy(part.begin(), part.end(), at);
 }
 
 std::vector<std::pair<int, int>> brute_force_pairs(const Particles& p, double extra_range_m) {

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <numeric>
+#include <omp.h>
 #include <random>
 #include <set>
 
@@ -46,6 +47,41 @@ TEST_CASE("the cell grid finds exactly the brute-force pairs (size ratio 5:1)", 
       CHECK(brute.size() > 100);  // the test has contacts to find
     }
   }
+}
+
+TEST_CASE("the list is built in parallel by rows: the same list and springs for any thread count", "[neighbours]") {
+  // 12000 elements: 1 to 4 threads take contiguous ranges of rows (2048 rows a thread at least).
+  const Particles p = random_cloud(12000, 4);
+  const int threads_before = omp_get_max_threads();
+  std::vector<int> first_partners;
+  std::vector<double> first_springs;
+  for (int threads : {1, 2, 3, 4}) {
+    omp_set_num_threads(threads);
+    NeighbourList l(0.5e-3, 1e-4, 3);
+    l.build(p);
+    // Springs tagged by pair, carried over a second build (the merge runs in parallel too).
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (int k = l.begin(i); k < l.end(i); ++k) l.history(k)[1] = static_cast<double>(i * 100000 + l.partner(k));
+    l.build(p);
+    std::vector<int> partners;
+    std::vector<double> springs;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (int k = l.begin(i); k < l.end(i); ++k) {
+        partners.push_back(l.partner(k));
+        springs.push_back(l.history(k)[1]);
+        CHECK(l.history(k)[1] == static_cast<double>(i * 100000 + l.partner(k)));
+      }
+    if (threads == 1) {
+      const auto brute = brute_force_pairs(p, 1e-4);
+      CHECK(list_pairs(p, l, 1e-4) == std::set<std::pair<int, int>>(brute.begin(), brute.end()));
+      first_partners = partners;
+      first_springs = springs;
+    }
+    CHECK(partners == first_partners);
+    CHECK(springs == first_springs);
+  }
+  omp_set_num_threads(threads_before);
+  CHECK(first_partners.size() > 5000);
 }
 
 TEST_CASE("elements strewn over 20 m: coarser cells, the same pairs", "[neighbours]") {
