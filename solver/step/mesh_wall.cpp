@@ -125,12 +125,16 @@ void MeshWall::candidates(const Eigen::Vector3d& x, double reach_m, double margi
   for (int e = cell_start_[k]; e < cell_start_[k + 1]; ++e) {
     const MeshTriangle& t = triangles_[cell_triangles_[e]];
     const double beyond = reach_m + margin_m + t.bounding_radius_m;
-    if ((p - t.centre).squaredNorm() < beyond * beyond) out.push_back(cell_triangles_[e]);
+    // Within reach of its bounding sphere and of its plane (contacts() says why the margin).
+    if ((p - t.centre).squaredNorm() < beyond * beyond &&
+        std::abs(t.normal.dot(p - t.a)) < (reach_m + margin_m) * (1 + 1e-9))
+      out.push_back(cell_triangles_[e]);
   }
 }
 
 int MeshWall::contacts(const Eigen::Vector3d& x, double reach_m, const int* candidates, int count, MeshContact* out,
                        int max_out) const {
+  if (count == 0) return 0;  // most elements, away from the pattern: not even the buffers below
   const Eigen::Vector3d p = x - offset_m;
   // The candidates: every one's nearest feature within reach (some 30 with 2.5 mm triangles and
   // 5 mm elements; all of them, however fine the mesh: the rules below need every triangle around
@@ -144,10 +148,13 @@ int MeshWall::contacts(const Eigen::Vector3d& x, double reach_m, const int* cand
     // Most triangles a cell lists are out of this centre's reach: a sphere test first.
     const double beyond = reach_m + t.bounding_radius_m;
     if ((p - t.centre).squaredNorm() >= beyond * beyond) continue;
+    // Then the plane's: no point of the triangle is nearer than its plane (with a margin far
+    // beyond the round-off of the nearest point's distance, so no contact is lost to it).
+    const double h = t.normal.dot(p - t.a);
+    if (std::abs(h) >= reach_m * (1 + 1e-9)) continue;
     const ClosestPoint q = closest_point_on_triangle(t, p);
     if (q.feature == MeshFeature::kFace) {
       // The face's own normal: the distance and direction without the round-off of the point.
-      const double h = t.normal.dot(p - t.a);
       if (!(std::abs(h) < reach_m)) continue;
       found.push_back({ti, MeshFeature::kFace, ti, h >= 0 ? t.normal : Eigen::Vector3d(-t.normal), std::abs(h)});
     } else {
@@ -217,9 +224,11 @@ void match_mesh_slots(double* slots, const MeshContact* contacts, int n, int* sl
     }
     if (slot_of[c] >= 0) taken[slot_of[c]] = true;
   }
-  // New contacts take the slots no contact continues in; those are cleared first.
+  // New contacts take the slots no contact continues in; those are cleared first (a free slot is
+  // all zeros already: most elements, touching no pattern, write nothing).
   for (int s = 0; s < kMeshSlots; ++s)
-    if (!taken[s]) std::fill(slots + kMeshSlotDoubles * s, slots + kMeshSlotDoubles * (s + 1), 0.0);
+    if (!taken[s] && normal_of(s) != Eigen::Vector3d::Zero())
+      std::fill(slots + kMeshSlotDoubles * s, slots + kMeshSlotDoubles * (s + 1), 0.0);
   for (int c = 0; c < n; ++c) {
     if (slot_of[c] >= 0) continue;
     for (int s = 0; s < kMeshSlots; ++s)

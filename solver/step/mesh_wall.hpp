@@ -75,8 +75,8 @@ class MeshWall {
   int contacts(const Eigen::Vector3d& x, double reach_m, const int* candidates, int count, MeshContact* out,
                int max_out) const;
   // Appends to `out` the triangles a sphere centred within margin_m of x may meet within reach_m
-  // (reach_m + margin_m at most the grid's reach): those whose bounding sphere is within
-  // reach_m + margin_m of x, in ascending order.
+  // (reach_m + margin_m at most the grid's reach): those whose bounding sphere and whose plane are
+  // within reach_m + margin_m of x, in ascending order.
   void candidates(const Eigen::Vector3d& x, double reach_m, double margin_m, std::vector<int>& out) const;
 
   const std::vector<MeshTriangle>& triangles() const { return triangles_; }
