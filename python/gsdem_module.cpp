@@ -117,8 +117,11 @@ py::dict check_report(const Scene& s) {
   }
   py::list effects;
   for (const auto& e : effect_names(s.effects)) effects.append(e);
+  py::list warnings;
+  for (const std::string& w : element_table_warnings(s)) warnings.append(w);
   py::dict r;
   r["scene"] = s.name;
+  r["warnings"] = warnings;
   r["elements"] = total_count(s.classes);
   r["solid_volume_m3"] = total_volume_m3(s.classes);
   r["classes"] = classes;

@@ -190,10 +190,7 @@ void print_check(const Scene& s, int ranks, bool timed) {
   std::printf("scene %s (%s)\n", s.name.c_str(), s.source.c_str());
   std::printf("sand %s, %d elements, element table: %s\n", s.sand.c_str(), total_count(s.classes), s.table.c_str());
   print_classes(s.classes, false);
-  std::vector<SieveClass> sieve;  // what the table was identified from
-  if (!s.sieve_file.empty()) sieve = read_sieve_csv(s.sieve_file);
-  else if (s.table == "identified") sieve = sand_preset(s.sand).sieve;
-  for (const std::string& w : element_table_warnings(s.classes, sieve)) std::printf("warning: %s\n", w.c_str());
+  for (const std::string& w : element_table_warnings(s)) std::printf("warning: %s\n", w.c_str());
   if (!s.sieve_file.empty())
     std::printf("note: a sand of your own has the paper's #650 bentonite cohesion until calibrated: gsdem calibrate "
                 "%s finds the strength that gives its fill the void fraction you measured (docs/calibration.md)\n",

@@ -151,6 +151,10 @@ struct Scene {
 };
 
 
+// What gsdem check warns of the scene's element table (psd.hpp's element_table_warnings, against
+// the sieve analysis it was made from: the scene's sieve file, or an identified table's preset).
+std::vector<std::string> element_table_warnings(const Scene& s);
+
 // The lowest height elements are inserted at: above the patterns standing in the flask at the
 // start (those carried by the plate come with it, later).
 double insertion_floor_m(const Scene& s);

@@ -158,4 +158,11 @@ void read_sand(MapReader& top, Scene& s) {
   r.check_all_used();
 }
 
+std::vector<std::string> element_table_warnings(const Scene& s) {
+  std::vector<SieveClass> sieve;  // what the table was identified from
+  if (!s.sieve_file.empty()) sieve = read_sieve_csv(s.sieve_file);
+  else if (s.table == "identified") sieve = sand_preset(s.sand).sieve;
+  return element_table_warnings(s.classes, sieve);
+}
+
 }  // namespace gsdem

@@ -51,6 +51,25 @@ def test_check_reports_what_the_program_says():
     assert report["memory_MB"] == pytest.approx(memory, abs=0.05)
 
 
+def test_check_warns_of_the_element_table_as_the_program_does(tmp_path):
+    # 0.3 % on an 8 mm sieve is about 0.02 of an element among 942 (none comes from it); 1 % on a
+    # 0.5 mm sieve gives elements a sixth of the 3.2 mm ones' size (beyond 4:1).
+    sieve = tmp_path / "sand.csv"
+    sieve.write_text("sieve_mm,mass_percent\n8.0,0.3\n3.2,50\n1.6,48.7\n0.5,1.0\n")
+    with open(TINY) as f:
+        scene = yaml.safe_load(f)
+    scene["sand"] = {"sieve_file": str(sieve), "elements": 942, "solid_volume_m3": 7e-5}
+    path = tmp_path / "own-sand.yaml"
+    path.write_text(yaml.safe_dump(scene))
+    warnings = gsdem.Scene.load(str(path)).check()["warnings"]
+    assert len(warnings) == 2
+    assert warnings[0].startswith("no element comes from the sieve 8 mm (0.3 %)")
+    assert warnings[1].startswith("the largest element is")
+    out = subprocess.run([GSDEM, "check", str(path), "--no-timing"], capture_output=True, text=True, check=True).stdout
+    assert [line[len("warning: "):] for line in out.splitlines() if line.startswith("warning: ")] == warnings
+    assert gsdem.Scene.load(TINY).check()["warnings"] == []  # the paper's table, sizes within 4:1
+
+
 def test_a_bad_scene_raises_scene_error_with_key_and_line():
     bad = os.path.join(SRC, "tests", "fixtures", "bad_scenes", "negative_friction.yaml")
     with pytest.raises(gsdem.SceneError) as caught:
