@@ -9,6 +9,9 @@ namespace gsdem {
 
 namespace {
 constexpr double kOnFeature = 1e-9;  // relative: a barycentric weight below it is zero
+// Relative, on a triangle's plane distance: no point of it is nearer than its plane, and a margin
+// far beyond the round-off of the nearest point's distance keeps every contact the plane test passes.
+constexpr double kPlaneMargin = 1e-9;
 
 ClosestPoint on_edge(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double t, int edge, int first_vertex,
                      int second_vertex) {
@@ -125,9 +128,9 @@ void MeshWall::candidates(const Eigen::Vector3d& x, double reach_m, double margi
   for (int e = cell_start_[k]; e < cell_start_[k + 1]; ++e) {
     const MeshTriangle& t = triangles_[cell_triangles_[e]];
     const double beyond = reach_m + margin_m + t.bounding_radius_m;
-    // Within reach of its bounding sphere and of its plane (contacts() says why the margin).
+    // Within reach of its bounding sphere and of its plane.
     if ((p - t.centre).squaredNorm() < beyond * beyond &&
-        std::abs(t.normal.dot(p - t.a)) < (reach_m + margin_m) * (1 + 1e-9))
+        std::abs(t.normal.dot(p - t.a)) < (reach_m + margin_m) * (1 + kPlaneMargin))
       out.push_back(cell_triangles_[e]);
   }
 }
@@ -148,10 +151,9 @@ int MeshWall::contacts(const Eigen::Vector3d& x, double reach_m, const int* cand
     // Most triangles a cell lists are out of this centre's reach: a sphere test first.
     const double beyond = reach_m + t.bounding_radius_m;
     if ((p - t.centre).squaredNorm() >= beyond * beyond) continue;
-    // Then the plane's: no point of the triangle is nearer than its plane (with a margin far
-    // beyond the round-off of the nearest point's distance, so no contact is lost to it).
+    // Then the plane's (kPlaneMargin).
     const double h = t.normal.dot(p - t.a);
-    if (std::abs(h) >= reach_m * (1 + 1e-9)) continue;
+    if (std::abs(h) >= reach_m * (1 + kPlaneMargin)) continue;
     const ClosestPoint q = closest_point_on_triangle(t, p);
     if (q.feature == MeshFeature::kFace) {
       // The face's own normal: the distance and direction without the round-off of the point.

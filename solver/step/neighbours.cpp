@@ -9,6 +9,12 @@
 
 namespace gsdem {
 
+namespace {
+// The threads for a pass over `rows` rows of the list (its build, the springs carried over): 2048
+// rows a thread at least, so that a small bed's list stays on one thread, the same list either way.
+int list_threads(int rows) { return std::max(1, std::min(omp_get_max_threads(), rows / 2048)); }
+}  // namespace
+
 NeighbourList::NeighbourList(double skin_m, double extra_range_m, int history_doubles)
     : skin_m_(skin_m), extra_range_m_(extra_range_m), history_doubles_(history_doubles) {
   if (history_doubles < 0 || history_doubles > PairSpring::kDoubles)
@@ -90,7 +96,7 @@ void NeighbourList::build(const Particles& p, int rows) {
   if (history_doubles_ > 0) {
     const bool have_old = static_cast<int>(start_.size()) == n + 1;
     // Each row its own: in parallel, as the rows were listed.
-#pragma omp parallel for schedule(static) num_threads(std::max(1, std::min(omp_get_max_threads(), n / kRowsPerThread)))
+#pragma omp parallel for schedule(static) num_threads(list_threads(n))
     for (int i = 0; i < (have_old ? n : 0); ++i) {
       int a = start_[i], b = new_start_[i];
       while (a < start_[i + 1] && b < new_start_[i + 1]) {
@@ -214,7 +220,7 @@ void NeighbourList::list_pairs(const Particles& p, int rows) {
   // The rows in contiguous ranges, one a thread (each row is its own: the list is the same for any
   // thread count), each range's partners in a buffer of its own, then one after the other.
   const double skin_range = extra_range_m_ + skin_m_;
-  const int threads = std::max(1, std::min(omp_get_max_threads(), rows / kRowsPerThread));
+  const int threads = list_threads(rows);
   row_parts_.resize(threads);
 #pragma omp parallel num_threads(threads)
   {

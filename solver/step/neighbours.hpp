@@ -81,8 +81,7 @@ class NeighbourList {
   // scratch, kept to avoid re-allocating on every build
   std::vector<int> cell_start_, cell_of_, order_;
   std::vector<int> new_start_, new_partner_;
-  // The threads' partners while the list is built; a thread is given kRowsPerThread rows at least.
-  static constexpr int kRowsPerThread = 2048;
+  // The threads' partners while the list is built (each thread a contiguous range of rows).
   std::vector<std::vector<int>> row_parts_;
   std::vector<double> new_history_;
 };
