@@ -225,9 +225,10 @@ std::vector<WallCell> wall_cells(const Simulation& sim, const std::vector<Eigen:
     cells.push_back({WallRole::kSide, best, -1, -1, length});
   }
   if (sim.plate().present) cells.push_back({WallRole::kPlate, table.plate, -1, -1});
+  // The patterns whole, from the scene (a rank of several steps with its share of each).
   for (std::size_t m = 0; m < sim.meshes().size(); ++m)
     if (sim.meshes()[m].present)
-      for (std::size_t t = 0; t < sim.meshes()[m].triangles().size(); ++t)
+      for (std::size_t t = 0; t < sim.scene().patterns[m].mesh.triangles.size(); ++t)
         cells.push_back({WallRole::kPattern, -1, static_cast<int>(m), static_cast<int>(t)});
   return cells;
 }
@@ -251,10 +252,10 @@ void wall_cell_loads(const Simulation& sim, const Sample& s, const std::vector<W
     double area = 0, load = 0;
     int touch = 0;
     if (w.pattern >= 0) {
-      const MeshWall& m = sim.meshes()[w.pattern];
-      area = m.triangles()[w.triangle].area_m2;
-      load = triangle_N[m.first_triangle + w.triangle];
-      touch = triangle_contacts[m.first_triangle + w.triangle];
+      const int first = sim.meshes()[w.pattern].first_triangle;
+      area = triangle_area_m2(sim.scene().patterns[w.pattern].mesh, w.triangle);
+      load = triangle_N[first + w.triangle];
+      touch = triangle_contacts[first + w.triangle];
     } else {
       load = load_N[w.table_wall];
       touch = touching[w.table_wall];
@@ -275,15 +276,10 @@ void wall_points(const Simulation& sim, const std::vector<Eigen::Vector2d>& outl
     for (const Eigen::Vector2d& p : outline) points->InsertNextPoint(p.x(), p.y(), z);
   if (sim.plate().present)
     for (const Eigen::Vector2d& p : outline) points->InsertNextPoint(p.x(), p.y(), sim.plate().z_m);
-  for (const MeshWall& m : sim.meshes()) {
+  for (std::size_t k = 0; k < sim.meshes().size(); ++k) {
+    const MeshWall& m = sim.meshes()[k];
     if (!m.present) continue;
-    std::vector<Eigen::Vector3d> at(m.vertex_count());
-    for (const MeshTriangle& t : m.triangles()) {
-      at[t.vertex[0]] = t.a;
-      at[t.vertex[1]] = t.b;
-      at[t.vertex[2]] = t.c;
-    }
-    for (const Eigen::Vector3d& x : at) {
+    for (const Eigen::Vector3d& x : sim.scene().patterns[k].mesh.vertices) {
       const Eigen::Vector3d world = x + m.offset_m;
       points->InsertNextPoint(world.data());
     }
@@ -329,13 +325,14 @@ vtkSmartPointer<vtkPolyData> walls_polydata(const Simulation& sim, const Sample&
     disc(first);
     first += ring;
   }
-  for (const MeshWall& m : sim.meshes()) {
-    if (!m.present) continue;
-    for (const MeshTriangle& t : m.triangles()) {
-      const vtkIdType ids[3] = {first + t.vertex[0], first + t.vertex[1], first + t.vertex[2]};
+  for (std::size_t k = 0; k < sim.meshes().size(); ++k) {
+    if (!sim.meshes()[k].present) continue;
+    const SurfaceMesh& mesh = sim.scene().patterns[k].mesh;
+    for (const std::array<int, 3>& t : mesh.triangles) {
+      const vtkIdType ids[3] = {first + t[0], first + t[1], first + t[2]};
       polys->InsertNextCell(3, ids);
     }
-    first += m.vertex_count();
+    first += static_cast<vtkIdType>(mesh.vertices.size());
   }
   auto wall = vtkSmartPointer<vtkIntArray>::New();
   wall->SetName("wall");

@@ -432,11 +432,13 @@ void RunDirectory::print_new_warnings(const Simulation& sim) {
 void RunDirectory::gather_ranks(const Simulation& sim) {
   const int own = sim.owned();
   const RankExchange* x = sim.rank_exchange();
-  constexpr std::size_t kEach = 4;
-  const std::vector<double> each = ranks_.gather_all({double(own), double(sim.particles().size() - own),
-                                                      x ? x->communication_s() : 0.0, x ? x->bytes_sent() : 0.0});
+  constexpr std::size_t kEach = 5;
+  const std::vector<double> each =
+      ranks_.gather_all({double(own), double(sim.particles().size() - own), x ? x->communication_s() : 0.0,
+                         x ? x->bytes_sent() : 0.0, double(sim.mesh_triangles_held())});
   nlohmann::json elements = nlohmann::json::array(), ghosts = nlohmann::json::array(),
-                 communication = nlohmann::json::array(), bytes = nlohmann::json::array();
+                 communication = nlohmann::json::array(), bytes = nlohmann::json::array(),
+                 triangles = nlohmann::json::array();
   double most = 0, slowest = 0, stepping = 0;
   const double wall = progress_.elapsed_s(), steps = std::max(1L, sim.steps());
   for (std::size_t r = 0; r < each.size(); r += kEach) {
@@ -444,6 +446,7 @@ void RunDirectory::gather_ranks(const Simulation& sim) {
     ghosts.push_back(static_cast<long>(each[r + 1]));
     communication.push_back(wall > 0 ? each[r + 2] / wall : 0.0);
     bytes.push_back(each[r + 3] / steps);
+    triangles.push_back(static_cast<long>(each[r + 4]));
     most = std::max(most, each[r]);
     // A rank's own stepping: its time less its time in the exchanges (waiting for the others).
     slowest = std::max(slowest, wall - each[r + 2]);
@@ -459,6 +462,7 @@ void RunDirectory::gather_ranks(const Simulation& sim) {
                  {"slowest_stepping_over_mean", stepping > 0 ? slowest / stepping : 0.0},
                  {"communication_share", communication}, {"bytes_sent_per_step", bytes},
                  {"rebalances", rebalances}};
+  if (!sim.meshes().empty()) ranks_json_["pattern_triangles"] = triangles;  // each rank's share of them
 }
 
 void RunDirectory::finish(const Simulation& sim, const std::string& error) {

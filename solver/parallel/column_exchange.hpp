@@ -38,6 +38,7 @@ class ColumnExchange : public RankExchange {
 
   void keep_own(Particles& whole) const override;
   void migrate(Particles& p, const std::vector<PerElement>& along, std::vector<PairSpring>& springs) override;
+  Eigen::AlignedBox2d column_xy_m() const override;
   void add_ghosts(Particles& p) override { saved_.ghosts.build(p, saved_.columns, reach_m_, comm_); }
   int ghost_count() const override { return saved_.ghosts.count(); }
   void refresh_ghosts(Particles& p) override { saved_.ghosts.refresh(p, comm_); }
@@ -86,6 +87,7 @@ class SavedColumn : public RankExchange {
   std::vector<Rebalance> rebalances() const override { return saved_.rebalances; }
   void keep_own(Particles&) const override { cannot_step(); }
   void migrate(Particles&, const std::vector<PerElement>&, std::vector<PairSpring>&) override { cannot_step(); }
+  Eigen::AlignedBox2d column_xy_m() const override { cannot_step(); }
   void add_ghosts(Particles&) override { cannot_step(); }
   int ghost_count() const override { return saved_.ghosts.count(); }
   void refresh_ghosts(Particles&) override { cannot_step(); }

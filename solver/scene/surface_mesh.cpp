@@ -47,12 +47,15 @@ BadEdge first_bad_edge(const SurfaceMesh& m) {
   return {};
 }
 
+double triangle_area_m2(const SurfaceMesh& m, int t) {
+  const auto& v = m.triangles[t];
+  const Eigen::Vector3d& a = m.vertices[v[0]];
+  return 0.5 * (m.vertices[v[1]] - a).cross(m.vertices[v[2]] - a).norm();
+}
+
 int first_degenerate_triangle(const SurfaceMesh& m, double min_area_m2) {
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-    const auto& v = m.triangles[t];
-    const Eigen::Vector3d& a = m.vertices[v[0]];
-    if (0.5 * (m.vertices[v[1]] - a).cross(m.vertices[v[2]] - a).norm() < min_area_m2) return static_cast<int>(t);
-  }
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    if (triangle_area_m2(m, static_cast<int>(t)) < min_area_m2) return static_cast<int>(t);
   return -1;
 }
 

@@ -34,6 +34,8 @@ struct BadEdge {
   int triangles = 0;          // how many triangles use it
 };
 BadEdge first_bad_edge(const SurfaceMesh& m);
+// Triangle t's area (m^2).
+double triangle_area_m2(const SurfaceMesh& m, int t);
 // The index of the first triangle whose area is below `min_area_m2`, or -1.
 int first_degenerate_triangle(const SurfaceMesh& m, double min_area_m2);
 // The volume the mesh encloses (divergence theorem; positive for outward-facing triangles). For an

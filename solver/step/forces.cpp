@@ -197,7 +197,7 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
       const ContactGeometry g{mc[c].normal, b.radius_m - mc[c].distance_m, b.radius_m, 0};
       const Vec3 fw = wall_force(b, g, mw.velocity_m_per_s, history, f, m);
       share.mesh_force_N[mesh_of[c]] -= fw;
-      const int t = mw.first_triangle + mc[c].triangle;
+      const int t = mw.first_triangle + mw.triangles()[mc[c].triangle].id;  // by the whole mesh's number
       if (share.triangle_contacts[t] == 0 && share.triangle_load_N[t] == 0) share.touched.push_back(t);
       share.triangle_contacts[t] += g.delta > 0;
       share.triangle_load_N[t] += fw.dot(g.n);

@@ -51,9 +51,16 @@ ClosestPoint closest_point_on_triangle(const MeshTriangle& t, const Eigen::Vecto
   return {q, MeshFeature::kEdge, w < kOnFeature ? 0 : u < kOnFeature ? 1 : 2};  // opposite the zero weight
 }
 
-MeshWall::MeshWall(const SurfaceMesh& mesh, double reach_m) : vertex_count_(static_cast<int>(mesh.vertices.size())) {
+MeshWall::MeshWall(const SurfaceMesh& mesh, double reach_m)
+    : MeshWall(mesh, reach_m, Eigen::AlignedBox2d(Eigen::Vector2d::Constant(-INFINITY), Eigen::Vector2d::Constant(INFINITY))) {}
+
+MeshWall::MeshWall(const SurfaceMesh& mesh, double reach_m, const Eigen::AlignedBox2d& within_xy) {
   std::map<std::array<int, 2>, int> edge_of;
-  for (const auto& v : mesh.triangles) {
+  for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
+    const std::array<int, 3>& v = mesh.triangles[k];
+    Eigen::AlignedBox2d box(mesh.vertices[v[0]].head<2>());
+    box.extend(mesh.vertices[v[1]].head<2>()).extend(mesh.vertices[v[2]].head<2>());
+    if (!box.intersects(within_xy)) continue;
     MeshTriangle t;
     t.a = mesh.vertices[v[0]];
     t.b = mesh.vertices[v[1]];
@@ -65,21 +72,23 @@ MeshWall::MeshWall(const SurfaceMesh& mesh, double reach_m) : vertex_count_(stat
     t.bounding_radius_m = std::sqrt(std::max({(t.a - t.centre).squaredNorm(), (t.b - t.centre).squaredNorm(),
                                               (t.c - t.centre).squaredNorm()}));
     t.vertex = v;
-    for (int k = 0; k < 3; ++k) {
-      const std::array<int, 2> e{std::min(v[k], v[(k + 1) % 3]), std::max(v[k], v[(k + 1) % 3])};
+    t.id = static_cast<int>(k);
+    for (int j = 0; j < 3; ++j) {
+      const std::array<int, 2> e{std::min(v[j], v[(j + 1) % 3]), std::max(v[j], v[(j + 1) % 3])};
       const auto [it, added] = edge_of.emplace(e, static_cast<int>(edges_.size()));
       if (added) edges_.push_back(e);
-      t.edge[k] = it->second;
+      t.edge[j] = it->second;
     }
     triangles_.push_back(t);
   }
-  // The grid: cells of the reach, over the mesh's box grown by it; each triangle listed in every
-  // cell its own box grown by the reach overlaps.
+  // The grid: cells of the reach, over the triangles' box grown by it; each triangle listed in
+  // every cell its own box grown by the reach overlaps.
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
-  for (const Eigen::Vector3d& x : mesh.vertices) {
-    lo = lo.cwiseMin(x);
-    hi = hi.cwiseMax(x);
+  for (const MeshTriangle& t : triangles_) {
+    lo = lo.cwiseMin(t.a).cwiseMin(t.b).cwiseMin(t.c);
+    hi = hi.cwiseMax(t.a).cwiseMax(t.b).cwiseMax(t.c);
   }
+  if (triangles_.empty()) lo = hi = Eigen::Vector3d::Zero();  // a share without any: one empty cell
   cell_m_ = reach_m;
   origin_ = lo - Eigen::Vector3d::Constant(reach_m);
   for (int d = 0; d < 3; ++d) dims_[d] = std::max(1, static_cast<int>(std::ceil((hi[d] - lo[d] + 2 * reach_m) / cell_m_)));

@@ -18,6 +18,11 @@
 // with the triangles near elements, not with the mesh. In the force loop an element does not look
 // the grid up at every step: its candidates (MeshCandidates) are listed with its neighbour list,
 // within the list's skin, and met in the grid's order, so the contacts are the same.
+//
+// On a rank of a run on several, a MeshWall holds only the triangles the rank's elements can meet
+// (those over its column and its ghosts, in x and y): a foundry's fine pattern is not held whole by
+// every rank. Its triangles keep their order, so the contacts are met in the same order as with
+// the whole mesh, and each knows its number in the whole mesh, which the loads are kept by.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -39,11 +44,12 @@ struct MeshTriangle {
   double area_m2;
   Eigen::Vector3d centre;         // of the sphere around it (m): the centroid
   double bounding_radius_m;       // every point of it within this of the centre
+  int id;                         // its index among the whole mesh's (SurfaceMesh::triangles)
 };
 
 // One contact of a sphere with the mesh, after the features found twice were merged.
 struct MeshContact {
-  int triangle;             // the triangle it is counted on (its loads go there)
+  int triangle;             // the triangle it is counted on (in triangles(); its loads go to its id)
   MeshFeature feature;
   int feature_id;           // the triangle's index, the edge's or the vertex's
   Eigen::Vector3d normal;   // unit, from the surface point to the centre
@@ -66,6 +72,8 @@ class MeshWall {
   // `reach_m`: the largest distance from a centre at which a contact can act (the largest element
   // radius plus the walls' largest force range); the grid lists the triangles within it.
   MeshWall(const SurfaceMesh& mesh, double reach_m);
+  // Only the triangles whose box meets `within_xy` in x and y (in the mesh's frame; a rank's share).
+  MeshWall(const SurfaceMesh& mesh, double reach_m, const Eigen::AlignedBox2d& within_xy);
 
   // The contacts of a sphere centred at x (world frame) with surface points closer than reach_m
   // (at most the grid's reach); at most `max_out` of them, the nearest. Returns the count.
@@ -80,7 +88,6 @@ class MeshWall {
   void candidates(const Eigen::Vector3d& x, double reach_m, double margin_m, std::vector<int>& out) const;
 
   const std::vector<MeshTriangle>& triangles() const { return triangles_; }
-  int vertex_count() const { return vertex_count_; }
   // Where the mesh is: its frame is the world's shifted by this (m); and its velocity (m/s).
   Eigen::Vector3d offset_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_m_per_s = Eigen::Vector3d::Zero();
@@ -90,7 +97,6 @@ class MeshWall {
  private:
   std::vector<MeshTriangle> triangles_;
   std::vector<std::array<int, 2>> edges_;  // vertex ids
-  int vertex_count_ = 0;
   // The cell grid, in the mesh's frame: cells of cell_m from origin_, dims_ of them; cell k lists
   // cell_triangles_[cell_start_[k] .. cell_start_[k + 1]).
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();

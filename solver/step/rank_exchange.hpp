@@ -8,6 +8,7 @@
 // (keyed by element ids); then the ghosts are made again. Between builds, only the ghosts' motion
 // is refreshed, once a step.
 #pragma once
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ class RankExchange {
   // faces, so that the ranks' stepping times even out once the elements have migrated.
   virtual void rebalance(const Particles& p, long step, double time_s) = 0;
   virtual std::vector<Rebalance> rebalances() const = 0;  // those made so far
+  // This rank's column in the cross-section (x and y, m; the outer faces infinite), which holds its
+  // own elements once they have migrated. What of a pattern the rank can meet lies near it.
+  virtual Eigen::AlignedBox2d column_xy_m() const = 0;
   // Appends the ghosts to p's own elements, as the other ranks hold them now.
   virtual void add_ghosts(Particles& p) = 0;
   // How many ghosts follow the own elements now (0 between migrate and add_ghosts).

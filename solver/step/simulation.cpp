@@ -72,10 +72,15 @@ Simulation::Simulation(const Scene& scene, Particles particles, bool start, Rank
   for (const ElementClass& c : scene.classes) reach_m = std::max(reach_m, c.diameter_m / 2);
   double range_m = 0;
   for (const PairParams& w : table_.wall) range_m = std::max(range_m, w.range_m);
+  mesh_reach_m_ = reach_m + range_m + scene.skin_m;
   for (const Pattern& pattern : scene.patterns) {
-    meshes_.emplace_back(pattern.mesh, reach_m + range_m + scene.skin_m);
+    // On a rank of several, none until the rank's column is known (cut_meshes).
+    if (ranks_)
+      meshes_.emplace_back(pattern.mesh, mesh_reach_m_, Eigen::AlignedBox2d());
+    else
+      meshes_.emplace_back(pattern.mesh, mesh_reach_m_);
     meshes_.back().first_triangle = mesh_triangles_;
-    mesh_triangles_ += static_cast<int>(meshes_.back().triangles().size());
+    mesh_triangles_ += static_cast<int>(pattern.mesh.triangles.size());
   }
   if (!start) return;
   // Of the whole packing (the same on every rank): the same limit, and so the same steps, and the
@@ -402,6 +407,7 @@ void Simulation::list_mesh_candidates() {
   for (std::size_t k = 0; !stale && k < meshes_.size(); ++k)
     stale = (meshes_[k].offset_m - mesh_candidates_[k].offset_m).norm() >= skin_m / 4;
   if (!stale) return;
+  cut_meshes();
   // Around each element's centre of the list's build, which it stays within half the skin of; with
   // the mesh a quarter of it from where it is now, a margin of the whole skin holds both.
   const int n = owned();
@@ -418,6 +424,36 @@ void Simulation::list_mesh_candidates() {
     }
   }
   mesh_candidates_build_ = neighbours_.builds();
+}
+
+void Simulation::cut_meshes() {
+  if (!ranks_) return;
+  // The candidates are listed at most a quarter of the skin of travel apart: a cut with a margin
+  // of the skin holds them until the pattern has gone that, less the quarter (a sideways-moving
+  // pattern is cut again every few thousand steps, a pass over its triangles each time).
+  const double skin_m = neighbours_.skin_m(), margin_m = skin_m;
+  const Eigen::AlignedBox2d column = ranks_->column_xy_m();
+  mesh_cuts_.resize(meshes_.size(), {Eigen::AlignedBox2d(), Eigen::Vector2d::Zero()});
+  for (std::size_t k = 0; k < meshes_.size(); ++k) {
+    MeshWall& m = meshes_[k];
+    MeshCut& cut = mesh_cuts_[k];
+    const Eigen::Vector2d offset = m.offset_m.head<2>();
+    const bool same_column = cut.column_xy_m.min() == column.min() && cut.column_xy_m.max() == column.max();
+    if (same_column && (offset - cut.offset_xy_m).norm() + skin_m / 4 < margin_m) continue;
+    // The candidates are listed around where the elements were at their list's build: in the
+    // column, or half the skin beyond it after a build that did not migrate them (a restart),
+    // and the elements go half the skin further. Over the column grown by the skin, the grid's
+    // reach and the margin, in the pattern's frame.
+    const Eigen::Vector2d grow = Eigen::Vector2d::Constant(skin_m + mesh_reach_m_ + margin_m);
+    MeshWall share(scene_.patterns[k].mesh, mesh_reach_m_,
+                   Eigen::AlignedBox2d(column.min() - grow - offset, column.max() + grow - offset));
+    share.offset_m = m.offset_m;
+    share.velocity_m_per_s = m.velocity_m_per_s;
+    share.present = m.present;
+    share.first_triangle = m.first_triangle;
+    m = std::move(share);
+    cut = {column, offset};
+  }
 }
 
 void Simulation::place_walls() {
@@ -438,6 +474,12 @@ void Simulation::place_walls() {
         break;
     }
   }
+}
+
+int Simulation::mesh_triangles_held() const {
+  int n = 0;
+  for (const MeshWall& m : meshes_) n += static_cast<int>(m.triangles().size());
+  return n;
 }
 
 double Simulation::pattern_volume_m3() const {

@@ -175,6 +175,7 @@ class Simulation {
   const WallTable& walls() const { return walls_; }
   // The patterns as walls, where they are now (the scene's patterns, in its order).
   const std::vector<MeshWall>& meshes() const { return meshes_; }
+  int mesh_triangles_held() const;  // of all patterns, what this process holds (a rank: its share)
   double pattern_volume_m3() const;  // of the patterns in the flask now (a carried one: with the plate)
   // The last step's loads on the patterns' triangles, numbered across the meshes
   // (MeshWall::first_triangle): the normal load (N) and the elements touching each. On a rank of
@@ -215,6 +216,10 @@ class Simulation {
   void sort_in_space();  // re-order the particles by cell, before each neighbour list build
   void place_walls();    // the plate's wall and the patterns where the plate and the clock say
   void list_mesh_candidates();  // again after a list build, or once a pattern has moved a quarter of the skin
+  // On a rank of several, each pattern cut to the triangles its own elements can meet (near its
+  // column), with a margin for the pattern's travel in x and y: again once it has travelled that
+  // far, or the columns have moved (the candidates are listed anew after it).
+  void cut_meshes();
   // The members the scene decides; with `start`, also the first neighbour list and forces (a
   // restore reads them instead).
   Simulation(const Scene& scene, Particles particles, bool start, RankExchange* ranks = nullptr);
@@ -257,6 +262,13 @@ class Simulation {
   std::vector<MeshCandidates> mesh_candidates_;
   int mesh_candidates_build_ = -1;
   int mesh_triangles_ = 0;
+  double mesh_reach_m_ = 0;  // the patterns' grids' reach: the largest radius, force range and the skin
+  // Each pattern's cut on a rank of several: near which column and at which offset (m).
+  struct MeshCut {
+    Eigen::AlignedBox2d column_xy_m;
+    Eigen::Vector2d offset_xy_m;
+  };
+  std::vector<MeshCut> mesh_cuts_;
   Plate plate_;
   WallLoads loads_;
   std::vector<double> wall_history_;

@@ -248,7 +248,7 @@ TEST_CASE("the step pattern squeezed, coarse: no element inside it, and it carri
   int top_contacts = 0;
   const std::vector<MeshTriangle>& tris = sim.meshes()[0].triangles();
   for (std::size_t t = 0; t < tris.size(); ++t)
-    if (tris[t].normal.z() > 0.99) top_load += load_N[t], top_contacts += contacts[t];
+    if (tris[t].normal.z() > 0.99) top_load += load_N[tris[t].id], top_contacts += contacts[tris[t].id];
   CHECK(top_contacts > 0);
   CHECK(top_load > 0);
   // The walls' output paints it: cell data pressure_Pa and contacts on the pattern's triangles.

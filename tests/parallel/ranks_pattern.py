@@ -3,10 +3,11 @@ examples/pattern-step.yaml with 300 elements (its step pattern spans the box's m
 ranks' columns meet and four ranks' corners are).
 
 On 2 and 4 ranks: each id once in every snapshot, no element's centre inside the pattern at the
-end, and the pattern's load (its triangles' pressure times their area, the walls' snapshot summed
-over the ranks) within 3 sd of one process's over seeds 1-5. Then, from one process's settled
-fill, the pattern moved sideways through the bed (motion: velocity) for about 500 steps, on 1, 2
-and 4 ranks: every position within 1e-9 of the smallest radius of one process's.
+end, the pattern's load (its triangles' pressure times their area, the walls' snapshot summed
+over the ranks) within 3 sd of one process's over seeds 1-5, and each rank holding only its share
+of the triangles (run.json). Then, from one process's settled fill, the pattern moved sideways
+through the bed (motion: velocity) for about 500 steps, on 1, 2 and 4 ranks: every position
+within 1e-9 of the smallest radius of one process's (the ranks cut their shares again as it goes).
 
     pvpython ranks_pattern.py GSDEM SCENE WORK_DIR MPIRUN...   (MPIRUN: mpirun and its options, no -np)
 """
@@ -88,6 +89,10 @@ for ranks in (2, 4):
           (ranks, load, (load - mean) / sd, inside, j["ranks"]["elements"]))
     if inside:
         raise SystemExit("%d ranks: %d elements inside the pattern" % (ranks, inside))
+    held, whole = j["ranks"]["pattern_triangles"], j["patterns"][0]["triangles"]
+    print("%d ranks: the pattern's %d triangles, held per rank %s" % (ranks, whole, held))
+    if max(held) >= whole or sum(held) < whole:
+        raise SystemExit("%d ranks: the ranks hold %s of the pattern's %d triangles" % (ranks, held, whole))
     if abs(load - mean) > 3 * sd:
         raise SystemExit("%d ranks: the pattern's load %.1f N, beyond 3 sd of one process's" % (ranks, load))
 

@@ -351,3 +351,55 @@ TEST_CASE("an element's candidate triangles give the contacts the grid gives whi
   }
   CHECK(met > 300);  // most points are near the surface, not in the air around it
 }
+
+TEST_CASE("a rank's share of a pattern meets, near its column, the contacts of the whole pattern", "[mesh_wall][surface_file]") {
+  // The step pattern cut to the triangles over x < 0, y < 0 (a quarter; what a rank of several holds,
+  // Simulation::cut_meshes): each kept triangle knows its number in the whole mesh, and spheres of
+  // 3 mm reach within that quarter, 3 mm from its faces, find the whole mesh's contacts bit for bit.
+  SurfaceMesh mesh = read_surface_mesh(test::example("patterns/step.stl"));
+  for (V& x : mesh.vertices) x *= 1e-3;  // mm
+  const double reach = 3e-3;
+  const Eigen::AlignedBox2d quarter(Eigen::Vector2d(-1, -1), Eigen::Vector2d(0, 0));
+  const MeshWall whole(mesh, reach), share(mesh, reach, quarter);
+  // The triangles whose box meets the quarter, in the whole mesh's order.
+  std::vector<int> over;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    Eigen::AlignedBox2d box(mesh.vertices[mesh.triangles[t][0]].head<2>());
+    box.extend(mesh.vertices[mesh.triangles[t][1]].head<2>()).extend(mesh.vertices[mesh.triangles[t][2]].head<2>());
+    if (box.intersects(quarter)) over.push_back(static_cast<int>(t));
+  }
+  REQUIRE(share.triangles().size() == over.size());
+  CHECK(over.size() < whole.triangles().size() / 2);
+  for (std::size_t t = 0; t < over.size(); ++t) {
+    CHECK(share.triangles()[t].id == over[t]);
+    CHECK(share.triangles()[t].a == whole.triangles()[over[t]].a);
+  }
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+  for (const V& x : mesh.vertices) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  int met = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const V x((lo.x() - reach) * u(rng) - reach, (lo.y() - reach) * u(rng) - reach,
+              lo.z() - reach + u(rng) * (hi.z() - lo.z() + 2 * reach));
+    MeshContact in_whole[8], in_share[8];
+    const int n = whole.contacts(x, reach, in_whole, 8);
+    REQUIRE(share.contacts(x, reach, in_share, 8) == n);
+    for (int c = 0; c < n; ++c) {
+      CHECK(share.triangles()[in_share[c].triangle].id == in_whole[c].triangle);
+      CHECK(in_share[c].feature == in_whole[c].feature);
+      CHECK(in_share[c].distance_m == in_whole[c].distance_m);
+      CHECK(in_share[c].normal == in_whole[c].normal);
+    }
+    met += n > 0;
+  }
+  CHECK(met > 300);
+  // A share over none of the pattern holds nothing and meets nothing.
+  const MeshWall none(mesh, reach, Eigen::AlignedBox2d(Eigen::Vector2d(1, 1), Eigen::Vector2d(2, 2)));
+  CHECK(none.triangles().empty());
+  MeshContact c[8];
+  CHECK(none.contacts((lo + hi) / 2, reach, c, 8) == 0);
+}
