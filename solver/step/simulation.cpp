@@ -74,11 +74,8 @@ Simulation::Simulation(const Scene& scene, Particles particles, bool start, Rank
   for (const PairParams& w : table_.wall) range_m = std::max(range_m, w.range_m);
   mesh_reach_m_ = reach_m + range_m + scene.skin_m;
   for (const Pattern& pattern : scene.patterns) {
-    // On a rank of several, none until the rank's column is known (cut_meshes).
-    if (ranks_)
-      meshes_.emplace_back(pattern.mesh, mesh_reach_m_, Eigen::AlignedBox2d());
-    else
-      meshes_.emplace_back(pattern.mesh, mesh_reach_m_);
+    // On a rank of several, none of it until the rank's column is known (cut_meshes).
+    meshes_.emplace_back(pattern.mesh, mesh_reach_m_, ranks_ ? Eigen::AlignedBox2d() : kEverywhere);
     meshes_.back().first_triangle = mesh_triangles_;
     mesh_triangles_ += static_cast<int>(pattern.mesh.triangles.size());
   }
@@ -199,6 +196,11 @@ std::unique_ptr<Simulation> Simulation::from_pieces(std::vector<Simulation> piec
   sim->shares_build_ = -1;
   sim->moved_beyond_skin_ = false;
   sim->coordination_step_ = -1;
+  // The pieces held their old ranks' shares of the patterns: this rank cuts its own, one process
+  // holds them whole.
+  sim->mesh_cuts_.clear();
+  if (!ranks)
+    for (std::size_t k = 0; k < sim->meshes_.size(); ++k) sim->hold_mesh(k, kEverywhere);
   sim->agree_on_elements();
   sim->rebuild_neighbours(std::move(springs), true);
   sim->phase_clock_ = std::chrono::steady_clock::now();
@@ -445,15 +447,20 @@ void Simulation::cut_meshes() {
     // and the elements go half the skin further. Over the column grown by the skin, the grid's
     // reach and the margin, in the pattern's frame.
     const Eigen::Vector2d grow = Eigen::Vector2d::Constant(skin_m + mesh_reach_m_ + margin_m);
-    MeshWall share(scene_.patterns[k].mesh, mesh_reach_m_,
-                   Eigen::AlignedBox2d(column.min() - grow - offset, column.max() + grow - offset));
-    share.offset_m = m.offset_m;
-    share.velocity_m_per_s = m.velocity_m_per_s;
-    share.present = m.present;
-    share.first_triangle = m.first_triangle;
-    m = std::move(share);
+    hold_mesh(k, Eigen::AlignedBox2d(column.min() - grow - offset, column.max() + grow - offset));
     cut = {column, offset};
   }
+}
+
+void Simulation::hold_mesh(std::size_t k, const Eigen::AlignedBox2d& within_xy) {
+  MeshWall& m = meshes_[k];
+  MeshWall share(scene_.patterns[k].mesh, mesh_reach_m_, within_xy);
+  share.offset_m = m.offset_m;
+  share.velocity_m_per_s = m.velocity_m_per_s;
+  share.present = m.present;
+  share.first_triangle = m.first_triangle;
+  m = std::move(share);
+  mesh_candidates_build_ = -1;  // their numbers are of the triangles held before
 }
 
 void Simulation::place_walls() {

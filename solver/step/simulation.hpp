@@ -220,6 +220,10 @@ class Simulation {
   // column), with a margin for the pattern's travel in x and y: again once it has travelled that
   // far, or the columns have moved (the candidates are listed anew after it).
   void cut_meshes();
+  // Pattern k's wall made anew of the triangles over within_xy (its frame), where it is now.
+  void hold_mesh(std::size_t k, const Eigen::AlignedBox2d& within_xy);
+  static inline const Eigen::AlignedBox2d kEverywhere{Eigen::Vector2d::Constant(-INFINITY),
+                                                      Eigen::Vector2d::Constant(INFINITY)};
   // The members the scene decides; with `start`, also the first neighbour list and forces (a
   // restore reads them instead).
   Simulation(const Scene& scene, Particles particles, bool start, RankExchange* ranks = nullptr);

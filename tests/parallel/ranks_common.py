@@ -3,7 +3,9 @@ reading a run's snapshots, whole or in pieces (pvpython's VTK)."""
 import json
 import os
 import re
+import signal
 import subprocess
+import time
 
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPPolyDataReader
 
@@ -13,15 +15,38 @@ ENV = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_"
 ENV["OMP_NUM_THREADS"] = "1"
 
 
-def run(gsdem, mpirun, scene_file, out, ranks=1, threads=1, extra=()):
-    """gsdem run SCENE -o OUT on `ranks` ranks (one process without mpirun); its run.json."""
-    cmd = [gsdem, "run", str(scene_file), "-o", str(out), "-q", "--threads", str(threads), *extra]
+def run(gsdem, mpirun, scene_file, out, ranks=1, threads=1, extra=(), restart=False):
+    """gsdem run SCENE -o OUT (or --restart OUT) on `ranks` ranks (one process without mpirun); its
+    run.json."""
+    cmd = [gsdem, "run", str(scene_file), "--restart" if restart else "-o", str(out), "-q", "--threads", str(threads),
+           *extra]
     if ranks > 1:
         cmd = [*mpirun, "-np", str(ranks), *cmd]
     done = subprocess.run(cmd, env=ENV, capture_output=True, text=True)
     if done.returncode != 0:
         raise SystemExit("failed (%d): %s\n%s%s" % (done.returncode, " ".join(cmd), done.stdout, done.stderr))
     return json.loads((out / "run.json").read_text())
+
+
+def stop_after_rows(cmd, out, ranks, rows):
+    """Runs `cmd` (a gsdem run into `out`, under mpirun when ranks > 1) and stops it by SIGTERM to
+    each of its processes once history.csv has more than `rows` rows (the ranks agree on a step and
+    each writes its checkpoint); run.json must then say stopped."""
+    job = subprocess.Popen(cmd, env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    for _ in range(1200):
+        if (out / "history.csv").exists() and sum(1 for _ in open(out / "history.csv")) > rows:
+            break
+        time.sleep(0.02)
+    if ranks == 1:
+        job.send_signal(signal.SIGTERM)
+    else:  # its ranks themselves (mpirun forwards a signal only after a while)
+        ranks_pids = subprocess.run(["pgrep", "-P", str(job.pid), "-f", "gsdem run"], capture_output=True, text=True)
+        for pid in ranks_pids.stdout.split():
+            os.kill(int(pid), signal.SIGTERM)
+    job.wait(timeout=120)
+    status = json.loads((out / "run.json").read_text())["status"]
+    if status != "stopped":
+        raise SystemExit("%s: run.json says %s, not stopped\n%s" % (out, status, job.stderr.read().decode()))
 
 
 def snapshots(out, series="particles"):

@@ -8,6 +8,8 @@ over the ranks) within 3 sd of one process's over seeds 1-5, and each rank holdi
 of the triangles (run.json). Then, from one process's settled fill, the pattern moved sideways
 through the bed (motion: velocity) for about 500 steps, on 1, 2 and 4 ranks: every position
 within 1e-9 of the smallest radius of one process's (the ranks cut their shares again as it goes).
+Last, a run on 2 ranks stopped in the squeeze and continued in one process and on 3 ranks (each
+holding the pattern whole, or its own share): no element inside the pattern, its load within 3 sd.
 
     pvpython ranks_pattern.py GSDEM SCENE WORK_DIR MPIRUN...   (MPIRUN: mpirun and its options, no -np)
 """
@@ -27,7 +29,7 @@ from vtkmodules.vtkFiltersModeling import vtkSelectEnclosedPoints
 from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from ranks_common import check_snapshots, particles, read, run, snapshots
+from ranks_common import ENV, check_snapshots, particles, read, run, snapshots, stop_after_rows
 
 gsdem, scene, work = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
 mpirun = sys.argv[4:]
@@ -127,4 +129,21 @@ for ranks in (1, 2, 4):
           "process's" % (steps, ranks, worst))
     if worst > 1e-9:
         raise SystemExit("the moving pattern on %d ranks: a position %.3g of r_min from one process's" % (ranks, worst))
+
+# Continued on another rank count: the old ranks' shares of the pattern are not what the new ranks,
+# or one process, hold.
+CHECKPOINTS = [*SMALL, "--set", "output.checkpoint_every_s=0.05"]
+stopped = work / "stopped_2"
+stop_after_rows([*mpirun, "-np", "2", gsdem, "run", str(scene), "-o", str(stopped), "-q", "--threads", "1",
+                 *CHECKPOINTS], stopped, 2, 300)
+for ranks in (1, 3):
+    out = work / ("continued_%d" % ranks)
+    shutil.copytree(stopped, out)
+    j = run(gsdem, mpirun, scene, out, ranks, extra=CHECKPOINTS, restart=True)
+    check_snapshots(out, count)
+    load, inside = pattern_load_N(out), inside_pattern(out)
+    print("2 ranks stopped at t = %.3f s, continued on %d: the pattern's load %.1f N (%.1f sd from the mean), %d "
+          "elements inside it" % (j["restarts"][-1]["time_s"], ranks, load, (load - mean) / sd, inside))
+    if inside or abs(load - mean) > 3 * sd:
+        raise SystemExit("continued on %d ranks: %d elements inside the pattern, its load %.1f N" % (ranks, inside, load))
 print("ranks_pattern: passed")

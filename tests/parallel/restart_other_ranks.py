@@ -18,13 +18,11 @@ import json
 import os
 import pathlib
 import shutil
-import signal
 import subprocess
 import sys
-import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from ranks_common import ENV, check_snapshots
+from ranks_common import ENV, check_snapshots, stop_after_rows
 import ranks_common
 
 gsdem, scene, work = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
@@ -45,23 +43,8 @@ def history(out):
 
 
 def stopped_run(out, ranks, rows, restart=False):
-    """The run started (or continued), stopped by SIGTERM to each of its processes once history.csv
-    has more than `rows` rows (the ranks agree on a step and each writes its checkpoint)."""
-    job = subprocess.Popen(command(out, ranks, restart), env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    for _ in range(1200):
-        if (out / "history.csv").exists() and sum(1 for _ in open(out / "history.csv")) > rows:
-            break
-        time.sleep(0.02)
-    if ranks == 1:
-        job.send_signal(signal.SIGTERM)
-    else:  # its ranks themselves (mpirun forwards a signal only after a while)
-        ranks_pids = subprocess.run(["pgrep", "-P", str(job.pid), "-f", "gsdem run"], capture_output=True, text=True)
-        for pid in ranks_pids.stdout.split():
-            os.kill(int(pid), signal.SIGTERM)
-    job.wait(timeout=120)
-    status = json.loads((out / "run.json").read_text())["status"]
-    if status != "stopped":
-        raise SystemExit("%s: run.json says %s, not stopped\n%s" % (out, status, job.stderr.read().decode()))
+    """The run started (or continued), stopped once history.csv has more than `rows` rows."""
+    stop_after_rows(command(out, ranks, restart), out, ranks, rows)
 
 
 def continued(stopped, out, ranks):
