@@ -135,20 +135,33 @@ void print_ranks(const Scene& s, const ContactTable& t, const Particles& packing
               "pair reach)\n", ranks, reach_m * 1e3);
   RankLoad most{0, 0};
   double most_share = 0;
+  int all_triangles = 0, most_triangles = 0;
+  for (const Pattern& p : s.patterns) all_triangles += static_cast<int>(p.mesh.triangles.size());
   for (int r = 0; r < ranks; ++r) {
     const RankLoad& l = loads[r];
     const double share = l.elements ? double(l.ghosts) / l.elements : 0.0;
     most = {std::max(most.elements, l.elements), std::max(most.ghosts, l.ghosts)};
     most_share = std::max(most_share, share);
+    const Column& c = columns.column(r);
+    // Its share of the patterns, where they are at the start (Simulation::cut_meshes).
+    const Eigen::AlignedBox2d column(Eigen::Vector2d(c.x_lo, c.y_lo), Eigen::Vector2d(c.x_hi, c.y_hi));
+    const Eigen::AlignedBox2d near = pattern_share_xy_m(column, Eigen::Vector2d::Zero(), s.skin_m, pattern_grid_reach_m(s, t));
+    int triangles = 0;
+    for (const Pattern& p : s.patterns)
+      for (std::size_t k = 0; k < p.mesh.triangles.size(); ++k) triangles += triangle_over(p.mesh, static_cast<int>(k), near);
+    most_triangles = std::max(most_triangles, triangles);
     if (ranks <= 16) {
-      const Column& c = columns.column(r);
-      std::printf("  rank %d: %d elements, %d ghosts (%.0f %%), x %s..%s mm, y %s..%s mm\n", r, l.elements, l.ghosts,
+      std::printf("  rank %d: %d elements, %d ghosts (%.0f %%), x %s..%s mm, y %s..%s mm", r, l.elements, l.ghosts,
                   100 * share, bound_mm(c.x_lo).c_str(), bound_mm(c.x_hi).c_str(), bound_mm(c.y_lo).c_str(),
                   bound_mm(c.y_hi).c_str());
+      if (all_triangles) std::printf(", %d of the patterns' %d triangles", triangles, all_triangles);
+      std::printf("\n");
     }
   }
-  std::printf("  at most %d elements and %d ghosts on a rank (ghosts %.0f %% of the elements at most)\n", most.elements,
+  std::printf("  at most %d elements and %d ghosts on a rank (ghosts %.0f %% of the elements at most)", most.elements,
               most.ghosts, 100 * most_share);
+  if (all_triangles) std::printf(", %d of the patterns' %d triangles", most_triangles, all_triangles);
+  std::printf("\n");
   if (most_share > 0.5)
     std::printf("  a bed this small gains little on %d ranks: each would step more than half its elements again as "
                 "ghosts\n", ranks);
@@ -555,7 +568,7 @@ int main(int argc, char** argv) {
   check->add_option("scene", scene_path, "scene file (YAML)")->required();
   check->add_option("--set", overrides, "override a scene key: key=value (dotted keys, e.g. material.friction=0.3)");
   int check_ranks = 1;
-  check->add_option("--ranks", check_ranks, "also say what each of R ranks (MPI) would hold: its column, elements and ghosts")
+  check->add_option("--ranks", check_ranks, "also say what each of R ranks (MPI) would hold: its column, elements, ghosts and share of the patterns' triangles")
       ->check(CLI::Range(1, 100000));
   int check_threads = 0;
   check->add_option("--threads", check_threads, "OpenMP threads the wall time is estimated for (default: as gsdem run)")

@@ -57,10 +57,8 @@ MeshWall::MeshWall(const SurfaceMesh& mesh, double reach_m)
 MeshWall::MeshWall(const SurfaceMesh& mesh, double reach_m, const Eigen::AlignedBox2d& within_xy) {
   std::map<std::array<int, 2>, int> edge_of;
   for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
+    if (!triangle_over(mesh, static_cast<int>(k), within_xy)) continue;
     const std::array<int, 3>& v = mesh.triangles[k];
-    Eigen::AlignedBox2d box(mesh.vertices[v[0]].head<2>());
-    box.extend(mesh.vertices[v[1]].head<2>()).extend(mesh.vertices[v[2]].head<2>());
-    if (!box.intersects(within_xy)) continue;
     MeshTriangle t;
     t.a = mesh.vertices[v[0]];
     t.b = mesh.vertices[v[1]];
@@ -217,6 +215,26 @@ int MeshWall::contacts(const Eigen::Vector3d& x, double reach_m, const int* cand
   }
   std::copy(keep.begin(), keep.begin() + kept, out);
   return kept;
+}
+
+double pattern_grid_reach_m(const Scene& scene, const ContactTable& table) {
+  double radius_m = 0, range_m = 0;
+  for (const ElementClass& c : scene.classes) radius_m = std::max(radius_m, c.diameter_m / 2);
+  for (const PairParams& w : table.wall) range_m = std::max(range_m, w.range_m);
+  return radius_m + range_m + scene.skin_m;
+}
+
+bool triangle_over(const SurfaceMesh& mesh, int t, const Eigen::AlignedBox2d& within_xy) {
+  const std::array<int, 3>& v = mesh.triangles[t];
+  Eigen::AlignedBox2d box(mesh.vertices[v[0]].head<2>());
+  box.extend(mesh.vertices[v[1]].head<2>()).extend(mesh.vertices[v[2]].head<2>());
+  return box.intersects(within_xy);
+}
+
+Eigen::AlignedBox2d pattern_share_xy_m(const Eigen::AlignedBox2d& column_xy_m, const Eigen::Vector2d& offset_xy_m,
+                                       double skin_m, double grid_reach_m) {
+  const Eigen::Vector2d grow = Eigen::Vector2d::Constant(2 * skin_m + grid_reach_m);
+  return {column_xy_m.min() - grow - offset_xy_m, column_xy_m.max() + grow - offset_xy_m};
 }
 
 void match_mesh_slots(double* slots, const MeshContact* contacts, int n, int* slot_of) {

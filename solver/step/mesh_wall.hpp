@@ -30,6 +30,8 @@
 #include <string>
 #include <vector>
 
+#include "contact/contact_table.hpp"
+#include "scene/scene.hpp"
 #include "scene/surface_mesh.hpp"
 
 namespace gsdem {
@@ -105,6 +107,19 @@ class MeshWall {
   std::vector<int> cell_start_, cell_triangles_;
   int cell_of(const Eigen::Vector3d& p) const;  // p in the mesh's frame; -1 off the grid
 };
+
+// The reach of a scene's patterns' grids: the largest element's radius, the walls' largest force
+// range and the neighbour list's skin (MeshCandidates).
+double pattern_grid_reach_m(const Scene& scene, const ContactTable& table);
+// Whether triangle t's box meets within_xy in x and y: a MeshWall over within_xy holds it.
+bool triangle_over(const SurfaceMesh& mesh, int t, const Eigen::AlignedBox2d& within_xy);
+// What a rank of several holds of a pattern at offset_xy_m (the cross-section, in its frame;
+// Simulation::cut_meshes): the triangles over its column grown by twice the skin and the grid's
+// reach. Its elements' candidates are listed around where they were at a list build, in the
+// column or half the skin beyond it (after a build that did not migrate them: a restart); they go
+// half the skin further, and the pattern a margin of the skin before it is cut again.
+Eigen::AlignedBox2d pattern_share_xy_m(const Eigen::AlignedBox2d& column_xy_m, const Eigen::Vector2d& offset_xy_m,
+                                       double skin_m, double grid_reach_m);
 
 // For each element, the triangles of one mesh it may meet until its neighbour list is built again
 // (MeshWall::candidates around the element's centre of that build, a margin of the list's skin):

@@ -66,13 +66,7 @@ Simulation::Simulation(const Scene& scene, Particles particles, bool start, Rank
       kernel_(select_force_kernel(scene.effects)),
       integrator_(scene.scheme, Eigen::Vector3d(0, 0, (scene.effects & kGravity) ? -scene.gravity_m_per_s2 : 0.0)),
       walls_(flask_walls(scene.flask)) {
-  // The patterns' grids list the triangles within reach of the largest element with the walls'
-  // largest force range, and the neighbour list's skin (MeshCandidates).
-  double reach_m = 0;
-  for (const ElementClass& c : scene.classes) reach_m = std::max(reach_m, c.diameter_m / 2);
-  double range_m = 0;
-  for (const PairParams& w : table_.wall) range_m = std::max(range_m, w.range_m);
-  mesh_reach_m_ = reach_m + range_m + scene.skin_m;
+  mesh_reach_m_ = pattern_grid_reach_m(scene, table_);
   for (const Pattern& pattern : scene.patterns) {
     // On a rank of several, none of it until the rank's column is known (cut_meshes).
     meshes_.emplace_back(pattern.mesh, mesh_reach_m_, ranks_ ? Eigen::AlignedBox2d() : kEverywhere);
@@ -430,24 +424,19 @@ void Simulation::list_mesh_candidates() {
 
 void Simulation::cut_meshes() {
   if (!ranks_) return;
-  // The candidates are listed at most a quarter of the skin of travel apart: a cut with a margin
-  // of the skin holds them until the pattern has gone that, less the quarter (a sideways-moving
-  // pattern is cut again every few thousand steps, a pass over its triangles each time).
-  const double skin_m = neighbours_.skin_m(), margin_m = skin_m;
+  const double skin_m = neighbours_.skin_m();
   const Eigen::AlignedBox2d column = ranks_->column_xy_m();
   mesh_cuts_.resize(meshes_.size(), {Eigen::AlignedBox2d(), Eigen::Vector2d::Zero()});
   for (std::size_t k = 0; k < meshes_.size(); ++k) {
-    MeshWall& m = meshes_[k];
     MeshCut& cut = mesh_cuts_[k];
-    const Eigen::Vector2d offset = m.offset_m.head<2>();
+    const Eigen::Vector2d offset = meshes_[k].offset_m.head<2>();
+    // The candidates are listed at most a quarter of the skin of travel apart: a share with a
+    // margin of the skin (pattern_share_xy_m) holds them until the pattern has gone that, less the
+    // quarter (a sideways-moving pattern is cut again every few thousand steps, a pass over its
+    // triangles each time).
     const bool same_column = cut.column_xy_m.min() == column.min() && cut.column_xy_m.max() == column.max();
-    if (same_column && (offset - cut.offset_xy_m).norm() + skin_m / 4 < margin_m) continue;
-    // The candidates are listed around where the elements were at their list's build: in the
-    // column, or half the skin beyond it after a build that did not migrate them (a restart),
-    // and the elements go half the skin further. Over the column grown by the skin, the grid's
-    // reach and the margin, in the pattern's frame.
-    const Eigen::Vector2d grow = Eigen::Vector2d::Constant(skin_m + mesh_reach_m_ + margin_m);
-    hold_mesh(k, Eigen::AlignedBox2d(column.min() - grow - offset, column.max() + grow - offset));
+    if (same_column && (offset - cut.offset_xy_m).norm() + skin_m / 4 < skin_m) continue;
+    hold_mesh(k, pattern_share_xy_m(column, offset, skin_m, mesh_reach_m_));
     cut = {column, offset};
   }
 }

@@ -20,6 +20,7 @@ import pathlib
 import re
 import shutil
 import statistics
+import subprocess
 import sys
 
 from vtkmodules.vtkCommonDataModel import vtkDataObject
@@ -95,6 +96,12 @@ for ranks in (2, 4):
     print("%d ranks: the pattern's %d triangles, held per rank %s" % (ranks, whole, held))
     if max(held) >= whole or sum(held) < whole:
         raise SystemExit("%d ranks: the ranks hold %s of the pattern's %d triangles" % (ranks, held, whole))
+    # gsdem check --ranks says the same beforehand (the columns stay as cut at the start).
+    said = subprocess.run([gsdem, "check", str(scene), "--ranks", str(ranks), *SMALL], env=ENV, capture_output=True,
+                          text=True, check=True).stdout
+    told = [int(n) for n in re.findall(r"^  rank \d+: .*, (\d+) of the patterns' %d triangles$" % whole, said, re.M)]
+    if told != held:
+        raise SystemExit("%d ranks: gsdem check says the ranks hold %s triangles, the run %s\n%s" % (ranks, told, held, said))
     if abs(load - mean) > 3 * sd:
         raise SystemExit("%d ranks: the pattern's load %.1f N, beyond 3 sd of one process's" % (ranks, load))
 
