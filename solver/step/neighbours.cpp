@@ -10,9 +10,11 @@
 namespace gsdem {
 
 namespace {
-// The threads for a pass over `rows` rows of the list (its build, the springs carried over): 2048
-// rows a thread at least, so that a small bed's list stays on one thread, the same list either way.
-int list_threads(int rows) { return std::max(1, std::min(omp_get_max_threads(), rows / 2048)); }
+// The threads for a pass over `rows` rows of the list (its build, the springs carried over): 512
+// rows a thread at least (some 100 microseconds of listing against a parallel region's few to
+// start), so that the smallest beds' lists stay on one thread; the same list either way. 2048 kept
+// the 2700-element pattern box's lists on one thread, and its run 9 % slower.
+int list_threads(int rows) { return std::max(1, std::min(omp_get_max_threads(), rows / 512)); }
 }  // namespace
 
 NeighbourList::NeighbourList(double skin_m, double extra_range_m, int history_doubles)
