@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <type_traits>
 #include <vector>
 
@@ -121,14 +122,23 @@ struct Particles {
   }
   template <class T>
   static void permute_array(const std::vector<int>& old_of_new, int width, std::vector<T>& a) {
-    std::vector<T> out(old_of_new.size() * width);
-    for (std::size_t k = 0; k < old_of_new.size(); ++k)
-      for (int c = 0; c < width; ++c) out[width * k + c] = a[width * static_cast<std::size_t>(old_of_new[k]) + c];
-    // Copied back where the count stays, so that the arrays keep their memory (the Python
-    // module's numpy views of them stay valid).
-    if (out.size() == a.size()) std::copy(out.begin(), out.end(), a.begin());
-    else a.swap(out);
+    // On the threads for a large bed (at 10^6 elements the arrays are 200 MB, sorted at every list
+    // build), through a buffer the threads write first (not zeroed by one thread before).
+    const long n = static_cast<long>(old_of_new.size());
+    const std::unique_ptr<T[]> buffer(new T[n * width]);
+    T* out = buffer.get();
+    const int* from = old_of_new.data();
+#pragma omp parallel for schedule(static) if (n > kThreadedFrom)
+    for (long k = 0; k < n; ++k)
+      for (int c = 0; c < width; ++c) out[width * k + c] = a[width * static_cast<std::size_t>(from[k]) + c];
+    // Copied back, so that the arrays keep their memory (the Python module's numpy views of them
+    // stay valid) where the count stays.
+    a.resize(n * width);
+    T* to = a.data();
+#pragma omp parallel for schedule(static) if (n > kThreadedFrom)
+    for (long k = 0; k < n * width; ++k) to[k] = out[k];
   }
+  static constexpr long kThreadedFrom = 1 << 15;  // elements: fewer are permuted faster on one thread
 
   Eigen::Map<Eigen::Vector3d> x(std::size_t i) { return Eigen::Map<Eigen::Vector3d>(&pos[3 * i]); }
   Eigen::Map<const Eigen::Vector3d> x(std::size_t i) const { return Eigen::Map<const Eigen::Vector3d>(&pos[3 * i]); }

@@ -55,3 +55,27 @@ TEST_CASE("particles: permute re-orders every array, a shorter order drops the r
   p.keep_first(5);  // more than it has: unchanged
   CHECK(p.size() == 1);
 }
+
+TEST_CASE("particles: a large bed is permuted on the threads, each array as one thread would", "[particles]") {
+  // Beyond kThreadedFrom elements the threads share the gather and the copy back: a random order
+  // of 100000 particles, and one that keeps 60000 of them, give every array's entry k from the
+  // particle old_of_new[k] had.
+  const int n = 100000;
+  Particles p;
+  for (int k = 0; k < n; ++k) p.add(k, k % 4, 1e-3, 0.9e-3, 1e-6, Eigen::Vector3d(k, -k, 0.5 * k));
+  REQUIRE(n > Particles::kThreadedFrom);
+  std::vector<int> order(n);
+  for (int k = 0; k < n; ++k) order[k] = static_cast<int>((7919L * k + 13) % n);  // 7919 is prime: a permutation
+  for (const int keep : {n, 60000}) {
+    Particles q = p;
+    const std::vector<int> old_of_new(order.begin(), order.begin() + keep);
+    q.permute(old_of_new);
+    REQUIRE(q.size() == static_cast<std::size_t>(keep));
+    int wrong = 0;
+    for (int k = 0; k < keep; ++k) {
+      const int o = old_of_new[k];
+      wrong += q.id[k] != o || q.cls[k] != o % 4 || q.x(k) != p.x(o) || q.pos.size() != 3u * keep;
+    }
+    CHECK(wrong == 0);
+  }
+}
