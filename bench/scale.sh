@@ -9,7 +9,8 @@
 # of a snapshot per element, and the time of a snapshot (the same run without the particle output
 # against with it, 6 snapshots), the bytes and time of a checkpoint (a third run with one, at its
 # end). Two threads. Writes bench/scale.md and bench/scale.png.
-# Usage: [COUNTS="942 ... 3000000"] bench/scale.sh [build dir]   (about 3 minutes; 6 with 3 x 10^6)
+# Usage: [COUNTS="942 ... 3000000"] [REPS=3] bench/scale.sh [build dir]   (about 3 minutes; 6 with 3 x 10^6)
+# The time per step is the best of REPS runs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
@@ -18,6 +19,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$here/widened_flask.sh"
 counts=${COUNTS:-"942 10000 100000 1000000"}
+reps=${REPS:-3}
 : > "$work/rows"
 for n in $counts; do
   widened_flask "$n"
@@ -27,8 +29,13 @@ for n in $counts; do
           --set output.checkpoint_every_s=0)
   echo "$n elements (${widened[*]})"
   /usr/bin/time -f "%M" -o "$work/rss" "$gsdem" run "$root/examples/squeeze-650.yaml" -o "$work/with" "${common[@]}" > /dev/null
-  /usr/bin/time -f "%e" -o "$work/process_s" "$gsdem" run "$root/examples/squeeze-650.yaml" -o "$work/without" "${common[@]}" \
-    --set output.particles=false > /dev/null
+  # The steps' cost from the best of REPS runs without output (a shared machine's noise is slower, never faster).
+  for rep in $(seq "$reps"); do
+    /usr/bin/time -f "%e" -o "$work/process_s_$rep" "$gsdem" run "$root/examples/squeeze-650.yaml" -o "$work/without_$rep" \
+      "${common[@]}" --set output.particles=false > /dev/null
+  done
+  best=$(python3 -c 'import json, sys; runs = [json.load(open(sys.argv[1] + "/without_%d/run.json" % r)) for r in range(1, int(sys.argv[2]) + 1)]; print(1 + min(range(len(runs)), key=lambda r: runs[r]["phases"][0]["wall_s"]))' "$work" "$reps")
+  rm -rf "$work/without" && mv "$work/without_$best" "$work/without" && cp "$work/process_s_$best" "$work/process_s"
   "$gsdem" run "$root/examples/squeeze-650.yaml" -o "$work/checkpointed" "${common[@]}" --set output.particles=false \
     --set output.checkpoint_every_s=1 > /dev/null
   checkpoint_bytes=$(stat -c %s "$work"/checkpointed/checkpoints/checkpoint_*.gsdc)
@@ -63,7 +70,8 @@ L = ["# The cost against the element count", "",
      f"- date {datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC, commit {commit}, {cpu}, 2 threads",
      "- command: `" + (f"COUNTS=\"{os.environ['COUNTS']}\" " if os.environ.get("COUNTS") else "") + "bench/scale.sh` (examples/squeeze-650.yaml with `sand.elements` = N, `sand.solid_volume_m3`",
      "  N / 942 times the 942 elements' (the same element sizes) and the flask's radius 25 mm x sqrt(N / 942):",
-     "  the paper's flask widened; the first 1 ms of the fill, elements falling from their random insertion)",
+     "  the paper's flask widened; the first 1 ms of the fill, elements falling from their random insertion;",
+     f"  the time per step the best of {os.environ.get('REPS', '3')} runs)",
      "- memory per element: (peak RSS - the 942-element run's) / (N - 942); snapshot: particles only, zlib",
      "  compressed float64 (docs/output.md); its time: the run with the particle output against the run without,",
      "  over its 6 snapshots (every 0.2 ms); checkpoint: the one a run writes at its end (docs/output.md), its",
