@@ -51,8 +51,7 @@ ClosestPoint closest_point_on_triangle(const MeshTriangle& t, const Eigen::Vecto
   return {q, MeshFeature::kEdge, w < kOnFeature ? 0 : u < kOnFeature ? 1 : 2};  // opposite the zero weight
 }
 
-MeshWall::MeshWall(const SurfaceMesh& mesh, double reach_m)
-    : MeshWall(mesh, reach_m, Eigen::AlignedBox2d(Eigen::Vector2d::Constant(-INFINITY), Eigen::Vector2d::Constant(INFINITY))) {}
+MeshWall::MeshWall(const SurfaceMesh& mesh, double reach_m) : MeshWall(mesh, reach_m, kWholePlane) {}
 
 MeshWall::MeshWall(const SurfaceMesh& mesh, double reach_m, const Eigen::AlignedBox2d& within_xy) {
   std::map<std::array<int, 2>, int> edge_of;

@@ -20,13 +20,14 @@
 // within the list's skin, and met in the grid's order, so the contacts are the same.
 //
 // On a rank of a run on several, a MeshWall holds only the triangles the rank's elements can meet
-// (those over its column and its ghosts, in x and y): a foundry's fine pattern is not held whole by
-// every rank. Its triangles keep their order, so the contacts are met in the same order as with
+// (those over its column grown by their reach, in x and y: pattern_share_xy_m): a foundry's fine
+// pattern is not held whole by every rank. Its triangles keep their order, so the contacts are met in the same order as with
 // the whole mesh, and each knows its number in the whole mesh, which the loads are kept by.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,9 @@ class MeshWall {
   MeshWall(const SurfaceMesh& mesh, double reach_m);
   // Only the triangles whose box meets `within_xy` in x and y (in the mesh's frame; a rank's share).
   MeshWall(const SurfaceMesh& mesh, double reach_m, const Eigen::AlignedBox2d& within_xy);
+  // The whole plane: within it, the whole mesh.
+  static inline const Eigen::AlignedBox2d kWholePlane{Eigen::Vector2d::Constant(-INFINITY),
+                                                      Eigen::Vector2d::Constant(INFINITY)};
 
   // The contacts of a sphere centred at x (world frame) with surface points closer than reach_m
   // (at most the grid's reach); at most `max_out` of them, the nearest. Returns the count.

@@ -69,7 +69,7 @@ Simulation::Simulation(const Scene& scene, Particles particles, bool start, Rank
   mesh_reach_m_ = pattern_grid_reach_m(scene, table_);
   for (const Pattern& pattern : scene.patterns) {
     // On a rank of several, none of it until the rank's column is known (cut_meshes).
-    meshes_.emplace_back(pattern.mesh, mesh_reach_m_, ranks_ ? Eigen::AlignedBox2d() : kEverywhere);
+    meshes_.emplace_back(pattern.mesh, mesh_reach_m_, ranks_ ? Eigen::AlignedBox2d() : MeshWall::kWholePlane);
     meshes_.back().first_triangle = mesh_triangles_;
     mesh_triangles_ += static_cast<int>(pattern.mesh.triangles.size());
   }
@@ -194,7 +194,7 @@ std::unique_ptr<Simulation> Simulation::from_pieces(std::vector<Simulation> piec
   // holds them whole.
   sim->mesh_cuts_.clear();
   if (!ranks)
-    for (std::size_t k = 0; k < sim->meshes_.size(); ++k) sim->hold_mesh(k, kEverywhere);
+    for (std::size_t k = 0; k < sim->meshes_.size(); ++k) sim->hold_mesh(k, MeshWall::kWholePlane);
   sim->agree_on_elements();
   sim->rebuild_neighbours(std::move(springs), true);
   sim->phase_clock_ = std::chrono::steady_clock::now();

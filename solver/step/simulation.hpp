@@ -222,8 +222,6 @@ class Simulation {
   void cut_meshes();
   // Pattern k's wall made anew of the triangles over within_xy (its frame), where it is now.
   void hold_mesh(std::size_t k, const Eigen::AlignedBox2d& within_xy);
-  static inline const Eigen::AlignedBox2d kEverywhere{Eigen::Vector2d::Constant(-INFINITY),
-                                                      Eigen::Vector2d::Constant(INFINITY)};
   // The members the scene decides; with `start`, also the first neighbour list and forces (a
   // restore reads them instead).
   Simulation(const Scene& scene, Particles particles, bool start, RankExchange* ranks = nullptr);
