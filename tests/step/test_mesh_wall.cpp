@@ -43,6 +43,13 @@ void append(SurfaceMesh& m, const SurfaceMesh& part) {
   for (auto t : part.triangles) m.triangles.push_back({t[0] + first, t[1] + first, t[2] + first});
 }
 
+// The box around a mesh's vertices.
+Eigen::AlignedBox3d box_of(const SurfaceMesh& m) {
+  Eigen::AlignedBox3d box;
+  for (const V& x : m.vertices) box.extend(x);
+  return box;
+}
+
 Pattern pattern_of(const SurfaceMesh& m) {
   Pattern p;
   p.name = "test";
@@ -325,11 +332,8 @@ TEST_CASE("an element's candidate triangles give the contacts the grid gives whi
   wall.offset_m = V(0.001, -0.002, 0.0005);  // a mesh moved off its own frame
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
-  for (const V& x : mesh.vertices) {
-    lo = lo.cwiseMin(x);
-    hi = hi.cwiseMax(x);
-  }
+  const Eigen::AlignedBox3d box = box_of(mesh);
+  const V lo = box.min(), hi = box.max();
   int met = 0;
   for (int k = 0; k < 3000; ++k) {
     const V at = wall.offset_m + (lo + hi) / 2 + 0.5 * (hi - lo + V::Constant(4e-3)).cwiseProduct(V(u(rng), u(rng), u(rng)));
@@ -376,11 +380,8 @@ TEST_CASE("a rank's share of a pattern meets, near its column, the contacts of t
   }
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0, 1);
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
-  for (const V& x : mesh.vertices) {
-    lo = lo.cwiseMin(x);
-    hi = hi.cwiseMax(x);
-  }
+  const Eigen::AlignedBox3d box = box_of(mesh);
+  const V lo = box.min(), hi = box.max();
   int met = 0;
   for (int k = 0; k < 3000; ++k) {
     const V x((lo.x() - reach) * u(rng) - reach, (lo.y() - reach) * u(rng) - reach,
