@@ -137,6 +137,7 @@ void print_ranks(const Scene& s, const ContactTable& t, const Particles& packing
   double most_share = 0;
   int all_triangles = 0, most_triangles = 0;
   for (const Pattern& p : s.patterns) all_triangles += static_cast<int>(p.mesh.triangles.size());
+  const double grid_reach_m = pattern_grid_reach_m(s, t);
   for (int r = 0; r < ranks; ++r) {
     const RankLoad& l = loads[r];
     const double share = l.elements ? double(l.ghosts) / l.elements : 0.0;
@@ -144,8 +145,7 @@ void print_ranks(const Scene& s, const ContactTable& t, const Particles& packing
     most_share = std::max(most_share, share);
     const Column& c = columns.column(r);
     // Its share of the patterns, where they are at the start (Simulation::cut_meshes).
-    const Eigen::AlignedBox2d column(Eigen::Vector2d(c.x_lo, c.y_lo), Eigen::Vector2d(c.x_hi, c.y_hi));
-    const Eigen::AlignedBox2d near = pattern_share_xy_m(column, Eigen::Vector2d::Zero(), s.skin_m, pattern_grid_reach_m(s, t));
+    const Eigen::AlignedBox2d near = pattern_share_xy_m(c.xy_m(), Eigen::Vector2d::Zero(), s.skin_m, grid_reach_m);
     int triangles = 0;
     for (const Pattern& p : s.patterns)
       for (std::size_t k = 0; k < p.mesh.triangles.size(); ++k) triangles += triangle_over(p.mesh, static_cast<int>(k), near);

@@ -18,11 +18,6 @@ ColumnExchange::ColumnExchange(const Communicator& comm, const Columns& columns,
                            std::to_string(comm.size()) + " ranks");
 }
 
-Eigen::AlignedBox2d ColumnExchange::column_xy_m() const {
-  const Column& c = saved_.columns.column(comm_.rank());
-  return {Eigen::Vector2d(c.x_lo, c.y_lo), Eigen::Vector2d(c.x_hi, c.y_hi)};
-}
-
 void ColumnExchange::keep_own(Particles& whole) const {
   std::vector<int> own;
   for (std::size_t i = 0; i < whole.size(); ++i)

@@ -38,7 +38,7 @@ class ColumnExchange : public RankExchange {
 
   void keep_own(Particles& whole) const override;
   void migrate(Particles& p, const std::vector<PerElement>& along, std::vector<PairSpring>& springs) override;
-  Eigen::AlignedBox2d column_xy_m() const override;
+  Eigen::AlignedBox2d column_xy_m() const override { return saved_.columns.column(comm_.rank()).xy_m(); }
   void add_ghosts(Particles& p) override { saved_.ghosts.build(p, saved_.columns, reach_m_, comm_); }
   int ghost_count() const override { return saved_.ghosts.count(); }
   void refresh_ghosts(Particles& p) override { saved_.ghosts.refresh(p, comm_); }

@@ -8,6 +8,7 @@
 // Each rank also needs ghosts: copies of the other columns' elements within the largest pair reach
 // of its column (its faces, and its corners' diagonal neighbours), for the pairs that cross a face.
 #pragma once
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -27,6 +28,7 @@ struct Column {
   double distance_m(double x, double y) const;
   // How far (m) the nearest points of two columns are apart: 0 for columns that touch.
   double distance_m(const Column& other) const;
+  Eigen::AlignedBox2d xy_m() const { return {Eigen::Vector2d(x_lo, y_lo), Eigen::Vector2d(x_hi, y_hi)}; }  // as a box
 };
 
 class Columns {
