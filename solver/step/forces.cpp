@@ -72,8 +72,23 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   int used = 0;
   auto flush = [&] {
     evaluate_lanes<Effects>(lanes, ctx.dt_s, tangential, ctx.look_ahead_s);
+    // The row's sums in registers while its lanes last: loaded when its first lane comes, stored
+    // when the next row's does, the same additions in the same order (a later lane's j is beyond
+    // every earlier lane's i: no lane of the batch touches row i's sums in between).
+    int row = lane_i[0];
+    double Fi[3] = {F[3 * row], F[3 * row + 1], F[3 * row + 2]};
+    double Mi[3] = {M[3 * row], M[3 * row + 1], M[3 * row + 2]};
     for (int l = 0; l < used; ++l) {
       const int i = lane_i[l], j = lane_j[l];
+      if (i != row) {
+        for (int a = 0; a < 3; ++a) {
+          F[3 * row + a] = Fi[a];
+          M[3 * row + a] = Mi[a];
+          Fi[a] = F[3 * i + a];
+          Mi[a] = M[3 * i + a];
+        }
+        row = i;
+      }
       max_omega2 = std::max(max_omega2, lanes.omega2[l]);
       const double f[3] = {lanes.fx[l], lanes.fy[l], lanes.fz[l]};
       const double ti[3] = {lanes.tix[l], lanes.tiy[l], lanes.tiz[l]};
@@ -86,8 +101,8 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
         spill_end = std::max(spill_end, j + 1);
       }
       for (int a = 0; a < 3; ++a) {
-        F[3 * i + a] += f[a];
-        M[3 * i + a] += ti[a];
+        Fi[a] += f[a];
+        Mi[a] += ti[a];
         Fj[a] -= f[a];
         Mj[a] += tj[a];
       }
@@ -96,6 +111,10 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
         lane_history[l][1] = lanes.hy[l];
         lane_history[l][2] = lanes.hz[l];
       }
+    }
+    for (int a = 0; a < 3; ++a) {
+      F[3 * row + a] = Fi[a];
+      M[3 * row + a] = Mi[a];
     }
     used = 0;
   };
