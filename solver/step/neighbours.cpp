@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "step/spatial_sort.hpp"
+
 namespace gsdem {
 
 namespace {
@@ -200,16 +202,22 @@ void NeighbourList::list_pairs(const Particles& p, int rows) {
   const double cutoff = 2 * r_max + extra_range_m_ + skin_m_;
   const double volume = (hi[0] - lo[0] + cutoff) * (hi[1] - lo[1] + cutoff) * (hi[2] - lo[2] + cutoff);
   const double cell = std::max(cutoff, std::cbrt(volume / (8.0 * n + 4096)));
-  int dims[3];
-  for (int k = 0; k < 3; ++k) dims[k] = std::max(1, std::min(1024, static_cast<int>((hi[k] - lo[k]) / cell) + 1));
+  // The cells numbered in the particles' own order (spatial_sort.hpp: slowest axis first), so that
+  // the rows, which come in that order, go through the grid's arrays (tens of MB at 10^6
+  // elements) nearly in turn; in x, y, z order a wide bed's next row was a plane of cells away.
+  const std::array<int, 3> axes = longest_first({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  int dims[3];  // along axes[0], axes[1], axes[2]
+  for (int m = 0; m < 3; ++m)
+    dims[m] = std::max(1, std::min(1024, static_cast<int>((hi[axes[m]] - lo[axes[m]]) / cell) + 1));
   const int cells = dims[0] * dims[1] * dims[2];
-  auto cell_coord = [&](int i, int k) {
-    return std::min(dims[k] - 1, static_cast<int>((p.pos[3 * i + k] - lo[k]) / cell));
+  auto cell_coord = [&](int i, int m) {
+    const int k = axes[m];
+    return std::min(dims[m] - 1, static_cast<int>((p.pos[3 * i + k] - lo[k]) / cell));
   };
   cell_of_.resize(n);
   cell_start_.assign(cells + 1, 0);
   for (int i = 0; i < n; ++i) {
-    cell_of_[i] = (cell_coord(i, 2) * dims[1] + cell_coord(i, 1)) * dims[0] + cell_coord(i, 0);
+    cell_of_[i] = (cell_coord(i, 0) * dims[1] + cell_coord(i, 1)) * dims[2] + cell_coord(i, 2);
     ++cell_start_[cell_of_[i] + 1];
   }
   std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
@@ -221,6 +229,10 @@ void NeighbourList::list_pairs(const Particles& p, int rows) {
 
   // The rows in contiguous ranges, one a thread (each row is its own: the list is the same for any
   // thread count), each range's partners in a buffer of its own, then one after the other.
+  // A row looks at its cell's and the 26 neighbours' particles: along the fastest axis three cells
+  // are one run of `order_`, so nine runs. Every particle of a run is measured and kept without a
+  // branch (the partner's index above the row's and in reach: a coin toss for the first of these
+  // that the branch predictor lost some 40 times a row), its slot taken only if it is kept.
   const double skin_range = extra_range_m_ + skin_m_;
   const int threads = list_threads(rows);
   row_parts_.resize(threads);
@@ -228,29 +240,34 @@ void NeighbourList::list_pairs(const Particles& p, int rows) {
   {
     const int t = omp_get_thread_num();
     std::vector<int>& out = row_parts_[t];
-    out.clear();
+    std::size_t kept = 0;  // of out's slots
     for (int i = static_cast<int>(static_cast<long>(rows) * t / threads);
          i < static_cast<int>(static_cast<long>(rows) * (t + 1) / threads); ++i) {
-      const std::size_t row_begin = out.size();
-      const int cx = cell_coord(i, 0), cy = cell_coord(i, 1), cz = cell_coord(i, 2);
-      const double* xi = &p.pos[3 * static_cast<std::size_t>(i)];
+      const std::size_t row_begin = kept;
+      const int c0 = cell_coord(i, 0), c1 = cell_coord(i, 1), c2 = cell_coord(i, 2);
+      const double xi = p.pos[3 * static_cast<std::size_t>(i)], yi = p.pos[3 * static_cast<std::size_t>(i) + 1],
+                   zi = p.pos[3 * static_cast<std::size_t>(i) + 2];
       const double ri = p.radius[i];
-      for (int z = std::max(0, cz - 1); z <= std::min(dims[2] - 1, cz + 1); ++z)
-        for (int y = std::max(0, cy - 1); y <= std::min(dims[1] - 1, cy + 1); ++y)
-          for (int x = std::max(0, cx - 1); x <= std::min(dims[0] - 1, cx + 1); ++x) {
-            const int c = (z * dims[1] + y) * dims[0] + x;
-            for (int s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
-              const int j = order_[s];
-              if (j <= i) continue;
-              const double* xj = &p.pos[3 * static_cast<std::size_t>(j)];
-              const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
-              const double cut = ri + p.radius[j] + skin_range;
-              if (dx * dx + dy * dy + dz * dz < cut * cut) out.push_back(j);
-            }
+      const int q2_lo = std::max(0, c2 - 1), q2_hi = std::min(dims[2] - 1, c2 + 1);
+      for (int q0 = std::max(0, c0 - 1); q0 <= std::min(dims[0] - 1, c0 + 1); ++q0)
+        for (int q1 = std::max(0, c1 - 1); q1 <= std::min(dims[1] - 1, c1 + 1); ++q1) {
+          const int run = (q0 * dims[1] + q1) * dims[2];
+          const int s_begin = cell_start_[run + q2_lo], s_end = cell_start_[run + q2_hi + 1];
+          if (kept + (s_end - s_begin) > out.size()) out.resize(std::max(2 * out.size(), kept + (s_end - s_begin)));
+          int* slot = out.data();
+          for (int s = s_begin; s < s_end; ++s) {
+            const int j = order_[s];
+            const double* xj = &p.pos[3 * static_cast<std::size_t>(j)];
+            const double dx = xj[0] - xi, dy = xj[1] - yi, dz = xj[2] - zi;
+            const double cut = ri + p.radius[j] + skin_range;
+            slot[kept] = j;
+            kept += (j > i) & (dx * dx + dy * dy + dz * dz < cut * cut);
           }
-      std::sort(out.begin() + row_begin, out.end());
-      new_start_[i + 1] = static_cast<int>(out.size() - row_begin);  // the row's length, for now
+        }
+      std::sort(out.begin() + row_begin, out.begin() + kept);
+      new_start_[i + 1] = static_cast<int>(kept - row_begin);  // the row's length, for now
     }
+    out.resize(kept);
   }
   std::partial_sum(new_start_.begin(), new_start_.begin() + rows + 1, new_start_.begin());
   std::fill(new_start_.begin() + rows + 1, new_start_.end(), new_start_[rows]);

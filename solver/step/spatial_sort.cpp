@@ -22,11 +22,16 @@ std::array<int, 3> sort_axes(const Particles& p, double cell_m) {
       lo[k] = std::min(lo[k], cell(p, i, k, cell_m));
       hi[k] = std::max(hi[k], cell(p, i, k, cell_m));
     }
+  return longest_first({static_cast<double>(hi[0] - lo[0]), static_cast<double>(hi[1] - lo[1]),
+                        static_cast<double>(hi[2] - lo[2])});
+}
+
+std::array<int, 3> longest_first(const std::array<double, 3>& extent) {
   // The longest first (at equal lengths z, then y); the other two as y, x, z order them: the
   // paper's tall flask keeps z, y, x, and a wide bed's cells run along z, its shortest side.
   int first = 2;
   for (int k : {1, 0})
-    if (hi[k] - lo[k] > hi[first] - lo[first]) first = k;
+    if (extent[k] > extent[first]) first = k;
   std::array<int, 3> axes{first, 0, 0};
   int next = 1;
   for (int k : {1, 0, 2})

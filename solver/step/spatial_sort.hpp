@@ -21,6 +21,9 @@ namespace gsdem {
 // The axes of the cell order, slowest first: the longest side of the particles' cells (at equal
 // lengths z, then y), then the other two in the order y, x, z.
 std::array<int, 3> sort_axes(const Particles& p, double cell_m);
+// The same order for a box of these extents (x, y, z): what the neighbour list's grid follows, so
+// that particles next to each other in memory use cells next to each other.
+std::array<int, 3> longest_first(const std::array<double, 3>& extent);
 
 // old_of_new: the order of the particles by cell (cell edge cell_m), in sort_axes' order; ties
 // keep the current order, so the result is deterministic.

@@ -41,3 +41,10 @@ TEST_CASE("the cell order runs across the bed's longest side first, along its sh
   CHECK(sort_axes(deep, 0.002) == std::array<int, 3>{1, 0, 2});
   CHECK(sort_axes(Particles{}, 0.01) == std::array<int, 3>{2, 1, 0});
 }
+
+TEST_CASE("a box's axes come in the same order: longest first, ties to z, then y", "[sort]") {
+  CHECK(longest_first({0.05, 0.05, 0.17}) == std::array<int, 3>{2, 1, 0});  // the paper's flask
+  CHECK(longest_first({1.6, 1.6, 0.17}) == std::array<int, 3>{1, 0, 2});    // a wide bed, square in x-y
+  CHECK(longest_first({0.3, 0.2, 0.15}) == std::array<int, 3>{0, 1, 2});
+  CHECK(longest_first({0.1, 0.1, 0.1}) == std::array<int, 3>{2, 1, 0});
+}
