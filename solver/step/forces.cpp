@@ -16,6 +16,11 @@ namespace gsdem {
 
 namespace {
 
+// From how many elements the force loop asks for the partners' state ahead, and how many list
+// entries ahead (some ten rows of a dense bed, forty of a falling one).
+constexpr std::size_t kPrefetchFrom = 50000;
+constexpr int kPrefetchEntries = 32;
+
 // The particle whose contacts the loop is at.
 struct Body {
   int i;
@@ -229,7 +234,25 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
     if constexpr (Effects & kDrag) f -= (drag_factor * b.radius_m * b.radius_m * b.motion.v.norm()) * b.motion.v;
   };
 
+  // In a bed too large for the caches a partner's state is a miss in each of its arrays, which the
+  // processor cannot foresee (the list's order is not the memory's): ask for the partners of the
+  // entries some rows ahead while this row is computed. Beds that fit the caches skip it.
+  const bool prefetch = P.size() > kPrefetchFrom;
+  int ahead = L.begin(begin);  // the next entry whose partner is asked for
+  const int last_entry = L.end(end - 1);
   for (int i = begin; i < end; ++i) {
+    if (prefetch) {
+      for (const int until = std::min(L.end(i) + kPrefetchEntries, last_entry); ahead < until; ++ahead) {
+        const std::size_t j = L.partner(ahead);
+        __builtin_prefetch(&P.pos[3 * j]);
+        __builtin_prefetch(&P.vel[3 * j]);
+        __builtin_prefetch(&P.omega[3 * j]);
+        __builtin_prefetch(&P.radius[j]);
+        __builtin_prefetch(&P.cls[j]);
+        __builtin_prefetch(&F[3 * j], 1);
+        __builtin_prefetch(&M[3 * j], 1);
+      }
+    }
     const Body b{i, P.x(i), P.radius[i], P.cls[i], BodyMotion{P.v(i), P.w(i)}};
     max_speed2 = std::max(max_speed2, b.motion.v.squaredNorm());
     add_pairs(b);
