@@ -17,8 +17,10 @@ namespace gsdem {
 namespace {
 
 // From how many elements the force loop asks for the partners' state ahead, and how many list
-// entries ahead (some ten rows of a dense bed, forty of a falling one).
-constexpr std::size_t kPrefetchFrom = 50000;
+// entries ahead (some ten rows of a dense bed, forty of a falling one). Measured on 2 threads: the
+// falling fill of 10^6 elements 0.89 of the time without, the dense squeeze of 10^5 1.04 (its
+// partners still in the caches, the requests only cost).
+constexpr std::size_t kPrefetchFrom = 300000;
 constexpr int kPrefetchEntries = 32;
 
 // The particle whose contacts the loop is at.
@@ -236,7 +238,7 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
 
   // In a bed too large for the caches a partner's state is a miss in each of its arrays, which the
   // processor cannot foresee (the list's order is not the memory's): ask for the partners of the
-  // entries some rows ahead while this row is computed. Beds that fit the caches skip it.
+  // entries some rows ahead while this row is computed. Smaller beds skip it.
   const bool prefetch = P.size() > kPrefetchFrom;
   int ahead = L.begin(begin);  // the next entry whose partner is asked for
   const int last_entry = L.end(end - 1);
