@@ -4,9 +4,11 @@
 #pragma once
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace gsdem {
@@ -139,6 +141,33 @@ struct Particles {
     for (long k = 0; k < n * width; ++k) to[k] = out[k];
   }
   static constexpr long kThreadedFrom = 1 << 15;  // elements: fewer are permuted faster on one thread
+
+  // The same re-ordering (a whole permutation: new index = new_of_old[old index]) for an array
+  // whose rows of `width` doubles are nearly all zero, the contact springs of walls and patterns
+  // that few elements touch: only the other rows move, the array keeps its memory and needs no
+  // buffer (at 10^6 elements the walls' springs are 72 MB, which permute_array gathered into a
+  // buffer mapped afresh at every list build and copied back). Bit for bit permute_array's result
+  // (a row of -0.0 is not zero).
+  static void permute_sparse_rows(const std::vector<int>& new_of_old, int width, std::vector<double>& a) {
+    const long n = static_cast<long>(new_of_old.size());
+    const std::size_t w = static_cast<std::size_t>(width);
+    auto is_zero = [](double v) { return v == 0 && !std::signbit(v); };
+#pragma omp parallel if (n > kThreadedFrom)
+    {
+      std::vector<std::pair<long, std::vector<double>::size_type>> moving;  // (old row, at in kept)
+      std::vector<double> kept;
+#pragma omp for schedule(static) nowait
+      for (long k = 0; k < n; ++k) {
+        double* row = &a[w * k];
+        if (std::all_of(row, row + w, is_zero)) continue;
+        moving.emplace_back(k, kept.size());
+        kept.insert(kept.end(), row, row + w);
+        std::fill(row, row + w, 0.0);
+      }
+#pragma omp barrier
+      for (const auto& [old, at] : moving) std::copy_n(&kept[at], w, &a[w * new_of_old[old]]);
+    }
+  }
 
   Eigen::Map<Eigen::Vector3d> x(std::size_t i) { return Eigen::Map<Eigen::Vector3d>(&pos[3 * i]); }
   Eigen::Map<const Eigen::Vector3d> x(std::size_t i) const { return Eigen::Map<const Eigen::Vector3d>(&pos[3 * i]); }

@@ -392,8 +392,8 @@ void Simulation::sort_in_space() {
   std::vector<int> new_of_old(old_of_new.size());
   for (std::size_t k = 0; k < old_of_new.size(); ++k) new_of_old[old_of_new[k]] = static_cast<int>(k);
   particles_.permute(old_of_new);
-  if (!wall_history_.empty()) Particles::permute_array(old_of_new, 3 * walls_.size(), wall_history_);
-  if (!mesh_history_.empty()) Particles::permute_array(old_of_new, kMeshSlots * kMeshSlotDoubles, mesh_history_);
+  if (!wall_history_.empty()) Particles::permute_sparse_rows(new_of_old, 3 * walls_.size(), wall_history_);
+  if (!mesh_history_.empty()) Particles::permute_sparse_rows(new_of_old, kMeshSlots * kMeshSlotDoubles, mesh_history_);
   if (!ranks_) neighbours_.renumber(new_of_old);  // on a rank of several, the list is built by ids
 }
 

@@ -1,6 +1,8 @@
 // The particle state (solver/step/particles.hpp): its arrays re-ordered, cut to the first
 // particles, and one particle's whole state as a row of doubles (what moves with it to another rank).
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
 
 #include "step/particles.hpp"
 
@@ -77,5 +79,29 @@ TEST_CASE("particles: a large bed is permuted on the threads, each array as one 
       wrong += q.id[k] != o || q.cls[k] != o % 4 || q.x(k) != p.x(o) || q.pos.size() != 3u * keep;
     }
     CHECK(wrong == 0);
+  }
+}
+
+TEST_CASE("particles: an array of nearly all zero rows is permuted as permute_array does, bit for bit", "[particles]") {
+  // Rows of 9 doubles (three walls' springs), one in 50 not zero, one of them -0.0 only: the sparse
+  // permutation moves those rows and leaves the array as the full gather leaves it, on one thread
+  // and, beyond kThreadedFrom rows, on the threads.
+  for (const int n : {1000, 100000}) {
+    const int width = 9;
+    std::vector<double> a(static_cast<std::size_t>(width) * n, 0.0);
+    for (int k = 0; k < n; k += 50)
+      for (int c = 0; c < width; ++c) a[width * k + c] = (c == k % width) ? 1e-3 * k + c : 0.0;
+    a[width * 7 + 4] = -0.0;
+    std::vector<int> old_of_new(n), new_of_old(n);
+    for (int k = 0; k < n; ++k) old_of_new[k] = static_cast<int>((7919L * k + 13) % n);
+    for (int k = 0; k < n; ++k) new_of_old[old_of_new[k]] = k;
+    std::vector<double> full = a, sparse = a;
+    Particles::permute_array(old_of_new, width, full);
+    const double* memory = sparse.data();
+    Particles::permute_sparse_rows(new_of_old, width, sparse);
+    CHECK(sparse.data() == memory);
+    REQUIRE(sparse.size() == full.size());
+    CHECK(std::memcmp(sparse.data(), full.data(), full.size() * sizeof(double)) == 0);
+    CHECK(std::signbit(sparse[width * new_of_old[7] + 4]));
   }
 }
