@@ -231,8 +231,9 @@ void NeighbourList::list_pairs(const Particles& p, int rows) {
   // thread count), each range's partners in a buffer of its own, then one after the other.
   // A row looks at its cell's and the 26 neighbours' particles: along the fastest axis three cells
   // are one run of `order_`, so nine runs. Every particle of a run is measured and kept without a
-  // branch (the partner's index above the row's and in reach: a coin toss for the first of these
-  // that the branch predictor lost some 40 times a row), its slot taken only if it is kept.
+  // branch, its slot taken only if it is kept: whether the partner's index is above the row's is a
+  // coin toss, which as a branch the predictor lost about every other time (the 10^6 fill's rows
+  // have some 80 candidates each; listing took 0.87 of the time without the branch).
   const double skin_range = extra_range_m_ + skin_m_;
   const int threads = list_threads(rows);
   row_parts_.resize(threads);
