@@ -233,7 +233,7 @@ void NeighbourList::list_pairs(const Particles& p, int rows) {
   // are one run of `order_`, so nine runs. Every particle of a run is measured and kept without a
   // branch, its slot taken only if it is kept: whether the partner's index is above the row's is a
   // coin toss, which as a branch the predictor lost about every other time (the 10^6 fill's rows
-  // have some 80 candidates each; listing took 0.87 of the time without the branch).
+  // have some 80 candidates each; its steps took 0.89 of their time without the branch).
   const double skin_range = extra_range_m_ + skin_m_;
   const int threads = list_threads(rows);
   row_parts_.resize(threads);
