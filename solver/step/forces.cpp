@@ -240,8 +240,8 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   // processor cannot foresee (the list's order is not the memory's): ask for the partners of the
   // entries some rows ahead while this row is computed. Smaller beds skip it.
   const bool prefetch = P.size() > kPrefetchFrom;
-  int ahead = L.begin(begin);  // the next entry whose partner is asked for
-  const int last_entry = L.end(end - 1);
+  int ahead = prefetch ? L.begin(begin) : 0;  // the next entry whose partner is asked for
+  const int last_entry = prefetch ? L.end(end - 1) : 0;
   for (int i = begin; i < end; ++i) {
     if (prefetch) {
       for (const int until = std::min(L.end(i) + kPrefetchEntries, last_entry); ahead < until; ++ahead) {
