@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # A run on 2 ranks stopped and continued with --restart on 2 ranks ends with the outputs of the run
 # that never stopped, byte for byte (history.csv, every snapshot's pieces and index, both .pvd):
-#  - stopped by SIGTERM to mpirun (every rank writes its checkpoint at one step);
+#  - stopped by SIGTERM to its ranks (every rank writes its checkpoint at one step; to the ranks
+#    themselves, as mpirun forwards a signal only after a while, by when the short run may have
+#    finished: stop_ranks.sh covers the signal through mpirun);
 #  - one rank killed (kill -9): continued from the ranks' last periodic checkpoints.
 # (Continued on another rank count: restart_other_ranks.py.)
 # Usage: restart_ranks.sh MPIRUN_COMMAND... -- GSDEM SCENE WORK_DIR
@@ -37,7 +39,10 @@ start_and() {  # DIR ROWS ACTION
     [ -f "$d/history.csv" ] && [ "$(wc -l < "$d/history.csv")" -gt "$rows" ] && break
     sleep 0.05
   done
-  if [ "$action" = term ]; then kill -TERM "$job"; else kill -KILL "$(pgrep -P "$job" -f "gsdem run" | tail -n 1)"; fi
+  local ranks
+  ranks=$(pgrep -P "$job" -f "gsdem run")
+  # shellcheck disable=SC2086  # one pid a word
+  if [ "$action" = term ]; then kill -TERM $ranks; else kill -KILL "$(echo "$ranks" | tail -n 1)"; fi
   wait "$job"
 }
 
