@@ -3,6 +3,11 @@
 // The force loop fills the lanes one pair at a time, evaluates them at once, and scatters them.
 #pragma once
 #include <cmath>
+#include <cstdint>
+#include <vector>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 #include "contact/contact_law.hpp"
 
@@ -24,6 +29,57 @@ struct PairLanes : ContactLanes<kLanes> {
     dz[l] = d[2];
     dist2[l] = d_sq;
     ContactLanes::set(l, p, r_i, r_j, dv, w_i, w_j, spring);
+  }
+  // The same, the constants left to fill_constants: the pair's row of the table instead.
+  void set_row(int l, int row, const double* d, double d_sq, double r_i, double r_j, const double* dv,
+               const double* w_i, const double* w_j, const double* spring) {
+    dx[l] = d[0];
+    dy[l] = d[1];
+    dz[l] = d[2];
+    dist2[l] = d_sq;
+    table_row[l] = row;
+    set_motion(l, r_i, r_j, dv, w_i, w_j, spring);
+  }
+  std::int64_t table_row[kLanes] = {};  // set_row's rows (64-bit: as the permutation reads them)
+};
+
+// The contact table's constants by column, for a table of at most kRows rows (four classes): then
+// a column is two SIMD registers, and a batch's constants are picked from them by the lanes'
+// rows with one permutation each per 8 lanes, instead of 13 scalar copies per lane (the copies
+// were a third of the stores in the pairs' loop).
+struct TableColumns {
+  static constexpr int kRows = 16;
+  static constexpr int kConstants = ContactLanes<1>::kConstants;
+  bool usable = false;  // the table fits, and the machine has the permutation (AVX-512)
+  alignas(64) double column[kConstants][kRows] = {};
+
+  explicit TableColumns(const std::vector<PairParams>& rows) {
+#if defined(__AVX512F__)
+    if (rows.size() > kRows) return;
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const std::array<double, kConstants> c = ContactLanes<1>::constants_of(rows[r]);
+      for (int k = 0; k < kConstants; ++k) column[k][r] = c[k];
+    }
+    usable = true;
+#else
+    (void)rows;
+#endif
+  }
+
+  // Lanes [0, used) of b: the constants of their table_row.
+  void fill_constants(PairLanes& b, int used) const {
+#if defined(__AVX512F__)
+    for (int l = 0; l < used; l += 8) {
+      const __m512i row = _mm512_loadu_si512(b.table_row + l);
+      for (int k = 0; k < kConstants; ++k) {
+        const __m512d picked = _mm512_permutex2var_pd(_mm512_load_pd(column[k]), row, _mm512_load_pd(column[k] + 8));
+        _mm512_storeu_pd(&(b.*PairLanes::kConstantLanes[k])[l], picked);
+      }
+    }
+#else
+    (void)b;
+    (void)used;
+#endif
   }
 };
 

@@ -11,6 +11,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "contact/contact_cohesion.hpp"
@@ -53,10 +54,32 @@ struct ContactLanes {
   // Out: omega^2 of the slope the contact will be on look_ahead_s ahead (contact_hcss.hpp).
   double omega2[N];
 
+  // The lanes' constants (the members above), and each one's value in a row of the table: one
+  // list, for the copy of a row into a lane and the table's columns (contact_lanes.hpp).
+  static constexpr int kConstants = 13;
+  static constexpr double (ContactLanes::*kConstantLanes[kConstants])[N] = {
+      &ContactLanes::k_shell,    &ContactLanes::k_mixed,   &ContactLanes::k_core,
+      &ContactLanes::first_flat, &ContactLanes::both_flat, &ContactLanes::damp_shell,
+      &ContactLanes::damp_mixed, &ContactLanes::damp_core, &ContactLanes::inv_m_eff,
+      &ContactLanes::friction,   &ContactLanes::cohesion_strength, &ContactLanes::cohesion_range,
+      &ContactLanes::rolling_arm};
+  static constexpr std::array<double, kConstants> constants_of(const PairParams& p) {
+    return {p.hcss.k_shell,   p.hcss.k_mixed, p.hcss.k_core,      p.hcss.first_flat_m,    p.hcss.both_flat_m,
+            p.damp_shell,     p.damp_mixed,   p.damp_core,        p.inv_m_eff_per_kg,     p.friction,
+            p.cohesion.strength, p.cohesion.range_m, p.rolling_arm_m};
+  }
+
   // Lane l: the contact's constants, its arms, v_i - v_j, the spins and the spring (none without
   // friction).
   void set(int l, const PairParams& p, double r_i, double r_j, const double* dv, const double* w_i,
            const double* w_j, const double* spring) {
+    set_motion(l, r_i, r_j, dv, w_i, w_j, spring);
+    const std::array<double, kConstants> c = constants_of(p);
+    for (int k = 0; k < kConstants; ++k) (this->*kConstantLanes[k])[l] = c[k];
+  }
+  // The same without the constants (for lanes whose constants are filled from the table's columns).
+  void set_motion(int l, double r_i, double r_j, const double* dv, const double* w_i, const double* w_j,
+                  const double* spring) {
     arm_i[l] = r_i;
     arm_j[l] = r_j;
     vx[l] = dv[0];
@@ -73,19 +96,6 @@ struct ContactLanes {
       hy[l] = spring[1];
       hz[l] = spring[2];
     }
-    k_shell[l] = p.hcss.k_shell;
-    k_mixed[l] = p.hcss.k_mixed;
-    k_core[l] = p.hcss.k_core;
-    first_flat[l] = p.hcss.first_flat_m;
-    both_flat[l] = p.hcss.both_flat_m;
-    damp_shell[l] = p.damp_shell;
-    damp_mixed[l] = p.damp_mixed;
-    damp_core[l] = p.damp_core;
-    inv_m_eff[l] = p.inv_m_eff_per_kg;
-    friction[l] = p.friction;
-    cohesion_strength[l] = p.cohesion.strength;
-    cohesion_range[l] = p.cohesion.range_m;
-    rolling_arm[l] = p.rolling_arm_m;
   }
 };
 

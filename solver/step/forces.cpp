@@ -77,7 +77,9 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   int lane_i[kLanes], lane_j[kLanes];
   double* lane_history[kLanes];
   int used = 0;
+  const TableColumns columns(T.pair);
   auto flush = [&] {
+    if (columns.usable) columns.fill_constants(lanes, used);
     evaluate_lanes<Effects>(lanes, ctx.dt_s, tangential, ctx.look_ahead_s);
     // The row's sums in registers while its lanes last: loaded when its first lane comes, stored
     // when the next row's does, the same additions in the same order (a later lane's j is beyond
@@ -130,7 +132,8 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   auto add_pairs = [&](const Body& b) {
     for (int k = L.begin(b.i); k < L.end(b.i); ++k) {
       const int j = L.partner(k);
-      const PairParams& pp = T.between(b.cls, P.cls[j]);
+      const int row = b.cls * T.classes + P.cls[j];
+      const PairParams& pp = T.pair[row];
       const Vec3 d = b.x - P.x(j);
       const double reach = b.radius_m + P.radius[j] + ((Effects & kAcrossGapEffects) ? pp.range_m : 0.0);
       const double dist2 = d.squaredNorm();
@@ -144,7 +147,11 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
       const int l = used;
       double* spring = (Effects & kFriction) ? L.history(k) : nullptr;
       const Vec3 dv = b.motion.v - P.v(j);
-      lanes.set(l, pp, d.data(), dist2, b.radius_m, P.radius[j], dv.data(), b.motion.w.data(), P.w(j).data(), spring);
+      if (columns.usable)
+        lanes.set_row(l, row, d.data(), dist2, b.radius_m, P.radius[j], dv.data(), b.motion.w.data(), P.w(j).data(),
+                      spring);
+      else
+        lanes.set(l, pp, d.data(), dist2, b.radius_m, P.radius[j], dv.data(), b.motion.w.data(), P.w(j).data(), spring);
       lane_history[l] = spring;
       lane_i[l] = b.i;
       lane_j[l] = j;

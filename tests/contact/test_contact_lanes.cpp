@@ -105,3 +105,34 @@ TEST_CASE("lanes = one contact at a time: elastic only, and without damping", "[
   const Setup b("hcss, friction");
   compare_on_random_contacts<kHcss | kFriction>(b.table, b.table.classes);
 }
+
+TEST_CASE("the table's columns give each lane its row's constants, as the copy of the row does", "[contact]") {
+  const Setup s("hcss, damping, friction, cohesion, rolling");
+  REQUIRE(s.table.classes == 4);  // 16 rows: the columns fit
+  const TableColumns columns(s.table.pair);
+#if defined(__AVX512F__)
+  REQUIRE(columns.usable);
+#else
+  REQUIRE_FALSE(columns.usable);  // the copy does it all
+  return;
+#endif
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> any_row(0, static_cast<int>(s.table.pair.size()) - 1);
+  const double d[3] = {1e-3, -2e-3, 3e-3}, v[3] = {0.1, 0.2, 0.3}, w[3] = {1, 2, 3}, h[3] = {4, 5, 6};
+  for (int used : {1, 7, 8, 13, kLanes}) {
+    PairLanes copied{}, picked{};
+    for (int l = 0; l < used; ++l) {
+      const int row = any_row(rng);
+      copied.set(l, s.table.pair[row], d, 1e-5, 2e-3, 3e-3, v, w, w, h);
+      picked.set_row(l, row, d, 1e-5, 2e-3, 3e-3, v, w, w, h);
+    }
+    columns.fill_constants(picked, used);
+    for (int k = 0; k < TableColumns::kConstants; ++k)
+      for (int l = 0; l < used; ++l) {
+        INFO("lanes " << used << ", constant " << k << ", lane " << l);
+        CHECK((picked.*PairLanes::kConstantLanes[k])[l] == (copied.*PairLanes::kConstantLanes[k])[l]);
+      }
+  }
+  // Five classes are 25 rows: beyond two registers, so the force loop copies the rows instead.
+  CHECK_FALSE(TableColumns(std::vector<PairParams>(25, s.table.pair[0])).usable);
+}
