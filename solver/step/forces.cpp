@@ -175,7 +175,8 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   // particles touch no wall: the gap test comes first, without the contact's set-up; the sums are
   // touched only by contacts (a store on every particle's way through the walls would cost the
   // step 4 %).
-  auto add_walls = [&](const Body& b, Vec3& f, Vec3& m) {
+  auto add_walls = [&](const Body& b, Vec3& f, Vec3& m) -> bool {
+    bool acted = false;
     const double range_m = T.wall[b.cls].range_m;
     double* wh = kHistory ? &ctx.wall_history[kHistory * wall_count * static_cast<std::size_t>(b.i)] : nullptr;
     auto forget = [&](int w) {
@@ -202,7 +203,9 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
       const Vec3 fw = wall_force(b, g, aw.velocity_m_per_s, wh ? wh + kHistory * w : nullptr, f, m);
       wall_N[w] += fw.dot(g.n);
       wall_touching[w] += g.delta > 0;
+      acted = true;
     }
+    return acted;
   };
   // The patterns' triangles within reach: all the particle's mesh contacts first, as their springs
   // are matched to them by normal (mesh_wall.hpp); each triangle's load for the load maps.
@@ -266,13 +269,16 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
     max_speed2 = std::max(max_speed2, b.motion.v.squaredNorm());
     add_pairs(b);
     Vec3 f = Vec3::Zero(), m = Vec3::Zero();  // from the walls, the patterns, the body forces
-    add_walls(b, f, m);
+    const bool walls_acted = add_walls(b, f, m);
     if (mesh_count > 0) add_meshes(b, f, m);
     add_body_forces(b, f);
-    for (int a = 0; a < 3; ++a) {
-      F[3 * i + a] += f[a];
-      M[3 * i + a] += m[a];
-    }
+    // Nothing acted: f and m are +0, and adding them changes no sum (a sum that starts at +0 is
+    // never -0), so the particle's forces are left as they are.
+    if (walls_acted || mesh_count > 0 || (Effects & kDrag))
+      for (int a = 0; a < 3; ++a) {
+        F[3 * i + a] += f[a];
+        M[3 * i + a] += m[a];
+      }
   }
   if (used > 0) flush();
   share.spill_end = spill_end;
