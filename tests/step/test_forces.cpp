@@ -1,8 +1,10 @@
-// The kernel selection, the threads' shares, the contact count, and a rank's share with its ghosts.
+// The kernel selection, the threads' shares, the contact count, the pair constants from the table's
+// columns against their copies, and a rank's share with its ghosts.
 #include <catch2/catch.hpp>
 
 #include <random>
 
+#include "contact/contact_lanes.hpp"
 #include "step/forces.hpp"
 #include "support.hpp"
 
@@ -160,6 +162,52 @@ std::array<double, kMaxAnalyticWalls> one_step_forces(const Scene& s, const Cont
   return load;
 }
 }  // namespace
+
+TEST_CASE("the pair constants from the table's columns give the forces their copies into the lanes give, bit for bit",
+          "[forces]") {
+  // A bed of all four #650 classes at random, overlapping, moving and spinning, pressed into the
+  // bottom and the side: its forces from the four-class table (16 rows: the constants are picked
+  // from its columns where the machine has AVX-512) and from the same table with a fifth class
+  // that no element is of (25 rows: the constants are copied into each lane). Every constant
+  // counts: cohesion and rolling resistance are on.
+  const Scene s = test::scene_from(test::base_scene(
+      "hcss, damping, friction, cohesion, rolling, gravity",
+      "material: {restitution: 0.5, friction: 0.5, cohesion_strength_N_per_m: 100, rolling_friction: 0.1}\n"));
+  const ContactTable four = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+  std::vector<ElementClass> classes = s.classes;
+  classes.push_back(classes[1]);
+  const ContactTable five = build_contact_table(classes, s.material, s.wall_material, s.effects);
+  REQUIRE(four.pair.size() == 16);
+  REQUIRE(five.pair.size() == 25);
+  const double spacing = 0.97 * s.classes[2].diameter_m, R = s.flask.radius_m;
+  Particles bed;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> any_class(0, 3);
+  for (int z = 0; z < 4; ++z)
+    for (int y = -3; y <= 3; ++y)
+      for (int x = -3; x <= 3; ++x) {
+        const int c = any_class(rng);
+        const Eigen::Vector3d at(x * spacing + 0.25 * R, y * spacing, 0.45 * s.classes[c].diameter_m + z * spacing);
+        test::place(bed, s, c, at, Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.05);
+        bed.w(bed.size() - 1) = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 20;
+      }
+  Particles copied = bed;
+  const auto picked_load = one_step_forces(s, four, bed);
+  const auto copied_load = one_step_forces(s, five, copied);
+#if defined(__AVX512F__)
+  REQUIRE(TableColumns(four.pair).usable);  // else both runs copy, and this compares nothing
+#endif
+  REQUIRE_FALSE(TableColumns(five.pair).usable);
+  double largest = 0;
+  for (double f : bed.force) largest = std::max(largest, std::abs(f));
+  REQUIRE(largest > 0);
+  CHECK(bed.force == copied.force);
+  CHECK(bed.torque == copied.torque);
+  CHECK(picked_load == copied_load);
+  CHECK(picked_load[0] != 0);  // the bottom carries the bed
+  CHECK(picked_load[1] != 0);  // and the side is pressed
+}
 
 TEST_CASE("a rank's ghosts: its own elements get the whole bed's forces, and the ranks' wall loads add up to the bed's",
           "[forces][parallel]") {
