@@ -211,7 +211,7 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   // are matched to them by normal (mesh_wall.hpp); each triangle's load for the load maps.
   const std::vector<MeshWall>& meshes = ctx.meshes;
   const int mesh_count = static_cast<int>(meshes.size());
-  auto add_meshes = [&](const Body& b, Vec3& f, Vec3& m) {
+  auto add_meshes = [&](const Body& b, Vec3& f, Vec3& m) -> bool {
     constexpr int kMaxContacts = 2 * kMeshSlots;
     MeshContact mc[kMaxContacts];
     int mesh_of[kMaxContacts], slot_of[kMaxContacts];
@@ -219,13 +219,20 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
     for (int k = 0; k < mesh_count && found < kMaxContacts; ++k) {
       if (!meshes[k].present) continue;
       const MeshCandidates& near = ctx.mesh_candidates[k];
+      if (near.count(b.i) == 0) continue;  // most elements, away from the pattern
       const int got = meshes[k].contacts(b.x, b.radius_m + T.wall[b.cls].range_m, near.of(b.i), near.count(b.i),
                                          mc + found, kMaxContacts - found);
       std::fill(mesh_of + found, mesh_of + found + got, k);
       found += got;
     }
     double* slots = kHistory ? &ctx.mesh_history[kMeshSlots * kMeshSlotDoubles * static_cast<std::size_t>(b.i)] : nullptr;
-    if (kHistory) match_mesh_slots(slots, mc, found, slot_of);
+    // Without a contact and with every slot free (its normal zero), the match would change nothing.
+    const auto slot_in_use = [&] {
+      for (int k = 0; k < kMeshSlots * kMeshSlotDoubles; k += kMeshSlotDoubles)
+        if (slots[k] != 0 || slots[k + 1] != 0 || slots[k + 2] != 0) return true;
+      return false;
+    };
+    if (kHistory && (found > 0 || slot_in_use())) match_mesh_slots(slots, mc, found, slot_of);
     for (int c = 0; c < found; ++c) {
       const MeshWall& mw = meshes[mesh_of[c]];
       double unkept[3] = {0, 0, 0};  // a contact beyond the slots: a spring that starts anew
@@ -238,6 +245,7 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
       share.triangle_contacts[t] += g.delta > 0;
       share.triangle_load_N[t] += fw.dot(g.n);
     }
+    return found > 0;
   };
   // Per-particle forces other than gravity (the integrator's): air drag,
   // F = -1/2 rho_air C_d A |v| v (paper eq. 1's f_d).
@@ -270,11 +278,11 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
     add_pairs(b);
     Vec3 f = Vec3::Zero(), m = Vec3::Zero();  // from the walls, the patterns, the body forces
     const bool walls_acted = add_walls(b, f, m);
-    if (mesh_count > 0) add_meshes(b, f, m);
+    const bool meshes_acted = mesh_count > 0 && add_meshes(b, f, m);
     add_body_forces(b, f);
     // Nothing acted: f and m are +0, and adding them changes no sum (a sum that starts at +0 is
     // never -0), so the particle's forces are left as they are.
-    if (walls_acted || mesh_count > 0 || (Effects & kDrag))
+    if (walls_acted || meshes_acted || (Effects & kDrag))
       for (int a = 0; a < 3; ++a) {
         F[3 * i + a] += f[a];
         M[3 * i + a] += m[a];
