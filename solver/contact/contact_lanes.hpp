@@ -24,23 +24,25 @@ struct PairLanes : ContactLanes<kLanes> {
   // v_i - v_j, the spins and the spring (none without friction).
   void set(int l, const PairParams& p, const double* d, double d_sq, double r_i, double r_j, const double* dv,
            const double* w_i, const double* w_j, const double* spring) {
-    dx[l] = d[0];
-    dy[l] = d[1];
-    dz[l] = d[2];
-    dist2[l] = d_sq;
+    set_offset(l, d, d_sq);
     ContactLanes::set(l, p, r_i, r_j, dv, w_i, w_j, spring);
   }
   // The same, the constants left to fill_constants: the pair's row of the table instead.
   void set_row(int l, int row, const double* d, double d_sq, double r_i, double r_j, const double* dv,
                const double* w_i, const double* w_j, const double* spring) {
-    dx[l] = d[0];
-    dy[l] = d[1];
-    dz[l] = d[2];
-    dist2[l] = d_sq;
+    set_offset(l, d, d_sq);
     table_row[l] = row;
     set_motion(l, r_i, r_j, dv, w_i, w_j, spring);
   }
   std::int64_t table_row[kLanes] = {};  // set_row's rows (64-bit: as the permutation reads them)
+
+ private:
+  void set_offset(int l, const double* d, double d_sq) {
+    dx[l] = d[0];
+    dy[l] = d[1];
+    dz[l] = d[2];
+    dist2[l] = d_sq;
+  }
 };
 
 // The contact table's constants by column, for a table of at most kRows rows (four classes): then

@@ -30,7 +30,8 @@ struct ContactTable {
   int classes = 0;
   std::vector<PairParams> pair;  // [a * classes + b]
   std::vector<PairParams> wall;  // [a]
-  const PairParams& between(int a, int b) const { return pair[a * classes + b]; }
+  int row(int a, int b) const { return a * classes + b; }  // the pair's index in `pair`
+  const PairParams& between(int a, int b) const { return pair[row(a, b)]; }
   // How far apart the surfaces of a pair may be and still pull (m): the cohesion's longest range.
   double max_range_m() const {
     double r = 0;

@@ -132,7 +132,7 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   auto add_pairs = [&](const Body& b) {
     for (int k = L.begin(b.i); k < L.end(b.i); ++k) {
       const int j = L.partner(k);
-      const int row = b.cls * T.classes + P.cls[j];
+      const int row = T.row(b.cls, P.cls[j]);
       const PairParams& pp = T.pair[row];
       const Vec3 d = b.x - P.x(j);
       const double reach = b.radius_m + P.radius[j] + ((Effects & kAcrossGapEffects) ? pp.range_m : 0.0);
@@ -226,13 +226,13 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
       found += got;
     }
     double* slots = kHistory ? &ctx.mesh_history[kMeshSlots * kMeshSlotDoubles * static_cast<std::size_t>(b.i)] : nullptr;
-    // Without a contact and with every slot free (its normal zero), the match would change nothing.
-    const auto slot_in_use = [&] {
-      for (int k = 0; k < kMeshSlots * kMeshSlotDoubles; k += kMeshSlotDoubles)
-        if (slots[k] != 0 || slots[k + 1] != 0 || slots[k + 2] != 0) return true;
+    // Without a contact and with every slot free, the match would change nothing.
+    const auto any_slot_in_use = [&] {
+      for (int s = 0; s < kMeshSlots; ++s)
+        if (mesh_slot_in_use(slots, s)) return true;
       return false;
     };
-    if (kHistory && (found > 0 || slot_in_use())) match_mesh_slots(slots, mc, found, slot_of);
+    if (kHistory && (found > 0 || any_slot_in_use())) match_mesh_slots(slots, mc, found, slot_of);
     for (int c = 0; c < found; ++c) {
       const MeshWall& mw = meshes[mesh_of[c]];
       double unkept[3] = {0, 0, 0};  // a contact beyond the slots: a spring that starts anew

@@ -255,7 +255,7 @@ void match_mesh_slots(double* slots, const MeshContact* contacts, int n, int* sl
   // New contacts take the slots no contact continues in; those are cleared first (a free slot is
   // all zeros already: most elements, touching no pattern, write nothing).
   for (int s = 0; s < kMeshSlots; ++s)
-    if (!taken[s] && normal_of(s) != Eigen::Vector3d::Zero())
+    if (!taken[s] && mesh_slot_in_use(slots, s))
       std::fill(slots + kMeshSlotDoubles * s, slots + kMeshSlotDoubles * (s + 1), 0.0);
   for (int c = 0; c < n; ++c) {
     if (slot_of[c] >= 0) continue;

@@ -145,5 +145,10 @@ constexpr int kMeshSlotDoubles = 6;      // the normal it had (3) and its spring
 // For each of `n` contacts, the slot whose last normal is nearest its normal (within 45 degrees),
 // else a free slot; -1 when none is left. Slots no contact took are cleared (the contact ended).
 void match_mesh_slots(double* slots, const MeshContact* contacts, int n, int* slot_of);
+// Whether slot s holds a contact: a free slot's normal is zero.
+inline bool mesh_slot_in_use(const double* slots, int s) {
+  const double* n = slots + kMeshSlotDoubles * s;
+  return n[0] != 0 || n[1] != 0 || n[2] != 0;
+}
 
 }  // namespace gsdem
