@@ -3,7 +3,7 @@
 # 2 ranks x 1 thread, each rank bound to a core of its own, in three cases taken in turn, REPS times:
 #   even       nothing else runs;
 #   busy       core 1 is shared with a busy process, so its rank gets about half of the core's time;
-#   rebalanced the same, with --rebalance EVERY, which compares the ranks' CPU time per element: a
+#   rebalanced the same, with --rebalance EVERY, which compares the ranks' CPU time per step cost: a
 #              time-sliced rank costs no more while it runs, and no column should move.
 # Per case: the stretch's wall time (best and median), the slowest rank's stepping time over the
 # mean, the rebalances made and each rank's elements at the end (run.json's `ranks`).
@@ -83,7 +83,7 @@ L += ["", "\"best over busy's\": the busy case's best time over this case's. A r
       "process is descheduled for a few milliseconds at a time, and the other rank waits for it at the next",
       "exchange whatever its share of the elements: the run is bound by the time slices, not by the work. Giving",
       "that rank fewer elements only makes the other rank's steps longer while both run. --rebalance compares",
-      "the ranks' CPU time per element, which a time slice does not change, and so leaves these columns as they",
+      "the ranks' CPU time per step cost, which a time slice does not change, and so leaves these columns as they",
       "are; it moves them when a rank's elements cost more to step (a slower node, a costlier column)."]
 open(md, "w").write("\n".join(L) + "\n")
 print("\n".join(L))

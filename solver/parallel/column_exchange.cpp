@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -30,7 +31,8 @@ void ColumnExchange::migrate(Particles& p, const std::vector<PerElement>& along,
   saved_.migrated += gsdem::migrate(p, saved_.columns, comm_, along, &springs).sent;
 }
 
-void ColumnExchange::rebalance(const Particles& p, long step, double time_s) {
+void ColumnExchange::rebalance(const Particles& p, const std::function<std::vector<double>()>& costs, long step,
+                               double time_s) {
   if (every_steps_ <= 0) return;
   const auto start_clocks = [&] {
     cpu_at_check_s_ = process_cpu_s();
@@ -46,27 +48,42 @@ void ColumnExchange::rebalance(const Particles& p, long step, double time_s) {
   saved_.next_check_step = step + every_steps_;
   // While one thread waits in an exchange, the rank's other threads wait for it (at the step's
   // barrier, spinning a while): the exchanges' share counts for each.
-  const double cost =
+  const double cpu_s =
       cost_ ? cost_()
             : std::max(0.0, process_cpu_s() - cpu_at_check_s_ -
                                 omp_get_max_threads() * (traffic_.cpu_s - communication_cpu_at_check_s_));
   const int own = static_cast<int>(p.size()) - ghost_count();
-  const std::vector<double> costs = comm_.gather_all(cost);
+  const std::vector<double> cpus_s = comm_.gather_all(cpu_s);
   const long elements = comm_.sum(static_cast<long>(own));
   double mean = 0, slowest = 0;
-  for (double c : costs) {
-    mean += c / costs.size();
+  for (double c : cpus_s) {
+    mean += c / cpus_s.size();
     slowest = std::max(slowest, c);
   }
   if (mean > 0 && slowest > (1 + kRebalanceAbove) * mean && elements > 0) {
-    // Each element weighs its rank's time per element; the elements whose ids are multiples of
-    // `every` stand for all (the cut needs their distribution, not every element).
+    // Each rank's pace: the step cost of its elements per second. A rank without elements (or
+    // without time) has none measured, and is taken at the others' mean pace.
+    const std::vector<double> cost_of = costs();
+    const std::vector<double> stepped = comm_.gather_all(std::accumulate(cost_of.begin(), cost_of.end(), 0.0));
+    std::vector<double> pace(cpus_s.size(), 0.0);
+    double paces = 0;
+    int measured = 0;
+    for (std::size_t r = 0; r < pace.size(); ++r)
+      if (stepped[r] > 0 && cpus_s[r] > 0) {
+        pace[r] = stepped[r] / cpus_s[r];
+        paces += pace[r];
+        ++measured;
+      }
+    for (double& v : pace)
+      if (v == 0) v = measured ? paces / measured : 1.0;
+    // The elements whose ids are multiples of `every` stand for all (the cut needs their
+    // distribution, not every element).
     constexpr long kSampled = 1 << 16;
     const long every = std::max(1L, (elements + kSampled - 1) / kSampled);
-    const double weight = cost / std::max(1, own) * every;
     std::vector<double> mine;
     for (int i = 0; i < own; ++i)
-      if (p.id[i] % every == 0) mine.insert(mine.end(), {p.pos[3 * i], p.pos[3 * i + 1], static_cast<double>(p.id[i]), weight});
+      if (p.id[i] % every == 0)
+        mine.insert(mine.end(), {p.pos[3 * i], p.pos[3 * i + 1], static_cast<double>(p.id[i]), cost_of[i] * every});
     const std::vector<double> all = comm_.gather_all(mine);
     std::vector<double> pos, weights;
     std::vector<std::int64_t> ids;
@@ -75,7 +92,7 @@ void ColumnExchange::rebalance(const Particles& p, long step, double time_s) {
       ids.push_back(static_cast<std::int64_t>(all[at + 2]));
       weights.push_back(all[at + 3]);
     }
-    saved_.columns = Columns(pos, ids, comm_.size(), weights);
+    saved_.columns = Columns(pos, ids, comm_.size(), weights, pace);
     saved_.rebalances.push_back({step, time_s, slowest / mean});
   }
   start_clocks();

@@ -19,9 +19,12 @@ class ColumnExchange : public RankExchange {
   // Rebalancing (gsdem run --rebalance), off unless asked for: every `every_steps` steps, at the
   // next list build, the ranks compare the CPU time their steps took since the last check (the
   // process's, less what its threads spent in the exchanges, where MPI polls while it waits);
-  // when the largest is more than kRebalanceAbove over the mean, the columns are cut again by the
-  // elements' weights, each element weighing its rank's time per element, so that the costly ranks
-  // give up elements. CPU time, not wall-clock time: a rank whose core is shared with another
+  // when the largest is more than kRebalanceAbove over the mean, the columns are cut again. Each
+  // element weighs its step cost (step_costs: its contacts), which goes with it to its new rank, and
+  // each rank's column takes a share of the whole cost in proportion to the rank's pace: the cost
+  // it stepped per second of CPU time since the last check. So a column of costlier elements is
+  // narrowed, and a slower rank (an older node) gets less to do, both at once, and a rebalance
+  // leaves columns that are even already as they are. CPU time, not wall-clock time: a rank whose core is shared with another
   // process (time-sliced) steps as fast while it runs, and giving it fewer elements would not make
   // the others wait less for it. A run's decomposition, and so its round-off, then depends on the
   // machine's timing: it no longer repeats itself bit for bit.
@@ -32,7 +35,8 @@ class ColumnExchange : public RankExchange {
   }
   // The cost of this rank's steps since the last check from `cost` instead of the clock (tests).
   void rebalance_by(std::function<double()> cost) { cost_ = std::move(cost); }
-  void rebalance(const Particles& p, long step, double time_s) override;
+  void rebalance(const Particles& p, const std::function<std::vector<double>()>& costs, long step,
+                 double time_s) override;
   std::vector<Rebalance> rebalances() const override { return saved_.rebalances; }
   const Columns& columns() const { return saved_.columns; }
 
@@ -83,7 +87,9 @@ class ColumnExchange : public RankExchange {
 // which of the saved elements were ghosts; its sums and maxima are over itself, and it cannot step.
 class SavedColumn : public RankExchange {
  public:
-  void rebalance(const Particles&, long, double) override { cannot_step(); }
+  void rebalance(const Particles&, const std::function<std::vector<double>()>&, long, double) override {
+    cannot_step();
+  }
   std::vector<Rebalance> rebalances() const override { return saved_.rebalances; }
   void keep_own(Particles&) const override { cannot_step(); }
   void migrate(Particles&, const std::vector<PerElement>&, std::vector<PairSpring>&) override { cannot_step(); }

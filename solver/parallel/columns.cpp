@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
 
 namespace gsdem {
 
@@ -25,19 +28,23 @@ std::vector<int> Columns::neighbours(int rank, double reach_m) const {
 }
 
 Columns::Columns(const std::vector<double>& pos, const std::vector<std::int64_t>& id, int ranks)
-    : Columns(pos, id, ranks, {}) {}
+    : Columns(pos, id, ranks, {}, {}) {}
 
 Columns::Columns(const std::vector<double>& pos, const std::vector<std::int64_t>& id, int ranks,
-                 const std::vector<double>& weight) {
+                 const std::vector<double>& weight, const std::vector<double>& share) {
   columns_.resize(std::max(1, ranks));
+  if (!share.empty() && static_cast<int>(share.size()) != this->ranks())
+    throw std::logic_error("Columns: " + std::to_string(share.size()) + " shares for " + std::to_string(this->ranks()) +
+                           " ranks");
   std::vector<int> elements(id.size());
   for (std::size_t i = 0; i < elements.size(); ++i) elements[i] = static_cast<int>(i);
   cut(elements, 0, static_cast<int>(elements.size()), 0, static_cast<int>(columns_.size()), Column{}, pos, id,
-      weight.empty() ? nullptr : &weight);
+      weight.empty() ? nullptr : &weight, share.empty() ? std::vector<double>(columns_.size(), 1.0) : share);
 }
 
 void Columns::cut(std::vector<int>& elements, int begin, int end, int first_rank, int ranks, Column region,
-                  const std::vector<double>& pos, const std::vector<std::int64_t>& id, const std::vector<double>* weight) {
+                  const std::vector<double>& pos, const std::vector<std::int64_t>& id, const std::vector<double>* weight,
+                  const std::vector<double>& share) {
   if (ranks == 1) {
     columns_[first_rank] = region;
     return;
@@ -62,10 +69,13 @@ void Columns::cut(std::vector<int>& elements, int begin, int end, int first_rank
     std::sort(elements.begin() + begin, elements.begin() + end, before);
     double total = 0;
     for (int k = begin; k < end; ++k) total += (*weight)[elements[k]];
-    const double share = total * first_ranks / ranks;
+    const auto shares = [&](int from, int to) { return std::accumulate(share.begin() + from, share.begin() + to, 0.0); };
+    const double first_weight =
+        total * shares(first_rank, first_rank + first_ranks) / shares(first_rank, first_rank + ranks);
     double below = 0;
     split = begin;
-    while (split < end && below + 0.5 * (*weight)[elements[split]] < share) below += (*weight)[elements[split++]];
+    while (split < end && below + 0.5 * (*weight)[elements[split]] < first_weight)
+      below += (*weight)[elements[split++]];
   }
   double at = 0;
   if (split > begin && split < end) {
@@ -85,8 +95,8 @@ void Columns::cut(std::vector<int>& elements, int begin, int end, int first_rank
   Column first = region, second = region;
   (axis ? first.y_hi : first.x_hi) = at;
   (axis ? second.y_lo : second.x_lo) = at;
-  cut(elements, begin, split, first_rank, first_ranks, first, pos, id, weight);
-  cut(elements, split, end, first_rank + first_ranks, ranks - first_ranks, second, pos, id, weight);
+  cut(elements, begin, split, first_rank, first_ranks, first, pos, id, weight, share);
+  cut(elements, split, end, first_rank + first_ranks, ranks - first_ranks, second, pos, id, weight, share);
 }
 
 int Columns::owner(double x, double y) const {

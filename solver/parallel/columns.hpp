@@ -41,8 +41,11 @@ class Columns {
   Columns(const std::vector<double>& pos, const std::vector<std::int64_t>& id, int ranks);
   // The same cut by the elements' weights (what each costs to step) instead of their counts: each
   // column holds its share of the whole weight, to the element.
+  // The same cut by the elements' weights (what each costs to step) instead of their counts: rank
+  // r's column holds share[r] of the whole weight (shares in any unit; equal when none are given),
+  // to the element.
   Columns(const std::vector<double>& pos, const std::vector<std::int64_t>& id, int ranks,
-          const std::vector<double>& weight);
+          const std::vector<double>& weight, const std::vector<double>& share = {});
 
   int ranks() const { return static_cast<int>(columns_.size()); }
   const Column& column(int rank) const { return columns_[rank]; }
@@ -62,7 +65,8 @@ class Columns {
 
  private:
   void cut(std::vector<int>& elements, int begin, int end, int first_rank, int ranks, Column region,
-           const std::vector<double>& pos, const std::vector<std::int64_t>& id, const std::vector<double>* weight);
+           const std::vector<double>& pos, const std::vector<std::int64_t>& id, const std::vector<double>* weight,
+           const std::vector<double>& share);
   std::vector<Column> columns_;
 };
 

@@ -353,16 +353,22 @@ bool touching(const Particles& p, int i, int j) {
 }
 }  // namespace
 
-void split_by_cost(const Particles& p, const NeighbourList& list, int threads, std::vector<ThreadShare>& shares,
-                   int owned) {
+std::vector<double> step_costs(const Particles& p, const NeighbourList& list, int owned) {
   const int n = static_cast<int>(p.first(owned));
-  shares.resize(threads);
   std::vector<double> cost_of(n);
   for (int i = 0; i < n; ++i) {
     int touches = 0;
     for (int k = list.begin(i); k < list.end(i); ++k) touches += touching(p, i, list.partner(k));
     cost_of[i] = 1 + (list.end(i) - list.begin(i)) + touches;
   }
+  return cost_of;
+}
+
+void split_by_cost(const Particles& p, const NeighbourList& list, int threads, std::vector<ThreadShare>& shares,
+                   int owned) {
+  const int n = static_cast<int>(p.first(owned));
+  shares.resize(threads);
+  const std::vector<double> cost_of = step_costs(p, list, owned);
   double total = 0;
   for (double c : cost_of) total += c;
   int i = 0;

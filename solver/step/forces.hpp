@@ -63,8 +63,12 @@ struct ThreadShare {
 
 using ForceKernel = void (*)(ForceContext&, ThreadShare&);
 
-// Splits the particles into `threads` contiguous shares of about equal work: a particle costs 1
-// (walls, integration), 1 per list entry and 1 more per entry that touches (the contact law). The
+// What stepping each of the first `owned` particles (all by default) costs, in units of a wall's
+// or the integration's work: 1, plus 1 per list entry and 1 more per entry that touches (the
+// contact law). What the threads' shares and the ranks' rebalanced columns are cut by.
+std::vector<double> step_costs(const Particles& p, const NeighbourList& list, int owned = -1);
+
+// Splits the particles into `threads` contiguous shares of about equal work (step_costs). The
 // bottom of a bed under a plate has more contacts per element than its top, so equal counts would
 // leave one thread waiting at every step. Depends on the state only, not on timings: a run is the
 // same for the same thread count. Clears the spill buffers and sets each share's shared_end.

@@ -8,6 +8,7 @@
 // (keyed by element ids); then the ghosts are made again. Between builds, only the ghosts' motion
 // is refreshed, once a step.
 #pragma once
+#include <functional>
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>
@@ -42,8 +43,11 @@ class RankExchange {
   // takes those sent here (springs merged, sorted).
   virtual void migrate(Particles& p, const std::vector<PerElement>& along, std::vector<PairSpring>& springs) = 0;
   // At a neighbour list build, before migrate (every rank at the same step): may move the columns'
-  // faces, so that the ranks' stepping times even out once the elements have migrated.
-  virtual void rebalance(const Particles& p, long step, double time_s) = 0;
+  // faces, so that the ranks' stepping times even out once the elements have migrated. `costs`
+  // gives what stepping each own element costs (step_costs: called only when the faces move, never
+  // at this process's first build, whose list may not be built yet).
+  virtual void rebalance(const Particles& p, const std::function<std::vector<double>()>& costs, long step,
+                         double time_s) = 0;
   virtual std::vector<Rebalance> rebalances() const = 0;  // those made so far
   // This rank's column in the cross-section (x and y, m; the outer faces infinite), which holds its
   // own elements once they have migrated. What of a pattern the rank can meet lies near it.

@@ -374,7 +374,7 @@ void Simulation::rebuild_neighbours(std::vector<PairSpring> springs, bool migrat
   if (history) along.push_back({&wall_history_, history * walls_.size()});
   if (history && !meshes_.empty()) along.push_back({&mesh_history_, kMeshSlots * kMeshSlotDoubles});
   if (migrate) {
-    ranks_->rebalance(particles_, steps_, time_s_);
+    ranks_->rebalance(particles_, [&] { return step_costs(particles_, neighbours_, owned()); }, steps_, time_s_);
     ranks_->migrate(particles_, along, springs);
   }
   sort_in_space();

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <map>
+#include <numeric>
 #include <random>
 
 #include "parallel/column_exchange.hpp"
@@ -188,6 +189,54 @@ TEST_CASE("columns rebalanced during a squeeze: the slow ranks give up elements,
   }
   CHECK(worst_x <= 1e-9 * r_min);
   CHECK(ranked.loads().plate_N == Approx(alone.loads().plate_N).epsilon(1e-9));
+}
+
+TEST_CASE("a rebalance evens out a slow rank and a costly region at once, and then leaves the columns as they are",
+          "[parallel][mpi]") {
+  const Communicator world = Communicator::world();
+  const Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, rolling, gravity"));
+  const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+  Particles p = dense_block(s);  // at rest: only the faces move, and the elements between ranks
+  ColumnExchange exchange(world, Columns(p.pos, p.id, world.size()), ghost_reach_m(s, table));
+  exchange.keep_own(p);
+  // The elements at x > 0 cost three times as much to step (more contacts), and rank r steps
+  // 1 + r times as slowly as the first: its time is (1 + r) times its elements' cost.
+  const auto costs = [&] {
+    std::vector<double> c(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) c[i] = p.pos[3 * i] > 0 ? 3.0 : 1.0;
+    return c;
+  };
+  const auto time_s = [&] {
+    const std::vector<double> c = costs();
+    return (1.0 + world.rank()) * std::accumulate(c.begin(), c.end(), 0.0);
+  };
+  const auto slowest_over_mean = [&] {
+    const std::vector<double> t = world.gather_all(time_s());
+    return *std::max_element(t.begin(), t.end()) / (std::accumulate(t.begin(), t.end(), 0.0) / t.size());
+  };
+  exchange.rebalance_by(time_s);
+  exchange.rebalance_every(1);
+  std::vector<double> balance;
+  for (long step = 0; step < 6; ++step) {  // the first starts the clocks
+    exchange.rebalance(p, costs, step, 0.0);
+    std::vector<PairSpring> springs;
+    exchange.migrate(p, {}, springs);
+    balance.push_back(slowest_over_mean());
+  }
+  const long elements = world.sum(static_cast<long>(p.size()));
+  INFO(world.size() << " ranks: slowest over mean " << balance.front() << " at the start, " << balance[1]
+                    << " after the first rebalance, " << balance.back() << " at the end; "
+                    << exchange.rebalances().size() << " rebalances");
+  CHECK(elements == 256);
+  if (world.size() == 1) {
+    CHECK(exchange.rebalances().empty());
+  } else {
+    CHECK(balance.front() > 1.3);
+    // One rebalance evens the times to within half an element per cut (an element takes up to 12
+    // of a rank's 250 or more), below the 10 % that calls for another: there is none after it.
+    CHECK(exchange.rebalances().size() == 1);
+    for (std::size_t k = 1; k < balance.size(); ++k) CHECK(balance[k] < 1 + ColumnExchange::kRebalanceAbove);
+  }
 }
 
 namespace {

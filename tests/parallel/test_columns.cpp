@@ -123,8 +123,8 @@ TEST_CASE("columns cut by weight: each holds its share of the weight, to the ele
       ++by_weight[weighed.owner(c.pos[3 * i], c.pos[3 * i + 1])];
     }
     for (int r = 0; r < ranks; ++r) CHECK(std::abs(by_weight[r] - by_count[r]) <= std::ceil(std::log2(ranks)));
-    // The elements of the half x > 0 weigh three times as much (their rank steps three times as
-    // slowly): each column's weight is the mean, within the largest element's.
+    // The elements of the half x > 0 weigh three times as much (they have more contacts): each
+    // column's weight is the mean, within the largest element's.
     std::vector<double> weight(3000);
     for (int i = 0; i < 3000; ++i) weight[i] = c.pos[3 * i] > 0 ? 3.0 : 1.0;
     const Columns cut(c.pos, c.id, ranks, weight);
@@ -135,7 +135,21 @@ TEST_CASE("columns cut by weight: each holds its share of the weight, to the ele
       INFO(ranks << " ranks, rank " << r);
       CHECK(std::abs(held[r] - mean) <= 3.0 * std::ceil(std::log2(ranks)));  // an element per cut it is behind
     }
+    // Unequal shares (rank r twice as fast as rank r - 1 ... or any pace): rank r's column holds
+    // share[r] / sum of the shares of the whole weight, within an element per cut.
+    std::vector<double> share(ranks);
+    for (int r = 0; r < ranks; ++r) share[r] = 1.0 + (r * 7) % 4;
+    const double shares = std::accumulate(share.begin(), share.end(), 0.0);
+    const Columns paced(c.pos, c.id, ranks, weight, share);
+    std::vector<double> got(ranks, 0.0);
+    for (int i = 0; i < 3000; ++i) got[paced.owner(c.pos[3 * i], c.pos[3 * i + 1])] += weight[i];
+    for (int r = 0; r < ranks; ++r) {
+      INFO(ranks << " ranks, rank " << r << " of share " << share[r]);
+      CHECK(std::abs(got[r] - mean * ranks * share[r] / shares) <= 3.0 * std::ceil(std::log2(ranks)));
+    }
   }
+  CHECK_THROWS_WITH(Columns(c.pos, c.id, 3, std::vector<double>(3000, 1.0), {1.0, 2.0}),
+                    "Columns: 2 shares for 3 ranks");
 }
 
 TEST_CASE("columns: a column's ghosts are the other columns' elements within reach, corners included", "[parallel]") {
