@@ -23,8 +23,9 @@ namespace gsdem {
 struct Scene;
 
 // Raised with the version's layout changes: an older checkpoint is refused, not misread.
-// 4: a rank's columns (they move when rebalanced); 5: its ghosts' neighbouring ranks
-constexpr std::uint32_t kCheckpointVersion = 5;
+// 4: a rank's columns (they move when rebalanced); 5: its ghosts' neighbouring ranks; 6: the
+// neighbour list's common shift
+constexpr std::uint32_t kCheckpointVersion = 6;
 
 class CheckpointError : public std::runtime_error {
  public:

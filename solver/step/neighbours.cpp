@@ -33,18 +33,28 @@ bool NeighbourList::update(const Particles& p) {
 }
 
 bool NeighbourList::needs_rebuild(const Particles& p) const {
-  return needs_rebuild(p, 0, static_cast<int>(p.size()));
+  Displacements seen;
+  return needs_rebuild(p, 0, static_cast<int>(p.size()), {0, 0, 0}, seen);
 }
 
-bool NeighbourList::needs_rebuild(const Particles& p, int begin, int end) const {
-  if (ref_pos_.size() != p.pos.size()) return true;
+bool NeighbourList::needs_rebuild(const Particles& p, int begin, int end, const std::array<double, 3>& shift_m,
+                                  Displacements& seen) const {
+  if (ref_pos_.size() != p.pos.size()) return seen.beyond_skin = true;
   const double limit2 = 0.25 * skin_m_ * skin_m_;
+  bool beyond = false;
   for (std::size_t k = 3 * static_cast<std::size_t>(begin); k < 3 * static_cast<std::size_t>(end); k += 3) {
-    const double dx = p.pos[k] - ref_pos_[k], dy = p.pos[k + 1] - ref_pos_[k + 1], dz = p.pos[k + 2] - ref_pos_[k + 2];
+    double moved_m[3], off2 = 0;
+    for (int a = 0; a < 3; ++a) {
+      moved_m[a] = p.pos[k + a] - ref_pos_[k + a];
+      seen.lo[a] = std::min(seen.lo[a], moved_m[a]);
+      seen.hi[a] = std::max(seen.hi[a], moved_m[a]);
+      off2 += (moved_m[a] - shift_m[a]) * (moved_m[a] - shift_m[a]);
+    }
     // Written so that a NaN asks for a build too, where the guards see it (guards.hpp).
-    if (!(dx * dx + dy * dy + dz * dz <= limit2)) return true;
+    beyond |= !(off2 <= limit2);
   }
-  return false;
+  seen.beyond_skin = seen.beyond_skin || beyond;
+  return beyond;
 }
 
 void NeighbourList::renumber(const std::vector<int>& new_of_old) {

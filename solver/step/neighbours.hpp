@@ -1,11 +1,14 @@
 // Neighbour search: a cell grid builds a half Verlet list (each pair once, j > i, partners sorted),
-// with a skin so the list stays valid until some particle has moved more than skin / 2.
+// with a skin so the list stays valid until some particle has moved more than skin / 2 (from where
+// the bed as a whole has gone: needs_rebuild).
 // Per-contact tangential history lives beside the list entries and is carried over, by particle
 // index, when the list is rebuilt (only when the scene has friction: otherwise it has no storage);
 // or by the two elements' ids, when the elements changed between two builds in more than their
 // order (a rank's elements after a migration, a restart on another rank count).
 #pragma once
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -25,6 +28,28 @@ struct PairSpring {
   static bool same_pair(const PairSpring& a, const PairSpring& b) { return a.first == b.first && a.second == b.second; }
 };
 
+// The particles' displacements since the list was built, as needs_rebuild measured them: their
+// bounding box, and whether one of them is more than half the skin from the common shift given.
+struct Displacements {
+  std::array<double, 3> lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};  // m
+  bool beyond_skin = false;
+  void merge(const Displacements& o) {
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], o.lo[a]);
+      hi[a] = std::max(hi[a], o.hi[a]);
+    }
+    beyond_skin = beyond_skin || o.beyond_skin;
+  }
+  // The box's middle (0 for an empty box): the common shift from which the farthest displacement
+  // is least, axis by axis.
+  std::array<double, 3> middle() const {
+    std::array<double, 3> m{0, 0, 0};
+    for (int a = 0; a < 3; ++a)
+      if (lo[a] <= hi[a]) m[a] = 0.5 * (lo[a] + hi[a]);
+    return m;
+  }
+};
+
 class NeighbourList {
  public:
   // extra_range_m: the largest gap at which a pair force acts (cohesion's rupture gap, or 0).
@@ -33,7 +58,13 @@ class NeighbourList {
 
   // True once some particle has moved more than skin / 2 since the last build.
   bool needs_rebuild(const Particles& p) const;
-  bool needs_rebuild(const Particles& p, int begin, int end) const;  // for particles [begin, end)
+  // The same for the pairs alone, particles [begin, end) of p: whether one has moved more than
+  // skin / 2 from where the list was built plus shift_m, a shift common to all particles (two
+  // particles have then come at most a skin closer: |dx_i - dx_j| <= |dx_i - s| + |dx_j - s| for
+  // any s). A bed that falls or is pushed as a whole moves far with little change between
+  // neighbours. Adds the particles' displacements to `seen`.
+  bool needs_rebuild(const Particles& p, int begin, int end, const std::array<double, 3>& shift_m,
+                     Displacements& seen) const;
   // Rebuilds if needed; returns true if it did.
   bool update(const Particles& p);
   // Lists the pairs of the first `rows` particles (all of them by default) with any particle: on a
@@ -56,7 +87,8 @@ class NeighbourList {
   int partner(int k) const { return partner_[k]; }
   double* history(int k) { return history_.data() + static_cast<std::size_t>(k) * history_doubles_; }
   int builds() const { return builds_; }
-  // Where particle i was when the list was built (3 doubles, m): it stays within half the skin.
+  // Where particle i was when the list was built (3 doubles, m): it stays within half the skin,
+  // while the list's builds are asked for without a shift.
   const double* built_at(int i) const { return ref_pos_.data() + 3 * static_cast<std::size_t>(i); }
   double skin_m() const { return skin_m_; }
   // The list as built, with its history and the positions it was built at (a checkpoint: the pair

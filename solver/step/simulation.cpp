@@ -99,7 +99,8 @@ template <class Self, class Archive>
 void Simulation::archive_state(Self& self, Archive& a) {
   a(self.particles_, self.neighbours_, self.wall_history_, self.mesh_history_, self.dt_now_s_, self.dt_previous_s_, self.plate_,
     self.loads_, self.moved_beyond_skin_, self.time_s_, self.steps_, self.target_reached_,
-    self.plate_pressure_filtered_Pa_, self.phase_record_, self.phases_done_, self.warnings_, self.guards_wall_s_);
+    self.plate_pressure_filtered_Pa_, self.phase_record_, self.phases_done_, self.warnings_, self.guards_wall_s_,
+    self.list_shift_m_);
 }
 
 void Simulation::save_state(StateWriter& out) const {
@@ -277,7 +278,7 @@ void Simulation::advance(bool integrate) {
   if (!meshes_.empty()) list_mesh_candidates();
   ForceContext ctx{particles_, neighbours_, table_, walls_, scene_.material, wall_history_, meshes_, mesh_history_,
                    mesh_candidates_, dt, kLookAheadSteps * dt_.max_dt_s};
-  std::vector<char> moved(threads, 0);
+  std::vector<Displacements> moved(threads);
   // A rank's ghosts move as their owners do: refreshed once the owners have moved, after the
   // step's integration (velocity Verlet moves them before the forces, in the parallel region: its
   // main thread calls MPI there), so the forces and the samples see them where they are.
@@ -306,16 +307,15 @@ void Simulation::advance(bool integrate) {
     // The band of the next share (the particles this share's pairs reach) is finished by this
     // thread: the spills it adds are its own, still in this core's cache, and the next thread,
     // which would otherwise gather them from here, is free. (The first share has no band.)
-    bool moved_here = false;
     if (t + 1 < threads) {
       const ThreadShare& next = shares_[t + 1];
       gather_spills(particles_, shares_, t + 1);
       if (integrate) {
         integrator_.after_forces(particles_, dt, previous_dt, next.begin, next.shared_end);
-        moved_here = neighbours_.needs_rebuild(particles_, next.begin, next.shared_end);
+        neighbours_.needs_rebuild(particles_, next.begin, next.shared_end, list_shift_m_, moved[t]);
       }
     }
-    if (integrate) moved[t] = moved_here || neighbours_.needs_rebuild(particles_, share.shared_end, share.end);
+    if (integrate) neighbours_.needs_rebuild(particles_, share.shared_end, share.end, list_shift_m_, moved[t]);
   }
   if (ranks_ && integrate && !refresh_in_region) ranks_->refresh_ghosts(particles_);
   double max_omega2 = 0, max_speed2 = 0;  // maxima: the same for every thread count
@@ -327,15 +327,22 @@ void Simulation::advance(bool integrate) {
   std::array<int, kMaxAnalyticWalls> touching;
   own_wall_loads(wall_N, touching);
   std::vector<Eigen::Vector3d> mesh_N = mesh_forces_N();
-  bool moved_any = false;
-  for (char m : moved) moved_any = moved_any || m;
+  Displacements moved_all;
+  for (const Displacements& m : moved) moved_all.merge(m);
+  bool moved_any = moved_all.beyond_skin;
   if (ranks_) {
     // One maximum and one sum over the ranks: every rank takes the same step with the same loads.
-    std::vector<double> peaks{max_omega2, max_speed2, moved_any ? 1.0 : 0.0};
+    // The displacements' box too: the list's common shift must be the same on every rank.
+    const std::array<double, 3>&lo = moved_all.lo, &hi = moved_all.hi;
+    std::vector<double> peaks{max_omega2, max_speed2, moved_any ? 1.0 : 0.0, hi[0], hi[1], hi[2], -lo[0], -lo[1], -lo[2]};
     ranks_->max(peaks);
     max_omega2 = peaks[0];
     max_speed2 = peaks[1];
     moved_any = peaks[2] > 0;
+    for (int a = 0; a < 3; ++a) {
+      moved_all.hi[a] = peaks[3 + a];
+      moved_all.lo[a] = -peaks[6 + a];
+    }
     std::vector<double> sums(wall_N.begin(), wall_N.begin() + walls_.size());
     for (const Eigen::Vector3d& f : mesh_N) sums.insert(sums.end(), f.data(), f.data() + 3);
     ranks_->sum(sums);
@@ -349,9 +356,14 @@ void Simulation::advance(bool integrate) {
     if (scene_.patterns[m].motion == Pattern::Motion::kWithPlate && meshes_[m].present) loads_.plate_N += mesh_N[m].z();
   dt_now_s_ = next_dt_s(dt_, max_omega2, std::sqrt(max_speed2), max_travel_m_);
   moved_beyond_skin_ = moved_any;
+  // The next step's test from the middle of where the particles have gone (any common shift is
+  // rigorous for the pairs). Not with a pattern, whose candidate triangles are listed around where
+  // each element was at the build (list_mesh_candidates).
+  if (integrate && meshes_.empty()) list_shift_m_ = moved_all.middle();
 }
 
 void Simulation::rebuild_neighbours(bool migrate) {
+  list_shift_m_ = {0, 0, 0};
   if (!ranks_) {
     sort_in_space();
     neighbours_.build(particles_);
@@ -362,6 +374,7 @@ void Simulation::rebuild_neighbours(bool migrate) {
 }
 
 void Simulation::rebuild_neighbours(std::vector<PairSpring> springs, bool migrate) {
+  list_shift_m_ = {0, 0, 0};
   if (!ranks_) {
     sort_in_space();
     neighbours_.build(particles_, -1, springs);

@@ -277,6 +277,7 @@ class Simulation {
   std::vector<ThreadShare> shares_;
   int shares_build_ = -1;  // the neighbour list build the shares were split for
   bool moved_beyond_skin_ = false;
+  std::array<double, 3> list_shift_m_{0, 0, 0};  // m, the bed's common displacement since the list's build
   double max_travel_m_ = 0;  // per step, before the speed guard stops the run (guards.hpp)
   double time_s_ = 0;
   long steps_ = 0;

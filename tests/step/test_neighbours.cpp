@@ -2,6 +2,7 @@
 // follows the elements by their ids.
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <omp.h>
 #include <random>
@@ -119,6 +120,60 @@ TEST_CASE("the list stays valid until a particle moves half the skin", "[neighbo
   CHECK(l.needs_rebuild(p));
   CHECK(l.update(p));
   CHECK(l.builds() == 2);
+}
+
+TEST_CASE("a bed that moves as a whole keeps its list: the test is from the displacements' middle", "[neighbours]") {
+  Particles p = random_cloud(500, 7);
+  NeighbourList l(0.5e-3, 0, 0);
+  l.build(p);
+  const int n = static_cast<int>(p.size());
+  // Everything 2 mm down (8 times half the skin) and each particle up to 0.2 mm more along x: the
+  // pairs' distances changed by at most 0.4 mm, less than the skin.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> jitter(0, 0.2e-3);
+  for (int i = 0; i < n; ++i) {
+    p.pos[3 * i] += jitter(rng);
+    p.pos[3 * i + 2] -= 2e-3;
+  }
+  CHECK(l.needs_rebuild(p));  // from where they were built: every one beyond half the skin
+  Displacements seen;
+  CHECK(l.needs_rebuild(p, 0, n, {0, 0, 0}, seen));
+  // The box the displacements span, and its middle: the shift the next test is from.
+  CHECK(seen.lo[2] == Approx(-2e-3));
+  CHECK(seen.hi[2] == Approx(-2e-3));
+  CHECK(seen.lo[0] >= 0);
+  CHECK(seen.hi[0] <= 0.2e-3);
+  CHECK(seen.hi[0] - seen.lo[0] > 0.19e-3);
+  const std::array<double, 3> shift = seen.middle();
+  CHECK(shift[0] == Approx(0.5 * (seen.lo[0] + seen.hi[0])));
+  CHECK(shift[1] == 0);
+  CHECK(shift[2] == Approx(-2e-3));
+  Displacements again;
+  CHECK_FALSE(l.needs_rebuild(p, 0, n, shift, again));
+  CHECK_FALSE(again.beyond_skin);
+  // And the list still holds every pair in contact.
+  const auto brute = brute_force_pairs(p, 0);
+  CHECK(list_pairs(p, l, 0) == std::set<std::pair<int, int>>(brute.begin(), brute.end()));
+  // One particle 0.3 mm off the others' common motion is beyond half the skin from any shift that
+  // keeps the rest within it: its pairs could have closed by more than the skin.
+  p.pos[3 * 17 + 1] += 0.3e-3;
+  Displacements one_off;
+  CHECK(l.needs_rebuild(p, 0, n, shift, one_off));
+  CHECK(one_off.beyond_skin);
+  // Split into two ranges (two threads' shares), the merged box and verdict are the whole one's.
+  Displacements first, second;
+  CHECK_FALSE(l.needs_rebuild(p, 0, 10, shift, first));
+  CHECK(l.needs_rebuild(p, 10, n, shift, second));
+  first.merge(second);
+  CHECK(first.beyond_skin);
+  for (int a = 0; a < 3; ++a) {
+    CHECK(first.lo[a] == one_off.lo[a]);
+    CHECK(first.hi[a] == one_off.hi[a]);
+  }
+  // A NaN position asks for a build (the guards then name it).
+  p.pos[3 * 3] = std::nan("");
+  Displacements with_nan;
+  CHECK(l.needs_rebuild(p, 0, n, shift, with_nan));
 }
 
 TEST_CASE("tangential history is carried over rebuilds and re-numbering, with the right sign", "[neighbours]") {

@@ -67,13 +67,13 @@ TEST_CASE("the adaptive step's typical values: its longest falling, its shortest
 }
 
 TEST_CASE("the paper's squeeze is expected to take the steps its run takes, within 10 %") {
-  // examples/squeeze-650.yaml runs 141801 steps on this project's machine (2 threads): the fill
-  // settles at 0.25 s, the squeeze reaches 0.98 MPa at 1.046 s.
+  // examples/squeeze-650.yaml runs 138083 steps on this project's machine (2 threads): the fill
+  // settles at 0.25 s, the squeeze reaches 0.98 MPa at 1.019 s.
   const Scene s = load_scene(test::example("squeeze-650.yaml"));
   const TimeStepInfo dt = resolve_time_step(s, build_contact_table(s.classes, s.material, s.wall_material, s.effects));
   const std::vector<PhaseEstimate> e = expected_phases(s, dt, bed_top_m(initial_packing(s)));
-  CHECK(e[0].duration_s + e[1].duration_s == Approx(1.046).epsilon(0.1));
-  CHECK(expected_steps(e) == Approx(141801).epsilon(0.1));
+  CHECK(e[0].duration_s + e[1].duration_s == Approx(1.019).epsilon(0.1));
+  CHECK(expected_steps(e) == Approx(138083).epsilon(0.1));
 }
 
 TEST_CASE("a step's cost is measured over at least 20 steps of the scene's start") {
