@@ -32,6 +32,28 @@ struct Body {
   BodyMotion motion;
 };
 
+// The share's pair_reach2_m2, taken again after each list build: the reach test of every list
+// entry at every step is then one load, not the partner's class, the table's row and its range
+// (942 elements on one thread: 0.98 of the time).
+template <unsigned Effects>
+const double* pair_reaches(const Particles& P, const NeighbourList& L, const ContactTable& T, ThreadShare& share) {
+  if (share.reach_build != L.builds() || share.reach_begin != share.begin || share.reach_end != share.end) {
+    const int first = L.begin(share.begin);
+    share.pair_reach2_m2.resize(L.begin(share.end) - first);
+    for (int i = share.begin; i < share.end; ++i)
+      for (int k = L.begin(i); k < L.end(i); ++k) {
+        const int j = L.partner(k);
+        const double range_m = (Effects & kAcrossGapEffects) ? T.pair[T.row(P.cls[i], P.cls[j])].range_m : 0.0;
+        const double reach = P.radius[i] + P.radius[j] + range_m;
+        share.pair_reach2_m2[k - first] = reach * reach;
+      }
+    share.reach_build = L.builds();
+    share.reach_begin = share.begin;
+    share.reach_end = share.end;
+  }
+  return share.pair_reach2_m2.data();
+}
+
 // One thread's share of the particles, in passes per particle: its pairs (into the SIMD batch),
 // the flask's walls and the plate, the patterns, the body forces; then its wall, pattern and drag
 // forces are added to it. The passes run particle by particle in one sweep, not one sweep each: the
@@ -129,21 +151,21 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   };
   // The particle's pairs from the neighbour list take lanes of the batch (the lanes find their
   // normal and overlap).
+  const double* reach2 = pair_reaches<Effects>(P, L, T, share) - L.begin(begin);  // by list entry
   auto add_pairs = [&](const Body& b) {
     for (int k = L.begin(b.i); k < L.end(b.i); ++k) {
       const int j = L.partner(k);
-      const int row = T.row(b.cls, P.cls[j]);
-      const PairParams& pp = T.pair[row];
       const Vec3 d = b.x - P.x(j);
-      const double reach = b.radius_m + P.radius[j] + ((Effects & kAcrossGapEffects) ? pp.range_m : 0.0);
       const double dist2 = d.squaredNorm();
-      if (dist2 >= reach * reach) {  // within the skin, not (or no longer) interacting
+      if (dist2 >= reach2[k]) {  // within the skin, not (or no longer) interacting
         if constexpr (Effects & kFriction) {
           double* h = L.history(k);
           h[0] = h[1] = h[2] = 0;
         }
         continue;
       }
+      const int row = T.row(b.cls, P.cls[j]);
+      const PairParams& pp = T.pair[row];
       const int l = used;
       double* spring = (Effects & kFriction) ? L.history(k) : nullptr;
       const Vec3 dv = b.motion.v - P.v(j);

@@ -55,6 +55,11 @@ struct ThreadShare {
   std::vector<Eigen::Vector3d> mesh_force_N;
   std::vector<double> triangle_load_N;
   std::vector<int> triangle_contacts, touched;
+  // The force loop's own, per list entry of the share's rows (from list.begin(begin)): the square
+  // of the distance (m^2) within which its pair interacts (the radii and the pair's range), as
+  // taken for that list build and share.
+  std::vector<double> pair_reach2_m2;
+  int reach_build = -1, reach_begin = -1, reach_end = -1;
   // The largest omega^2 = k / m_eff of the slopes this share's contacts (pairs and walls) are on
   // within the look-ahead: what the adaptive step resolves (step/time_step.hpp).
   double max_omega2 = 0;

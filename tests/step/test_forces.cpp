@@ -163,6 +163,54 @@ std::array<double, kMaxAnalyticWalls> one_step_forces(const Scene& s, const Cont
 }
 }  // namespace
 
+TEST_CASE("a share's pair reaches are taken again when the list is rebuilt: its forces are a new share's", "[forces]") {
+  // Cohesion on: each pair's reach is its radii and its classes' range. A bed stepped once (the
+  // shares take their reaches), then half of it lifted by a third of a diameter and the list
+  // rebuilt: the same share (one, so that it spans the same particles), stepped again, gives the
+  // forces that a share never used before does.
+  const Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, gravity",
+                                                    "material: {cohesion_strength_N_per_m: 100}\n"));
+  const ContactTable table = build_contact_table(s.classes, s.material, s.wall_material, s.effects);
+  const double spacing = 0.95 * s.classes[2].diameter_m;
+  Particles p;
+  for (int z = 0; z < 3; ++z)
+    for (int y = -4; y <= 4; ++y)
+      for (int x = -4; x <= 4; ++x)
+        test::place(p, s, (x + y + z + 12) % 4, Eigen::Vector3d(x * spacing, y * spacing, 0.006 + z * spacing));
+  NeighbourList list(s.skin_m, table.max_range_m(), contact_history_doubles(s.effects));
+  list.build(p);
+  const WallTable walls = flask_walls(s.flask);
+  std::vector<double> wall_history(contact_history_doubles(s.effects) * walls.size() * p.size(), 0.0);
+  std::vector<MeshWall> meshes;
+  std::vector<double> mesh_history;
+  std::vector<MeshCandidates> candidates;
+  const ForceKernel kernel = select_force_kernel(s.effects);
+  std::vector<ThreadShare> used;
+  split_by_cost(p, list, 1, used);
+  ForceContext first{p, list, table, walls, s.material, wall_history, meshes, mesh_history, candidates, 1e-6, 1e-5};
+  for (ThreadShare& share : used) kernel(first, share);
+  const std::vector<double> before = p.force;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.pos[3 * i] > 0) p.pos[3 * i + 2] += 0.3 * 2 * p.radius[i];
+  list.build(p);
+  split_by_cost(p, list, 1, used);
+  REQUIRE(used.front().reach_build == 1);  // taken for the first build, which the list is past
+  Particles fresh_p = p;
+  NeighbourList fresh_list = list;
+  std::vector<double> fresh_wall_history = wall_history;
+  std::vector<ThreadShare> fresh;
+  split_by_cost(fresh_p, fresh_list, 1, fresh);
+  ForceContext again{p, list, table, walls, s.material, wall_history, meshes, mesh_history, candidates, 1e-6, 1e-5};
+  ForceContext anew{fresh_p,  fresh_list, table, walls, s.material, fresh_wall_history, meshes, mesh_history,
+                    candidates, 1e-6,       1e-5};
+  for (ThreadShare& share : used) kernel(again, share);
+  for (ThreadShare& share : fresh) kernel(anew, share);
+  CHECK(p.force != before);  // the lifted half's pairs changed
+  CHECK(p.force == fresh_p.force);
+  CHECK(p.torque == fresh_p.torque);
+  CHECK(used.front().reach_build == list.builds());
+}
+
 TEST_CASE("the pair constants from the table's columns give the forces their copies into the lanes give, bit for bit",
           "[forces]") {
   // A bed of all four #650 classes at random, overlapping, moving and spinning, pressed into the
