@@ -20,13 +20,13 @@ class ColumnExchange : public RankExchange {
   // next list build, the ranks compare the CPU time their steps took since the last check (the
   // process's, less what its threads spent in the exchanges, where MPI polls while it waits);
   // when the largest is more than kRebalanceAbove over the mean, the columns are cut again. Each
-  // element weighs its step cost (step_costs: its contacts), which goes with it to its new rank, and
-  // each rank's column takes a share of the whole cost in proportion to the rank's pace: the cost
-  // it stepped per second of CPU time since the last check. So a column of costlier elements is
-  // narrowed, and a slower rank (an older node) gets less to do, both at once, and a rebalance
-  // leaves columns that are even already as they are. CPU time, not wall-clock time: a rank whose core is shared with another
-  // process (time-sliced) steps as fast while it runs, and giving it fewer elements would not make
-  // the others wait less for it. A run's decomposition, and so its round-off, then depends on the
+  // element weighs its step cost (step_costs: its contacts), which goes with it to its new rank,
+  // and each rank's column takes a share of the whole cost in proportion to the rank's pace: the
+  // cost it stepped per second of CPU time since the last check. So a column of costlier elements
+  // is narrowed and a slower rank (an older node) gets less to do, both at once, and columns that
+  // are even already stay as they are. CPU time, not wall-clock time: a rank whose core is shared
+  // with another process (time-sliced) steps as fast while it runs, and giving it fewer elements
+  // would not make the others wait less for it. A run's decomposition, and so its round-off, then depends on the
   // machine's timing: it no longer repeats itself bit for bit.
   static constexpr double kRebalanceAbove = 0.1;
   void rebalance_every(long every_steps) {

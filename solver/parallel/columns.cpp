@@ -34,8 +34,8 @@ Columns::Columns(const std::vector<double>& pos, const std::vector<std::int64_t>
                  const std::vector<double>& weight, const std::vector<double>& share) {
   columns_.resize(std::max(1, ranks));
   if (!share.empty() && static_cast<int>(share.size()) != this->ranks())
-    throw std::logic_error("Columns: " + std::to_string(share.size()) + " shares for " + std::to_string(this->ranks()) +
-                           " ranks");
+    throw std::logic_error("Columns: " + std::to_string(share.size()) + " shares for " +
+                           std::to_string(this->ranks()) + " ranks");
   std::vector<int> elements(id.size());
   for (std::size_t i = 0; i < elements.size(); ++i) elements[i] = static_cast<int>(i);
   cut(elements, 0, static_cast<int>(elements.size()), 0, static_cast<int>(columns_.size()), Column{}, pos, id,
@@ -69,7 +69,9 @@ void Columns::cut(std::vector<int>& elements, int begin, int end, int first_rank
     std::sort(elements.begin() + begin, elements.begin() + end, before);
     double total = 0;
     for (int k = begin; k < end; ++k) total += (*weight)[elements[k]];
-    const auto shares = [&](int from, int to) { return std::accumulate(share.begin() + from, share.begin() + to, 0.0); };
+    const auto shares = [&](int from, int to) {
+      return std::accumulate(share.begin() + from, share.begin() + to, 0.0);
+    };
     const double first_weight =
         total * shares(first_rank, first_rank + first_ranks) / shares(first_rank, first_rank + ranks);
     double below = 0;

@@ -39,8 +39,6 @@ class Columns {
   // at the count that gives each half its share.
   Columns() = default;  // none yet (a rank's saved exchange before it is read)
   Columns(const std::vector<double>& pos, const std::vector<std::int64_t>& id, int ranks);
-  // The same cut by the elements' weights (what each costs to step) instead of their counts: each
-  // column holds its share of the whole weight, to the element.
   // The same cut by the elements' weights (what each costs to step) instead of their counts: rank
   // r's column holds share[r] of the whole weight (shares in any unit; equal when none are given),
   // to the element.

@@ -333,7 +333,8 @@ void Simulation::advance(bool integrate) {
   if (ranks_) {
     // One maximum and one sum over the ranks: every rank takes the same step with the same loads.
     // The displacements' box too: the list's common shift must be the same on every rank.
-    const std::array<double, 3>&lo = moved_all.lo, &hi = moved_all.hi;
+    const std::array<double, 3>& lo = moved_all.lo;
+    const std::array<double, 3>& hi = moved_all.hi;
     std::vector<double> peaks{max_omega2, max_speed2, moved_any ? 1.0 : 0.0, hi[0], hi[1], hi[2], -lo[0], -lo[1], -lo[2]};
     ranks_->max(peaks);
     max_omega2 = peaks[0];
