@@ -26,8 +26,8 @@ class ColumnExchange : public RankExchange {
   // is narrowed and a slower rank (an older node) gets less to do, both at once, and columns that
   // are even already stay as they are. CPU time, not wall-clock time: a rank whose core is shared
   // with another process (time-sliced) steps as fast while it runs, and giving it fewer elements
-  // would not make the others wait less for it. A run's decomposition, and so its round-off, then depends on the
-  // machine's timing: it no longer repeats itself bit for bit.
+  // would not make the others wait less for it. A run's decomposition, and so its round-off, then
+  // depends on the machine's timing: it no longer repeats itself bit for bit.
   static constexpr double kRebalanceAbove = 0.1;
   void rebalance_every(long every_steps) {
     every_steps_ = every_steps;

@@ -8,8 +8,8 @@
 // (keyed by element ids); then the ghosts are made again. Between builds, only the ghosts' motion
 // is refreshed, once a step.
 #pragma once
-#include <functional>
 #include <Eigen/Geometry>
+#include <functional>
 #include <string>
 #include <vector>
 

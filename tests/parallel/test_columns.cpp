@@ -135,7 +135,7 @@ TEST_CASE("columns cut by weight: each holds its share of the weight, to the ele
       INFO(ranks << " ranks, rank " << r);
       CHECK(std::abs(held[r] - mean) <= 3.0 * std::ceil(std::log2(ranks)));  // an element per cut it is behind
     }
-    // Unequal shares (rank r twice as fast as rank r - 1 ... or any pace): rank r's column holds
+    // Unequal shares (the ranks' paces: here 1, 4, 3, 2, 1, ...): rank r's column holds
     // share[r] / sum of the shares of the whole weight, within an element per cut.
     std::vector<double> share(ranks);
     for (int r = 0; r < ranks; ++r) share[r] = 1.0 + (r * 7) % 4;

@@ -165,7 +165,7 @@ std::array<double, kMaxAnalyticWalls> one_step_forces(const Scene& s, const Cont
 
 TEST_CASE("a share's pair reaches are taken again when the list is rebuilt: its forces are a new share's", "[forces]") {
   // Cohesion on: each pair's reach is its radii and its classes' range. A bed stepped once (the
-  // shares take their reaches), then half of it lifted by a third of a diameter and the list
+  // shares take their reaches), then half of it lifted by 0.3 of a diameter and the list
   // rebuilt: the same share (one, so that it spans the same particles), stepped again, gives the
   // forces that a share never used before does.
   const Scene s = test::scene_from(test::base_scene("hcss, damping, friction, cohesion, gravity",
