@@ -19,7 +19,7 @@ add_library(gsdem_core
   contact/contact_damping.cpp contact/contact_table.cpp
   step/neighbours.cpp step/spatial_sort.cpp step/insertion.cpp step/forces.cpp step/integrator.cpp
   step/diagnostics.cpp step/guards.cpp step/time_step.cpp step/simulation.cpp step/run_estimate.cpp step/phases.cpp step/walls.cpp
-  step/mesh_wall.cpp
+  step/mesh_wall.cpp step/wall_candidates.cpp
   parallel/columns.cpp parallel/communicator.cpp parallel/migration.cpp parallel/ghosts.cpp
   parallel/column_exchange.cpp)
 add_library(gsdem::core ALIAS gsdem_core)

@@ -197,8 +197,11 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   // particles touch no wall: the gap test comes first, without the contact's set-up; the sums are
   // touched only by contacts (a store on every particle's way through the walls would cost the
   // step 4 %).
+  const std::uint8_t* near_walls = share.wall_candidates.update(ctx.walls, P, L, T, ctx.list_shift_m, begin, end,
+                                                                 ctx.wall_history, kHistory) - begin;
   auto add_walls = [&](const Body& b, Vec3& f, Vec3& m) -> bool {
     bool acted = false;
+    const unsigned near = near_walls[b.i];
     const double range_m = T.wall[b.cls].range_m;
     double* wh = kHistory ? &ctx.wall_history[kHistory * wall_count * static_cast<std::size_t>(b.i)] : nullptr;
     auto forget = [&](int w) {
@@ -206,7 +209,8 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
     };
     for (int w = 0; w < wall_count; ++w) {
       const AnalyticWall& aw = walls[w];
-      if (!aw.present) continue;
+      // Not there, or too far from the particle to reach it before the list's next build.
+      if (!aw.present || !(near >> w & 1u)) continue;
       ContactGeometry g;
       if (aw.shape == AnalyticWall::Shape::kPlane) {
         g = plane_contact(aw, b.x, b.radius_m);
@@ -299,7 +303,7 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
     max_speed2 = std::max(max_speed2, b.motion.v.squaredNorm());
     add_pairs(b);
     Vec3 f = Vec3::Zero(), m = Vec3::Zero();  // from the walls, the patterns, the body forces
-    const bool walls_acted = add_walls(b, f, m);
+    const bool walls_acted = near_walls[i] && add_walls(b, f, m);
     const bool meshes_acted = mesh_count > 0 && add_meshes(b, f, m);
     add_body_forces(b, f);
     // Nothing acted: f and m are +0, and adding them changes no sum (a sum that starts at +0 is

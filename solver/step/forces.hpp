@@ -10,6 +10,7 @@
 #include "step/mesh_wall.hpp"
 #include "step/neighbours.hpp"
 #include "step/particles.hpp"
+#include "step/wall_candidates.hpp"
 #include "step/walls.hpp"
 
 namespace gsdem {
@@ -26,6 +27,9 @@ struct ForceContext {
   const std::vector<MeshCandidates>& mesh_candidates;  // per mesh, each particle's triangles within reach
   double dt_s;
   double look_ahead_s;  // the adaptive step's look-ahead (step/time_step.hpp)
+  // The common shift of the list's last test (neighbours.hpp), for the walls' candidates; null
+  // where the elements may have moved since that test (WallCandidates::update).
+  const std::array<double, 3>* list_shift_m;
 };
 
 // One thread's share of a step: a contiguous range of particles (a slab of the flask, as the
@@ -60,6 +64,8 @@ struct ThreadShare {
   // taken for that list build and share.
   std::vector<double> pair_reach2_m2;
   int reach_build = -1, reach_begin = -1, reach_end = -1;
+  // The walls each of the share's particles may reach before the list's next build.
+  WallCandidates wall_candidates;
   // The largest omega^2 = k / m_eff of the slopes this share's contacts (pairs and walls) are on
   // within the look-ahead: what the adaptive step resolves (step/time_step.hpp).
   double max_omega2 = 0;

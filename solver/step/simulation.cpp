@@ -123,6 +123,7 @@ Simulation::Simulation(const Scene& scene, StateReader& saved, RankExchange& ran
 
 void Simulation::restore(StateReader& saved) {
   archive_state(*this, saved);
+  tested_shift_m_.reset();
   std::vector<std::array<int, 3>> shares;
   saved(shares, position_);
   if (ranks_) ranks_->restore_state(saved);
@@ -276,8 +277,11 @@ void Simulation::advance(bool integrate) {
   // Looking ahead by the longest step: the next one may be longer than this one.
   place_walls();
   if (!meshes_.empty()) list_mesh_candidates();
+  // Velocity Verlet moves the elements after the list's test: the walls' candidates cannot rely on it.
+  const std::array<double, 3>* tested_shift =
+      tested_shift_m_ && !integrator_.moves_before_forces() ? &*tested_shift_m_ : nullptr;
   ForceContext ctx{particles_, neighbours_, table_, walls_, scene_.material, wall_history_, meshes_, mesh_history_,
-                   mesh_candidates_, dt, kLookAheadSteps * dt_.max_dt_s};
+                   mesh_candidates_, dt, kLookAheadSteps * dt_.max_dt_s, tested_shift};
   std::vector<Displacements> moved(threads);
   // A rank's ghosts move as their owners do: refreshed once the owners have moved, after the
   // step's integration (velocity Verlet moves them before the forces, in the parallel region: its
@@ -360,11 +364,15 @@ void Simulation::advance(bool integrate) {
   // The next step's test from the middle of where the particles have gone (any common shift is
   // rigorous for the pairs). Not with a pattern, whose candidate triangles are listed around where
   // each element was at the build (list_mesh_candidates).
-  if (integrate && meshes_.empty()) list_shift_m_ = moved_all.middle();
+  if (integrate) {
+    tested_shift_m_ = list_shift_m_;
+    if (meshes_.empty()) list_shift_m_ = moved_all.middle();
+  }
 }
 
 void Simulation::rebuild_neighbours(bool migrate) {
   list_shift_m_ = {0, 0, 0};
+  tested_shift_m_ = list_shift_m_;
   if (!ranks_) {
     sort_in_space();
     neighbours_.build(particles_);
@@ -376,6 +384,7 @@ void Simulation::rebuild_neighbours(bool migrate) {
 
 void Simulation::rebuild_neighbours(std::vector<PairSpring> springs, bool migrate) {
   list_shift_m_ = {0, 0, 0};
+  tested_shift_m_ = list_shift_m_;
   if (!ranks_) {
     sort_in_space();
     neighbours_.build(particles_, -1, springs);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -278,6 +279,10 @@ class Simulation {
   int shares_build_ = -1;  // the neighbour list build the shares were split for
   bool moved_beyond_skin_ = false;
   std::array<double, 3> list_shift_m_{0, 0, 0};  // m, the bed's common displacement since the list's build
+  // The shift the last test measured from (every element is within half the skin of its build
+  // position plus it): the walls' candidates rely on it. Not known in a run read back from a
+  // checkpoint until its next list build.
+  std::optional<std::array<double, 3>> tested_shift_m_ = std::array<double, 3>{0, 0, 0};
   double max_travel_m_ = 0;  // per step, before the speed guard stops the run (guards.hpp)
   double time_s_ = 0;
   long steps_ = 0;

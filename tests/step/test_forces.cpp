@@ -138,6 +138,9 @@ TEST_CASE("contact_stats finds the pair whose cores overlap most", "[forces]") {
 }
 
 namespace {
+// The list's test has measured no shift: the elements are where the list was built.
+const std::array<double, 3> kAtTheBuild{0, 0, 0};
+
 // The forces of one step on particles p from the kernel of the scene's effects, on two threads'
 // shares of the first `owned` (all by default), the shares run one after the other. Returns the
 // flask walls' loads (N, summed over the shares).
@@ -152,7 +155,7 @@ std::array<double, kMaxAnalyticWalls> one_step_forces(const Scene& s, const Cont
   std::vector<MeshWall> meshes;
   std::vector<double> mesh_history;
   std::vector<MeshCandidates> candidates;
-  ForceContext ctx{p, list, table, walls, s.material, wall_history, meshes, mesh_history, candidates, 1e-6, 1e-5};
+  ForceContext ctx{p, list, table, walls, s.material, wall_history, meshes, mesh_history, candidates, 1e-6, 1e-5, &kAtTheBuild};
   const ForceKernel kernel = select_force_kernel(s.effects);
   for (ThreadShare& share : shares) kernel(ctx, share);
   gather_spills(p, shares, 1);
@@ -187,7 +190,7 @@ TEST_CASE("a share's pair reaches are taken again when the list is rebuilt: its 
   const ForceKernel kernel = select_force_kernel(s.effects);
   std::vector<ThreadShare> used;
   split_by_cost(p, list, 1, used);
-  ForceContext first{p, list, table, walls, s.material, wall_history, meshes, mesh_history, candidates, 1e-6, 1e-5};
+  ForceContext first{p, list, table, walls, s.material, wall_history, meshes, mesh_history, candidates, 1e-6, 1e-5, &kAtTheBuild};
   for (ThreadShare& share : used) kernel(first, share);
   const std::vector<double> before = p.force;
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -200,9 +203,9 @@ TEST_CASE("a share's pair reaches are taken again when the list is rebuilt: its 
   std::vector<double> fresh_wall_history = wall_history;
   std::vector<ThreadShare> fresh;
   split_by_cost(fresh_p, fresh_list, 1, fresh);
-  ForceContext again{p, list, table, walls, s.material, wall_history, meshes, mesh_history, candidates, 1e-6, 1e-5};
+  ForceContext again{p, list, table, walls, s.material, wall_history, meshes, mesh_history, candidates, 1e-6, 1e-5, &kAtTheBuild};
   ForceContext anew{fresh_p,  fresh_list, table, walls, s.material, fresh_wall_history, meshes, mesh_history,
-                    candidates, 1e-6,       1e-5};
+                    candidates, 1e-6,       1e-5,         &kAtTheBuild};
   for (ThreadShare& share : used) kernel(again, share);
   for (ThreadShare& share : fresh) kernel(anew, share);
   CHECK(p.force != before);  // the lifted half's pairs changed
