@@ -292,9 +292,7 @@ void Simulation::advance(bool integrate) {
   // Verlet, one after the drift). The particles no other thread touches are integrated before
   // that barrier, so a thread with the lighter share does its work there instead of waiting;
   // after it, each thread gathers and integrates the next share's band.
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num();
+  auto step_share = [&](int t) {
     ThreadShare& share = shares_[t];
     if (integrate) integrator_.before_forces(particles_, dt, share.begin, share.end);
     if (integrate && integrator_.moves_before_forces()) {
@@ -320,6 +318,15 @@ void Simulation::advance(bool integrate) {
       }
     }
     if (integrate) neighbours_.needs_rebuild(particles_, share.shared_end, share.end, list_shift_m_, moved[t]);
+  };
+  // One thread steps outside a parallel region: the region's start and its barriers cost system
+  // calls (libgomp wakes the team through the kernel, two a step even for one thread), some 3 %
+  // of squeeze-942's time on this machine. Its barriers are then no-ops.
+  if (threads == 1) {
+    step_share(0);
+  } else {
+#pragma omp parallel num_threads(threads)
+    step_share(omp_get_thread_num());
   }
   if (ranks_ && integrate && !refresh_in_region) ranks_->refresh_ghosts(particles_);
   double max_omega2 = 0, max_speed2 = 0;  // maxima: the same for every thread count
