@@ -47,6 +47,22 @@ option(GSDEM_BUILD_TESTS "Build the test suite" ON)
 option(GSDEM_NATIVE "Compile the solver for this machine's CPU (-march=native); OFF for binaries that run elsewhere" ON)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
+# The OpenMP runtime the solver runs on: LLVM's (Debian's libomp-dev) where it is installed, which
+# implements GCC's OpenMP interface too. GCC's own libgomp wakes the team through the kernel at
+# every region's start and barrier, even when every thread is spinning: three system calls a step
+# on two threads, which cost squeeze-942 a tenth of its time on this VM (docs/performance.md).
+# Without libomp, libgomp (the same results bit for bit: the threads' shares are the solver's).
+file(GLOB gsdem_llvm_lib_dirs /usr/lib/llvm-*/lib)
+find_library(GSDEM_LLVM_OPENMP NAMES omp HINTS ${gsdem_llvm_lib_dirs})
+add_library(gsdem_openmp INTERFACE)
+if(GSDEM_LLVM_OPENMP AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  message(STATUS "OpenMP runtime: ${GSDEM_LLVM_OPENMP}")
+  target_compile_options(gsdem_openmp INTERFACE ${OpenMP_CXX_FLAGS})
+  target_link_libraries(gsdem_openmp INTERFACE ${GSDEM_LLVM_OPENMP} Threads::Threads)
+else()
+  target_link_libraries(gsdem_openmp INTERFACE OpenMP::OpenMP_CXX)
+endif()
 # MPI (Open MPI, scripts/setup.sh): the ranks of a run on several machines (solver/parallel/).
 # Without it gsdem is the one-process program; with it too, unless started by mpirun.
 find_package(MPI COMPONENTS C)

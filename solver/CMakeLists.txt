@@ -33,7 +33,7 @@ target_compile_options(gsdem_core PRIVATE ${gsdem_warnings})
 if(GSDEM_NATIVE)
   target_compile_options(gsdem_core PUBLIC -march=native)
 endif()
-target_link_libraries(gsdem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp)
+target_link_libraries(gsdem_core PUBLIC Eigen3::Eigen gsdem_openmp yaml-cpp)
 if(GSDEM_WITH_MPI)
   # Only the communicator calls MPI (parallel/communicator.cpp): nothing else sees its headers.
   set_property(SOURCE parallel/communicator.cpp APPEND PROPERTY COMPILE_DEFINITIONS GSDEM_MPI)
