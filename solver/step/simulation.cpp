@@ -319,9 +319,9 @@ void Simulation::advance(bool integrate) {
     }
     if (integrate) neighbours_.needs_rebuild(particles_, share.shared_end, share.end, list_shift_m_, moved[t]);
   };
-  // One thread steps outside a parallel region: the region's start and its barriers cost system
-  // calls (libgomp wakes the team through the kernel, two a step even for one thread), some 3 %
-  // of squeeze-942's time on this machine. Its barriers are then no-ops.
+  // One thread steps outside a parallel region (its barriers are then no-ops): with GCC's libgomp
+  // the region's start and each barrier cost a system call, even for one thread; squeeze-942 on
+  // one thread took 0.93 of the time without them (docs/performance.md).
   if (threads == 1) {
     step_share(0);
   } else {
