@@ -11,12 +11,6 @@ namespace gsdem {
 
 namespace {
 
-// The gap between an element's surface and the wall (m, negative: overlapping).
-double surface_gap_m(const AnalyticWall& w, const double* x, double radius_m) {
-  if (w.shape == AnalyticWall::Shape::kPlane) return w.normal.x() * x[0] + w.normal.y() * x[1] + w.normal.z() * x[2] - w.offset_m - radius_m;
-  return w.radius_m - std::sqrt(x[0] * x[0] + x[1] * x[1]) - radius_m;
-}
-
 bool same_surface(const AnalyticWall& a, const AnalyticWall& b) {
   return a.present == b.present && a.shape == b.shape && a.normal == b.normal;
 }
@@ -26,29 +20,31 @@ double wall_travel_m(const AnalyticWall& now, const AnalyticWall& then) {
   return now.shape == AnalyticWall::Shape::kPlane ? now.offset_m - then.offset_m : then.radius_m - now.radius_m;
 }
 
-}  // namespace
-
-double WallCandidates::bed_approach_m(const AnalyticWall& w, const std::array<double, 3>& s, double skin_m) {
+// How far the bed may have come towards the wall since the list's build: -n.s (a plane) or
+// |s_xy| (the cylinder), plus half the skin.
+double bed_approach_m(const AnalyticWall& w, const std::array<double, 3>& s, double skin_m) {
   const double common = w.shape == AnalyticWall::Shape::kPlane
                             ? -(w.normal.x() * s[0] + w.normal.y() * s[1] + w.normal.z() * s[2])
                             : std::sqrt(s[0] * s[0] + s[1] * s[1]);
   return common + skin_m / 2;
 }
 
+}  // namespace
+
 const std::uint8_t* WallCandidates::update(const WallTable& walls, const Particles& p, const NeighbourList& list,
                                            const ContactTable& table, const std::array<double, 3>* shift_m, int begin,
                                            int end, std::vector<double>& wall_history, int history_doubles) {
-  const bool rebuilt = build_ != list.builds() || begin_ != begin || end_ != end;
-  if (rebuilt || !shift_m) {
-    near_.assign(end - begin, shift_m ? 0 : 0xff);
+  if (!shift_m) {
+    near_.assign(end - begin, 0xff);
+    build_ = -1;  // taken anew once the shift is known
+    return near_.data();
+  }
+  if (build_ != list.builds() || begin_ != begin || end_ != end) {
+    near_.assign(end - begin, 0);
     for (Taken& t : taken_) t.valid = false;
     build_ = list.builds();
     begin_ = begin;
     end_ = end;
-    if (!shift_m) {
-      build_ = -1;  // taken again once the shift is known
-      return near_.data();
-    }
   }
   const double skin_m = list.skin_m();
   // Far above the rounding of the gaps and displacements (1e-16 m in a flask of 0.1 m).
@@ -75,7 +71,9 @@ void WallCandidates::take(int w, const AnalyticWall& wall, double margin_m, cons
       near &= ~bit;
       continue;
     }
-    const double gap_m = surface_gap_m(wall, list.built_at(i), p.radius[i]) - table.wall[p.cls[i]].range_m;
+    // The force loop's own geometry (walls.hpp), at the build's position.
+    const Eigen::Map<const Eigen::Vector3d> built_at(list.built_at(i));
+    const double gap_m = -wall_contact(wall, built_at, p.radius[i]).delta - table.wall[p.cls[i]].range_m;
     if (!(gap_m >= margin_m)) {  // a NaN is tested too, where the guards see it
       near |= bit;
       continue;

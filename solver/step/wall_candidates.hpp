@@ -40,10 +40,6 @@ class WallCandidates {
                              const ContactTable& table, const std::array<double, 3>* shift_m, int begin, int end,
                              std::vector<double>& wall_history, int history_doubles);
 
-  // How far the bed may have come towards wall w since the list's build: -n.s (a plane) or
-  // |s_xy| (the cylinder), plus half the skin.
-  static double bed_approach_m(const AnalyticWall& w, const std::array<double, 3>& shift_m, double skin_m);
-
  private:
   // A wall as it was when its candidates were taken, and the margin they were taken with.
   struct Taken {
