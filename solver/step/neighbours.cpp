@@ -42,17 +42,25 @@ bool NeighbourList::needs_rebuild(const Particles& p, int begin, int end, const 
   if (ref_pos_.size() != p.pos.size()) return seen.beyond_skin = true;
   const double limit2 = 0.25 * skin_m_ * skin_m_;
   bool beyond = false;
+  // The box and the shift in locals: `seen` might alias the positions, so the compiler would store
+  // the box and reload the shift at every element.
+  std::array<double, 3> lo = seen.lo, hi = seen.hi;
+  const double shift[3] = {shift_m[0], shift_m[1], shift_m[2]};
+  const double* pos = p.pos.data();
+  const double* ref = ref_pos_.data();
   for (std::size_t k = 3 * static_cast<std::size_t>(begin); k < 3 * static_cast<std::size_t>(end); k += 3) {
-    double moved_m[3], off2 = 0;
+    double off2 = 0;
     for (int a = 0; a < 3; ++a) {
-      moved_m[a] = p.pos[k + a] - ref_pos_[k + a];
-      seen.lo[a] = std::min(seen.lo[a], moved_m[a]);
-      seen.hi[a] = std::max(seen.hi[a], moved_m[a]);
-      off2 += (moved_m[a] - shift_m[a]) * (moved_m[a] - shift_m[a]);
+      const double moved_m = pos[k + a] - ref[k + a];
+      lo[a] = std::min(lo[a], moved_m);
+      hi[a] = std::max(hi[a], moved_m);
+      off2 += (moved_m - shift[a]) * (moved_m - shift[a]);
     }
     // Written so that a NaN asks for a build too, where the guards see it (guards.hpp).
     beyond |= !(off2 <= limit2);
   }
+  seen.lo = lo;
+  seen.hi = hi;
   seen.beyond_skin = seen.beyond_skin || beyond;
   return beyond;
 }
