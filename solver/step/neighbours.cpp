@@ -244,6 +244,20 @@ void NeighbourList::list_pairs(const Particles& p, int rows) {
     std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
     for (int i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = i;
   }
+  // The candidates' positions and radii in the grid's order: a run of cells is then read in turn,
+  // not through order_ (the 10^4 and 10^6 fills took 0.98 of their time; a vector loop for the
+  // distances before a scalar one keeping the partners took 1.04: the runs are short).
+  cand_x_.resize(n);
+  cand_y_.resize(n);
+  cand_z_.resize(n);
+  cand_r_.resize(n);
+  for (int s = 0; s < n; ++s) {
+    const std::size_t j = order_[s];
+    cand_x_[s] = p.pos[3 * j];
+    cand_y_[s] = p.pos[3 * j + 1];
+    cand_z_[s] = p.pos[3 * j + 2];
+    cand_r_[s] = p.radius[j];
+  }
 
   // The rows in contiguous ranges, one a thread (each row is its own: the list is the same for any
   // thread count), each range's partners in a buffer of its own, then one after the other.
@@ -273,12 +287,12 @@ void NeighbourList::list_pairs(const Particles& p, int rows) {
           const int run = (q0 * dims[1] + q1) * dims[2];
           const int s_begin = cell_start_[run + q2_lo], s_end = cell_start_[run + q2_hi + 1];
           if (kept + (s_end - s_begin) > out.size()) out.resize(std::max(2 * out.size(), kept + (s_end - s_begin)));
+          const double *x = cand_x_.data(), *y = cand_y_.data(), *z = cand_z_.data(), *r = cand_r_.data();
           int* slot = out.data();
           for (int s = s_begin; s < s_end; ++s) {
             const int j = order_[s];
-            const double* xj = &p.pos[3 * static_cast<std::size_t>(j)];
-            const double dx = xj[0] - xi, dy = xj[1] - yi, dz = xj[2] - zi;
-            const double cut = ri + p.radius[j] + skin_range;
+            const double dx = x[s] - xi, dy = y[s] - yi, dz = z[s] - zi;
+            const double cut = ri + r[s] + skin_range;
             slot[kept] = j;
             kept += (j > i) & (dx * dx + dy * dy + dz * dz < cut * cut);
           }

@@ -112,6 +112,7 @@ class NeighbourList {
   std::vector<double> ref_pos_;
   // scratch, kept to avoid re-allocating on every build
   std::vector<int> cell_start_, cell_of_, order_;
+  std::vector<double> cand_x_, cand_y_, cand_z_, cand_r_;  // m, the particles' positions and radii in order_'s order
   std::vector<int> new_start_, new_partner_;
   // The threads' partners while the list is built (each thread a contiguous range of rows).
   std::vector<std::vector<int>> row_parts_;
