@@ -42,7 +42,7 @@ import datetime, sys
 rows_path, md, commit, cpu, threads = sys.argv[1:]
 rows = [l.split() for l in open(rows_path)]
 L = ["# The dense bed's cost against the element count", "",
-     f"- date {datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC, commit {commit}, {cpu}, {threads} thread{'s' if threads != '1' else ''}",
+     f"- date {datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC, commit {commit}, {cpu}, {'1 thread pinned to a core' if threads == '1' else threads + ' threads'}",
      f"- command: `{'THREADS=1 ' if threads == '1' else ''}bench/dense_scale.sh` (examples/squeeze-650.yaml, the whole squeeze, in bench/scale.sh's widened",
      "  flask; no snapshots; ns per element-step: the phase's wall time over its element-steps)", "",
      "| elements | phase | steps | ns per element-step | contacts per element at its end | ended by | final void fraction |",

@@ -267,6 +267,7 @@ void NeighbourList::list_pairs(const Particles& p, int rows) {
   // coin toss, which as a branch the predictor lost about every other time (the 10^6 fill's rows
   // have some 80 candidates each; its steps took 0.89 of their time without the branch).
   const double skin_range = extra_range_m_ + skin_m_;
+  const double *x = cand_x_.data(), *y = cand_y_.data(), *z = cand_z_.data(), *r = cand_r_.data();
   const int threads = list_threads(rows);
   row_parts_.resize(threads);
 #pragma omp parallel num_threads(threads)
@@ -287,7 +288,6 @@ void NeighbourList::list_pairs(const Particles& p, int rows) {
           const int run = (q0 * dims[1] + q1) * dims[2];
           const int s_begin = cell_start_[run + q2_lo], s_end = cell_start_[run + q2_hi + 1];
           if (kept + (s_end - s_begin) > out.size()) out.resize(std::max(2 * out.size(), kept + (s_end - s_begin)));
-          const double *x = cand_x_.data(), *y = cand_y_.data(), *z = cand_z_.data(), *r = cand_r_.data();
           int* slot = out.data();
           for (int s = s_begin; s < s_end; ++s) {
             const int j = order_[s];
