@@ -4,7 +4,7 @@
 # pinned to a core, perf's cpu-clock samples per function (Debian's linux-perf) turned into ns per
 # element-step and grouped by pass. The 10^4 run is repeated REPEAT times (default 20) to gather
 # as many samples as the one 10^6 run. Writes bench/pass_scale.md.
-# Usage: [REPEAT=20] bench/pass_scale.sh [build dir]   (about 2 minutes)
+# Usage: [REPEAT=20] bench/pass_scale.sh [build dir]   (under a minute)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)

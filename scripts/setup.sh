@@ -24,6 +24,8 @@ packages=(
   pybind11-dev python3-numpy python3-pytest
   # off-screen rendering for pvpython tests
   xvfb xauth libgl1-mesa-dri
+  # where a step's time goes (bench/profile.sh, bench/pass_scale.sh)
+  linux-perf
 )
 
 missing=()
