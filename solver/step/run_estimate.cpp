@@ -70,8 +70,9 @@ double expected_wall_s(const Scene& s, const std::vector<PhaseEstimate>& phases,
 
 double expected_memory_bytes(const Scene& s) {
   const double n = total_count(s.classes);
-  // Per element: ~25 doubles of state, ~12 neighbour entries (an index and the contact history),
-  // the walls' contact history, force/torque buffers per thread.
+  // Per element: ~25 doubles of state (with the list build's copies of the positions and radii),
+  // ~12 neighbour entries (an index and the contact history), the walls' contact history,
+  // force/torque buffers per thread. bench/scale.md measures about 540 bytes.
   const double history_bytes = 8.0 * contact_history_doubles(s.effects);
   double bytes = n * (25.0 * 8 + 12 * (4 + history_bytes) + flask_walls(s.flask).size() * history_bytes +
                       omp_get_max_threads() * 48.0);

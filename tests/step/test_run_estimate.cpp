@@ -86,7 +86,7 @@ TEST_CASE("a step's cost is measured over at least 20 steps of the scene's start
   CHECK(c.element_step_s < 1e-3);
 }
 
-TEST_CASE("a run's memory: some hundreds of bytes per element, as bench/scale.md measured (620)") {
+TEST_CASE("a run's memory: some hundreds of bytes per element, as bench/scale.md measured (about 540)") {
   const Scene small = load_scene(test::example("squeeze-650.yaml"));
   const Scene large = load_scene(test::example("squeeze-650.yaml"), {"sand.elements=9420"});
   const double per_element = (expected_memory_bytes(large) - expected_memory_bytes(small)) / (9420 - 942);
