@@ -244,9 +244,10 @@ void NeighbourList::list_pairs(const Particles& p, int rows) {
     std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
     for (int i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = i;
   }
-  // The candidates' positions and radii in the grid's order: a run of cells is then read in turn,
-  // not through order_ (the 10^4 and 10^6 fills took 0.98 of their time; a vector loop for the
-  // distances before a scalar one keeping the partners took 1.04: the runs are short).
+  // The candidates' positions and radii in the grid's order: a run of cells then reads them in
+  // turn instead of gathering them by the particle indices in order_ (only the kept index is read
+  // from it). The 10^4 and 10^6 fills took 0.98 of their time; a vector loop for the distances
+  // before a scalar one keeping the partners took 1.04: the runs are short.
   cand_x_.resize(n);
   cand_y_.resize(n);
   cand_z_.resize(n);
