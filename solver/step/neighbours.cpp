@@ -287,7 +287,16 @@ void NeighbourList::list_pairs(const Particles& p, int rows) {
       for (int q0 = std::max(0, c0 - 1); q0 <= std::min(dims[0] - 1, c0 + 1); ++q0)
         for (int q1 = std::max(0, c1 - 1); q1 <= std::min(dims[1] - 1, c1 + 1); ++q1) {
           const int run = (q0 * dims[1] + q1) * dims[2];
-          const int s_begin = cell_start_[run + q2_lo], s_end = cell_start_[run + q2_hi + 1];
+          // A cell's particles are in index order, its last the highest: a run's first cells whose
+          // particles all come before row i hold none of its partners (j > i) and are skipped. The
+          // particles being sorted in space, that is most of the plane of cells behind the row's
+          // (the 10^4 fill took 0.95 of its time, the dense 10^5 squeeze 0.97). Looking further
+          // into the first cell kept, by a binary search, cost more than it saved (1.05).
+          int c_first = run + q2_lo;
+          while (c_first <= run + q2_hi &&
+                 (cell_start_[c_first + 1] == cell_start_[c_first] || order_[cell_start_[c_first + 1] - 1] <= i))
+            ++c_first;
+          const int s_begin = cell_start_[c_first], s_end = cell_start_[run + q2_hi + 1];
           if (kept + (s_end - s_begin) > out.size()) out.resize(std::max(2 * out.size(), kept + (s_end - s_begin)));
           int* slot = out.data();
           for (int s = s_begin; s < s_end; ++s) {
