@@ -290,7 +290,7 @@ void NeighbourList::list_pairs(const Particles& p, int rows) {
           // A cell's particles are in index order, its last the highest: a run's first cells whose
           // particles all come before row i hold none of its partners (j > i) and are skipped. The
           // particles being sorted in space, that is most of the plane of cells behind the row's
-          // (the 10^4 fill took 0.95 of its time, the dense 10^5 squeeze 0.97). Looking further
+          // (the 10^4 fill took 0.95 of its time, the dense 10^5 stretch 0.97). Looking further
           // into the first cell kept, by a binary search, cost more than it saved (1.05).
           int c_first = run + q2_lo;
           while (c_first <= run + q2_hi &&
