@@ -40,7 +40,8 @@ python3 - "$work" "$here/pass_scale.md" "$commit" "$(lscpu | sed -n 's/^Model na
 import collections, datetime, json, os, re, sys
 work, md, commit, cpu = sys.argv[1:]
 # The step's passes by the functions that make them. The rest of the samples (clearing and copying
-# arrays, the system's interrupts, OpenMP) mix the steps' with the set-up's: left out.
+# arrays, the system's interrupts, OpenMP) mix the steps' with the set-up's: left out. The list's
+# first build is the set-up's too, but shares its functions with the steps' builds: counted with them.
 passes = [("the force kernel (pairs, walls)", r"compute_forces"),
           ("the neighbour list's builds (sort, re-order, list)",
            r"NeighbourList::(list_pairs|renumber|build)|permute|spatial_order|merge|WallCandidates"),
@@ -71,7 +72,8 @@ L = ["# A step's passes at 10^4 and 10^6 elements, per core", "",
      "  cpu-clock samples of the step's functions, in ns per element-step of the fill; the 10^4 fill run "
      f"{open(os.path.join(work, '10000.runs')).read().strip()} times;",
      "  the samples of clearing and copying arrays, the system and OpenMP are left out, as they mix with the",
-     "  set-up's, and the list's first build is the set-up's)",
+     "  set-up's; the list's builds include the set-up's first one, which sorts the elements out of their",
+     "  insertion order, so that row is an upper bound for the steps' builds)",
      f"- measured (run.json): {per_step['10000']:.1f} ns per element-step at 10^4, {per_step['1000000']:.1f} at 10^6, "
      f"{per_step['1000000'] / per_step['10000']:.2f} times; list builds {builds['10000'][0]} and {builds['1000000'][0]} "
      f"in {builds['10000'][1]} and {builds['1000000'][1]} steps", "",
