@@ -41,28 +41,28 @@ bool NeighbourList::needs_rebuild(const Particles& p, int begin, int end, const 
                                   Displacements& seen) const {
   if (ref_pos_.size() != p.pos.size()) return seen.beyond_skin = true;
   const double limit2 = 0.25 * skin_m_ * skin_m_;
-  bool beyond = false;
-  // The box and the shift in locals: `seen` might alias the positions, so the compiler would store
-  // the box and reload the shift at every element.
-  std::array<double, 3> lo = seen.lo, hi = seen.hi;
-  const double shift[3] = {shift_m[0], shift_m[1], shift_m[2]};
+  int beyond = 0;  // not a bool: GCC's SIMD reduction has no vector of bools
+  // The box and the shift in scalars: `seen` might alias the positions, so the compiler would
+  // store the box and reload the shift at every element; as scalars they are the SIMD loop's
+  // reductions (942 elements on one thread: the test was 4 % of the step as a scalar loop).
+  double lo0 = seen.lo[0], lo1 = seen.lo[1], lo2 = seen.lo[2];
+  double hi0 = seen.hi[0], hi1 = seen.hi[1], hi2 = seen.hi[2];
+  const double s0 = shift_m[0], s1 = shift_m[1], s2 = shift_m[2];
   const double* pos = p.pos.data();
   const double* ref = ref_pos_.data();
-  for (std::size_t k = 3 * static_cast<std::size_t>(begin); k < 3 * static_cast<std::size_t>(end); k += 3) {
-    double off2 = 0;
-    for (int a = 0; a < 3; ++a) {
-      const double moved_m = pos[k + a] - ref[k + a];
-      lo[a] = std::min(lo[a], moved_m);
-      hi[a] = std::max(hi[a], moved_m);
-      off2 += (moved_m - shift[a]) * (moved_m - shift[a]);
-    }
+#pragma omp simd reduction(min : lo0, lo1, lo2) reduction(max : hi0, hi1, hi2) reduction(| : beyond)
+  for (int i = begin; i < end; ++i) {
+    const double m0 = pos[3 * i] - ref[3 * i], m1 = pos[3 * i + 1] - ref[3 * i + 1], m2 = pos[3 * i + 2] - ref[3 * i + 2];
+    lo0 = std::min(lo0, m0), lo1 = std::min(lo1, m1), lo2 = std::min(lo2, m2);
+    hi0 = std::max(hi0, m0), hi1 = std::max(hi1, m1), hi2 = std::max(hi2, m2);
+    const double off2 = (m0 - s0) * (m0 - s0) + (m1 - s1) * (m1 - s1) + (m2 - s2) * (m2 - s2);
     // Written so that a NaN asks for a build too, where the guards see it (guards.hpp).
     beyond |= !(off2 <= limit2);
   }
-  seen.lo = lo;
-  seen.hi = hi;
+  seen.lo = {lo0, lo1, lo2};
+  seen.hi = {hi0, hi1, hi2};
   seen.beyond_skin = seen.beyond_skin || beyond;
-  return beyond;
+  return beyond != 0;
 }
 
 void NeighbourList::renumber(const std::vector<int>& new_of_old) {

@@ -126,6 +126,7 @@ TEST_CASE("a bed that moves as a whole keeps its list: the test is from the disp
   Particles p = random_cloud(500, 7);
   NeighbourList l(0.5e-3, 0, 0);
   l.build(p);
+  const std::vector<double> built_at = p.pos;
   const int n = static_cast<int>(p.size());
   // Everything 2 mm down (8 times half the skin) and each particle up to 0.2 mm more along x: the
   // pairs' distances changed by at most 0.4 mm, less than the skin.
@@ -138,6 +139,17 @@ TEST_CASE("a bed that moves as a whole keeps its list: the test is from the disp
   CHECK(l.needs_rebuild(p));  // from where they were built: every one beyond half the skin
   Displacements seen;
   CHECK(l.needs_rebuild(p, 0, n, {0, 0, 0}, seen));
+  // Exactly the displacements' least and greatest, axis by axis (the test's loop is a SIMD loop
+  // whose lanes' boxes are merged at its end; 500 elements also leave it a remainder).
+  for (int a = 0; a < 3; ++a) {
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (int i = 0; i < n; ++i) {
+      lo = std::min(lo, p.pos[3 * i + a] - built_at[3 * i + a]);
+      hi = std::max(hi, p.pos[3 * i + a] - built_at[3 * i + a]);
+    }
+    CHECK(seen.lo[a] == lo);
+    CHECK(seen.hi[a] == hi);
+  }
   // The box the displacements span, and its middle: the shift the next test is from.
   CHECK(seen.lo[2] == Approx(-2e-3));
   CHECK(seen.hi[2] == Approx(-2e-3));
