@@ -65,80 +65,47 @@ bool NeighbourList::needs_rebuild(const Particles& p, int begin, int end, const 
   return beyond != 0;
 }
 
-void NeighbourList::renumber(const std::vector<int>& new_of_old) {
-  const int n = static_cast<int>(start_.size()) - 1;
-  if (n <= 0) return;
-  // Each pair goes to the row of its new smaller index: counted per row, placed, then each row
-  // sorted by partner (linear in the pairs but for the rows' few entries each).
-  struct Entry {
-    int b, k;
-    bool flipped;
-  };
-  new_start_.assign(n + 1, 0);
-  for (int i = 0; i < n; ++i)
-    for (int k = start_[i]; k < start_[i + 1]; ++k) ++new_start_[std::min(new_of_old[i], new_of_old[partner_[k]]) + 1];
-  std::partial_sum(new_start_.begin(), new_start_.end(), new_start_.begin());
-  std::vector<Entry> e(partner_.size());
-  {
-    std::vector<int> fill(new_start_.begin(), new_start_.end() - 1);
-    for (int i = 0; i < n; ++i)
-      for (int k = start_[i]; k < start_[i + 1]; ++k) {
-        const int a = new_of_old[i], b = new_of_old[partner_[k]];
-        e[fill[std::min(a, b)]++] = a < b ? Entry{b, k, false} : Entry{a, k, true};
-      }
-  }
-  new_partner_.resize(e.size());
-  new_history_.resize(e.size() * history_doubles_);
-  for (int row = 0; row < n; ++row) {
-    std::sort(e.begin() + new_start_[row], e.begin() + new_start_[row + 1],
-              [](const Entry& x, const Entry& y) { return x.b < y.b; });
-    for (int q = new_start_[row]; q < new_start_[row + 1]; ++q) {
-      new_partner_[q] = e[q].b;
-      // The history is i's displacement relative to j: swapping the roles flips its sign.
-      const double sign = e[q].flipped ? -1.0 : 1.0;
-      for (int h = 0; h < history_doubles_; ++h)
-        new_history_[static_cast<std::size_t>(q) * history_doubles_ + h] =
-            sign * history_[static_cast<std::size_t>(e[q].k) * history_doubles_ + h];
-    }
-  }
-  start_.swap(new_start_);
-  partner_.swap(new_partner_);
-  history_.swap(new_history_);
-  std::vector<double> ref(ref_pos_.size());
-  for (int i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) ref[3 * new_of_old[i] + c] = ref_pos_[3 * i + c];
-  ref_pos_.swap(ref);
-}
+void NeighbourList::renumber(std::vector<int> old_of_new) { old_of_new_ = std::move(old_of_new); }
 
 void NeighbourList::build(const Particles& p, int rows) {
-  const int n = static_cast<int>(p.size());
   list_pairs(p, rows);
-  // Carry the tangential history over: both rows are sorted by partner, so merge them.
-  new_history_.assign(new_partner_.size() * history_doubles_, 0.0);
-  if (history_doubles_ > 0) {
-    const bool have_old = static_cast<int>(start_.size()) == n + 1;
-    // Each row its own: in parallel, as the rows were listed.
-#pragma omp parallel for schedule(static) num_threads(list_threads(n))
-    for (int i = 0; i < (have_old ? n : 0); ++i) {
-      int a = start_[i], b = new_start_[i];
-      while (a < start_[i + 1] && b < new_start_[i + 1]) {
-        if (partner_[a] < new_partner_[b]) {
-          ++a;
-        } else if (partner_[a] > new_partner_[b]) {
-          ++b;
-        } else {
-          std::copy_n(&history_[static_cast<std::size_t>(a) * history_doubles_], history_doubles_,
-                      &new_history_[static_cast<std::size_t>(b) * history_doubles_]);
-          ++a;
-          ++b;
-        }
-      }
-    }
-  }
+  carry_springs_over(static_cast<int>(p.size()));
   adopt_new_list(p);
 }
 
+void NeighbourList::carry_springs_over(int n) {
+  // Each new entry's spring is its pair's in the list, or zero: in parallel, as the rows were
+  // listed. The pair (i, j) is in the row of the smaller of their indices when the list was built
+  // (renumber's), whose partners are sorted; its spring is that row's element's displacement
+  // relative to the other, so it flips its sign where the row's element is now the partner.
+  // Looked up row by row instead of the list being re-numbered first (a pass on one thread, whose
+  // counting and placing took the dense 10^5 stretch 1.3 % of its samples while the other waited).
+  new_history_.resize(new_partner_.size() * history_doubles_);
+  if (history_doubles_ == 0) return;
+  const bool have_old = static_cast<int>(start_.size()) == n + 1;
+  const int* old_of_new = static_cast<int>(old_of_new_.size()) == n ? old_of_new_.data() : nullptr;
+  const std::size_t h = history_doubles_;
+#pragma omp parallel for schedule(static) num_threads(list_threads(n))
+  for (int i = 0; i < n; ++i)
+    for (int b = new_start_[i]; b < new_start_[i + 1]; ++b) {
+      double* to = &new_history_[b * h];
+      const int oi = old_of_new ? old_of_new[i] : i, oj = old_of_new ? old_of_new[new_partner_[b]] : new_partner_[b];
+      const int row = std::min(oi, oj), other = std::max(oi, oj);
+      const int* first = have_old ? partner_.data() + start_[row] : nullptr;
+      const int* last = have_old ? partner_.data() + start_[row + 1] : nullptr;
+      const int* at = std::lower_bound(first, last, other);
+      if (at == last || *at != other) {
+        std::fill_n(to, h, 0.0);
+        continue;
+      }
+      const double* from = &history_[static_cast<std::size_t>(at - partner_.data()) * h];
+      for (std::size_t c = 0; c < h; ++c) to[c] = oi < oj ? from[c] : -1.0 * from[c];
+    }
+  old_of_new_.clear();
+}
+
 void NeighbourList::build(const Particles& p, int rows, const std::vector<PairSpring>& springs) {
+  old_of_new_.clear();  // the springs come by the elements' ids
   list_pairs(p, rows);
   new_history_.assign(new_partner_.size() * history_doubles_, 0.0);
   if (history_doubles_ > 0 && !springs.empty()) {

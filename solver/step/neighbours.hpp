@@ -77,9 +77,10 @@ class NeighbourList {
   // The contacts that hold a history (not all zero) by their elements' ids, sorted: p as the list
   // was built for (the same elements in the same order).
   std::vector<PairSpring> springs_by_id(const Particles& p) const;
-  // The particles were re-ordered (new index = new_of_old[old index]): renumber the list and its
-  // history, so the next build() still finds each contact's history.
-  void renumber(const std::vector<int>& new_of_old);
+  // The particles were re-ordered (old index = old_of_new[new index]) since the list was built:
+  // the next build() finds each contact's history in the list by their old indices. Until that
+  // build the list is the old order's, not to be used.
+  void renumber(std::vector<int> old_of_new);
 
   std::size_t size() const { return partner_.size(); }
   int begin(std::size_t i) const { return start_[i]; }
@@ -103,6 +104,7 @@ class NeighbourList {
 
  private:
   void list_pairs(const Particles& p, int rows);  // into new_start_, new_partner_
+  void carry_springs_over(int n);                  // the list's springs into new_history_, by new_partner_
   void adopt_new_list(const Particles& p);         // the new list (and new_history_) becomes the list
   double skin_m_, extra_range_m_;
   int history_doubles_;
@@ -117,6 +119,7 @@ class NeighbourList {
   // The threads' partners while the list is built (each thread a contiguous range of rows).
   std::vector<std::vector<int>> row_parts_;
   std::vector<double> new_history_;
+  std::vector<int> old_of_new_;  // renumber's, until the next build (empty: the order is the list's)
 };
 
 // Brute-force O(N^2) list of interacting pairs (i < j, gap below extra_range_m): the reference the

@@ -424,7 +424,7 @@ void Simulation::sort_in_space() {
   particles_.permute(old_of_new);
   if (!wall_history_.empty()) Particles::permute_sparse_rows(new_of_old, 3 * walls_.size(), wall_history_);
   if (!mesh_history_.empty()) Particles::permute_sparse_rows(new_of_old, kMeshSlots * kMeshSlotDoubles, mesh_history_);
-  if (!ranks_) neighbours_.renumber(new_of_old);  // on a rank of several, the list is built by ids
+  if (!ranks_) neighbours_.renumber(old_of_new);  // on a rank of several, the list is built by ids
 }
 
 void Simulation::list_mesh_candidates() {

@@ -200,10 +200,8 @@ TEST_CASE("tangential history is carried over rebuilds and re-numbering, with th
     for (int k = l.begin(i); k < l.end(i); ++k) CHECK(l.history(k)[0] == static_cast<double>(i * 10000 + l.partner(k)));
 
   const std::vector<int> old_of_new = spatial_order(p, 5e-3);
-  std::vector<int> new_of_old(old_of_new.size());
-  for (std::size_t k = 0; k < old_of_new.size(); ++k) new_of_old[old_of_new[k]] = static_cast<int>(k);
   p.permute(old_of_new);
-  l.renumber(new_of_old);
+  l.renumber(old_of_new);
   l.build(p);
   long checked = 0;
   for (std::size_t a = 0; a < p.size(); ++a)
