@@ -76,10 +76,10 @@ void NeighbourList::build(const Particles& p, int rows) {
 void NeighbourList::carry_springs_over(int n) {
   // Each new entry's spring is its pair's in the list, or zero: in parallel, as the rows were
   // listed. The pair (i, j) is in the row of the smaller of their indices when the list was built
-  // (renumber's), whose partners are sorted; its spring is that row's element's displacement
-  // relative to the other, so it flips its sign where the row's element is now the partner.
-  // Looked up row by row instead of the list being re-numbered first (a pass on one thread, whose
-  // counting and placing took the dense 10^5 stretch 1.3 % of its samples while the other waited).
+  // (renumber's), whose partners are sorted; its spring is the force on that row's element, so it
+  // flips its sign where that element is now the partner. Looked up so instead of the list being
+  // re-numbered first, on one thread while the other waited: the dense 10^5 stretch took 0.917 of
+  // its time on two threads.
   new_history_.resize(new_partner_.size() * history_doubles_);
   if (history_doubles_ == 0) return;
   const bool have_old = static_cast<int>(start_.size()) == n + 1;

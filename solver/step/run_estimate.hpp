@@ -47,8 +47,8 @@ double remaining_steps(const std::vector<PhaseEstimate>& phases, std::size_t pha
 // fall apart. A bed in contact costs more per element-step: kDenseOverStartCost times the start's
 // (the examples' runs against their first steps on this project's 2-core machine: 1.5-3.3), and
 // kPatternCost times more with patterns (their triangles met by the elements near them:
-// bench/pattern_cost.md, the step pattern's squeeze at 49 ns per element-step against 38 ns without it,
-// its fill 1.38 and its hold 1.34 times).
+// bench/pattern_cost.md, the step pattern's squeeze at 48 ns per element-step against 36 ns without it,
+// its fill 1.38 and its hold 1.35 times).
 struct StepCost {
   double element_step_s;
   long steps;
@@ -60,7 +60,7 @@ constexpr double kDenseOverStartCost = 2.4;
 // The memory a run of the scene takes beyond the program's (bytes) on the threads OpenMP is
 // given: the elements' state, their neighbour lists and contact histories, the grids, the patterns.
 double expected_memory_bytes(const Scene& s);
-constexpr double kPatternCost = 1.29;
+constexpr double kPatternCost = 1.31;
 // The expected wall time (s) of the phases at the measured cost.
 double expected_wall_s(const Scene& s, const std::vector<PhaseEstimate>& phases, const StepCost& cost, long elements);
 
