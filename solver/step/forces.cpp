@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "contact/contact_lanes.hpp"
@@ -29,6 +30,7 @@ struct Body {
   Vec3 x;
   double radius_m;
   int cls;
+  int table_row;  // the contact table's row of (cls, 0): a pair's row is it plus the partner's class
   BodyMotion motion;
 };
 
@@ -151,29 +153,33 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
   };
   // The particle's pairs from the neighbour list take lanes of the batch (the lanes find their
   // normal and overlap).
+  // The lanes' constants come from the table's columns where it fits them (TableColumns), else as
+  // copies of the pair's row: a loop for each, chosen once a row, not at every entry. The springs
+  // are kHistory doubles an entry.
   const double* reach2 = pair_reaches<Effects>(P, L, T, share) - L.begin(begin);  // by list entry
-  auto add_pairs = [&](const Body& b) {
+  double* const springs = (Effects & kFriction) ? L.history(0) : nullptr;
+  auto add_pairs = [&](const Body& b, auto columns_usable) {
     for (int k = L.begin(b.i); k < L.end(b.i); ++k) {
       const int j = L.partner(k);
       const Vec3 d = b.x - P.x(j);
       const double dist2 = d.squaredNorm();
       if (dist2 >= reach2[k]) {  // within the skin, not (or no longer) interacting
         if constexpr (Effects & kFriction) {
-          double* h = L.history(k);
+          double* h = springs + kHistory * k;
           h[0] = h[1] = h[2] = 0;
         }
         continue;
       }
-      const int row = T.row(b.cls, P.cls[j]);
-      const PairParams& pp = T.pair[row];
+      const int row = b.table_row + P.cls[j];
       const int l = used;
-      double* spring = (Effects & kFriction) ? L.history(k) : nullptr;
+      double* spring = (Effects & kFriction) ? springs + kHistory * k : nullptr;
       const Vec3 dv = b.motion.v - P.v(j);
-      if (columns.usable)
+      if constexpr (decltype(columns_usable)::value)
         lanes.set_row(l, row, d.data(), dist2, b.radius_m, P.radius[j], dv.data(), b.motion.w.data(), P.w(j).data(),
                       spring);
       else
-        lanes.set(l, pp, d.data(), dist2, b.radius_m, P.radius[j], dv.data(), b.motion.w.data(), P.w(j).data(), spring);
+        lanes.set(l, T.pair[row], d.data(), dist2, b.radius_m, P.radius[j], dv.data(), b.motion.w.data(),
+                  P.w(j).data(), spring);
       lane_history[l] = spring;
       lane_i[l] = b.i;
       lane_j[l] = j;
@@ -299,9 +305,12 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
         __builtin_prefetch(&M[3 * j], 1);
       }
     }
-    const Body b{i, P.x(i), P.radius[i], P.cls[i], BodyMotion{P.v(i), P.w(i)}};
+    const Body b{i, P.x(i), P.radius[i], P.cls[i], T.row(P.cls[i], 0), BodyMotion{P.v(i), P.w(i)}};
     max_speed2 = std::max(max_speed2, b.motion.v.squaredNorm());
-    add_pairs(b);
+    if (columns.usable)
+      add_pairs(b, std::true_type{});
+    else
+      add_pairs(b, std::false_type{});
     Vec3 f = Vec3::Zero(), m = Vec3::Zero();  // from the walls, the patterns, the body forces
     const bool walls_acted = near_walls[i] && add_walls(b, f, m);
     const bool meshes_acted = mesh_count > 0 && add_meshes(b, f, m);
