@@ -122,12 +122,23 @@ same_run(ref[2], work / "twice_on_2", 3, 2, stopped=work / "twice")
 ref3 = work / "ref_3"
 subprocess.run(command(ref3, 3), env=ENV, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 foreign = work / "foreign"
-shutil.copytree(ref3, foreign)
-for r in range(3):
-    own = foreign / "checkpoints" / ("rank_%d_of_3" % r)
-    sorted(own.glob("checkpoint_*.gsdc"))[-1].unlink()
-    shutil.copy(sorted((work / "on_3" / "checkpoints" / ("rank_%d_of_3" % r)).glob("checkpoint_*.gsdc"))[-1], own)
-done = subprocess.run(command(foreign, 3, restart=True), env=ENV, capture_output=True, text=True)
+
+
+def foreign_restart():
+    shutil.rmtree(foreign, ignore_errors=True)
+    shutil.copytree(ref3, foreign)
+    for r in range(3):
+        own = foreign / "checkpoints" / ("rank_%d_of_3" % r)
+        sorted(own.glob("checkpoint_*.gsdc"))[-1].unlink()
+        shutil.copy(sorted((work / "on_3" / "checkpoints" / ("rank_%d_of_3" % r)).glob("checkpoint_*.gsdc"))[-1], own)
+    return subprocess.run(command(foreign, 3, restart=True), env=ENV, capture_output=True, text=True)
+
+
+done = foreign_restart()
+if done.returncode == 0 and not done.stderr.strip():
+    # mpirun now and then loses the first rank's output as the ranks exit (seen once in some ten
+    # runs, the warnings printed by hand every time): the same restart once more.
+    done = foreign_restart()
 if done.returncode != 0 or "is not of this run's outputs" not in done.stderr or "an older one is used" not in done.stderr:
     raise SystemExit("a foreign checkpoint on 3 ranks: exit %d\n%s" % (done.returncode, done.stderr))
 for name in ("history.csv", "particles.pvd"):
