@@ -152,10 +152,9 @@ GSDEM_FLATTEN void compute_forces(ForceContext& ctx, ThreadShare& share) {
     used = 0;
   };
   // The particle's pairs from the neighbour list take lanes of the batch (the lanes find their
-  // normal and overlap).
-  // The lanes' constants come from the table's columns where it fits them (TableColumns), else as
-  // copies of the pair's row: a loop for each, chosen once a row, not at every entry. The springs
-  // are kHistory doubles an entry.
+  // normal and overlap). The lanes' constants come from the table's columns where it fits them
+  // (TableColumns), else as copies of the pair's row: a loop for each, chosen once a row, not at
+  // every entry. The springs are kHistory doubles an entry.
   const double* reach2 = pair_reaches<Effects>(P, L, T, share) - L.begin(begin);  // by list entry
   double* const springs = (Effects & kFriction) ? L.history(0) : nullptr;
   auto add_pairs = [&](const Body& b, auto columns_usable) {

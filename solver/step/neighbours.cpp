@@ -82,17 +82,21 @@ void NeighbourList::carry_springs_over(int n) {
   // its time on two threads.
   new_history_.resize(new_partner_.size() * history_doubles_);
   if (history_doubles_ == 0) return;
-  const bool have_old = static_cast<int>(start_.size()) == n + 1;
+  if (static_cast<int>(start_.size()) != n + 1) {  // no list of these elements: every spring starts at zero
+    std::fill(new_history_.begin(), new_history_.end(), 0.0);
+    return;
+  }
   const int* old_of_new = static_cast<int>(old_of_new_.size()) == n ? old_of_new_.data() : nullptr;
+  auto old_index = [&](int i) { return old_of_new ? old_of_new[i] : i; };
   const std::size_t h = history_doubles_;
 #pragma omp parallel for schedule(static) num_threads(list_threads(n))
-  for (int i = 0; i < n; ++i)
+  for (int i = 0; i < n; ++i) {
+    const int oi = old_index(i);
     for (int b = new_start_[i]; b < new_start_[i + 1]; ++b) {
       double* to = &new_history_[b * h];
-      const int oi = old_of_new ? old_of_new[i] : i, oj = old_of_new ? old_of_new[new_partner_[b]] : new_partner_[b];
+      const int oj = old_index(new_partner_[b]);
       const int row = std::min(oi, oj), other = std::max(oi, oj);
-      const int* first = have_old ? partner_.data() + start_[row] : nullptr;
-      const int* last = have_old ? partner_.data() + start_[row + 1] : nullptr;
+      const int *first = partner_.data() + start_[row], *last = partner_.data() + start_[row + 1];
       const int* at = std::lower_bound(first, last, other);
       if (at == last || *at != other) {
         std::fill_n(to, h, 0.0);
@@ -101,11 +105,10 @@ void NeighbourList::carry_springs_over(int n) {
       const double* from = &history_[static_cast<std::size_t>(at - partner_.data()) * h];
       for (std::size_t c = 0; c < h; ++c) to[c] = oi < oj ? from[c] : -1.0 * from[c];
     }
-  old_of_new_.clear();
+  }
 }
 
 void NeighbourList::build(const Particles& p, int rows, const std::vector<PairSpring>& springs) {
-  old_of_new_.clear();  // the springs come by the elements' ids
   list_pairs(p, rows);
   new_history_.assign(new_partner_.size() * history_doubles_, 0.0);
   if (history_doubles_ > 0 && !springs.empty()) {
@@ -161,6 +164,7 @@ void NeighbourList::adopt_new_list(const Particles& p) {
   partner_.swap(new_partner_);
   history_.swap(new_history_);
   ref_pos_ = p.pos;
+  old_of_new_.clear();  // the list is of the elements' order now
 }
 
 void NeighbourList::list_pairs(const Particles& p, int rows) {
